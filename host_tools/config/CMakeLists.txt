@@ -1,0 +1,1 @@
+target_sources(mdptrack_tools PRIVATE default_paths.cpp)

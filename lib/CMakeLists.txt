@@ -1,0 +1,38 @@
+# lib/: the freestanding guidance library that gets flashed (see lib/README.md).
+# One static library, `mdptrack` (alias mdptrack::mdptrack), built from one folder per module.
+# Each module folder adds its sources with target_sources(mdptrack PRIVATE ...) and keeps its
+# public headers under <module>/include/mdptrack/<module>/.
+# Dependencies point down this list: fixed <- model <- table, frame, estimate <- refine <- tracker.
+set(MDPTRACK_LIB_MODULES fixed model table frame estimate refine tracker)
+
+add_library(mdptrack STATIC)
+add_library(mdptrack::mdptrack ALIAS mdptrack)
+target_compile_features(mdptrack PUBLIC cxx_std_20)
+target_link_libraries(mdptrack PRIVATE
+  $<BUILD_INTERFACE:mdptrack_warnings> $<BUILD_INTERFACE:mdptrack_embedded>)
+set_target_properties(mdptrack PROPERTIES EXPORT_NAME mdptrack)
+
+foreach(module IN LISTS MDPTRACK_LIB_MODULES)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
+    add_subdirectory(${module})
+  endif()
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/include)
+    target_include_directories(mdptrack PUBLIC
+      $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${module}/include>)
+    install(DIRECTORY ${module}/include/ DESTINATION include)
+  endif()
+endforeach()
+target_include_directories(mdptrack PUBLIC $<INSTALL_INTERFACE:include>)
+
+include(GNUInstallDirs)
+install(TARGETS mdptrack EXPORT mdptrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(EXPORT mdptrackTargets NAMESPACE mdptrack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
+include(CMakePackageConfigHelpers)
+configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mdptrackConfig.cmake.in
+  ${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfig.cmake
+  INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
+write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfig.cmake
+  ${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfigVersion.cmake
+  DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)

@@ -1,0 +1,8 @@
+# tables/: configs (Table I and others) and the committed generated table set.
+# The generated C++ table becomes `mdptrack_table1`, linked by firmware and host tests.
+set(MDPTRACK_TABLE1_CONFIG ${CMAKE_CURRENT_SOURCE_DIR}/configs/table1.json CACHE INTERNAL "")
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/table1.cpp)
+  add_library(mdptrack_table1 STATIC generated/table1.cpp)
+  target_include_directories(mdptrack_table1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+  target_link_libraries(mdptrack_table1 PUBLIC mdptrack PRIVATE mdptrack_embedded)
+endif()

@@ -1,0 +1,1 @@
+# libFuzzer targets (clang only); each runs for a bounded time as a CTest test.

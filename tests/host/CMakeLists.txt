@@ -1,0 +1,23 @@
+# CppUTest host tests. One executable per unit folder; each is one CTest test.
+find_package(CppUTest REQUIRED)
+find_package(Eigen3 REQUIRED NO_MODULE)
+
+add_library(mdptrack_test_main STATIC support/test_main.cpp)
+target_link_libraries(mdptrack_test_main PUBLIC CppUTest::CppUTest mdptrack_host)
+target_compile_definitions(mdptrack_test_main PUBLIC MDPTRACK_PROJECT_VERSION="${PROJECT_VERSION}")
+
+# mdptrack_add_host_test(<name> SOURCES <files...> [LIBS <targets...>])
+# Builds bin/<name>_test and registers it as the CTest test host.<name>.
+function(mdptrack_add_host_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name}_test ${ARG_SOURCES})
+  target_link_libraries(${name}_test PRIVATE mdptrack_test_main mdptrack mdptrack_warnings
+    Eigen3::Eigen ${ARG_LIBS})
+  add_test(NAME host.${name} COMMAND ${name}_test -v)
+endfunction()
+
+foreach(unit fixed model table frame estimate refine tracker solve pack sim guide)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
+    add_subdirectory(${unit})
+  endif()
+endforeach()

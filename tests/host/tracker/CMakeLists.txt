@@ -1,0 +1,1 @@
+mdptrack_add_host_test(version SOURCES version_test.cpp)

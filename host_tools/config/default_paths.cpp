@@ -4,8 +4,12 @@ namespace mdptrack::config {
 
 std::filesystem::path SourceDir() { return std::filesystem::path(MDPTRACK_SOURCE_DIR); }
 
-std::filesystem::path DefaultConfigPath() { return SourceDir() / "tables" / "configs" / "table1.json"; }
+std::filesystem::path DefaultConfigPath() {
+  return SourceDir() / "tables" / "configs" / "table1.json";
+}
 
-std::filesystem::path DefaultTablePath() { return SourceDir() / "tables" / "generated" / "table1.bin"; }
+std::filesystem::path DefaultTablePath() {
+  return SourceDir() / "tables" / "generated" / "table1.bin";
+}
 
 }  // namespace mdptrack::config

@@ -36,9 +36,9 @@ ModelStatus Validate(const ModelParams& p) {
   }
   // Half the grid extent must stay below 2^31 um-scale products: 1023 * 1e6 mm fits int32.
   if (!InRange(p.cell_mm, 100, 1000000) ||
-      static_cast<int64_t>(p.cell_mm) * (p.grid_vertices_x > p.grid_vertices_y
-                                             ? p.grid_vertices_x
-                                             : p.grid_vertices_y) > 2000000000LL) {
+      static_cast<int64_t>(p.cell_mm) *
+              (p.grid_vertices_x > p.grid_vertices_y ? p.grid_vertices_x : p.grid_vertices_y) >
+          2000000000LL) {
     return ModelStatus::kBadCell;
   }
   if (!InRange(p.c_max_mm, 1, 100000000)) return ModelStatus::kBadRange;
@@ -60,11 +60,11 @@ ModelStatus Validate(const ModelParams& p) {
 
 uint64_t ModelHash(const ModelParams& p) {
   uint64_t h = kFnvOffset;
-  const int32_t fields[] = {p.uav_speed_mm_s,    p.min_turn_radius_mm,  p.step_ms,
-                            p.heading_count,     p.action_count,        p.grid_vertices_x,
-                            p.grid_vertices_y,   p.cell_mm,             p.c_max_mm,
-                            p.discount_ppm,      p.heading_keep_ppm,    p.distance_epsilon_um,
-                            p.target_speed_count};
+  const int32_t fields[] = {
+      p.uav_speed_mm_s,    p.min_turn_radius_mm, p.step_ms,          p.heading_count,
+      p.action_count,      p.grid_vertices_x,    p.grid_vertices_y,  p.cell_mm,
+      p.c_max_mm,          p.discount_ppm,       p.heading_keep_ppm, p.distance_epsilon_um,
+      p.target_speed_count};
   for (const int32_t f : fields) h = HashInt(h, f);
   for (const int32_t v : p.target_speed_mm_s) h = HashInt(h, v);
   return h;

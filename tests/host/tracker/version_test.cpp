@@ -6,4 +6,6 @@
 
 TEST_GROUP(Version){};
 
-TEST(Version, MatchesProjectVersion) { STRCMP_EQUAL(MDPTRACK_PROJECT_VERSION, mdptrack::VersionString()); }
+TEST(Version, MatchesProjectVersion) {
+  STRCMP_EQUAL(MDPTRACK_PROJECT_VERSION, mdptrack::VersionString());
+}

@@ -27,19 +27,19 @@ inline constexpr int32_t kMaxActions = 9;
 inline constexpr int32_t kMaxGridVertices = 1023;
 
 struct ModelParams {
-  int32_t uav_speed_mm_s;        ///< UAV airspeed u (Table I: 12 m/s).
-  int32_t min_turn_radius_mm;    ///< R = u^2 / (g tan(phi_max)) (Table I: 60 m).
-  int32_t step_ms;               ///< Decision step Delta_T (Table I: 1 s).
-  int32_t heading_count;         ///< m, discretised headings (Table I: 64).
-  int32_t action_count;          ///< Odd number of heading-change actions (Table I: 5).
-  int32_t grid_vertices_x;       ///< Odd vertex count along x (Table I: 59 = 700 m / 12 m).
-  int32_t grid_vertices_y;       ///< Odd vertex count along y.
-  int32_t cell_mm;               ///< Grid cell width and height g_w = g_h (Table I: 12 m).
-  int32_t c_max_mm;              ///< Max sensor range C_max in r(s) = C_max - |q| (300 m).
-  int32_t discount_ppm;          ///< gamma in parts per million (Table I: 0.95).
-  int32_t heading_keep_ppm;      ///< p, probability the intended heading is kept (ppm).
-  int32_t distance_epsilon_um;   ///< epsilon added to vertex distances, eq. (1) (1e-4 m).
-  int32_t target_speed_count;    ///< Number of target speeds solved (Table I: 13).
+  int32_t uav_speed_mm_s;       ///< UAV airspeed u (Table I: 12 m/s).
+  int32_t min_turn_radius_mm;   ///< R = u^2 / (g tan(phi_max)) (Table I: 60 m).
+  int32_t step_ms;              ///< Decision step Delta_T (Table I: 1 s).
+  int32_t heading_count;        ///< m, discretised headings (Table I: 64).
+  int32_t action_count;         ///< Odd number of heading-change actions (Table I: 5).
+  int32_t grid_vertices_x;      ///< Odd vertex count along x (Table I: 59 = 700 m / 12 m).
+  int32_t grid_vertices_y;      ///< Odd vertex count along y.
+  int32_t cell_mm;              ///< Grid cell width and height g_w = g_h (Table I: 12 m).
+  int32_t c_max_mm;             ///< Max sensor range C_max in r(s) = C_max - |q| (300 m).
+  int32_t discount_ppm;         ///< gamma in parts per million (Table I: 0.95).
+  int32_t heading_keep_ppm;     ///< p, probability the intended heading is kept (ppm).
+  int32_t distance_epsilon_um;  ///< epsilon added to vertex distances, eq. (1) (1e-4 m).
+  int32_t target_speed_count;   ///< Number of target speeds solved (Table I: 13).
   int32_t target_speed_mm_s[kMaxTargetSpeeds];  ///< Ascending; unused entries are 0.
 };
 

@@ -1,0 +1,5 @@
+target_sources(mdptrack_tools PRIVATE encoder.cpp synthetic_policy.cpp)
+
+add_executable(mdptrack_table_bench table_bench.cpp)
+target_link_libraries(mdptrack_table_bench PRIVATE mdptrack_tools mdptrack_warnings)
+mdptrack_add_bench(table_host COMMAND mdptrack_table_bench DEPENDS mdptrack_table_bench)

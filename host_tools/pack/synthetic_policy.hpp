@@ -1,0 +1,22 @@
+#pragma once
+/// Mirror-symmetric synthetic policies with the structure of a solved orbit policy (a few runs
+/// per row, boundaries that drift slowly between rows, headings and speeds). For tests and
+/// benchmarks of the table format without running the solver.
+
+#include <cstdint>
+
+#include "mdptrack/model/model_params.hpp"
+#include "pack/encoder.hpp"
+
+namespace mdptrack::pack {
+
+/// The actions of speed index `speed_index` of `params` (which must pass model::Validate).
+/// `seed` perturbs the orbit radius and bias so that different seeds give different tables.
+[[nodiscard]] SpeedActions SyntheticSpeedActions(const model::ModelParams& params,
+                                                 int32_t speed_index, uint32_t seed);
+
+/// A small valid model (for fast exhaustive tests): 15 x 11 grid, 16 headings, 5 actions,
+/// 3 speeds.
+[[nodiscard]] model::ModelParams SmallTestParams();
+
+}  // namespace mdptrack::pack

@@ -1,0 +1,139 @@
+#pragma once
+/// The one on-flash format of a packed policy table set (see lib/table/README.md).
+///
+/// Everything is little-endian. A blob is a fixed 288-byte header followed by four sections:
+///   row bitmaps   u32 per slice (speed, heading): bit r set = folded row r is stored literally;
+///                 a row whose bit is clear equals the nearest literal row below it (bit 0 is
+///                 always set).
+///   speed bases   u32 per speed: byte offset of the speed's first slice record in run data.
+///   slice offsets u16 per slice: byte offset of the slice record from its speed base.
+///   run data      slice records, then kReadPadBytes zero bytes (lets the decoder read 32-bit
+///                 windows without a bounds test).
+/// A slice record is the run counts of its literal rows (runs - 1, count_bits each, packed
+/// LSB first, padded to a byte), then the rows' runs as one LSB-first bit stream: per row the
+/// first run's action code (action_bits), then for every further run its start x (start_bits)
+/// followed by its action code. The action code is action + (action_count - 1) / 2.
+/// Only folded rows iy >= (grid_vertices_y - 1) / 2 are stored; the others follow from the
+/// mirror symmetry action(ix, iy, k) = -action(ix, ny - 1 - iy, (m - k) mod m).
+
+#include <cstddef>
+#include <cstdint>
+#include <span>
+
+#include "mdptrack/model/model_params.hpp"
+
+namespace mdptrack::table {
+
+inline constexpr uint32_t kMagic = 0x5450444DU;  ///< "MDPT" read as a little-endian u32.
+inline constexpr uint32_t kFormatVersion = 1;
+inline constexpr uint32_t kHeaderBytes = 288;
+inline constexpr uint32_t kReadPadBytes = 4;
+inline constexpr uint32_t kFlagMirrorFolded = 1U;  ///< The only layout of version 1.
+
+/// Format limits beyond those of model::Validate.
+inline constexpr int32_t kMaxGridX = 256;      ///< start_bits <= 8.
+inline constexpr int32_t kMaxFoldedRows = 32;  ///< One u32 row bitmap per slice: ny <= 63.
+
+enum class Section : uint8_t { kRowBitmaps = 0, kSpeedBases, kSliceOffsets, kRunData };
+inline constexpr int kSectionCount = 4;
+
+/// Byte positions of the header fields.
+namespace offsets {
+inline constexpr uint32_t kMagic = 0;
+inline constexpr uint32_t kVersion = 4;
+inline constexpr uint32_t kHeaderBytes = 8;
+inline constexpr uint32_t kTotalBytes = 12;
+inline constexpr uint32_t kHeaderCrc = 16;   ///< CRC-32 of header bytes [0,16) ++ [20,288).
+inline constexpr uint32_t kPayloadCrc = 20;  ///< CRC-32 of bytes [header_bytes, total_bytes).
+inline constexpr uint32_t kModelHash = 24;   ///< u64.
+inline constexpr uint32_t kSpeedCount = 32;
+inline constexpr uint32_t kHeadingCount = 36;
+inline constexpr uint32_t kActionCount = 40;
+inline constexpr uint32_t kGridX = 44;
+inline constexpr uint32_t kGridY = 48;
+inline constexpr uint32_t kFoldedRows = 52;
+inline constexpr uint32_t kCountBits = 56;
+inline constexpr uint32_t kStartBits = 60;
+inline constexpr uint32_t kActionBits = 64;
+inline constexpr uint32_t kFlags = 68;
+inline constexpr uint32_t kSections = 72;      ///< kSectionCount x (offset u32, size u32).
+inline constexpr uint32_t kModelParams = 104;  ///< 45 x i32 in ModelParams declaration order.
+inline constexpr uint32_t kModelParamsWords = 13 + model::kMaxTargetSpeeds;
+inline constexpr uint32_t kReservedBegin = kModelParams + 4 * kModelParamsWords;  ///< Zeros.
+}  // namespace offsets
+static_assert(offsets::kReservedBegin <= kHeaderBytes);
+
+struct SectionExtent {
+  uint32_t offset;  ///< Bytes from the blob start.
+  uint32_t size;    ///< Bytes.
+};
+
+/// The decoded header fields (all integers; see the offsets above).
+struct TableHeader {
+  uint32_t magic;
+  uint32_t version;
+  uint32_t header_bytes;
+  uint32_t total_bytes;
+  uint32_t header_crc;
+  uint32_t payload_crc;
+  uint64_t model_hash;
+  uint32_t speed_count;
+  uint32_t heading_count;
+  uint32_t action_count;
+  uint32_t grid_x;
+  uint32_t grid_y;
+  uint32_t folded_rows;
+  uint32_t count_bits;   ///< Bits per run-count field: 4 or 8.
+  uint32_t start_bits;   ///< Bits per run start: bit width of grid_x - 1.
+  uint32_t action_bits;  ///< Bits per action code: bit width of action_count - 1.
+  uint32_t flags;
+  SectionExtent sections[kSectionCount];
+  model::ModelParams params;
+};
+
+/// Bit width of v (0 for 0): the number of bits that hold any value in [0, v].
+[[nodiscard]] constexpr uint32_t BitWidth(uint32_t v) {
+  uint32_t w = 0;
+  while (v != 0U && w < 32U) {  // bound: 32 iterations
+    v >>= 1;
+    ++w;
+  }
+  return w;
+}
+
+/// Folded rows per slice: iy in [(ny - 1) / 2, ny - 1].
+[[nodiscard]] constexpr uint32_t FoldedRows(uint32_t grid_y) { return (grid_y + 1U) / 2U; }
+
+/// Reads the header fields from the first kHeaderBytes of `bytes` (no validation; returns
+/// false only when `bytes` is shorter than kHeaderBytes).
+[[nodiscard]] bool ParseHeader(std::span<const uint8_t> bytes, TableHeader* out);
+
+/// Writes `h` into the first kHeaderBytes of `bytes` (reserved bytes zero). The CRC fields are
+/// written as given; use HeaderCrc to compute header_crc after the rest is written.
+/// Returns false when `bytes` is shorter than kHeaderBytes.
+[[nodiscard]] bool SerializeHeader(const TableHeader& h, std::span<uint8_t> bytes);
+
+/// CRC-32 of the header bytes [0,16) and [20, kHeaderBytes): everything but header_crc.
+/// Precondition: bytes.size() >= kHeaderBytes (returns 0 otherwise).
+[[nodiscard]] uint32_t HeaderCrc(std::span<const uint8_t> bytes);
+
+/// Little-endian loads and stores, alignment-free.
+[[nodiscard]] inline uint32_t LoadU32(const uint8_t* p) {
+  return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) |
+         (static_cast<uint32_t>(p[2]) << 16) | (static_cast<uint32_t>(p[3]) << 24);
+}
+[[nodiscard]] inline uint32_t LoadU16(const uint8_t* p) {
+  return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8);
+}
+inline void StoreU32(uint8_t* p, uint32_t v) {
+  p[0] = static_cast<uint8_t>(v);
+  p[1] = static_cast<uint8_t>(v >> 8);
+  p[2] = static_cast<uint8_t>(v >> 16);
+  p[3] = static_cast<uint8_t>(v >> 24);
+}
+inline void StoreU16(uint8_t* p, uint32_t v) {
+  p[0] = static_cast<uint8_t>(v);
+  p[1] = static_cast<uint8_t>(v >> 8);
+}
+
+}  // namespace mdptrack::table

@@ -1,0 +1,140 @@
+// Deterministic corruption of a small table: every byte flipped, every truncation, and
+// mutations with the CRCs (and model hash) repaired so that the structural checks and the
+// lookups see crafted data. Blobs live in exact-size heap buffers so ASan flags any read past
+// the end.
+#include <CppUTest/TestHarness.h>
+
+#include <cstring>
+#include <memory>
+#include <vector>
+
+#include "mdptrack/table/crc32.hpp"
+#include "mdptrack/table/policy_table.hpp"
+#include "pack/encoder.hpp"
+#include "pack/synthetic_policy.hpp"
+
+namespace mdptrack::table {
+namespace {
+
+std::vector<uint8_t> SmallBlob() {
+  const model::ModelParams p = pack::SmallTestParams();
+  std::vector<pack::SpeedActions> set;
+  for (int32_t s = 0; s < p.target_speed_count; ++s) {
+    set.push_back(pack::SyntheticSpeedActions(p, s, 5));
+  }
+  return pack::EncodeTable(p, set).blob;
+}
+
+// An exact-size copy of `bytes`, so ASan's redzone starts right after the last byte.
+std::unique_ptr<uint8_t[]> ExactCopy(const std::vector<uint8_t>& bytes, size_t n) {
+  auto copy = std::make_unique<uint8_t[]>(n == 0 ? 1 : n);
+  if (n != 0) std::memcpy(copy.get(), bytes.data(), n);
+  return copy;
+}
+
+void RepairHashAndCrcs(std::vector<uint8_t>* blob) {
+  TableHeader h{};
+  if (!ParseHeader(*blob, &h)) return;
+  const uint64_t hash = model::ModelHash(h.params);
+  StoreU32(blob->data() + offsets::kModelHash, static_cast<uint32_t>(hash));
+  StoreU32(blob->data() + offsets::kModelHash + 4, static_cast<uint32_t>(hash >> 32));
+  const std::span<const uint8_t> all(*blob);
+  StoreU32(blob->data() + offsets::kPayloadCrc, Crc32(all.subspan(kHeaderBytes)));
+  StoreU32(blob->data() + offsets::kHeaderCrc, HeaderCrc(all));
+}
+
+TableStatus ExpectedForFlip(size_t at) {
+  if (at < 4) return TableStatus::kBadMagic;
+  if (at < 8) return TableStatus::kBadVersion;
+  if (at < 12) return TableStatus::kBadHeaderSize;
+  if (at < 16) return TableStatus::kBadTotalSize;
+  if (at < kHeaderBytes) return TableStatus::kBadHeaderCrc;
+  return TableStatus::kBadPayloadCrc;
+}
+
+}  // namespace
+
+TEST_GROUP(TableCorruption){};
+
+TEST(TableCorruption, EveryFlippedByteIsRefusedWithItsCode) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  CHECK(blob.size() > kHeaderBytes);
+  for (size_t at = 0; at < blob.size(); ++at) {
+    for (const uint8_t mask : {uint8_t{0x01}, uint8_t{0x80}, uint8_t{0xFF}}) {
+      std::vector<uint8_t> bad = blob;
+      bad[at] = static_cast<uint8_t>(bad[at] ^ mask);
+      const auto copy = ExactCopy(bad, bad.size());
+      TableView view;
+      const TableStatus status = Load(std::span<const uint8_t>(copy.get(), bad.size()), &view);
+      ENUMS_EQUAL_INT(static_cast<int>(ExpectedForFlip(at)), static_cast<int>(status));
+      POINTERS_EQUAL(nullptr, view.run_data);
+    }
+  }
+}
+
+TEST(TableCorruption, EveryTruncationAndAnExtraByteAreRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  for (size_t n = 0; n < blob.size(); ++n) {
+    const auto copy = ExactCopy(blob, n);
+    TableView view;
+    const TableStatus status = Load(std::span<const uint8_t>(copy.get(), n), &view);
+    const TableStatus expected =
+        n < kHeaderBytes ? TableStatus::kTooSmall : TableStatus::kBadTotalSize;
+    ENUMS_EQUAL_INT(static_cast<int>(expected), static_cast<int>(status));
+  }
+  std::vector<uint8_t> longer = blob;
+  longer.push_back(0);
+  TableView view;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadTotalSize),
+                  static_cast<int>(Load(longer, &view)));
+}
+
+TEST(TableCorruption, NullOutputIsRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  CHECK(Load(blob, nullptr) != TableStatus::kOk);
+}
+
+// Crafted blobs that pass both CRCs and the hash: either refused (with an empty view) or
+// every lookup stays in range (and, under ASan, inside the buffer).
+TEST(TableCorruption, CraftedBlobsWithValidCrcsStayInBounds) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const model::ModelParams p = pack::SmallTestParams();
+  size_t structural_refusals = 0;
+  size_t accepted = 0;
+  for (size_t at = 0; at < blob.size(); ++at) {
+    if (at == offsets::kHeaderCrc || at == offsets::kPayloadCrc) continue;
+    for (const uint8_t mask : {uint8_t{0x01}, uint8_t{0x10}, uint8_t{0xFF}}) {
+      std::vector<uint8_t> bad = blob;
+      bad[at] = static_cast<uint8_t>(bad[at] ^ mask);
+      RepairHashAndCrcs(&bad);
+      const auto copy = ExactCopy(bad, bad.size());
+      TableView view;
+      const TableStatus status = Load(std::span<const uint8_t>(copy.get(), bad.size()), &view);
+      if (status != TableStatus::kOk) {
+        POINTERS_EQUAL(nullptr, view.run_data);
+        if (status == TableStatus::kBadSliceMap || status == TableStatus::kBadRowData) {
+          ++structural_refusals;
+        }
+        continue;
+      }
+      ++accepted;
+      const int32_t limit = (view.action_count - 1) / 2;
+      for (int32_t s = 0; s < view.speed_count; ++s) {
+        for (int32_t k = 0; k < view.heading_count; ++k) {
+          for (int32_t iy = 0; iy < view.grid_y; ++iy) {
+            for (int32_t ix = 0; ix < view.grid_x; ++ix) {
+              const int8_t a = Action(view, s, ix, iy, k);
+              CHECK(a >= -limit && a <= limit);
+            }
+          }
+        }
+      }
+    }
+  }
+  // Both outcomes must occur, or the mutations did not reach the decoder's checks.
+  CHECK(structural_refusals > 0);
+  CHECK(accepted > 0);
+  (void)p;
+}
+
+}  // namespace mdptrack::table

@@ -1,0 +1,314 @@
+#include "solve/policy_file.hpp"
+
+#include <array>
+#include <bit>
+#include <cmath>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+namespace mdptrack::solve {
+namespace {
+
+constexpr std::array<char, 8> kMagic = {'M', 'D', 'P', 'T', 'P', 'O', 'L', '\0'};
+constexpr uint32_t kHeaderBytes = 216;
+constexpr size_t kParamFields = 13 + model::kMaxTargetSpeeds;
+constexpr size_t kSpeedHeaderBytes = 32;
+
+static_assert(std::endian::native == std::endian::little,
+              "policy files are little-endian; add byte swapping for this host");
+
+std::array<int32_t, kParamFields> ParamFields(const model::ModelParams& p) {
+  std::array<int32_t, kParamFields> f{
+      p.uav_speed_mm_s,    p.min_turn_radius_mm, p.step_ms,          p.heading_count,
+      p.action_count,      p.grid_vertices_x,    p.grid_vertices_y,  p.cell_mm,
+      p.c_max_mm,          p.discount_ppm,       p.heading_keep_ppm, p.distance_epsilon_um,
+      p.target_speed_count};
+  for (int32_t i = 0; i < model::kMaxTargetSpeeds; ++i) {
+    f[13 + static_cast<size_t>(i)] = p.target_speed_mm_s[i];
+  }
+  return f;
+}
+
+model::ModelParams ParamsFromFields(const std::array<int32_t, kParamFields>& f) {
+  model::ModelParams p{};
+  p.uav_speed_mm_s = f[0];
+  p.min_turn_radius_mm = f[1];
+  p.step_ms = f[2];
+  p.heading_count = f[3];
+  p.action_count = f[4];
+  p.grid_vertices_x = f[5];
+  p.grid_vertices_y = f[6];
+  p.cell_mm = f[7];
+  p.c_max_mm = f[8];
+  p.discount_ppm = f[9];
+  p.heading_keep_ppm = f[10];
+  p.distance_epsilon_um = f[11];
+  p.target_speed_count = f[12];
+  for (int32_t i = 0; i < model::kMaxTargetSpeeds; ++i) {
+    p.target_speed_mm_s[i] = f[13 + static_cast<size_t>(i)];
+  }
+  return p;
+}
+
+void SetError(std::string* error, std::string message) {
+  if (error != nullptr) *error = std::move(message);
+}
+
+class Writer {
+ public:
+  template <typename T>
+  void Put(const T& v) {
+    const auto* bytes = reinterpret_cast<const uint8_t*>(&v);
+    data_.insert(data_.end(), bytes, bytes + sizeof(T));
+  }
+  void PutBytes(const void* src, size_t n) {
+    const auto* bytes = static_cast<const uint8_t*>(src);
+    data_.insert(data_.end(), bytes, bytes + n);
+  }
+  std::vector<uint8_t>& data() { return data_; }
+
+ private:
+  std::vector<uint8_t> data_;
+};
+
+class Reader {
+ public:
+  explicit Reader(const std::vector<uint8_t>& data) : data_(data) {}
+  template <typename T>
+  bool Get(T* v) {
+    if (data_.size() - pos_ < sizeof(T)) return false;
+    std::memcpy(v, data_.data() + pos_, sizeof(T));
+    pos_ += sizeof(T);
+    return true;
+  }
+  bool GetBytes(void* dst, size_t n) {
+    if (data_.size() - pos_ < n) return false;
+    std::memcpy(dst, data_.data() + pos_, n);
+    pos_ += n;
+    return true;
+  }
+  size_t pos() const { return pos_; }
+
+ private:
+  const std::vector<uint8_t>& data_;
+  size_t pos_ = 0;
+};
+
+// Common consistency checks of a set, for writing and after reading.
+bool CheckSet(const PolicySet& set, std::string* error) {
+  const model::ModelStatus status = model::Validate(set.params);
+  if (status != model::ModelStatus::kOk) {
+    SetError(error, "model parameters invalid (ModelStatus " +
+                        std::to_string(static_cast<int>(status)) + ")");
+    return false;
+  }
+  if (set.model_hash != model::ModelHash(set.params)) {
+    SetError(error, "model hash does not match the model parameters");
+    return false;
+  }
+  if (set.speeds.size() != static_cast<size_t>(set.params.target_speed_count)) {
+    SetError(error, "speed count " + std::to_string(set.speeds.size()) +
+                        " differs from target_speed_count " +
+                        std::to_string(set.params.target_speed_count));
+    return false;
+  }
+  const size_t n = model::StatesPerSpeed(set.params);
+  const int32_t half = model::MaxActionSteps(set.params);
+  for (size_t i = 0; i < set.speeds.size(); ++i) {
+    const SpeedSolution& s = set.speeds[i];
+    const std::string where = "speed #" + std::to_string(i) + ": ";
+    if (s.target_speed_mm_s != set.params.target_speed_mm_s[i]) {
+      SetError(error, where + "target speed " + std::to_string(s.target_speed_mm_s) +
+                          " mm/s differs from the model's " +
+                          std::to_string(set.params.target_speed_mm_s[i]));
+      return false;
+    }
+    if (s.action.size() != n || s.value.size() != n) {
+      SetError(error, where + "expected " + std::to_string(n) + " actions and values");
+      return false;
+    }
+    for (const int8_t a : s.action) {
+      if (a < -half || a > half) {
+        SetError(error, where + "action " + std::to_string(a) + " out of range");
+        return false;
+      }
+    }
+    for (const double v : s.value) {
+      if (!std::isfinite(v)) {
+        SetError(error, where + "non-finite value");
+        return false;
+      }
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+uint32_t Crc32(const uint8_t* data, size_t size, uint32_t crc) {
+  static const std::array<uint32_t, 256> table = [] {
+    std::array<uint32_t, 256> t{};
+    for (uint32_t i = 0; i < 256; ++i) {
+      uint32_t c = i;
+      for (int bit = 0; bit < 8; ++bit) c = (c & 1U) != 0 ? 0xEDB88320U ^ (c >> 1) : c >> 1;
+      t[i] = c;
+    }
+    return t;
+  }();
+  crc = ~crc;
+  for (size_t i = 0; i < size; ++i) crc = table[(crc ^ data[i]) & 0xFFU] ^ (crc >> 8);
+  return ~crc;
+}
+
+bool WritePolicyFile(const std::filesystem::path& path, const PolicySet& set, std::string* error) {
+  if (!CheckSet(set, error)) return false;
+  const uint64_t n = model::StatesPerSpeed(set.params);
+  Writer w;
+  w.PutBytes(kMagic.data(), kMagic.size());
+  w.Put(kPolicyFileVersion);
+  w.Put(kHeaderBytes);
+  for (const int32_t f : ParamFields(set.params)) w.Put(f);
+  w.Put(set.model_hash);
+  w.Put(static_cast<uint32_t>(set.speeds.size()));
+  w.Put(n);
+  for (const SpeedSolution& s : set.speeds) {
+    w.Put(s.target_speed_mm_s);
+    w.Put(s.evaluation_sweeps);
+    w.Put(s.improvement_steps);
+    w.Put(int32_t{0});
+    w.Put(s.solve_seconds);
+    w.Put(s.bellman_residual);
+    w.PutBytes(s.action.data(), s.action.size());
+    w.PutBytes(s.value.data(), s.value.size() * sizeof(double));
+  }
+  w.Put(Crc32(w.data().data(), w.data().size(), 0));
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    SetError(error, "cannot open " + path.string() + " for writing");
+    return false;
+  }
+  out.write(reinterpret_cast<const char*>(w.data().data()),
+            static_cast<std::streamsize>(w.data().size()));
+  out.close();
+  if (!out) {
+    SetError(error, "write to " + path.string() + " failed");
+    return false;
+  }
+  return true;
+}
+
+std::optional<PolicySet> ReadPolicyFile(const std::filesystem::path& path, std::string* error) {
+  std::error_code ec;
+  const uintmax_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    SetError(error, "cannot stat " + path.string() + ": " + ec.message());
+    return std::nullopt;
+  }
+  if (file_size < kHeaderBytes + 4) {
+    SetError(error, path.string() + ": truncated header (" + std::to_string(file_size) + " bytes)");
+    return std::nullopt;
+  }
+  // Read the fixed header first, to learn the expected size before reading the payload.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SetError(error, "cannot open " + path.string());
+    return std::nullopt;
+  }
+  std::vector<uint8_t> data(kHeaderBytes);
+  in.read(reinterpret_cast<char*>(data.data()), kHeaderBytes);
+  if (!in) {
+    SetError(error, path.string() + ": read error in header");
+    return std::nullopt;
+  }
+  Reader header(data);
+  std::array<char, 8> magic{};
+  uint32_t version = 0;
+  uint32_t header_bytes = 0;
+  std::array<int32_t, kParamFields> fields{};
+  PolicySet set;
+  uint32_t speed_count = 0;
+  uint64_t n = 0;
+  (void)header.GetBytes(magic.data(), magic.size());
+  (void)header.Get(&version);
+  (void)header.Get(&header_bytes);
+  for (int32_t& f : fields) (void)header.Get(&f);
+  (void)header.Get(&set.model_hash);
+  (void)header.Get(&speed_count);
+  (void)header.Get(&n);
+  if (magic != kMagic) {
+    SetError(error, path.string() + ": not a policy file (bad magic)");
+    return std::nullopt;
+  }
+  if (version != kPolicyFileVersion) {
+    SetError(error, path.string() + ": unsupported version " + std::to_string(version) +
+                        " (this build reads " + std::to_string(kPolicyFileVersion) + ")");
+    return std::nullopt;
+  }
+  if (header_bytes != kHeaderBytes) {
+    SetError(error, path.string() + ": bad header size " + std::to_string(header_bytes));
+    return std::nullopt;
+  }
+  set.params = ParamsFromFields(fields);
+  const model::ModelStatus status = model::Validate(set.params);
+  if (status != model::ModelStatus::kOk) {
+    SetError(error, path.string() + ": model parameters invalid (ModelStatus " +
+                        std::to_string(static_cast<int>(status)) + ")");
+    return std::nullopt;
+  }
+  if (set.model_hash != model::ModelHash(set.params)) {
+    SetError(error, path.string() + ": model hash does not match the parameters");
+    return std::nullopt;
+  }
+  if (speed_count != static_cast<uint32_t>(set.params.target_speed_count) ||
+      n != model::StatesPerSpeed(set.params)) {
+    SetError(error, path.string() + ": speed count or state count disagrees with the model");
+    return std::nullopt;
+  }
+  // Validated params bound n (< 2^28) and speed_count (<= 32): no overflow below.
+  const uint64_t expected =
+      kHeaderBytes + speed_count * (kSpeedHeaderBytes + n * (1 + sizeof(double))) + 4;
+  if (file_size != expected) {
+    SetError(error, path.string() + ": size " + std::to_string(file_size) + " bytes, expected " +
+                        std::to_string(expected) + (file_size < expected ? " (truncated)" : ""));
+    return std::nullopt;
+  }
+  data.resize(static_cast<size_t>(expected));
+  in.read(reinterpret_cast<char*>(data.data() + kHeaderBytes),
+          static_cast<std::streamsize>(expected - kHeaderBytes));
+  if (!in) {
+    SetError(error, path.string() + ": read error");
+    return std::nullopt;
+  }
+  uint32_t stored_crc = 0;
+  std::memcpy(&stored_crc, data.data() + expected - 4, 4);
+  if (Crc32(data.data(), static_cast<size_t>(expected - 4), 0) != stored_crc) {
+    SetError(error, path.string() + ": CRC mismatch (file corrupted)");
+    return std::nullopt;
+  }
+  Reader body(data);
+  std::vector<uint8_t> skip(kHeaderBytes);
+  (void)body.GetBytes(skip.data(), kHeaderBytes);
+  set.speeds.resize(speed_count);
+  for (SpeedSolution& s : set.speeds) {
+    int32_t reserved = 0;
+    (void)body.Get(&s.target_speed_mm_s);
+    (void)body.Get(&s.evaluation_sweeps);
+    (void)body.Get(&s.improvement_steps);
+    (void)body.Get(&reserved);
+    (void)body.Get(&s.solve_seconds);
+    (void)body.Get(&s.bellman_residual);
+    s.action.resize(static_cast<size_t>(n));
+    s.value.resize(static_cast<size_t>(n));
+    (void)body.GetBytes(s.action.data(), s.action.size());
+    (void)body.GetBytes(s.value.data(), s.value.size() * sizeof(double));
+  }
+  std::string why;
+  if (!CheckSet(set, &why)) {
+    SetError(error, path.string() + ": " + why);
+    return std::nullopt;
+  }
+  return set;
+}
+
+}  // namespace mdptrack::solve

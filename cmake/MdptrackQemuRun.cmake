@@ -1,0 +1,44 @@
+# cmake -P script: runs one firmware ELF in qemu-system-arm and returns its exit status.
+#   cmake -DQEMU=<qemu-system-arm> -DMACHINE=<machine> -DELF=<elf> [-DTIMEOUT=<s>]
+#         [-DSTDIN=<file>] [-DICOUNT_SHIFT=<n>] -P MdptrackQemuRun.cmake
+# QEMU command line:
+#   qemu-system-arm -M <machine> -display none -monitor none -serial none
+#     -semihosting-config enable=on,target=native [-icount shift=<n>] -kernel <elf>
+# The firmware's console is QEMU's stdio (semihosting ":tt"); its SYS_EXIT_EXTENDED status
+# becomes QEMU's exit status. The script succeeds iff that status is 0 within TIMEOUT seconds
+# (default 60); otherwise it fails, saying why.
+foreach(required QEMU MACHINE ELF)
+  if(NOT DEFINED ${required})
+    message(FATAL_ERROR "MdptrackQemuRun: -D${required}=... is required")
+  endif()
+endforeach()
+if(NOT DEFINED TIMEOUT)
+  set(TIMEOUT 60)
+endif()
+
+set(command ${QEMU} -M ${MACHINE} -display none -monitor none -serial none
+  -semihosting-config enable=on,target=native)
+if(DEFINED ICOUNT_SHIFT)
+  list(APPEND command -icount shift=${ICOUNT_SHIFT})
+endif()
+list(APPEND command -kernel ${ELF})
+
+if(DEFINED STDIN)
+  set(input ${STDIN})
+else()
+  set(input /dev/null)
+endif()
+
+list(JOIN command " " command_text)
+message(STATUS "qemu: ${command_text} < ${input}")
+execute_process(COMMAND ${command}
+  INPUT_FILE ${input}
+  TIMEOUT ${TIMEOUT}
+  RESULT_VARIABLE status)
+
+if(NOT status MATCHES "^[0-9]+$")
+  message(FATAL_ERROR "qemu: firmware did not exit: ${status} (timeout ${TIMEOUT} s)")
+elseif(NOT status EQUAL 0)
+  message(FATAL_ERROR "qemu: firmware exited with status ${status}")
+endif()
+message(STATUS "qemu: firmware exited with status 0")

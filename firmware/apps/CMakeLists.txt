@@ -1,0 +1,3 @@
+# Firmware images. Each folder builds its ELFs with mdptrack_add_firmware().
+add_subdirectory(selftest)
+add_subdirectory(bench)

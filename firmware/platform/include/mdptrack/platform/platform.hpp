@@ -1,0 +1,80 @@
+// The platform seam of mdptrack firmware: console, exit and instruction counter.
+//
+// A handful of small functions that firmware/platform implements for Cortex-M under QEMU
+// (ARM semihosting for the console and exit, SysTick for the counter). The header has no
+// target-specific content, so a host build may provide the same functions.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+namespace mdptrack::platform {
+
+/// Writes `length_bytes` bytes of `data` to the console (host stdout). No-op on nullptr.
+void Write(const char* data, std::size_t length_bytes);
+
+/// Writes the NUL-terminated `text` to the console. No-op on nullptr.
+void Write(const char* text);
+
+/// Writes `text` followed by '\n'.
+void WriteLine(const char* text);
+
+/// Writes `value` in decimal.
+void WriteUint(std::uint64_t value);
+
+/// Writes `value` in decimal, with a leading '-' when negative.
+void WriteInt(std::int64_t value);
+
+/// Writes `value` as "0x" followed by exactly 8 lower-case hex digits.
+void WriteHex32(std::uint32_t value);
+
+/// Writes one benchmark line "`key`: `value`\n" (the project's `key: value` format).
+void WriteKeyValue(const char* key, std::int64_t value);
+
+/// Outcome of ReadLine.
+enum class ReadLineStatus : std::uint8_t {
+  kOk,         ///< a whole line was read (terminated by '\n', or by end of input)
+  kTruncated,  ///< the line did not fit: its first capacity-1 bytes are kept, the rest of
+               ///< the line (through its '\n') is consumed and dropped
+  kEof,        ///< end of input before any byte of a new line; buffer holds ""
+  kError,      ///< bad arguments (nullptr or capacity 0) or a host read error
+};
+
+/// Result of ReadLine: status and the number of bytes stored (excluding the NUL).
+struct ReadLineResult {
+  ReadLineStatus status;
+  std::size_t length_bytes;
+};
+
+/// Reads one line from the console (host stdin) into `buffer`, which holds `capacity_bytes`
+/// bytes including the terminating NUL. The '\n' (and a '\r' right before it) is not stored.
+/// On success and on kTruncated/kEof the buffer is NUL-terminated; on kError with a valid
+/// buffer it holds "". Reads at most one line; never reads past its '\n'.
+[[nodiscard]] ReadLineResult ReadLine(char* buffer, std::size_t capacity_bytes);
+
+/// Ends the program: QEMU exits with `status` (0 = success). Never returns.
+[[noreturn]] void Exit(int status);
+
+/// Starts (or restarts) the instruction counter. Needs `qemu-system-arm -icount shift=N` with
+/// the N the firmware was built for (MDPTRACK_ICOUNT_SHIFT); without -icount the count is
+/// wall-clock based and meaningless.
+void InsnCounterStart();
+
+/// Instructions executed since the last InsnCounterStart(), including the counter's own
+/// overhead (a few tens of instructions) and its SysTick wrap interrupts (about 10
+/// instructions per 2^24 SysTick ticks). Valid up to about 8e8 instructions.
+[[nodiscard]] std::uint64_t InsnCounterElapsed();
+
+/// Runs the calibration loop: a hand-written loop of exactly 4 instructions per iteration
+/// (nop, nop, subs, bne) plus a fixed entry/exit cost of a few instructions. `iterations` 0 is
+/// run as 1. Used to check the instruction counter's scale: the difference of two runs is
+/// exactly 4 * (difference of iterations) instructions.
+void InsnCounterCalibrationLoop(std::uint32_t iterations);
+
+/// Instructions per iteration of InsnCounterCalibrationLoop.
+inline constexpr std::uint32_t kCalibrationLoopInsnPerIteration = 4;
+
+/// SysTick ticks per instruction under -icount, times 1000 (e.g. 21504 at 168 MHz, N = 7).
+[[nodiscard]] std::uint32_t InsnCounterTicksPerInsnMilli();
+
+}  // namespace mdptrack::platform

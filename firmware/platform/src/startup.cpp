@@ -1,0 +1,104 @@
+// Reset handler and vector table for the Cortex-M firmware (M3, M4, M7).
+// Reset: copy .data from flash, zero .bss, enable the configurable faults, run C++ static
+// constructors, call main(), exit with main's status.
+#include <cstdint>
+
+#include "mdptrack/platform/platform.hpp"
+
+// Symbols from linker/mdptrack_sections.ld. Only their addresses are used.
+extern "C" {
+extern std::uint32_t mdptrack_data_start[];
+extern std::uint32_t mdptrack_data_end[];
+extern const std::uint32_t mdptrack_data_load[];
+extern std::uint32_t mdptrack_bss_start[];
+extern std::uint32_t mdptrack_bss_end[];
+extern std::uint32_t mdptrack_stack_top[];
+using InitFunction = void (*)();
+extern const InitFunction mdptrack_init_array_start[];
+extern const InitFunction mdptrack_init_array_end[];
+
+int main();
+[[noreturn]] void mdptrack_ResetHandler();
+void mdptrack_FaultEntry();      // faults.cpp
+void mdptrack_SysTickHandler();  // insn_counter.cpp
+[[noreturn]] void mdptrack_UnexpectedInterrupt();
+}
+
+namespace {
+
+// System Control Block registers (ARMv7-M ARM, B3.2).
+constexpr std::uintptr_t kScbVtor = 0xE000ED08U;
+constexpr std::uintptr_t kScbCcr = 0xE000ED14U;
+constexpr std::uintptr_t kScbShcsr = 0xE000ED24U;
+constexpr std::uint32_t kShcsrMemFaultEna = 1U << 16;
+constexpr std::uint32_t kShcsrBusFaultEna = 1U << 17;
+constexpr std::uint32_t kShcsrUsgFaultEna = 1U << 18;
+constexpr std::uint32_t kCcrDiv0Trp = 1U << 4;
+
+volatile std::uint32_t& Reg(std::uintptr_t address) {
+  return *reinterpret_cast<volatile std::uint32_t*>(address);
+}
+
+// Number of 32-bit words between two linker symbols (end >= start by construction).
+std::uintptr_t WordsBetween(const void* start, const void* end) {
+  return (reinterpret_cast<std::uintptr_t>(end) - reinterpret_cast<std::uintptr_t>(start)) /
+         sizeof(std::uint32_t);
+}
+
+}  // namespace
+
+extern "C" [[noreturn]] void mdptrack_UnexpectedInterrupt() {
+  mdptrack::platform::WriteLine("FAULT: unexpected interrupt");
+  mdptrack::platform::Exit(3);
+}
+
+// Core exceptions 0..15. No device interrupt is ever enabled by the platform, so the table
+// stops at SysTick; firmware that enables a device IRQ must extend it.
+using VectorEntry = void (*)();
+extern "C" __attribute__((section(".vectors"), used))
+const VectorEntry mdptrack_vector_table[16] = {
+    reinterpret_cast<VectorEntry>(mdptrack_stack_top),  // initial MSP
+    mdptrack_ResetHandler,                              // Reset
+    mdptrack_FaultEntry,                                // NMI
+    mdptrack_FaultEntry,                                // HardFault
+    mdptrack_FaultEntry,                                // MemManage
+    mdptrack_FaultEntry,                                // BusFault
+    mdptrack_FaultEntry,                                // UsageFault
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    mdptrack_UnexpectedInterrupt,  // SVCall
+    mdptrack_UnexpectedInterrupt,  // DebugMonitor
+    nullptr,
+    mdptrack_UnexpectedInterrupt,  // PendSV
+    mdptrack_SysTickHandler,       // SysTick
+};
+
+extern "C" [[noreturn]] void mdptrack_ResetHandler() {
+  // Loops are bounded by the section sizes the linker computed.
+  const std::uintptr_t data_words = WordsBetween(mdptrack_data_start, mdptrack_data_end);
+  for (std::uintptr_t i = 0; i < data_words; ++i) {
+    mdptrack_data_start[i] = mdptrack_data_load[i];
+  }
+  const std::uintptr_t bss_words = WordsBetween(mdptrack_bss_start, mdptrack_bss_end);
+  for (std::uintptr_t i = 0; i < bss_words; ++i) {
+    mdptrack_bss_start[i] = 0U;
+  }
+
+  Reg(kScbVtor) =
+      static_cast<std::uint32_t>(reinterpret_cast<std::uintptr_t>(mdptrack_vector_table));
+  // Report MemManage, BusFault and UsageFault as themselves (not escalated to HardFault), and
+  // trap integer division by zero instead of silently returning 0.
+  Reg(kScbShcsr) = Reg(kScbShcsr) | kShcsrMemFaultEna | kShcsrBusFaultEna | kShcsrUsgFaultEna;
+  Reg(kScbCcr) = Reg(kScbCcr) | kCcrDiv0Trp;
+  asm volatile("dsb\n\tisb" ::: "memory");
+
+  const std::uintptr_t init_count =
+      static_cast<std::uintptr_t>(mdptrack_init_array_end - mdptrack_init_array_start);
+  for (std::uintptr_t i = 0; i < init_count; ++i) {
+    mdptrack_init_array_start[i]();
+  }
+
+  mdptrack::platform::Exit(main());
+}

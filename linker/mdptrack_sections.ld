@@ -1,0 +1,115 @@
+/* Output sections shared by every mdptrack board script (linker/<board>.ld).
+ *
+ * The board script defines, before INCLUDE-ing this file:
+ *   MEMORY regions and the aliases
+ *     REGION_FLASH  code, read-only data, .tables, and the load image of .data
+ *     REGION_RAM    .data and .bss
+ *     REGION_STACK  the main stack (its reserved block is placed first in the region)
+ *   mdptrack_stack_size  bytes reserved for the main stack (MSP)
+ *
+ * There is no heap: no heap section, no `end`/`_end` symbol for an sbrk, and no syscall
+ * layer is linked, so anything that calls malloc fails to link.
+ */
+ENTRY(mdptrack_ResetHandler)
+/* The startup object lives in the static library mdptrack_platform: pull it in. */
+EXTERN(mdptrack_vector_table mdptrack_ResetHandler)
+
+/* Smallest stack reservation any board may choose; the ASSERTs below enforce it. */
+mdptrack_stack_min_size = 4K;
+
+SECTIONS
+{
+  /* The vector table must sit at the start of the boot region (VTOR reset value / alias). */
+  .vectors ORIGIN(REGION_FLASH) :
+  {
+    KEEP(*(.vectors))
+  } > REGION_FLASH
+
+  .text :
+  {
+    *(.text .text.*)
+    *(.rodata .rodata.*)
+    KEEP(*(.init))
+    KEEP(*(.fini))
+    . = ALIGN(4);
+  } > REGION_FLASH
+
+  /* Unwind index entries that libgcc helpers may carry (exceptions are off). */
+  .ARM.exidx :
+  {
+    *(.ARM.exidx* .gnu.linkonce.armexidx.*)
+  } > REGION_FLASH
+
+  /* C++ static constructors, run by the startup code before main. */
+  .init_array :
+  {
+    . = ALIGN(4);
+    mdptrack_init_array_start = .;
+    KEEP(*(.preinit_array))
+    KEEP(*(SORT(.init_array.*)))
+    KEEP(*(.init_array))
+    mdptrack_init_array_end = .;
+  } > REGION_FLASH
+
+  /* Flash-resident tables (policy tables, sin/cos tables, ...): put an object here with
+   * __attribute__((section(".tables.<name>"), used)). 32-byte aligned so every table may
+   * assume cache-line (Cortex-M7) and 16-byte alignment; KEEP so --gc-sections never drops
+   * a table that is only reached through its section symbols. */
+  .tables : ALIGN(32)
+  {
+    mdptrack_tables_start = .;
+    KEEP(*(.tables .tables.*))
+    . = ALIGN(32);
+    mdptrack_tables_end = .;
+  } > REGION_FLASH
+
+  /* The main stack: a fixed reservation at the bottom of REGION_STACK, so an overflow runs
+   * off the bottom of the region instead of into .data/.bss. */
+  .stack (NOLOAD) : ALIGN(8)
+  {
+    mdptrack_stack_bottom = .;
+    . = . + mdptrack_stack_size;
+    . = ALIGN(8);
+    mdptrack_stack_top = .;
+  } > REGION_STACK
+
+  .data : ALIGN(4)
+  {
+    mdptrack_data_start = .;
+    *(.data .data.*)
+    . = ALIGN(4);
+    mdptrack_data_end = .;
+  } > REGION_RAM AT > REGION_FLASH
+  mdptrack_data_load = LOADADDR(.data);
+
+  .bss (NOLOAD) : ALIGN(4)
+  {
+    mdptrack_bss_start = .;
+    *(.bss .bss.*)
+    *(COMMON)
+    . = ALIGN(4);
+    mdptrack_bss_end = .;
+  } > REGION_RAM
+
+  mdptrack_flash_end = LOADADDR(.data) + SIZEOF(.data);
+
+  /* Sections that must never be present in a freestanding image. */
+  /DISCARD/ :
+  {
+    *(.ARM.extab* .gnu.linkonce.armextab.*)
+  }
+
+  .ARM.attributes 0 : { KEEP(*(.ARM.attributes)) }
+}
+
+ASSERT(mdptrack_flash_end <= ORIGIN(REGION_FLASH) + LENGTH(REGION_FLASH),
+       "mdptrack: flash overflow (code + tables + .data image exceed the flash region)")
+ASSERT(mdptrack_bss_end <= ORIGIN(REGION_RAM) + LENGTH(REGION_RAM),
+       "mdptrack: RAM overflow (.data + .bss exceed the RAM region)")
+ASSERT(mdptrack_stack_top <= ORIGIN(REGION_STACK) + LENGTH(REGION_STACK),
+       "mdptrack: stack overflow (the stack reservation does not fit its region)")
+ASSERT(mdptrack_stack_size >= mdptrack_stack_min_size,
+       "mdptrack: too little stack (mdptrack_stack_size below mdptrack_stack_min_size)")
+ASSERT(mdptrack_stack_top - mdptrack_stack_bottom >= mdptrack_stack_size,
+       "mdptrack: stack reservation truncated")
+ASSERT(mdptrack_tables_start % 32 == 0, "mdptrack: .tables is not 32-byte aligned")

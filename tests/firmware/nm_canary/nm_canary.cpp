@@ -1,0 +1,10 @@
+// nm guard canary: deliberately breaks the freestanding rules (heap call, float arithmetic)
+// so that the guard's test on it must fail. Never linked into firmware.
+#include <cstddef>
+#include <cstdlib>
+
+/// Allocates from the heap (references malloc).
+void* CanaryAllocate(std::size_t size_bytes) { return std::malloc(size_bytes); }
+
+/// Float arithmetic: under -mfloat-abi=soft this is a call to __aeabi_fmul.
+float CanaryScale(float value, float gain) { return value * gain; }

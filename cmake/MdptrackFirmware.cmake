@@ -2,10 +2,12 @@
 # Included by MdptrackQemu.cmake; only meaningful when cross compiling with
 # cmake/arm-none-eabi.cmake (which sets MDPTRACK_BOARD and the CPU flags).
 #
-#   board          QEMU machine    linker script          SysTick clock (CLKSOURCE = CPU)
-#   netduinoplus2  netduinoplus2   linker/stm32f405.ld    168 MHz
-#   mps2-an385     mps2-an385      linker/mps2-an385.ld    25 MHz
-#   mps2-an500     mps2-an500      linker/mps2-an500.ld    25 MHz
+#   board          QEMU machine    linker script         SysTick clock  flash    RAM
+#   netduinoplus2  netduinoplus2   linker/stm32f405.ld   168 MHz        1 MiB    128 KiB
+#   mps2-an385     mps2-an385      linker/mps2-an385.ld   25 MHz        4 MiB    4 MiB
+#   mps2-an500     mps2-an500      linker/mps2-an500.ld   25 MHz        4 MiB    4 MiB
+# (SysTick clocked from the CPU clock, CLKSOURCE = 1; flash/RAM = the linker script regions
+# for code and for .data/.bss/stack.)
 include_guard(GLOBAL)
 
 set(MDPTRACK_LINKER_DIR ${PROJECT_SOURCE_DIR}/linker)
@@ -13,14 +15,20 @@ if(MDPTRACK_BOARD STREQUAL "netduinoplus2")
   set(MDPTRACK_QEMU_MACHINE netduinoplus2)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/stm32f405.ld)
   set(MDPTRACK_SYSTICK_HZ 168000000)
+  set(MDPTRACK_FLASH_BYTES 1048576)
+  set(MDPTRACK_RAM_BYTES 131072)
 elseif(MDPTRACK_BOARD STREQUAL "mps2-an385")
   set(MDPTRACK_QEMU_MACHINE mps2-an385)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/mps2-an385.ld)
   set(MDPTRACK_SYSTICK_HZ 25000000)
+  set(MDPTRACK_FLASH_BYTES 4194304)
+  set(MDPTRACK_RAM_BYTES 4194304)
 elseif(MDPTRACK_BOARD STREQUAL "mps2-an500")
   set(MDPTRACK_QEMU_MACHINE mps2-an500)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/mps2-an500.ld)
   set(MDPTRACK_SYSTICK_HZ 25000000)
+  set(MDPTRACK_FLASH_BYTES 4194304)
+  set(MDPTRACK_RAM_BYTES 4194304)
 else()
   message(FATAL_ERROR "MdptrackFirmware: unknown MDPTRACK_BOARD '${MDPTRACK_BOARD}'")
 endif()
@@ -29,6 +37,10 @@ endif()
 # N = 7 (128 ns) gives 21.504 SysTick ticks per instruction at 168 MHz and 3.2 at 25 MHz:
 # more than one tick per instruction on every board, so instruction counts are exact.
 set(MDPTRACK_ICOUNT_SHIFT 7)
+
+# The link options of every firmware image, for targets and for raw link commands.
+set(MDPTRACK_FIRMWARE_LINK_OPTIONS -L${MDPTRACK_LINKER_DIR} -T${MDPTRACK_LINKER_SCRIPT}
+  -Wl,--gc-sections)
 
 # mdptrack_add_firmware(<name> SOURCES <files...> [LIBS <targets...>] [STACK_SIZE <bytes>])
 # Builds ${CMAKE_BINARY_DIR}/bin/<name>.elf for MDPTRACK_BOARD: linked with the board's linker
@@ -48,8 +60,7 @@ function(mdptrack_add_firmware name)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} mdptrack_platform mdptrack_embedded
     mdptrack_warnings)
   target_link_options(${name} PRIVATE
-    -L${MDPTRACK_LINKER_DIR} -T${MDPTRACK_LINKER_SCRIPT}
-    -Wl,--gc-sections
+    ${MDPTRACK_FIRMWARE_LINK_OPTIONS}
     -Wl,-Map=$<TARGET_FILE:${name}>.map
     -Wl,--cref)
   if(ARG_STACK_SIZE)

@@ -3,6 +3,8 @@
 #   fw.fail            a firmware exiting with status 1: WILL_FAIL (a failing firmware fails)
 #   fw.fault           a firmware hitting a UsageFault: WILL_FAIL (faults exit non-zero)
 #   fw.fault_report    the same firmware: its report names the fault, PC and CFSR
+#   fw.timeout         a firmware that never exits: the runner's timeout must stop and fail it
+#   link.*             the linker scripts' ASSERTs: links that must be rejected
 #   nm_guard.lib       the nm guard on the target archive of lib/ (mdptrack)
 #   nm_guard.canary    the nm guard on a canary calling malloc and using float: WILL_FAIL
 #   nm_guard.canary_report  ... and the guard names exactly those symbols
@@ -15,6 +17,11 @@ mdptrack_add_qemu_test(NAME fw.fault_report ELF selftest_fault)
 set_tests_properties(fw.fault_report PROPERTIES
   PASS_REGULAR_EXPRESSION "FAULT: UsageFault pc=0x[0-9a-f]+ lr=0x[0-9a-f]+ xpsr=0x[0-9a-f]+ cfsr=0x00010000")
 
+mdptrack_add_qemu_test(NAME fw.timeout ELF selftest_hang TIMEOUT 3)
+# Passes only on the runner's timeout message (QEMU killed after 3 s, test failed by it).
+set_tests_properties(fw.timeout PROPERTIES
+  PASS_REGULAR_EXPRESSION "qemu: firmware did not exit: Process terminated due to timeout")
+
 mdptrack_add_nm_guard(NAME nm_guard.lib LIBRARY mdptrack)
 
 # The canary is never linked into firmware: it exists to prove the guard can fail.
@@ -24,3 +31,27 @@ mdptrack_add_nm_guard(NAME nm_guard.canary LIBRARY mdptrack_nm_canary WILL_FAIL)
 mdptrack_add_nm_guard(NAME nm_guard.canary_report LIBRARY mdptrack_nm_canary)
 set_tests_properties(nm_guard.canary_report PROPERTIES
   PASS_REGULAR_EXPRESSION "nm-guard: 2 forbidden symbol\\(s\\): __aeabi_fmul malloc")
+
+# Link-time guards of the linker scripts: each canary is linked by hand with the board's
+# script and must be rejected with the script's own message (or ld's region overflow).
+separate_arguments(mdptrack_link_flags UNIX_COMMAND
+  "${MDPTRACK_ARCH_FLAGS} ${CMAKE_EXE_LINKER_FLAGS_INIT}")
+function(mdptrack_add_link_failure_test name source expected_regex)
+  add_library(mdptrack_link_canary_${name} OBJECT ${source})
+  target_link_libraries(mdptrack_link_canary_${name} PRIVATE mdptrack_embedded)
+  target_compile_definitions(mdptrack_link_canary_${name} PRIVATE
+    MDPTRACK_FLASH_BYTES=${MDPTRACK_FLASH_BYTES} MDPTRACK_RAM_BYTES=${MDPTRACK_RAM_BYTES})
+  add_test(NAME link.${name}
+    COMMAND ${CMAKE_CXX_COMPILER} ${mdptrack_link_flags} ${MDPTRACK_FIRMWARE_LINK_OPTIONS}
+      ${ARGN} $<TARGET_OBJECTS:mdptrack_link_canary_${name}> $<TARGET_FILE:mdptrack_platform>
+      -o ${CMAKE_CURRENT_BINARY_DIR}/link_${name}.elf)
+  # Passes only if the link printed the expected rejection.
+  set_tests_properties(link.${name} PROPERTIES
+    PASS_REGULAR_EXPRESSION "${expected_regex}" TIMEOUT 60 LABELS "firmware;link")
+endfunction()
+mdptrack_add_link_failure_test(stack_too_small link_canary/small_main.cpp
+  "mdptrack: too little stack" -Wl,--defsym=mdptrack_stack_size=1024)
+mdptrack_add_link_failure_test(flash_overflow link_canary/flash_overflow.cpp
+  "mdptrack: flash overflow|region `[A-Z0-9]+' overflowed")
+mdptrack_add_link_failure_test(ram_overflow link_canary/ram_overflow.cpp
+  "mdptrack: RAM overflow|region `[A-Z0-9]+' overflowed")

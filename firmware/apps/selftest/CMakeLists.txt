@@ -2,3 +2,4 @@
 mdptrack_add_firmware(selftest SOURCES selftest.cpp)
 mdptrack_add_firmware(selftest_fail SOURCES selftest_fail.cpp)
 mdptrack_add_firmware(selftest_fault SOURCES selftest_fault.cpp)
+mdptrack_add_firmware(selftest_hang SOURCES selftest_hang.cpp)

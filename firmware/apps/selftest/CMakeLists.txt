@@ -1,5 +1,5 @@
 # Platform self-test firmware and the two firmware that must fail (tests in tests/firmware).
-mdptrack_add_firmware(selftest SOURCES selftest.cpp)
+mdptrack_add_firmware(selftest SOURCES selftest.cpp LIBS mdptrack)
 mdptrack_add_firmware(selftest_fail SOURCES selftest_fail.cpp)
 mdptrack_add_firmware(selftest_fault SOURCES selftest_fault.cpp)
 mdptrack_add_firmware(selftest_hang SOURCES selftest_hang.cpp)

@@ -6,6 +6,7 @@
 #include <cstdint>
 
 #include "mdptrack/platform/platform.hpp"
+#include "mdptrack/tracker/version.hpp"
 
 namespace platform = mdptrack::platform;
 
@@ -143,6 +144,11 @@ void CheckCounter(const char* what, std::uint32_t iterations) {
 
 int main() {
   platform::WriteLine("selftest: console write works");
+  // lib/ links into firmware: the library's version string is reachable and non-empty.
+  const char* version = mdptrack::VersionString();
+  platform::Write("selftest: mdptrack ");
+  platform::WriteLine(version);
+  Check(version != nullptr && version[0] != '\0', "lib/ (mdptrack) linked into the firmware");
   CheckMemory();
   CheckReadLine();
   platform::WriteKeyValue("insn_counter_ticks_per_insn_milli",

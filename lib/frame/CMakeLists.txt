@@ -1,0 +1,1 @@
+target_sources(mdptrack PRIVATE src/target_frame.cpp)

@@ -1,0 +1,90 @@
+#pragma once
+/// World frame -> target frame -> grid state (paper Sec. II and III).
+///
+/// The target frame has the target at the origin and its velocity along +x. With the target
+/// course c (the angle of its velocity, CCW from world +x), the UAV at p_u and the target at
+/// p_t, both in world millimetres:
+///   (x, y) = R(-c) (p_u - p_t),   theta = heading_u - c (wrapped into [-pi, pi)).
+/// (The paper writes R x_u - x_t; rotating the difference is the transform its Fig. 2 shows.)
+///
+/// The grid conventions are lib/model's: vertex ix sits at x = (ix - (nx - 1) / 2) * cell,
+/// heading index k at theta = k * 2 pi / m CCW from +x, and the speed index is into
+/// ModelParams::target_speed_mm_s (ascending).
+
+#include <cstdint>
+
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/fixed/q.hpp"
+#include "mdptrack/model/model_params.hpp"
+
+namespace mdptrack::frame {
+
+/// The UAV in the world frame.
+struct UavPose {
+  int32_t x_mm;          ///< World x (east), millimetres; any int32.
+  int32_t y_mm;          ///< World y (north), millimetres; any int32.
+  fixed::Angle heading;  ///< Course over ground, CCW from world +x.
+};
+
+/// The target estimate in the world frame (as lib/estimate produces it).
+struct TargetMotion {
+  int32_t x_mm;          ///< World x, millimetres; any int32.
+  int32_t y_mm;          ///< World y, millimetres; any int32.
+  fixed::Angle course;   ///< Direction of the target velocity (held when it is parked).
+  fixed::Q16 speed_m_s;  ///< Target speed, m/s (Q16); negative values are treated as 0.
+};
+
+/// The UAV in the target frame, continuous.
+struct TargetFrameState {
+  /// UAV position in the target frame, millimetres, rounded to nearest (ties away from 0).
+  /// Exact to +-0.5 mm plus 2.8e-9 * (|dx| + |dy|) from the Q30 sine and cosine. Components of
+  /// the world offset beyond int32 mm (2147 km) are clamped first; the result saturates at the
+  /// int32 range, which is far outside any valid grid (half extent <= 1e9 mm).
+  int32_t x_mm;
+  int32_t y_mm;
+  /// The same position in Q16 metres, rounded to nearest; saturated at +-32768 m.
+  fixed::Q16 x_m;
+  fixed::Q16 y_m;
+  /// True when x_m or y_m saturated (the UAV is more than 32.7 km from the target).
+  bool q16_saturated;
+  /// UAV heading relative to the target course, exact (BAM32 difference).
+  fixed::Angle theta;
+  /// Target speed (never negative), m/s.
+  fixed::Q16 speed_m_s;
+};
+
+/// Rotates and translates into the target frame. Total, no failure mode: any input is valid.
+[[nodiscard]] TargetFrameState ToTargetFrame(const UavPose& uav, const TargetMotion& target);
+
+/// The nearest grid state of a continuous target-frame state.
+struct GridState {
+  /// Nearest vertex, clamped into [0, grid_vertices_x/y): when in_grid is false these are the
+  /// nearest in-grid vertex (safe to index with), NOT the UAV's state.
+  int32_t ix;
+  int32_t iy;
+  /// Nearest heading index in [0, heading_count) (ties go counter-clockwise).
+  int32_t heading;
+  /// Nearest speed index in [0, target_speed_count) (ties go to the lower speed).
+  int32_t speed_index;
+  /// False when the nearest vertex lies outside the coarse grid: the caller must not use the
+  /// policy (the Tracker turns toward the target instead).
+  bool in_grid;
+  /// True when the speed lies outside [target_speed_mm_s[0], target_speed_mm_s[count - 1]]:
+  /// speed_index then is the end of the table (the nearest speed).
+  bool speed_clamped;
+};
+
+/// Nearest-vertex, nearest-heading and nearest-speed quantisation. params should satisfy
+/// model::Validate; for any other params the result is still defined (no division by zero,
+/// no out-of-range read: counts are clamped to the model limits) but meaningless.
+[[nodiscard]] GridState ToGridState(const TargetFrameState& state,
+                                    const model::ModelParams& params);
+
+/// Nearest speed index for a speed in mm/s (the speed part of ToGridState).
+struct SpeedIndex {
+  int32_t index;
+  bool clamped;
+};
+[[nodiscard]] SpeedIndex NearestSpeedIndex(int64_t speed_mm_s, const model::ModelParams& params);
+
+}  // namespace mdptrack::frame

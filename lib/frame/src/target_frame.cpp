@@ -1,0 +1,101 @@
+#include "mdptrack/frame/target_frame.hpp"
+
+#include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/trig.hpp"
+
+namespace mdptrack::frame {
+namespace {
+
+using fixed::RoundDiv;
+using fixed::RoundShiftRight;
+using fixed::SaturateToInt32;
+
+// World offset component, clamped to +-(2^31 - 1) mm so each rotated product is < 2^61.
+int64_t ClampedOffset(int32_t a_mm, int32_t b_mm) {
+  const int64_t d = int64_t{a_mm} - b_mm;
+  if (d > fixed::kInt32Max) return fixed::kInt32Max;
+  if (d < -int64_t{fixed::kInt32Max}) return -int64_t{fixed::kInt32Max};
+  return d;
+}
+
+// Nearest vertex index for a target-frame coordinate (mm), and whether it is on the grid.
+struct Axis {
+  int32_t index;
+  bool inside;
+};
+Axis NearestVertex(int32_t coordinate_mm, int32_t cell_mm, int32_t vertices) {
+  const int64_t half = (int64_t{vertices} - 1) / 2;
+  const int64_t rel = RoundDiv(coordinate_mm, cell_mm);  // cell 0 saturates: outside
+  const int64_t index = fixed::SaturatingAdd64(rel, half);
+  if (vertices <= 0) return {0, false};
+  if (index < 0) return {0, false};
+  if (index >= vertices) return {vertices - 1, false};
+  return {static_cast<int32_t>(index), true};
+}
+
+}  // namespace
+
+TargetFrameState ToTargetFrame(const UavPose& uav, const TargetMotion& target) {
+  const int64_t dx = ClampedOffset(uav.x_mm, target.x_mm);
+  const int64_t dy = ClampedOffset(uav.y_mm, target.y_mm);
+  const fixed::SinCos<30> sc = fixed::SinCosQ30(target.course);
+  const int64_t c = sc.cos.raw();
+  const int64_t s = sc.sin.raw();
+  // R(-c) (dx, dy) in mm * 2^30; |each term| < 2^61, so the sums fit int64.
+  const int64_t x_num = dx * c + dy * s;
+  const int64_t y_num = dy * c - dx * s;
+  constexpr int64_t kMmQ30PerMetreQ16 = int64_t{1000} << 14;  // mm*2^30 -> m*2^16
+  const int64_t x_q16 = RoundDiv(x_num, kMmQ30PerMetreQ16);
+  const int64_t y_q16 = RoundDiv(y_num, kMmQ30PerMetreQ16);
+  TargetFrameState out{};
+  out.x_mm = SaturateToInt32(RoundShiftRight(x_num, 30));
+  out.y_mm = SaturateToInt32(RoundShiftRight(y_num, 30));
+  out.x_m = fixed::Q16::FromRaw(SaturateToInt32(x_q16));
+  out.y_m = fixed::Q16::FromRaw(SaturateToInt32(y_q16));
+  out.q16_saturated = x_q16 != out.x_m.raw() || y_q16 != out.y_m.raw();
+  out.theta = uav.heading - target.course;
+  out.speed_m_s = target.speed_m_s.raw() < 0 ? fixed::Q16() : target.speed_m_s;
+  return out;
+}
+
+SpeedIndex NearestSpeedIndex(int64_t speed_mm_s, const model::ModelParams& params) {
+  // Far beyond any int32 table speed, so differences below cannot overflow.
+  constexpr int64_t kSpeedLimitMmS = int64_t{1} << 40;
+  if (speed_mm_s > kSpeedLimitMmS) speed_mm_s = kSpeedLimitMmS;
+  if (speed_mm_s < -kSpeedLimitMmS) speed_mm_s = -kSpeedLimitMmS;
+  int32_t count = params.target_speed_count;
+  if (count > model::kMaxTargetSpeeds) count = model::kMaxTargetSpeeds;
+  if (count <= 0) return {0, true};
+  int32_t best = 0;
+  uint64_t best_distance = fixed::Magnitude(speed_mm_s - params.target_speed_mm_s[0]);
+  for (int32_t i = 1; i < count; ++i) {  // <= kMaxTargetSpeeds iterations
+    const uint64_t d = fixed::Magnitude(speed_mm_s - params.target_speed_mm_s[i]);
+    if (d < best_distance) {
+      best = i;
+      best_distance = d;
+    }
+  }
+  const bool clamped =
+      speed_mm_s < params.target_speed_mm_s[0] || speed_mm_s > params.target_speed_mm_s[count - 1];
+  return {best, clamped};
+}
+
+GridState ToGridState(const TargetFrameState& state, const model::ModelParams& params) {
+  int32_t nx = params.grid_vertices_x;
+  int32_t ny = params.grid_vertices_y;
+  if (nx > model::kMaxGridVertices) nx = model::kMaxGridVertices;
+  if (ny > model::kMaxGridVertices) ny = model::kMaxGridVertices;
+  const Axis ax = NearestVertex(state.x_mm, params.cell_mm, nx);
+  const Axis ay = NearestVertex(state.y_mm, params.cell_mm, ny);
+  const SpeedIndex speed = NearestSpeedIndex(state.speed_m_s.ToMilli(), params);
+  GridState out{};
+  out.ix = ax.index;
+  out.iy = ay.index;
+  out.in_grid = ax.inside && ay.inside;
+  out.heading = state.theta.NearestHeadingIndex(params.heading_count);
+  out.speed_index = speed.index;
+  out.speed_clamped = speed.clamped;
+  return out;
+}
+
+}  // namespace mdptrack::frame

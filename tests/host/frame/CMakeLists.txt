@@ -1,0 +1,1 @@
+mdptrack_add_host_test(frame SOURCES frame_test.cpp)

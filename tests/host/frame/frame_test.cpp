@@ -1,0 +1,292 @@
+// Host tests of lib/frame: the target-frame transform and grid quantisation against a double
+// (Eigen) reference on random samples, plus headings around 0 / 2 pi, grid edges and speeds.
+#include <Eigen/Dense>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <random>
+
+#include "mdptrack/fixed/trig.hpp"
+#include "mdptrack/frame/target_frame.hpp"
+#include "mdptrack/model/model_params.hpp"
+
+// Last: CppUTest's leak-detection macros redefine new, which breaks Eigen and <functional>.
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+using mdptrack::fixed::Angle;
+using mdptrack::fixed::Q16;
+using mdptrack::frame::GridState;
+using mdptrack::frame::TargetFrameState;
+using mdptrack::frame::TargetMotion;
+using mdptrack::frame::UavPose;
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kBamToRad = kTwoPi / 4294967296.0;
+// Documented sin/cos error: kSinCosQ30MaxErrorLsb LSB of Q30.
+const double kTrigError = mdptrack::fixed::kSinCosQ30MaxErrorLsb / 1073741824.0;
+
+// The double reference of the transform: (x, y) = R(-c) (p_u - p_t) in mm.
+Eigen::Vector2d RefTargetFrameMm(const UavPose& u, const TargetMotion& t) {
+  const Eigen::Vector2d d(static_cast<double>(u.x_mm) - t.x_mm,
+                          static_cast<double>(u.y_mm) - t.y_mm);
+  const Eigen::Rotation2Dd rot(-t.course.raw_bam32() * kBamToRad);
+  return rot * d;
+}
+
+int32_t RandomIn(std::mt19937_64& rng, int32_t lo, int32_t hi) {
+  return std::uniform_int_distribution<int32_t>(lo, hi)(rng);
+}
+
+double Extent(const UavPose& u, const TargetMotion& t) {
+  return std::fabs(static_cast<double>(u.x_mm) - t.x_mm) +
+         std::fabs(static_cast<double>(u.y_mm) - t.y_mm);
+}
+
+// Distance of v from the nearest rounding boundary (k + 1/2), in the units of v.
+double DistanceToHalf(double v) { return std::fabs(v - std::floor(v) - 0.5); }
+
+}  // namespace
+
+TEST_GROUP(TargetFrame){};
+
+TEST(TargetFrame, MatchesDoubleReferenceOnRandomSamples) {
+  std::mt19937_64 rng(21);
+  double max_ratio_mm = 0.0;
+  double max_ratio_q16 = 0.0;
+  for (int i = 0; i < 200000; ++i) {
+    const int32_t tx = RandomIn(rng, -1000000000, 1000000000);
+    const int32_t ty = RandomIn(rng, -1000000000, 1000000000);
+    // Boxes of 1 km and 20 km: |x|, |y| <= 28.3 km stay inside the Q16 range (32.7 km).
+    const int32_t range = (i % 2 == 0) ? 1000000 : 20000000;
+    const UavPose uav{tx + RandomIn(rng, -range, range), ty + RandomIn(rng, -range, range),
+                      Angle::FromBam32(static_cast<int32_t>(rng()))};
+    const TargetMotion target{tx, ty, Angle::FromBam32(static_cast<int32_t>(rng())),
+                              Q16::FromRaw(RandomIn(rng, 0, 20 << 16))};
+    const TargetFrameState s = mdptrack::frame::ToTargetFrame(uav, target);
+    const Eigen::Vector2d ref = RefTargetFrameMm(uav, target);
+    // Documented bound: 0.5 (rounding) + sin/cos error * (|dx| + |dy|); 1e-6 mm covers the
+    // double reference (53-bit rotation of values below 3e7 mm).
+    const double trig_mm = kTrigError * Extent(uav, target) + 1e-6;
+    const double bound_mm = 0.5 + trig_mm;
+    const double ex = std::fabs(s.x_mm - ref.x());
+    const double ey = std::fabs(s.y_mm - ref.y());
+    CHECK(ex <= bound_mm && ey <= bound_mm);
+    max_ratio_mm = std::max(max_ratio_mm, std::max(ex, ey) / bound_mm);
+    // Q16 metres: 0.5 LSB rounding + the same trig error expressed in LSB (65.536 LSB/mm).
+    const double bound_lsb = 0.5 + trig_mm * 65.536;
+    const double qx = std::fabs(s.x_m.raw() - ref.x() * 65.536);
+    const double qy = std::fabs(s.y_m.raw() - ref.y() * 65.536);
+    CHECK(qx <= bound_lsb && qy <= bound_lsb);
+    max_ratio_q16 = std::max(max_ratio_q16, std::max(qx, qy) / bound_lsb);
+    CHECK_FALSE(s.q16_saturated);
+    // theta is the exact wrapped difference.
+    LONGS_EQUAL(static_cast<int32_t>(static_cast<uint32_t>(uav.heading.raw_bam32()) -
+                                     static_cast<uint32_t>(target.course.raw_bam32())),
+                s.theta.raw_bam32());
+    CHECK(s.speed_m_s == target.speed_m_s);
+  }
+  std::printf("\nframe_error_over_bound_max: mm %.4f, q16 %.4f\n", max_ratio_mm, max_ratio_q16);
+}
+
+TEST(TargetFrame, ExtremeInputsSaturateWithoutOverflow) {
+  const int32_t lo = std::numeric_limits<int32_t>::min();
+  const int32_t hi = std::numeric_limits<int32_t>::max();
+  const int32_t corners[] = {lo, -1, 0, 1, hi};
+  for (int32_t ux : corners) {
+    for (int32_t ty : corners) {
+      for (int32_t k = 0; k < 8; ++k) {
+        const UavPose uav{ux, ~ty, Angle::FromHeadingIndex(k, 8)};
+        const TargetMotion target{~ux, ty, Angle::FromHeadingIndex(3 * k, 8), Q16::Max()};
+        const TargetFrameState s = mdptrack::frame::ToTargetFrame(uav, target);
+        const double dx = static_cast<double>(ux) - static_cast<double>(~ux);
+        const double dy = static_cast<double>(~ty) - ty;
+        // max(|x|, |y|) >= |d| / sqrt(2): beyond 46.4 km one component exceeds 32768 m.
+        if (std::hypot(dx, dy) > 46.4e6) CHECK(s.q16_saturated);
+        if (std::hypot(dx, dy) < 32.7e6) CHECK_FALSE(s.q16_saturated);
+        // Anything beyond the clamp is still reported far outside every grid (> 1e9 mm).
+        if (std::fabs(dx) >= 2147483647.0 || std::fabs(dy) >= 2147483647.0) {
+          CHECK(std::fabs(static_cast<double>(s.x_mm)) + std::fabs(static_cast<double>(s.y_mm)) >
+                1e9);
+        }
+      }
+    }
+  }
+  const TargetFrameState parked =
+      mdptrack::frame::ToTargetFrame({5000, 0, Angle()}, {0, 0, Angle(), Q16::FromInt(-3)});
+  CHECK(parked.speed_m_s == Q16());  // negative speed is treated as 0
+  LONGS_EQUAL(5000, parked.x_mm);
+}
+
+TEST_GROUP(GridState){};
+
+TEST(GridState, MatchesDoubleQuantisationOnRandomSamples) {
+  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
+  std::mt19937_64 rng(22);
+  const double half_x = (p.grid_vertices_x - 1) / 2.0;
+  const double half_y = (p.grid_vertices_y - 1) / 2.0;
+  int boundary_cases = 0;
+  for (int i = 0; i < 200000; ++i) {
+    const int32_t reach = static_cast<int32_t>(1.3 * half_x * p.cell_mm);  // 30% beyond edges
+    const UavPose uav{RandomIn(rng, -reach, reach), RandomIn(rng, -reach, reach),
+                      Angle::FromBam32(static_cast<int32_t>(rng()))};
+    const TargetMotion target{0, 0, Angle::FromBam32(static_cast<int32_t>(rng())),
+                              Q16::FromRaw(RandomIn(rng, 0, 15 << 16))};
+    const GridState g =
+        mdptrack::frame::ToGridState(mdptrack::frame::ToTargetFrame(uav, target), p);
+    const Eigen::Vector2d ref = RefTargetFrameMm(uav, target);
+    // The fixed pipeline's position error (0.5 mm + trig) in cells; a double value closer than
+    // that to a rounding boundary may legitimately round the other way.
+    const double eps_cells = (0.5 + kTrigError * Extent(uav, target) + 1e-6) / p.cell_mm;
+    const double cx = ref.x() / p.cell_mm + half_x;
+    const double cy = ref.y() / p.cell_mm + half_y;
+    if (DistanceToHalf(cx) < eps_cells || DistanceToHalf(cy) < eps_cells) {
+      ++boundary_cases;
+      continue;
+    }
+    const long ix = std::lround(cx);
+    const long iy = std::lround(cy);
+    const bool inside = ix >= 0 && ix < p.grid_vertices_x && iy >= 0 && iy < p.grid_vertices_y;
+    CHECK_EQUAL(inside, g.in_grid);
+    if (inside) {
+      LONGS_EQUAL(ix, g.ix);
+      LONGS_EQUAL(iy, g.iy);
+    } else {
+      LONGS_EQUAL(std::clamp<long>(ix, 0, p.grid_vertices_x - 1), g.ix);
+      LONGS_EQUAL(std::clamp<long>(iy, 0, p.grid_vertices_y - 1), g.iy);
+    }
+    // Heading: theta is exact, so compare with the double index except at exact ties
+    // (1e-9 headings covers the double division).
+    const uint32_t rel = static_cast<uint32_t>(uav.heading.raw_bam32()) -
+                         static_cast<uint32_t>(target.course.raw_bam32());
+    const double th = static_cast<double>(rel) / 4294967296.0 * p.heading_count;
+    if (DistanceToHalf(th) > 1e-9) {
+      LONGS_EQUAL(std::lround(th) % p.heading_count, g.heading);
+    }
+  }
+  std::printf("\ngrid_boundary_cases_skipped: %d of 200000\n", boundary_cases);
+  CHECK(boundary_cases < 200);  // eps ~1e-4 cells: about 2 * 2e-4 * 200000 = 80 expected
+}
+
+TEST(GridState, GridEdgesAreReportedNotClampedSilently) {
+  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
+  const int32_t half_x = (p.grid_vertices_x - 1) / 2;
+  const int32_t edge_mm = half_x * p.cell_mm;  // the last vertex
+  const int32_t half_cell = p.cell_mm / 2;
+  struct Case {
+    int32_t x_mm;
+    int32_t y_mm;
+    bool in_grid;
+    int32_t ix;
+  };
+  const Case cases[] = {
+      {0, 0, true, half_x},
+      {edge_mm, 0, true, p.grid_vertices_x - 1},
+      {-edge_mm, 0, true, 0},
+      {edge_mm + half_cell - 1, 0, true, p.grid_vertices_x - 1},  // still nearest to the edge
+      {edge_mm + half_cell, 0, false, p.grid_vertices_x - 1},     // tie rounds away: outside
+      {-edge_mm - half_cell, 0, false, 0},
+      {0, edge_mm + half_cell, false, half_x},
+      {0, -(edge_mm + half_cell - 1), true, half_x},
+  };
+  for (const Case& c : cases) {
+    const GridState g = mdptrack::frame::ToGridState(
+        mdptrack::frame::ToTargetFrame({c.x_mm, c.y_mm, Angle()}, {0, 0, Angle(), Q16()}), p);
+    CHECK_EQUAL(c.in_grid, g.in_grid);
+    LONGS_EQUAL(c.ix, g.ix);
+    CHECK(g.iy >= 0 && g.iy < p.grid_vertices_y);
+  }
+  // A rotated target frame: target heading +y, UAV 100 m north of it is at x = +100 m.
+  const GridState g = mdptrack::frame::ToGridState(
+      mdptrack::frame::ToTargetFrame({0, 100000, Angle::QuarterTurn()},
+                                     {0, 0, Angle::QuarterTurn(), Q16()}),
+      p);
+  LONGS_EQUAL(half_x + 8, g.ix);  // 100 m / 12 m = 8.33 -> 8
+  LONGS_EQUAL((p.grid_vertices_y - 1) / 2, g.iy);
+  LONGS_EQUAL(0, g.heading);
+}
+
+TEST(GridState, HeadingsAroundZeroAndTwoPi) {
+  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
+  const int32_t step = (1 << 26);  // one heading of 64 in BAM32
+  struct Case {
+    int32_t heading_bam32;
+    int32_t course_bam32;
+    int32_t expected;
+  };
+  const Case cases[] = {
+      {0, 0, 0},
+      {step / 2 - 1, 0, 0},
+      {step / 2, 0, 1},   // tie: counter-clockwise
+      {-step / 2, 0, 0},  // tie at -half step: CCW is heading 0
+      {-step / 2 - 1, 0, 63},
+      {-1, 0, 0},  // just below 2 pi
+      {0, 1, 0},   // course a hair CCW of the heading
+      {std::numeric_limits<int32_t>::min(), 0, 32},
+      {std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min(), 0},
+      {5 * step, -3 * step, 8},
+      {-30 * step, 30 * step, 4},  // -60 headings == +4
+  };
+  for (const Case& c : cases) {
+    const GridState g = mdptrack::frame::ToGridState(
+        mdptrack::frame::ToTargetFrame({0, 0, Angle::FromBam32(c.heading_bam32)},
+                                       {0, 0, Angle::FromBam32(c.course_bam32), Q16()}),
+        p);
+    LONGS_EQUAL(c.expected, g.heading);
+  }
+}
+
+TEST(GridState, SpeedsAtZeroBetweenAndBeyondTheTable) {
+  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();  // 0..12 m/s
+  const int32_t last = p.target_speed_count - 1;
+  struct Case {
+    int64_t speed_mm_s;
+    int32_t index;
+    bool clamped;
+  };
+  const Case cases[] = {
+      {0, 0, false},
+      {-1, 0, true},
+      {499, 0, false},
+      {500, 0, false},  // tie: lower speed
+      {501, 1, false},
+      {6400, 6, false},
+      {12000, last, false},
+      {12001, last, true},
+      {40000, last, true},
+      {std::numeric_limits<int64_t>::max(), last, true},
+      {std::numeric_limits<int64_t>::min(), 0, true},
+  };
+  for (const Case& c : cases) {
+    const mdptrack::frame::SpeedIndex s = mdptrack::frame::NearestSpeedIndex(c.speed_mm_s, p);
+    LONGS_EQUAL(c.index, s.index);
+    CHECK_EQUAL(c.clamped, s.clamped);
+  }
+  // Through ToGridState with a Q16 speed.
+  const GridState g = mdptrack::frame::ToGridState(
+      mdptrack::frame::ToTargetFrame({0, 0, Angle()}, {0, 0, Angle(), Q16::FromInt(30)}), p);
+  LONGS_EQUAL(last, g.speed_index);
+  CHECK(g.speed_clamped);
+}
+
+TEST(GridState, InvalidParamsGiveDefinedResults) {
+  mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
+  p.cell_mm = 0;
+  p.heading_count = 0;
+  p.target_speed_count = 0;
+  p.grid_vertices_x = -5;
+  const GridState g = mdptrack::frame::ToGridState(
+      mdptrack::frame::ToTargetFrame({1000, 0, Angle()}, {0, 0, Angle(), Q16()}), p);
+  CHECK_FALSE(g.in_grid);
+  LONGS_EQUAL(0, g.heading);
+  LONGS_EQUAL(0, g.speed_index);
+  CHECK(g.speed_clamped);
+  p = mdptrack::model::Table1Params();
+  p.target_speed_count = 1000;  // beyond kMaxTargetSpeeds: clamped, no out-of-range read
+  const GridState g2 = mdptrack::frame::ToGridState(
+      mdptrack::frame::ToTargetFrame({0, 0, Angle()}, {0, 0, Angle(), Q16::FromInt(5)}), p);
+  CHECK(g2.speed_index < mdptrack::model::kMaxTargetSpeeds);
+}

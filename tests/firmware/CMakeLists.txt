@@ -6,7 +6,7 @@
 #   fw.timeout         a firmware that never exits: the runner's timeout must stop and fail it
 #   link.*             the linker scripts' ASSERTs: links that must be rejected
 #   nm_guard.lib       the nm guard on the target archive of lib/ (mdptrack)
-#   nm_guard.canary    the nm guard on a canary calling malloc and using float: WILL_FAIL
+#   nm_guard.canary    the nm guard on a canary using malloc, new, delete and float: WILL_FAIL
 #   nm_guard.canary_report  ... and the guard names exactly those symbols
 mdptrack_add_qemu_test(NAME fw.selftest ELF selftest ICOUNT TIMEOUT 120 STDIN selftest_stdin.txt)
 mdptrack_add_qemu_test(NAME fw.fail ELF selftest_fail WILL_FAIL)
@@ -30,7 +30,7 @@ target_link_libraries(mdptrack_nm_canary PRIVATE mdptrack_embedded)
 mdptrack_add_nm_guard(NAME nm_guard.canary LIBRARY mdptrack_nm_canary WILL_FAIL)
 mdptrack_add_nm_guard(NAME nm_guard.canary_report LIBRARY mdptrack_nm_canary)
 set_tests_properties(nm_guard.canary_report PROPERTIES
-  PASS_REGULAR_EXPRESSION "nm-guard: 2 forbidden symbol\\(s\\): __aeabi_fmul malloc")
+  PASS_REGULAR_EXPRESSION "nm-guard: 4 forbidden symbol\\(s\\): _ZdlPvj _Znwj __aeabi_fmul malloc")
 
 # Link-time guards of the linker scripts: each canary is linked by hand with the board's
 # script and must be rejected with the script's own message (or ld's region overflow).

@@ -1,1 +1,1 @@
-target_sources(mdptrack_tools PRIVATE default_paths.cpp)
+target_sources(mdptrack_tools PRIVATE default_paths.cpp model_config.cpp)

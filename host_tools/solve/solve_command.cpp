@@ -1,0 +1,91 @@
+#include "solve/solve_command.hpp"
+
+#include <unistd.h>
+
+#include <chrono>
+#include <cinttypes>
+#include <cstdio>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include "config/default_paths.hpp"
+#include "config/model_config.hpp"
+#include "solve/policy_file.hpp"
+#include "solve/solver.hpp"
+
+namespace mdptrack::solve {
+namespace {
+
+struct SolveArgs {
+  std::string config_path = config::DefaultConfigPath().string();
+  std::string out_path;
+  int32_t threads = 0;
+};
+
+void DrawProgress(int32_t done, int32_t total) {
+  constexpr int32_t kWidth = 30;
+  const int32_t filled = total > 0 ? done * kWidth / total : kWidth;
+  std::string bar(static_cast<size_t>(filled), '#');
+  bar.append(static_cast<size_t>(kWidth - filled), '.');
+  std::fprintf(stderr, "\rsolve [%s] %d/%d speeds", bar.c_str(), done, total);
+  if (done == total) std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+int RunSolve(const SolveArgs& args) {
+  std::string error;
+  const auto params = config::LoadModelConfig(args.config_path, &error);
+  if (!params) {
+    std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
+    return 2;
+  }
+  SolveOptions options;
+  options.threads = args.threads;
+  if (isatty(STDERR_FILENO) != 0) {
+    options.progress = DrawProgress;
+    DrawProgress(0, params->target_speed_count);
+  }
+  const auto start = std::chrono::steady_clock::now();
+  const auto set = SolveAll(*params, options, &error);
+  if (!set) {
+    std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
+    return 1;
+  }
+  const double total_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!WritePolicyFile(args.out_path, *set, &error)) {
+    std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
+    return 1;
+  }
+  for (const SpeedSolution& s : set->speeds) {
+    std::printf("speed %6.2f m/s: %7.3f s, %4d sweeps, %3d improvement steps, residual %.2e m\n",
+                static_cast<double>(s.target_speed_mm_s) * 1e-3, s.solve_seconds,
+                s.evaluation_sweeps, s.improvement_steps, s.bellman_residual);
+  }
+  std::printf("wrote %s: %d speeds x %zu states, model hash 0x%016" PRIx64 ", %.3f s\n",
+              args.out_path.c_str(), params->target_speed_count, model::StatesPerSpeed(*params),
+              set->model_hash, total_s);
+  return 0;
+}
+
+}  // namespace
+
+void RegisterSolveCommand(CLI::App& app) {
+  auto args = std::make_shared<SolveArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "solve", "Solve the grid MDP for every target speed and write a .policy file");
+  cmd->add_option("--config", args->config_path, "Model config JSON (tables/configs/...)")
+      ->capture_default_str()
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--out", args->out_path, "Output policy file")->required();
+  cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 64));
+  cmd->callback([args] {
+    const int rc = RunSolve(*args);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace mdptrack::solve

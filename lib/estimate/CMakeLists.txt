@@ -1,0 +1,2 @@
+target_sources(mdptrack PRIVATE
+  src/observation.cpp src/estimate_types.cpp src/cv_kalman.cpp src/finite_difference.cpp)

@@ -1,0 +1,86 @@
+#pragma once
+/// The default target estimator: a constant-velocity Kalman filter in fixed point.
+///
+/// Why a Kalman filter rather than an alpha-beta filter: in steady state they are the same
+/// filter (the steady-state Kalman gains are an alpha-beta pair), but the Kalman filter's
+/// covariance also gives (1) the right, larger gains right after initialisation and after
+/// dropouts, when an alpha-beta filter with fixed gains lags for many steps, and (2) a gate
+/// in units of the predicted innovation sigma, which widens by itself after dropouts. The
+/// cost is three more multiply-divides per step.
+///
+/// Model (per axis, x and y independent with identical noise, so one covariance serves both):
+///   state (p, v), F = [[1, dT], [0, 1]], H = [1, 0], R = obs_sigma^2,
+///   Q = accel_sigma^2 * [[dT^4/4, dT^3/2], [dT^3/2, dT^2]] (discrete white acceleration).
+/// Initialisation: the first fix sets the position; the second sets the velocity by finite
+/// difference over the elapsed time T and P = [[R, R/T], [R/T, 2R/T^2]].
+/// Update: S = P00 + R; gate (nu_x^2 + nu_y^2) <= g^2 S; K = [P00, P01] / S;
+///   P00 <- P00 R / S, P01 <- P01 R / S, P11 <- P11 - P01^2 / S (the same as (I - K H) P).
+///
+/// Formats: position as a Q16 metre offset from an integer-mm origin that is re-centred by
+/// whole metres (exact) whenever the offset exceeds 1024 m, so the world range is the full
+/// observation range at Q16 resolution (1.5e-5 m); velocity Q16 m/s; P00 Q16 m^2, P01 Q16
+/// m^2/s, P11 Q16 m^2/s^2 (saturated; Validate keeps Q well inside). Every product is an exact
+/// int64 followed by one rounding to nearest (ties away from zero).
+
+#include <cstdint>
+
+#include "mdptrack/estimate/estimate_types.hpp"
+#include "mdptrack/estimate/observation.hpp"
+#include "mdptrack/fixed/q.hpp"
+
+namespace mdptrack::estimate {
+
+class CvKalmanFilter {
+ public:
+  /// config must pass Validate(); otherwise the filter uses DefaultConfig() and
+  /// config_status() says why.
+  explicit CvKalmanFilter(const EstimatorConfig& config);
+
+  /// One step with an observation: initialise, fuse, or reject (see EstimateStatus).
+  [[nodiscard]] EstimateStatus Step(const Observation& obs);
+  /// One step with an observation in metres (checked conversion; on NaN/inf/out-of-range the
+  /// estimate is unchanged, time does not advance, and the caller should Predict()).
+  [[nodiscard]] EstimateStatus StepFromMetres(float x_m, float y_m);
+  /// One step without an observation (dropout): predict, or mark stale.
+  [[nodiscard]] EstimateStatus Predict();
+  /// Forgets everything (back to kNone).
+  void Reset();
+
+  [[nodiscard]] const TargetEstimate& estimate() const { return estimate_; }
+  [[nodiscard]] ConfigStatus config_status() const { return config_status_; }
+
+  /// Covariance, for tests and diagnostics.
+  struct Covariance {
+    fixed::Q16 p00_m2;
+    fixed::Q16 p01_m2_s;
+    fixed::Q16 p11_m2_s2;
+  };
+  [[nodiscard]] Covariance covariance() const { return {p00_, p01_, p11_}; }
+
+ private:
+  void Initialise(const Observation& obs);
+  void TwoPointInitialise(const Observation& obs);
+  void PredictState();
+  void CountMissed();
+  void Recentre();
+  void Publish();
+
+  EstimatorConfig config_;
+  ConfigStatus config_status_;
+  fixed::Q16 dt_s_;
+  fixed::Q16 dt2_s2_;
+  fixed::Q16 r_m2_;
+  fixed::Q16 q00_m2_;
+  fixed::Q16 q01_m2_s_;
+  fixed::Q16 q11_m2_s2_;
+  fixed::Q16 gate2_;  // (gate sigma)^2
+
+  int32_t origin_x_mm_ = 0;
+  int32_t origin_y_mm_ = 0;
+  fixed::Q16 px_m_, py_m_, vx_m_s_, vy_m_s_;
+  fixed::Q16 p00_, p01_, p11_;
+  CourseHold hold_;
+  TargetEstimate estimate_{};
+};
+
+}  // namespace mdptrack::estimate

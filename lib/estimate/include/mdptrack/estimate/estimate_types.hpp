@@ -1,0 +1,102 @@
+#pragma once
+/// What both target estimators share: their configuration, their per-step status and the
+/// estimate they publish (which lib/frame's TargetMotion takes as x_mm, y_mm, course, speed).
+///
+/// Time: each call to Step() or Predict() is one decision step of EstimatorConfig::step_ms.
+/// Heading hold: when the speed estimate falls below hold_below_speed_mm_s the published
+/// course freezes at the last good course (course_held = true) until the speed rises to
+/// release_above_speed_mm_s (hysteresis, so a parked target's noise cannot spin the target
+/// frame). Before any good course exists the course is 0 (world +x) and held.
+
+#include <cstdint>
+
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/fixed/q.hpp"
+
+namespace mdptrack::estimate {
+
+struct EstimatorConfig {
+  int32_t step_ms;                  ///< Step Delta_T, [10, 10000] ms.
+  int32_t obs_sigma_mm;             ///< Observation noise sigma per axis (Kalman), [100, 100000].
+  int32_t accel_sigma_mm_s2;        ///< White-acceleration sigma (Kalman), [1, 20000] mm/s^2.
+  int32_t gate_millisigma;          ///< Kalman gate on the innovation, sigma * 1000, [1000, 20000].
+  int32_t gate_distance_mm;         ///< Finite-difference gate on |z - prediction|, [1, 1e8] mm.
+  int32_t reinit_after_rejections;  ///< Consecutive rejections that re-initialise, [1, 1000].
+  int32_t stale_after_missed;       ///< Missed steps after which the estimate is stale, [1, 60].
+  int32_t hold_below_speed_mm_s;    ///< Heading hold engages below this speed, [0, 100000].
+  int32_t release_above_speed_mm_s;  ///< ... and releases at or above this, >= hold_below.
+};
+
+enum class ConfigStatus : uint8_t {
+  kOk = 0,
+  kBadStep,
+  kBadObsSigma,
+  kBadAccelSigma,
+  kBadGate,
+  kBadReinit,
+  kBadStale,
+  kBadHold,
+};
+
+/// Checks every field against the ranges above (which keep every fixed-point product in range).
+[[nodiscard]] ConfigStatus Validate(const EstimatorConfig& config);
+
+/// 1 s steps, sigma 5 m, acceleration sigma 1 m/s^2, 4-sigma / 50 m gates, re-initialise after
+/// 3 rejections, stale after 10 missed steps, hold below 0.5 m/s, release at 1.0 m/s.
+[[nodiscard]] EstimatorConfig DefaultConfig();
+
+/// How much the estimate can be trusted.
+enum class EstimateQuality : uint8_t {
+  kNone = 0,      ///< No observation yet: nothing is valid.
+  kPositionOnly,  ///< One observation: position valid, velocity 0 and course held.
+  kTracking,      ///< Position and velocity valid.
+  kStale,         ///< Too many missed steps: frozen at the last prediction; the next valid
+                  ///< observation re-initialises.
+};
+
+/// What one Step() or Predict() did. Values below kRejectedNotFinite changed the estimate;
+/// from kRejectedNotFinite on the estimate is unchanged.
+enum class EstimateStatus : uint8_t {
+  kInitialised = 0,     ///< First observation (or after stale/reset): position set.
+  kUpdated,             ///< Observation accepted and fused.
+  kPredicted,           ///< No observation: predicted one step.
+  kRejectedOutlier,     ///< Observation outside the gate: counted, predicted instead.
+  kReinitialised,       ///< Too many consecutive rejections (or stale): restarted from this fix.
+  kStale,               ///< No observation and the estimate is (now) stale; not predicted.
+  kRejectedNotFinite,   ///< NaN/inf input: estimate unchanged, time not advanced.
+  kRejectedOutOfRange,  ///< Input beyond kMaxObservationMm: unchanged, time not advanced.
+  kNotInitialised,      ///< Predict() before any observation: nothing to predict.
+};
+
+/// The published estimate (world frame).
+struct TargetEstimate {
+  int32_t x_mm;  ///< Position, mm, rounded to nearest.
+  int32_t y_mm;
+  fixed::Q16 vx_m_s;  ///< Velocity, m/s.
+  fixed::Q16 vy_m_s;
+  fixed::Q16 speed_m_s;  ///< |v|, m/s, rounded (error <= 0.5 LSB).
+  fixed::Angle course;   ///< atan2(vy, vx), or the held course (see course_held).
+  bool course_held;      ///< True when the course is held (slow or no velocity yet).
+  EstimateQuality quality;
+  int32_t missed_steps;            ///< Steps since the last accepted observation.
+  int32_t consecutive_rejections;  ///< Gate rejections in a row.
+  uint32_t rejected_total;         ///< All gate rejections since construction (saturating).
+};
+
+/// The heading-hold state machine shared by both estimators.
+class CourseHold {
+ public:
+  /// Feeds a new velocity; returns the course to publish and sets held().
+  fixed::Angle Update(fixed::Q16 vx_m_s, fixed::Q16 vy_m_s, fixed::Q16 speed_m_s,
+                      const EstimatorConfig& config);
+  /// Forgets the course (back to 0, held).
+  void Reset() { *this = CourseHold(); }
+  [[nodiscard]] bool held() const { return held_; }
+  [[nodiscard]] fixed::Angle course() const { return course_; }
+
+ private:
+  fixed::Angle course_;
+  bool held_ = true;
+};
+
+}  // namespace mdptrack::estimate

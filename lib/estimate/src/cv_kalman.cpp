@@ -1,0 +1,224 @@
+#include "mdptrack/estimate/cv_kalman.hpp"
+
+#include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/sqrt.hpp"
+
+namespace mdptrack::estimate {
+namespace {
+
+using fixed::Q16;
+
+// a * b / c in Q16 with one rounding (exact int64 product); c == 0 saturates.
+Q16 MulDiv(Q16 a, Q16 b, Q16 c) {
+  return Q16::FromRaw(fixed::SaturateToInt32(fixed::RoundDiv(int64_t{a.raw()} * b.raw(), c.raw())));
+}
+
+// Observation offset from the origin in Q16 metres; false if it does not fit.
+bool Offset(int32_t z_mm, int32_t origin_mm, Q16& out) {
+  const int64_t d_mm = int64_t{z_mm} - origin_mm;
+  out = Q16::FromMilli(d_mm);
+  return d_mm > -32000000 && d_mm < 32000000;  // inside Q16 metres with margin
+}
+
+constexpr int32_t kRecentreLimitRaw = 1024 << 16;  // 1024 m
+
+}  // namespace
+
+CvKalmanFilter::CvKalmanFilter(const EstimatorConfig& config)
+    : config_(config), config_status_(Validate(config)) {
+  if (config_status_ != ConfigStatus::kOk) config_ = DefaultConfig();
+  dt_s_ = Q16::FromRatio(config_.step_ms, 1000);
+  dt2_s2_ = dt_s_ * dt_s_;
+  r_m2_ = Q16::FromRatio(int64_t{config_.obs_sigma_mm} * config_.obs_sigma_mm, 1000000);
+  const Q16 a2 =
+      Q16::FromRatio(int64_t{config_.accel_sigma_mm_s2} * config_.accel_sigma_mm_s2, 1000000);
+  q11_m2_s2_ = a2 * dt2_s2_;
+  q01_m2_s_ = Q16::FromRaw(
+      fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt_s_).raw()}, 1)));
+  q00_m2_ = Q16::FromRaw(
+      fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt2_s2_).raw()}, 2)));
+  gate2_ = Q16::FromRatio(int64_t{config_.gate_millisigma} * config_.gate_millisigma, 1000000);
+  Reset();
+}
+
+void CvKalmanFilter::Reset() {
+  origin_x_mm_ = origin_y_mm_ = 0;
+  px_m_ = py_m_ = vx_m_s_ = vy_m_s_ = Q16();
+  p00_ = p01_ = p11_ = Q16();
+  hold_.Reset();
+  const uint32_t rejected = estimate_.rejected_total;
+  estimate_ = TargetEstimate{};
+  estimate_.rejected_total = rejected;
+  estimate_.course_held = true;
+  estimate_.quality = EstimateQuality::kNone;
+}
+
+void CvKalmanFilter::Initialise(const Observation& obs) {
+  origin_x_mm_ = obs.x_mm;
+  origin_y_mm_ = obs.y_mm;
+  px_m_ = py_m_ = vx_m_s_ = vy_m_s_ = Q16();
+  p00_ = r_m2_;
+  p01_ = p11_ = Q16();
+  hold_.Reset();
+  estimate_.quality = EstimateQuality::kPositionOnly;
+  estimate_.missed_steps = 0;
+  estimate_.consecutive_rejections = 0;
+  Publish();
+}
+
+void CvKalmanFilter::TwoPointInitialise(const Observation& obs) {
+  const int64_t elapsed_ms = int64_t{estimate_.missed_steps + 1} * config_.step_ms;
+  Q16 zx, zy;
+  if (!Offset(obs.x_mm, origin_x_mm_, zx) || !Offset(obs.y_mm, origin_y_mm_, zy)) {
+    Initialise(obs);  // jumped beyond 32 km: start again from here
+    return;
+  }
+  // mm / ms = m / s, one rounding.
+  vx_m_s_ = Q16::FromRatio(int64_t{obs.x_mm} - origin_x_mm_, elapsed_ms);
+  vy_m_s_ = Q16::FromRatio(int64_t{obs.y_mm} - origin_y_mm_, elapsed_ms);
+  px_m_ = zx;
+  py_m_ = zy;
+  const Q16 t_s = Q16::FromRatio(elapsed_ms, 1000);
+  p00_ = r_m2_;
+  p01_ = r_m2_ / t_s;
+  p11_ = (r_m2_.MulInt(2) / t_s) / t_s;
+  estimate_.quality = EstimateQuality::kTracking;
+  estimate_.missed_steps = 0;
+  estimate_.consecutive_rejections = 0;
+  Recentre();
+  Publish();
+}
+
+void CvKalmanFilter::PredictState() {
+  px_m_ += vx_m_s_ * dt_s_;
+  py_m_ += vy_m_s_ * dt_s_;
+  // F P F' + Q, summed exactly in Q32.32 and rounded once.
+  fixed::Acc32 a00;
+  a00.Add(p00_).AddProduct(dt_s_, p01_).AddProduct(dt_s_, p01_).AddProduct(dt2_s2_, p11_);
+  a00.Add(q00_m2_);
+  fixed::Acc32 a01;
+  a01.Add(p01_).AddProduct(dt_s_, p11_).Add(q01_m2_s_);
+  p00_ = a00.ToQ<16>();
+  p01_ = a01.ToQ<16>();
+  p11_ += q11_m2_s2_;
+  Recentre();
+}
+
+void CvKalmanFilter::CountMissed() {
+  if (estimate_.missed_steps < fixed::kInt32Max) ++estimate_.missed_steps;
+  if (estimate_.missed_steps >= config_.stale_after_missed) {
+    estimate_.quality = EstimateQuality::kStale;
+  }
+}
+
+void CvKalmanFilter::Recentre() {
+  // Moves whole metres from the Q16 offset into the integer-mm origin: exact.
+  auto move = [](Q16& p, int32_t& origin_mm) {
+    if (p.raw() > kRecentreLimitRaw || p.raw() < -kRecentreLimitRaw) {
+      const int32_t metres = p.raw() >> 16;  // floor
+      origin_mm = fixed::SaturateToInt32(int64_t{origin_mm} + int64_t{metres} * 1000);
+      p = Q16::FromRaw(p.raw() - metres * 65536);
+    }
+  };
+  move(px_m_, origin_x_mm_);
+  move(py_m_, origin_y_mm_);
+}
+
+void CvKalmanFilter::Publish() {
+  estimate_.x_mm = fixed::SaturateToInt32(int64_t{origin_x_mm_} + px_m_.ToMilli());
+  estimate_.y_mm = fixed::SaturateToInt32(int64_t{origin_y_mm_} + py_m_.ToMilli());
+  estimate_.vx_m_s = vx_m_s_;
+  estimate_.vy_m_s = vy_m_s_;
+  estimate_.speed_m_s = fixed::HypotQ(vx_m_s_, vy_m_s_);
+  if (estimate_.quality == EstimateQuality::kTracking) {
+    estimate_.course = hold_.Update(vx_m_s_, vy_m_s_, estimate_.speed_m_s, config_);
+  } else {
+    estimate_.course = hold_.course();
+  }
+  estimate_.course_held = hold_.held();
+}
+
+EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
+  if (Check(obs) != ObservationStatus::kOk) return EstimateStatus::kRejectedOutOfRange;
+  switch (estimate_.quality) {
+    case EstimateQuality::kNone:
+      Initialise(obs);
+      return EstimateStatus::kInitialised;
+    case EstimateQuality::kStale:
+      Initialise(obs);
+      return EstimateStatus::kReinitialised;
+    case EstimateQuality::kPositionOnly:
+      TwoPointInitialise(obs);
+      return EstimateStatus::kUpdated;
+    case EstimateQuality::kTracking:
+      break;
+  }
+  PredictState();
+  Q16 zx, zy;
+  const bool fits = Offset(obs.x_mm, origin_x_mm_, zx) && Offset(obs.y_mm, origin_y_mm_, zy);
+  const Q16 s = p00_ + r_m2_;
+  const Q16 nx = zx - px_m_;
+  const Q16 ny = zy - py_m_;
+  // Gate: nu' nu <= g^2 S, compared exactly in Q32 (uint64: each square < 2^62).
+  const uint64_t nu2 = fixed::Magnitude(nx.raw()) * fixed::Magnitude(nx.raw()) +
+                       fixed::Magnitude(ny.raw()) * fixed::Magnitude(ny.raw());
+  const uint64_t limit = static_cast<uint64_t>(int64_t{s.raw()} * gate2_.raw());
+  if (!fits || nu2 > limit) {
+    if (estimate_.rejected_total < UINT32_MAX) ++estimate_.rejected_total;
+    ++estimate_.consecutive_rejections;
+    if (estimate_.consecutive_rejections >= config_.reinit_after_rejections) {
+      Initialise(obs);
+      return EstimateStatus::kReinitialised;
+    }
+    CountMissed();
+    Publish();
+    return EstimateStatus::kRejectedOutlier;
+  }
+  px_m_ += MulDiv(p00_, nx, s);
+  py_m_ += MulDiv(p00_, ny, s);
+  vx_m_s_ += MulDiv(p01_, nx, s);
+  vy_m_s_ += MulDiv(p01_, ny, s);
+  const Q16 p01_sq_over_s = MulDiv(p01_, p01_, s);
+  p00_ = MulDiv(p00_, r_m2_, s);
+  p01_ = MulDiv(p01_, r_m2_, s);
+  p11_ -= p01_sq_over_s;
+  if (p11_.raw() < 0) p11_ = Q16();  // rounding must not make P indefinite
+  estimate_.missed_steps = 0;
+  estimate_.consecutive_rejections = 0;
+  Recentre();
+  Publish();
+  return EstimateStatus::kUpdated;
+}
+
+EstimateStatus CvKalmanFilter::StepFromMetres(float x_m, float y_m) {
+  const ObservationResult r = ObservationFromMetres(x_m, y_m);
+  switch (r.status) {
+    case ObservationStatus::kOk:
+      return Step(r.obs);
+    case ObservationStatus::kNotFinite:
+      return EstimateStatus::kRejectedNotFinite;
+    case ObservationStatus::kOutOfRange:
+      break;
+  }
+  return EstimateStatus::kRejectedOutOfRange;
+}
+
+EstimateStatus CvKalmanFilter::Predict() {
+  switch (estimate_.quality) {
+    case EstimateQuality::kNone:
+      return EstimateStatus::kNotInitialised;
+    case EstimateQuality::kStale:
+      return EstimateStatus::kStale;
+    case EstimateQuality::kPositionOnly:
+      break;
+    case EstimateQuality::kTracking:
+      PredictState();
+      break;
+  }
+  CountMissed();
+  Publish();
+  return estimate_.quality == EstimateQuality::kStale ? EstimateStatus::kStale
+                                                      : EstimateStatus::kPredicted;
+}
+
+}  // namespace mdptrack::estimate

@@ -1,0 +1,52 @@
+#include "mdptrack/estimate/estimate_types.hpp"
+
+#include "mdptrack/fixed/trig.hpp"
+
+namespace mdptrack::estimate {
+namespace {
+constexpr bool InRange(int32_t v, int32_t lo, int32_t hi) { return v >= lo && v <= hi; }
+}  // namespace
+
+ConfigStatus Validate(const EstimatorConfig& c) {
+  if (!InRange(c.step_ms, 10, 10000)) return ConfigStatus::kBadStep;
+  if (!InRange(c.obs_sigma_mm, 100, 100000)) return ConfigStatus::kBadObsSigma;
+  if (!InRange(c.accel_sigma_mm_s2, 1, 20000)) return ConfigStatus::kBadAccelSigma;
+  if (!InRange(c.gate_millisigma, 1000, 20000) || !InRange(c.gate_distance_mm, 1, 100000000)) {
+    return ConfigStatus::kBadGate;
+  }
+  if (!InRange(c.reinit_after_rejections, 1, 1000)) return ConfigStatus::kBadReinit;
+  if (!InRange(c.stale_after_missed, 1, 60)) return ConfigStatus::kBadStale;
+  if (!InRange(c.hold_below_speed_mm_s, 0, 100000) ||
+      !InRange(c.release_above_speed_mm_s, c.hold_below_speed_mm_s, 100000)) {
+    return ConfigStatus::kBadHold;
+  }
+  return ConfigStatus::kOk;
+}
+
+EstimatorConfig DefaultConfig() {
+  EstimatorConfig c{};
+  c.step_ms = 1000;
+  c.obs_sigma_mm = 5000;
+  c.accel_sigma_mm_s2 = 1000;
+  c.gate_millisigma = 4000;
+  c.gate_distance_mm = 50000;
+  c.reinit_after_rejections = 3;
+  c.stale_after_missed = 10;
+  c.hold_below_speed_mm_s = 500;
+  c.release_above_speed_mm_s = 1000;
+  return c;
+}
+
+fixed::Angle CourseHold::Update(fixed::Q16 vx_m_s, fixed::Q16 vy_m_s, fixed::Q16 speed_m_s,
+                                const EstimatorConfig& config) {
+  const int64_t speed_mm_s = speed_m_s.ToMilli();
+  if (held_) {
+    if (speed_mm_s >= config.release_above_speed_mm_s && speed_mm_s > 0) held_ = false;
+  } else if (speed_mm_s < config.hold_below_speed_mm_s) {
+    held_ = true;
+  }
+  if (!held_) course_ = fixed::Atan2(vy_m_s.raw(), vx_m_s.raw());
+  return course_;
+}
+
+}  // namespace mdptrack::estimate

@@ -14,8 +14,14 @@ ENTRY(mdptrack_ResetHandler)
 /* The startup object lives in the static library mdptrack_platform: pull it in. */
 EXTERN(mdptrack_vector_table mdptrack_ResetHandler)
 
-/* Smallest stack reservation any board may choose; the ASSERTs below enforce it. */
+/* Smallest thread stack reservation any board may choose (the ASSERTs below enforce it),
+ * the MPU guard at its bottom (256 bytes, a size-aligned power of two as the MPU needs; it
+ * catches any overflow that moves the stack by less than 256 bytes at a time, i.e. every
+ * function without a large local buffer, and large buffers are static by house rule), and
+ * the exception (MSP) stack for SysTick and the fault handlers. */
 mdptrack_stack_min_size = 4K;
+mdptrack_stack_guard_size = 256;
+mdptrack_handler_stack_size = DEFINED(mdptrack_handler_stack_size) ? mdptrack_handler_stack_size : 1K;
 
 SECTIONS
 {
@@ -63,14 +69,24 @@ SECTIONS
     mdptrack_tables_end = .;
   } > REGION_FLASH
 
-  /* The main stack: a fixed reservation at the bottom of REGION_STACK, so an overflow runs
-   * off the bottom of the region instead of into .data/.bss. */
-  .stack (NOLOAD) : ALIGN(8)
+  /* The stacks, at the bottom of REGION_STACK:
+   *   mdptrack_stack_bottom .. mdptrack_stack_top: the thread stack (PSP), where main() and
+   *     everything it calls run. Its lowest mdptrack_stack_guard_size bytes are an MPU
+   *     no-access guard, so an overflow faults (MemManage) at the guard instead of running
+   *     off the bottom of the region (or into .data/.bss).
+   *   mdptrack_handler_stack_bottom .. _top: the exception stack (MSP, the reset value in
+   *     the vector table): the fault handlers still have a valid stack after a thread stack
+   *     overflow, so they can report it. */
+  .stack (NOLOAD) : ALIGN(256)
   {
     mdptrack_stack_bottom = .;
     . = . + mdptrack_stack_size;
     . = ALIGN(8);
     mdptrack_stack_top = .;
+    mdptrack_handler_stack_bottom = .;
+    . = . + mdptrack_handler_stack_size;
+    . = ALIGN(8);
+    mdptrack_handler_stack_top = .;
   } > REGION_STACK
 
   .data : ALIGN(4)
@@ -106,10 +122,12 @@ ASSERT(mdptrack_flash_end <= ORIGIN(REGION_FLASH) + LENGTH(REGION_FLASH),
        "mdptrack: flash overflow (code + tables + .data image exceed the flash region)")
 ASSERT(mdptrack_bss_end <= ORIGIN(REGION_RAM) + LENGTH(REGION_RAM),
        "mdptrack: RAM overflow (.data + .bss exceed the RAM region)")
-ASSERT(mdptrack_stack_top <= ORIGIN(REGION_STACK) + LENGTH(REGION_STACK),
+ASSERT(mdptrack_handler_stack_top <= ORIGIN(REGION_STACK) + LENGTH(REGION_STACK),
        "mdptrack: stack overflow (the stack reservation does not fit its region)")
 ASSERT(mdptrack_stack_size >= mdptrack_stack_min_size,
        "mdptrack: too little stack (mdptrack_stack_size below mdptrack_stack_min_size)")
 ASSERT(mdptrack_stack_top - mdptrack_stack_bottom >= mdptrack_stack_size,
        "mdptrack: stack reservation truncated")
+ASSERT(mdptrack_stack_bottom % mdptrack_stack_guard_size == 0,
+       "mdptrack: stack bottom not aligned for its MPU guard region")
 ASSERT(mdptrack_tables_start % 32 == 0, "mdptrack: .tables is not 32-byte aligned")

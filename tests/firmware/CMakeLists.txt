@@ -3,6 +3,8 @@
 #   fw.fail            a firmware exiting with status 1: WILL_FAIL (a failing firmware fails)
 #   fw.fault           a firmware hitting a UsageFault: WILL_FAIL (faults exit non-zero)
 #   fw.fault_report    the same firmware: its report names the fault, PC and CFSR
+#   fw.stack_overflow  unbounded-depth recursion: WILL_FAIL (the MPU stack guard faults)
+#   fw.stack_overflow_report  ... reported as a MemManage stack overflow
 #   fw.timeout         a firmware that never exits: the runner's timeout must stop and fail it
 #   link.*             the linker scripts' ASSERTs: links that must be rejected
 #   nm_guard.lib       the nm guard on the target archive of lib/ (mdptrack)
@@ -16,6 +18,12 @@ mdptrack_add_qemu_test(NAME fw.fault_report ELF selftest_fault)
 # CFSR.UNDEFINSTR (bit 16) set and a stacked PC inside the image.
 set_tests_properties(fw.fault_report PROPERTIES
   PASS_REGULAR_EXPRESSION "FAULT: UsageFault pc=0x[0-9a-f]+ lr=0x[0-9a-f]+ xpsr=0x[0-9a-f]+ cfsr=0x00010000")
+
+mdptrack_add_qemu_test(NAME fw.stack_overflow ELF selftest_stack_overflow WILL_FAIL)
+mdptrack_add_qemu_test(NAME fw.stack_overflow_report ELF selftest_stack_overflow)
+# Passes on the output alone (the exit status is checked by fw.stack_overflow).
+set_tests_properties(fw.stack_overflow_report PROPERTIES
+  PASS_REGULAR_EXPRESSION "FAULT: MemManage .*cfsr=0x[0-9a-f]+ .*\\(stack overflow\\)")
 
 mdptrack_add_qemu_test(NAME fw.timeout ELF selftest_hang TIMEOUT 3)
 # Passes only on the runner's timeout message (QEMU killed after 3 s, test failed by it).

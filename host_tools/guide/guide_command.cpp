@@ -1,0 +1,91 @@
+#include "guide/guide_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <iostream>
+#include <memory>
+
+#include "config/default_paths.hpp"
+#include "guide/session.hpp"
+#include "sim/batch.hpp"
+#include "sim/registry.hpp"
+
+namespace mdptrack::guide {
+namespace {
+
+struct GuideOptions {
+  std::string controller = "online";
+  std::string tables;
+  std::string config;
+  std::string policy;
+  bool reference = false;
+};
+
+/// The registry name that implements --controller X [--reference].
+std::string Implementation(const std::string& controller, bool reference) {
+  if (controller == "online") return reference ? "online-ref" : "online";
+  if (controller == "lookup") return reference ? "lookup" : "lookup-fx";
+  return controller;
+}
+
+int RunGuide(const GuideOptions& o) {
+  sim::ControllerContext ctx;
+  ctx.tables_path = o.tables.empty() ? config::DefaultTablePath() : std::filesystem::path(o.tables);
+  ctx.config_path =
+      o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
+  const std::string policy_path = o.policy.empty() ? sim::DefaultPolicyPath().string() : o.policy;
+  std::string policy_error = "no policy file (pass --policy FILE from `mdptrack solve`)";
+  if (!policy_path.empty()) {
+    sim::PolicyLoadResult p = sim::LoadPolicy(policy_path);
+    if (p.policy) {
+      ctx.policy = std::make_shared<const sim::DoublePolicy>(std::move(*p.policy));
+    } else {
+      policy_error = p.error;
+    }
+  }
+  const sim::ControllerRegistry& reg = sim::DefaultRegistry();
+  std::string name = Implementation(o.controller, o.reference);
+  if (reg.Find(name) == nullptr && (o.controller == "online" || o.controller == "lookup")) {
+    std::cerr << "guide: notice: '" << name
+              << "' is not in this build yet; using the double reference lookup\n";
+    name = "lookup";
+  }
+  std::string why;
+  std::unique_ptr<sim::Controller> controller = reg.Make(name, ctx, &why);
+  if (!controller) {
+    std::cerr << "guide: cannot start controller '" << name << "': " << why;
+    if (name == "lookup") std::cerr << " (" << policy_error << ")";
+    std::cerr << "\n";
+    return 2;
+  }
+  sim::ControllerSetup setup;
+  setup.airframe = sim::BatchAirframe(ctx);
+  GuideSession session(std::move(controller), setup);
+  std::ios::sync_with_stdio(false);
+  session.Run(std::cin, std::cout);
+  return 0;
+}
+
+}  // namespace
+
+void RegisterGuideCommand(CLI::App& app) {
+  auto opt = std::make_shared<GuideOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "guide",
+      "Streaming guidance: stdin t,obs_x,obs_y,uav_x,uav_y,uav_heading -> stdout "
+      "t,heading_change_rad (see host_tools/guide/README.md)");
+  sub->add_option("--controller", opt->controller, "guidance law")
+      ->check(CLI::IsMember({"online", "lookup", "rafi", "heuristic", "lgvf", "l1"}))
+      ->capture_default_str();
+  sub->add_option("--tables", opt->tables, "packed table set (default: committed Table I)");
+  sub->add_option("--config", opt->config, "model config (default: committed Table I)");
+  sub->add_option("--policy", opt->policy,
+                  "policy file from `mdptrack solve`, for the double reference lookup");
+  sub->add_flag("--reference", opt->reference,
+                "run the double-precision pipeline instead of the fixed-point lib/");
+  sub->callback([opt] {
+    const int rc = RunGuide(*opt);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace mdptrack::guide

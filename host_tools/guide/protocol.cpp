@@ -1,0 +1,178 @@
+#include "guide/protocol.hpp"
+
+#include <array>
+#include <charconv>
+#include <cmath>
+#include <system_error>
+
+namespace mdptrack::guide {
+namespace {
+
+std::string_view Trim(std::string_view s) {
+  while (!s.empty() && (s.front() == ' ' || s.front() == '\t')) s.remove_prefix(1);
+  while (!s.empty() && (s.back() == ' ' || s.back() == '\t')) s.remove_suffix(1);
+  return s;
+}
+
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+
+char Lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+bool IsNonFiniteSpelling(std::string_view s) {
+  if (!s.empty() && (s.front() == '+' || s.front() == '-')) s.remove_prefix(1);
+  std::string low;
+  for (const char c : s) low.push_back(Lower(c));
+  return low == "nan" || low == "inf" || low == "infinity" || low.rfind("nan(", 0) == 0;
+}
+
+constexpr std::array<const char*, 6> kFieldNames = {"t",     "obs_x", "obs_y",
+                                                    "uav_x", "uav_y", "uav_heading"};
+
+}  // namespace
+
+std::optional<double> ParseNumber(std::string_view s, bool* not_finite, bool* overflow) {
+  if (not_finite) *not_finite = false;
+  if (overflow) *overflow = false;
+  if (IsNonFiniteSpelling(s)) {
+    if (not_finite) *not_finite = true;
+    return std::nullopt;
+  }
+  // Validate the grammar before handing the text to from_chars.
+  size_t i = 0;
+  const size_t n = s.size();
+  std::string_view body = s;
+  if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+  if (i < n && s[0] == '+') body = s.substr(1);
+  size_t int_digits = 0;
+  while (i < n && IsDigit(s[i])) ++i, ++int_digits;
+  size_t frac_digits = 0;
+  if (i < n && s[i] == '.') {
+    ++i;
+    while (i < n && IsDigit(s[i])) ++i, ++frac_digits;
+  }
+  if (int_digits + frac_digits == 0) return std::nullopt;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    size_t exp_digits = 0;
+    while (i < n && IsDigit(s[i])) ++i, ++exp_digits;
+    if (exp_digits == 0) return std::nullopt;
+  }
+  if (i != n) return std::nullopt;
+  double v = 0.0;
+  const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
+  if (ec == std::errc::result_out_of_range) {
+    if (overflow) *overflow = true;
+    return std::nullopt;
+  }
+  if (ec != std::errc() || ptr != body.data() + body.size()) return std::nullopt;
+  if (!std::isfinite(v)) {
+    if (not_finite) *not_finite = true;
+    return std::nullopt;
+  }
+  return v;
+}
+
+ParseResult ParseGuideLine(std::string_view text) {
+  ParseResult r;
+  if (!text.empty() && text.back() == '\r') text.remove_suffix(1);
+  if (Trim(text).empty()) {
+    r.reason = "empty_line";
+    return r;
+  }
+  std::array<std::string_view, 6> f{};
+  size_t count = 0;
+  std::string_view rest = text;
+  while (true) {
+    const size_t comma = rest.find(',');
+    if (count < f.size()) f[count] = Trim(rest.substr(0, comma));
+    ++count;
+    if (comma == std::string_view::npos) break;
+    rest.remove_prefix(comma + 1);
+  }
+  // t first, so that every later error can echo it.
+  bool not_finite = false;
+  bool overflow = false;
+  const std::optional<double> t = ParseNumber(f[0], &not_finite, &overflow);
+  const bool t_ok = t && *t >= 0.0 && *t <= kMaxTimeS;
+  if (t_ok) r.t_echo = std::string(f[0]);
+  if (count != 6) {
+    r.reason = "field_count";
+    return r;
+  }
+  GuideLine line;
+  double* targets[6] = {&line.t_s,     &line.obs_x_m, &line.obs_y_m,
+                        &line.uav_x_m, &line.uav_y_m, &line.uav_heading_rad};
+  const bool obs_empty[2] = {f[1].empty(), f[2].empty()};
+  for (size_t i = 0; i < 6; ++i) {
+    if ((i == 1 || i == 2) && obs_empty[0] && obs_empty[1]) continue;
+    const std::string field = kFieldNames[i];
+    if ((i == 1 || i == 2) && obs_empty[i - 1]) {
+      r.reason = "half_observation";
+      return r;
+    }
+    const std::optional<double> v = ParseNumber(f[i], &not_finite, &overflow);
+    if (!v) {
+      r.reason = (not_finite ? "not_finite:"
+                  : overflow ? "out_of_range:"
+                             : "not_a_number:") +
+                 field;
+      return r;
+    }
+    const double lim = i == 0 ? kMaxTimeS : i == 5 ? kMaxHeadingRad : kMaxPositionM;
+    const double lo = i == 0 ? 0.0 : -lim;
+    if (*v < lo || *v > lim) {
+      r.reason = "out_of_range:" + field;
+      return r;
+    }
+    *targets[i] = *v;
+  }
+  line.has_obs = !(obs_empty[0] && obs_empty[1]);
+  line.t_text = std::string(f[0]);
+  r.line = std::move(line);
+  return r;
+}
+
+std::string FormatAnswer(std::string_view t_text, double heading_change_rad) {
+  std::array<char, 64> buf{};
+  const auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), heading_change_rad);
+  std::string out(t_text);
+  out.push_back(',');
+  if (ec == std::errc()) {
+    out.append(buf.data(), ptr);
+  } else {
+    out.append("0");
+  }
+  return out;
+}
+
+std::string FormatError(std::string_view t_echo, std::string_view reason) {
+  std::string out(t_echo);
+  out.append(",error,");
+  out.append(reason);
+  return out;
+}
+
+bool ReadBoundedLine(std::istream& in, std::string& out, size_t max_bytes, bool* too_long) {
+  out.clear();
+  if (too_long) *too_long = false;
+  bool any = false;
+  std::streambuf* sb = in.rdbuf();
+  // Bound: one iteration per input byte; the stored part is capped at max_bytes.
+  while (true) {
+    const int c = sb->sbumpc();
+    if (c == std::char_traits<char>::eof()) {
+      in.setstate(std::ios::eofbit);
+      return any;
+    }
+    any = true;
+    if (c == '\n') return true;
+    if (out.size() < max_bytes) {
+      out.push_back(static_cast<char>(c));
+    } else if (too_long) {
+      *too_long = true;
+    }
+  }
+}
+
+}  // namespace mdptrack::guide

@@ -1,0 +1,76 @@
+#pragma once
+/// The comparison guidance laws of the paper and of common autopilots, in double precision.
+/// Each uses a TargetEstimator (constant-velocity Kalman filter by default) and answers with
+/// one of the airframe's actions.
+
+#include <string>
+
+#include "sim/controller.hpp"
+#include "sim/estimator.hpp"
+
+namespace mdptrack::sim {
+
+/// Rafi et al.: steer onto the tangent of the R_min circle around the target predicted one
+/// step ahead (the tangent needing the smaller turn); fly straight while inside the circle.
+class RafiController final : public Controller {
+ public:
+  explicit RafiController(EstimatorKind estimator = EstimatorKind::kKalman);
+  [[nodiscard]] std::string Name() const override { return "rafi"; }
+  void Reset(const ControllerSetup& setup) override;
+  [[nodiscard]] double Decide(const StepInput& in) override;
+
+ private:
+  ControllerSetup setup_;
+  TargetEstimator est_;
+};
+
+/// The paper's heuristic: of the actions, take the one whose next UAV position is closest to
+/// R_min from the target predicted one step ahead, x_{k+1} = x_k + dT v_k.
+class HeuristicController final : public Controller {
+ public:
+  explicit HeuristicController(EstimatorKind estimator = EstimatorKind::kKalman);
+  [[nodiscard]] std::string Name() const override { return "heuristic"; }
+  void Reset(const ControllerSetup& setup) override;
+  [[nodiscard]] double Decide(const StepInput& in) override;
+
+ private:
+  ControllerSetup setup_;
+  TargetEstimator est_;
+};
+
+/// Lyapunov guidance vector field (Lawrence; Frew, Lawrence & Morris 2008): a counter-
+/// clockwise field converging to the R_min circle around the target, evaluated in the
+/// target's frame; the moving-target correction adds the target velocity and rescales the
+/// field so the commanded ground speed equals the UAV's airspeed.
+class LgvfController final : public Controller {
+ public:
+  explicit LgvfController(EstimatorKind estimator = EstimatorKind::kKalman);
+  [[nodiscard]] std::string Name() const override { return "lgvf"; }
+  void Reset(const ControllerSetup& setup) override;
+  [[nodiscard]] double Decide(const StepInput& in) override;
+
+ private:
+  ControllerSetup setup_;
+  TargetEstimator est_;
+};
+
+/// L1-style loiter around the moving target (the capture / circle logic of ArduPilot's and
+/// PX4's L1 loiter, written from its published description), on velocities relative to the
+/// target; the lateral acceleration becomes a turn rate a / u over one step.
+class L1Controller final : public Controller {
+ public:
+  /// period_s and damping as the autopilots' L1 period and damping parameters.
+  explicit L1Controller(EstimatorKind estimator = EstimatorKind::kKalman, double period_s = 12.0,
+                        double damping = 0.75);
+  [[nodiscard]] std::string Name() const override { return "l1"; }
+  void Reset(const ControllerSetup& setup) override;
+  [[nodiscard]] double Decide(const StepInput& in) override;
+
+ private:
+  ControllerSetup setup_;
+  TargetEstimator est_;
+  double period_s_;
+  double damping_;
+};
+
+}  // namespace mdptrack::sim

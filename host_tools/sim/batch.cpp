@@ -1,0 +1,178 @@
+#include "sim/batch.hpp"
+
+#include <algorithm>
+#include <atomic>
+#include <cstdio>
+#include <limits>
+#include <mutex>
+#include <sstream>
+#include <thread>
+
+namespace mdptrack::sim {
+namespace {
+
+uint64_t NameHash(const std::string& s) {
+  uint64_t h = 0xcbf29ce484222325ULL;
+  for (const char c : s) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 0x100000001b3ULL;
+  }
+  return h;
+}
+
+std::string Fixed(double v, int digits) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, "%.*f", digits, v);
+  return buf;
+}
+
+}  // namespace
+
+const CellResult* BatchResult::Find(const std::string& scenario,
+                                    const std::string& controller) const {
+  for (const auto& c : cells) {
+    if (c.scenario == scenario && c.controller == controller) return &c;
+  }
+  return nullptr;
+}
+
+Airframe BatchAirframe(const ControllerContext& ctx) {
+  return AirframeFromModel(ctx.policy ? ctx.policy->params : model::Table1Params());
+}
+
+BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& registry) {
+  BatchResult out;
+  for (const auto& name : options.scenarios) {
+    CsvTrackResult s = MakeScenario(name);
+    if (!s.scenario) {
+      out.error = s.error;
+      return out;
+    }
+    s.scenario->name = name.rfind("csv:", 0) == 0 ? s.scenario->name : name;
+    out.scenarios.push_back(std::move(*s.scenario));
+  }
+  for (const auto& name : options.controllers) {
+    std::string why;
+    if (!registry.Make(name, options.context, &why)) {
+      out.error = why;
+      return out;
+    }
+  }
+  const int32_t seeds = std::max(1, options.seeds);
+  ControllerSetup setup;
+  setup.airframe = BatchAirframe(options.context);
+  setup.noise_variance_m2 = options.observation.noise_variance_m2;
+
+  // Observation streams, shared by all controllers.
+  std::vector<std::vector<std::vector<std::optional<Vec2>>>> obs(out.scenarios.size());
+  for (size_t s = 0; s < out.scenarios.size(); ++s) {
+    for (int32_t i = 0; i < seeds; ++i) {
+      const uint64_t seed =
+          (options.first_seed + static_cast<uint64_t>(i)) ^ NameHash(out.scenarios[s].name);
+      obs[s].push_back(Observe(out.scenarios[s].track, options.observation, seed));
+    }
+  }
+  struct Job {
+    size_t cell;
+    size_t scenario;
+    int32_t seed;
+  };
+  std::vector<Job> jobs;
+  for (size_t s = 0; s < out.scenarios.size(); ++s) {
+    for (const auto& name : options.controllers) {
+      CellResult cell;
+      cell.scenario = out.scenarios[s].name;
+      cell.controller = name;
+      cell.role = registry.Find(name)->role;
+      const int32_t runs = cell.role == ControllerRole::kOracle ? 1 : seeds;
+      cell.per_seed.resize(static_cast<size_t>(runs));
+      for (int32_t i = 0; i < runs; ++i) jobs.push_back({out.cells.size(), s, i});
+      out.cells.push_back(std::move(cell));
+    }
+  }
+  std::vector<std::vector<double>> us(out.cells.size());
+  for (size_t c = 0; c < out.cells.size(); ++c) us[c].resize(out.cells[c].per_seed.size());
+  std::atomic<size_t> next{0};
+  std::mutex mu;
+  auto worker = [&] {
+    while (true) {
+      const size_t j = next.fetch_add(1);
+      if (j >= jobs.size()) return;
+      const Job& job = jobs[j];
+      CellResult& cell = out.cells[job.cell];
+      auto controller = registry.Make(cell.controller, options.context, nullptr);
+      RunResult r =
+          RunClosedLoop(out.scenarios[job.scenario],
+                        obs[job.scenario][static_cast<size_t>(job.seed)], *controller, setup);
+      const auto i = static_cast<size_t>(job.seed);
+      cell.per_seed[i] = r.metrics;
+      us[job.cell][i] = r.compute_us_per_step;
+      if (job.seed == 0 && options.keep_first_run) {
+        const std::lock_guard<std::mutex> lock(mu);
+        cell.first_run = std::move(r);
+      }
+    }
+  };
+  const int32_t threads = std::clamp(options.jobs, 1, 64);
+  std::vector<std::thread> pool;
+  for (int32_t t = 1; t < threads; ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+
+  for (size_t c = 0; c < out.cells.size(); ++c) {
+    CellResult& cell = out.cells[c];
+    std::vector<double> rmse, mean, within;
+    for (const auto& m : cell.per_seed) {
+      rmse.push_back(m.rmse_m);
+      mean.push_back(m.mean_distance_m);
+      within.push_back(m.within_c_max);
+    }
+    cell.rmse_m = Summarise(rmse);
+    cell.mean_distance_m = Summarise(mean);
+    cell.within_c_max = Summarise(within);
+    cell.compute_us_per_step = Summarise(us[c]).mean;
+  }
+  return out;
+}
+
+std::string FormatTable(const BatchResult& r) {
+  std::ostringstream os;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-14s %-12s %20s %10s %12s %12s\n", "scenario", "controller",
+                "rmse_m (mean+-std)", "mean_m", "within_cmax", "us_per_step");
+  os << line;
+  for (const auto& c : r.cells) {
+    const std::string rmse = Fixed(c.rmse_m.mean, 2) + " +- " + Fixed(c.rmse_m.std, 2);
+    std::snprintf(line, sizeof line, "%-14s %-12s %20s %10.2f %12.3f %12.2f\n", c.scenario.c_str(),
+                  c.controller.c_str(), rmse.c_str(), c.mean_distance_m.mean, c.within_c_max.mean,
+                  c.compute_us_per_step);
+    os << line;
+  }
+  return os.str();
+}
+
+std::string FormatHeadlines(const BatchResult& r, const std::vector<std::string>& scenarios) {
+  std::ostringstream os;
+  for (const auto& s : scenarios) {
+    for (const auto& c : r.cells) {
+      if (c.scenario != s) continue;
+      os << "rmse_" << c.controller << "_" << s << "_m: " << Fixed(c.rmse_m.mean, 3) << "\n";
+    }
+  }
+  for (const auto& s : scenarios) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const auto& name : BaselineNames()) {
+      if (const CellResult* c = r.Find(s, name)) best = std::min(best, c->rmse_m.mean);
+    }
+    const CellResult* oracle = r.Find(s, "oracle");
+    if (oracle == nullptr || !std::isfinite(best)) continue;
+    for (const auto& c : r.cells) {
+      if (c.scenario != s || c.role == ControllerRole::kOracle) continue;
+      os << "gap_closed_" << c.controller << "_" << s << ": "
+         << Fixed(GapClosed(best, c.rmse_m.mean, oracle->rmse_m.mean), 4) << "\n";
+    }
+  }
+  return os.str();
+}
+
+}  // namespace mdptrack::sim

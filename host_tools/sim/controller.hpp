@@ -1,0 +1,48 @@
+#pragma once
+/// The one interface every guidance law implements, in the simulator and in `mdptrack guide`.
+///
+/// Every controller sees the same stream, one StepInput per decision step, and answers with
+/// the heading change to apply over the next step (radians, CCW positive). The simulator
+/// quantises every answer to the nearest of the airframe's actions, so all controllers fly
+/// the same plant; continuous laws quantise themselves (QuantiseHeadingChange) as well.
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/scenario.hpp"
+#include "sim/types.hpp"
+
+namespace mdptrack::sim {
+
+/// What a controller gets each step.
+struct StepInput {
+  double t_s = 0.0;              ///< Time of this step, s (non-decreasing).
+  std::optional<Vec2> obs_m;     ///< Noisy target position; nullopt on a dropout.
+  Vec2 uav_position_m;           ///< Own position, world frame.
+  double uav_heading_rad = 0.0;  ///< Own heading, CCW from +x.
+};
+
+/// What a controller is told before a run.
+struct ControllerSetup {
+  Airframe airframe;
+  double noise_variance_m2 = 5.0;  ///< Observation noise per axis, for the estimators.
+  /// The true target track (sample k at t = k * step_s). Only the oracle uses it; nullptr
+  /// outside the simulator (e.g. `mdptrack guide`).
+  const std::vector<TargetSample>* truth = nullptr;
+};
+
+/// A guidance law.
+class Controller {
+ public:
+  virtual ~Controller() = default;
+  /// Short registry name, e.g. "rafi".
+  [[nodiscard]] virtual std::string Name() const = 0;
+  /// Forgets all state and adopts a new setup; called before every run.
+  virtual void Reset(const ControllerSetup& setup) = 0;
+  /// Heading change for the next step, rad.
+  [[nodiscard]] virtual double Decide(const StepInput& in) = 0;
+};
+
+}  // namespace mdptrack::sim

@@ -1,0 +1,74 @@
+#pragma once
+/// Double-precision target estimators for the reference controllers and the baselines.
+
+#include <array>
+#include <optional>
+
+#include "sim/types.hpp"
+
+namespace mdptrack::sim {
+
+/// A target estimate at the time of the latest update.
+struct TargetEstimate {
+  bool valid = false;  ///< False until the first observation.
+  Vec2 position_m;
+  Vec2 velocity_m_s;
+};
+
+/// Which estimator a controller uses.
+enum class EstimatorKind : uint8_t {
+  kKalman,            ///< Constant-velocity Kalman filter (the default for everyone).
+  kFiniteDifference,  ///< The paper's x_k - x_{k-1} on raw observations.
+};
+
+/// Constant-velocity Kalman filter on [x, y, vx, vy] with white-acceleration process noise.
+/// Dropouts (no observation) predict only; a gap of dt_s <= 0 is treated as no motion.
+class KalmanCv {
+ public:
+  /// accel_psd_m2_s3: process noise spectral density; noise_variance_m2: per-axis R.
+  KalmanCv(double accel_psd_m2_s3, double noise_variance_m2);
+  void Reset();
+  /// Advances to time t_s and folds in the observation if there is one.
+  TargetEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+
+ private:
+  double q_;
+  double r_;
+  bool init_ = false;
+  double t_s_ = 0.0;
+  std::array<double, 4> x_{};
+  std::array<std::array<double, 4>, 4> p_{};
+};
+
+/// The paper's estimator: velocity from the last two observations (dropouts hold the last
+/// velocity and dead-reckon the position).
+class FiniteDifference {
+ public:
+  void Reset();
+  TargetEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+
+ private:
+  bool have_ = false;
+  double t_s_ = 0.0;
+  Vec2 pos_m_;
+  Vec2 vel_m_s_;
+};
+
+/// Either estimator behind one call.
+class TargetEstimator {
+ public:
+  TargetEstimator(EstimatorKind kind, double noise_variance_m2);
+  void Reset();
+  TargetEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+  [[nodiscard]] EstimatorKind kind() const { return kind_; }
+
+  /// Process noise of the Kalman filter (m^2/s^3); tuned on the paper paths (see report).
+  static constexpr double kAccelPsd = 0.5;
+
+ private:
+  EstimatorKind kind_;
+  KalmanCv kf_;
+  FiniteDifference fd_;
+};
+
+}  // namespace mdptrack::sim

@@ -1,0 +1,68 @@
+#include "sim/lookup.hpp"
+
+#include <cmath>
+#include <numbers>
+
+namespace mdptrack::sim {
+
+GridState NearestState(const model::ModelParams& p, const std::vector<SpeedPolicy>& speeds,
+                       Vec2 uav_m, double uav_heading_rad, Vec2 target_m, double target_heading_rad,
+                       double target_speed_m_s) {
+  GridState s;
+  const Vec2 d = uav_m - target_m;
+  const double c = std::cos(target_heading_rad);
+  const double sn = std::sin(target_heading_rad);
+  const Vec2 rel{c * d.x + sn * d.y, -sn * d.x + c * d.y};
+  const double cell_m = 1e-3 * p.cell_mm;
+  const double fx = std::round(rel.x / cell_m) + (p.grid_vertices_x - 1) / 2;
+  const double fy = std::round(rel.y / cell_m) + (p.grid_vertices_y - 1) / 2;
+  s.inside = fx >= 0.0 && fx < p.grid_vertices_x && fy >= 0.0 && fy < p.grid_vertices_y;
+  if (s.inside) {
+    s.ix = static_cast<int32_t>(fx);
+    s.iy = static_cast<int32_t>(fy);
+  }
+  const double step = 2.0 * std::numbers::pi / p.heading_count;
+  const double theta = WrapPi(uav_heading_rad - target_heading_rad);
+  auto k = static_cast<int32_t>(std::round(theta / step)) % p.heading_count;
+  if (k < 0) k += p.heading_count;
+  s.heading = k;
+  double best = 1e300;
+  for (size_t i = 0; i < speeds.size(); ++i) {
+    const double err = std::abs(1e-3 * speeds[i].target_speed_mm_s - target_speed_m_s);
+    if (err < best) {
+      best = err;
+      s.speed_index = i;
+    }
+  }
+  return s;
+}
+
+LookupController::LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name)
+    : policy_(std::move(policy)), name_(std::move(name)), est_(EstimatorKind::kKalman, 5.0) {}
+
+void LookupController::Reset(const ControllerSetup& setup) {
+  setup_ = setup;
+  est_ = TargetEstimator(EstimatorKind::kKalman, setup.noise_variance_m2);
+  target_heading_rad_ = 0.0;
+}
+
+double LookupController::Decide(const StepInput& in) {
+  const TargetEstimate e = est_.Update(in.t_s, in.obs_m);
+  if (!e.valid) return 0.0;
+  const double speed = Norm(e.velocity_m_s);
+  if (speed >= kParkedSpeedMS) target_heading_rad_ = std::atan2(e.velocity_m_s.y, e.velocity_m_s.x);
+  const model::ModelParams& p = policy_->params;
+  const GridState s = NearestState(p, policy_->speeds, in.uav_position_m, in.uav_heading_rad,
+                                   e.position_m, target_heading_rad_, speed);
+  const double step = 2.0 * std::numbers::pi / p.heading_count;
+  if (!s.inside) {
+    const Vec2 to = e.position_m - in.uav_position_m;
+    return QuantiseHeadingChange(WrapPi(std::atan2(to.y, to.x) - in.uav_heading_rad),
+                                 setup_.airframe);
+  }
+  const int8_t act =
+      policy_->speeds[s.speed_index].action[model::StateIndex(p, s.ix, s.iy, s.heading)];
+  return act * step;
+}
+
+}  // namespace mdptrack::sim

@@ -1,0 +1,35 @@
+#pragma once
+/// `oracle`: the physical floor. It knows the target's true future (ControllerSetup::truth)
+/// and the UAV's exact state, and at every step searches the next `horizon` actions by beam
+/// search, minimising the sum of squared UAV-target distances over the horizon; it flies the
+/// first action of the best sequence (receding horizon). States that fall in the same
+/// merge cell (position on a `merge_cell_m` grid, exact heading index) keep the cheaper one.
+
+#include <cstdint>
+#include <string>
+
+#include "sim/controller.hpp"
+
+namespace mdptrack::sim {
+
+/// Search settings of the oracle.
+struct OracleOptions {
+  int32_t horizon_steps = 32;  ///< H, actions searched ahead (>= 1).
+  int32_t beam_width = 256;    ///< States kept per depth (>= 1).
+  double merge_cell_m = 1.0;   ///< Merge grid (> 0).
+};
+
+class OracleController final : public Controller {
+ public:
+  explicit OracleController(OracleOptions options = {});
+  [[nodiscard]] std::string Name() const override { return "oracle"; }
+  void Reset(const ControllerSetup& setup) override;
+  /// Without truth (setup.truth == nullptr) it flies straight.
+  [[nodiscard]] double Decide(const StepInput& in) override;
+
+ private:
+  OracleOptions options_;
+  ControllerSetup setup_;
+};
+
+}  // namespace mdptrack::sim

@@ -1,0 +1,290 @@
+#include "sim/scenario.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <numbers>
+#include <random>
+#include <sstream>
+
+namespace mdptrack::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr double kUavStartOffsetM = 150.0;
+
+UavState StartSouthOf(Vec2 target_m) { return {{target_m.x, target_m.y - kUavStartOffsetM}, 0.0}; }
+
+/// A straight leg of a polyline track.
+struct Leg {
+  double heading_deg;
+  double length_m;
+  bool slow_at_end;  ///< A sharp turn (or the end) follows: brake to the minimum speed.
+};
+
+/// Samples a polyline starting at the origin with a trapezoidal speed profile: speed rises
+/// from min_speed at the start and at every slow point with `accel`, capped at max_speed.
+std::vector<TargetSample> SamplePolyline(const std::vector<Leg>& legs, double min_speed_m_s,
+                                         double max_speed_m_s, double accel_m_s2,
+                                         bool slow_at_start, double step_s) {
+  std::vector<double> leg_start_m;  // arc length at each leg's start
+  std::vector<Vec2> leg_origin_m;
+  std::vector<double> slow_points_m;  // arc lengths where the speed must be min_speed
+  double s_m = 0.0;
+  Vec2 p_m{};
+  if (slow_at_start) slow_points_m.push_back(0.0);
+  for (const Leg& leg : legs) {
+    leg_start_m.push_back(s_m);
+    leg_origin_m.push_back(p_m);
+    s_m += leg.length_m;
+    p_m = p_m + leg.length_m * UnitFromAngle(leg.heading_deg * kDegToRad);
+    if (leg.slow_at_end) slow_points_m.push_back(s_m);
+  }
+  const double total_m = s_m;
+
+  auto speed_at = [&](double s) {
+    double v = max_speed_m_s;
+    for (const double slow : slow_points_m) {
+      v = std::min(
+          v, std::sqrt(min_speed_m_s * min_speed_m_s + 2.0 * accel_m_s2 * std::abs(s - slow)));
+    }
+    return v;
+  };
+  auto leg_at = [&](double s) {
+    size_t i = 0;
+    while (i + 1 < legs.size() && s >= leg_start_m[i + 1]) ++i;
+    return i;
+  };
+  auto sample = [&](double t, double s) {
+    const size_t i = leg_at(s);
+    const Vec2 dir = UnitFromAngle(legs[i].heading_deg * kDegToRad);
+    TargetSample out;
+    out.t_s = t;
+    out.position_m = leg_origin_m[i] + (s - leg_start_m[i]) * dir;
+    out.velocity_m_s = speed_at(s) * dir;
+    return out;
+  };
+
+  // Integrate ds/dt = v(s) with midpoint steps of 10 ms; sample every step_s.
+  constexpr int32_t kSubsteps = 100;
+  const double h = step_s / kSubsteps;
+  std::vector<TargetSample> track;
+  double t = 0.0;
+  double s = 0.0;
+  // Bound: the slowest speed is min_speed > 0, so the path ends after total/min_speed.
+  const auto max_samples = static_cast<size_t>(total_m / (min_speed_m_s * step_s)) + 2;
+  while (s < total_m && track.size() < max_samples) {
+    track.push_back(sample(t, s));
+    for (int32_t j = 0; j < kSubsteps; ++j) {
+      const double mid = s + 0.5 * h * speed_at(s);
+      s = std::min(total_m, s + h * speed_at(mid));
+    }
+    t += step_s;
+  }
+  return track;
+}
+
+Scenario PolylineScenario(std::string name, const std::vector<Leg>& legs, double min_speed,
+                          double max_speed, double accel, bool slow_at_start) {
+  Scenario sc;
+  sc.name = std::move(name);
+  sc.track = SamplePolyline(legs, min_speed, max_speed, accel, slow_at_start, 1.0);
+  sc.uav_start = StartSouthOf(sc.track.front().position_m);
+  return sc;
+}
+
+std::string FormatSpeed(double v) {
+  std::ostringstream os;
+  os.precision(1);
+  os << std::fixed << v;
+  return os.str();
+}
+
+bool ParseDouble(std::string_view text, double& out) {
+  while (!text.empty() && (text.front() == ' ' || text.front() == '\t')) text.remove_prefix(1);
+  while (!text.empty() && (text.back() == ' ' || text.back() == '\t' || text.back() == '\r')) {
+    text.remove_suffix(1);
+  }
+  if (text.empty()) return false;
+  if (text.front() == '+') text.remove_prefix(1);
+  const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), out);
+  return ec == std::errc() && ptr == text.data() + text.size();
+}
+
+}  // namespace
+
+Scenario StraightScenario(double speed_m_s, int32_t steps) {
+  Scenario sc;
+  sc.name = "straight" + FormatSpeed(speed_m_s);
+  for (int32_t k = 0; k < steps; ++k) {
+    const double t = k;
+    sc.track.push_back({t, {speed_m_s * t, 0.0}, {speed_m_s, 0.0}});
+  }
+  sc.uav_start = StartSouthOf({0.0, 0.0});
+  return sc;
+}
+
+Scenario CycloidScenario(int32_t steps, double period_s, double max_speed_m_s) {
+  Scenario sc;
+  sc.name = "cycloid";
+  const double w = 2.0 * std::numbers::pi / period_s;
+  const double r = max_speed_m_s / (2.0 * w);
+  for (int32_t k = 0; k < steps; ++k) {
+    const double t = k;
+    const double phi = w * t;
+    sc.track.push_back({t,
+                        {r * (phi - std::sin(phi)), r * (1.0 - std::cos(phi))},
+                        {r * w * (1.0 - std::cos(phi)), r * w * std::sin(phi)}});
+  }
+  sc.uav_start = StartSouthOf({0.0, 0.0});
+  return sc;
+}
+
+Scenario ArrowheadScenario() {
+  const std::vector<Leg> legs = {{0.0, 1200.0, true},
+                                 {150.0, 550.0, true},
+                                 {270.0, 550.0, true},
+                                 {30.0, 450.0, false},
+                                 {45.0, 700.0, false}};
+  return PolylineScenario("arrowhead", legs, 1.1, 13.0, 0.35, true);
+}
+
+Scenario ZigzagScenario(int32_t legs, double leg_m, double speed_m_s) {
+  std::vector<Leg> path;
+  for (int32_t i = 0; i < legs; ++i) path.push_back({i % 2 == 0 ? 45.0 : -45.0, leg_m, false});
+  return PolylineScenario("zigzag", path, speed_m_s, speed_m_s, 1.0, false);
+}
+
+CsvTrackResult ReadCsvTrack(const std::filesystem::path& path, double step_s) {
+  CsvTrackResult result;
+  std::ifstream in(path);
+  if (!in) {
+    result.error = "cannot open " + path.string();
+    return result;
+  }
+  constexpr double kLimit = 1e7;
+  constexpr double kTimeTolS = 1e-6;
+  Scenario sc;
+  sc.name = "csv:" + path.filename().string();
+  std::string line;
+  int32_t line_no = 0;
+  bool header_allowed = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    const std::string where = "line " + std::to_string(line_no) + ": ";
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.find_first_not_of(" \t") == std::string::npos || line.front() == '#') continue;
+    std::vector<std::string_view> fields;
+    std::string_view rest(line);
+    while (true) {
+      const size_t comma = rest.find(',');
+      fields.push_back(rest.substr(0, comma));
+      if (comma == std::string_view::npos) break;
+      rest.remove_prefix(comma + 1);
+    }
+    if (fields.size() != 3) {
+      result.error = where + "expected 3 fields t,x,y, got " + std::to_string(fields.size());
+      return result;
+    }
+    double v[3];
+    bool ok = true;
+    for (size_t i = 0; i < 3; ++i) ok = ok && ParseDouble(fields[i], v[i]);
+    if (!ok) {
+      if (header_allowed && line.find_first_of("0123456789") == std::string::npos) {
+        header_allowed = false;
+        continue;
+      }
+      result.error = where + "not a number";
+      return result;
+    }
+    header_allowed = false;
+    for (const double x : v) {
+      if (!std::isfinite(x)) {
+        result.error = where + "value is not finite";
+        return result;
+      }
+      if (std::abs(x) > kLimit) {
+        result.error = where + "value out of range (|v| > 1e7)";
+        return result;
+      }
+    }
+    if (!sc.track.empty()) {
+      const double expected = sc.track.front().t_s + step_s * static_cast<double>(sc.track.size());
+      if (std::abs(v[0] - expected) > kTimeTolS) {
+        result.error = where + "t must advance by " + FormatSpeed(step_s) + " s per row";
+        return result;
+      }
+    }
+    sc.track.push_back({v[0], {v[1], v[2]}, {}});
+  }
+  if (sc.track.size() < 2) {
+    result.error = "need at least 2 samples, got " + std::to_string(sc.track.size());
+    return result;
+  }
+  const size_t n = sc.track.size();
+  for (size_t k = 0; k < n; ++k) {
+    const size_t a = k == 0 ? 0 : k - 1;
+    const size_t b = k + 1 == n ? k : k + 1;
+    sc.track[k].velocity_m_s = (1.0 / (step_s * static_cast<double>(b - a))) *
+                               (sc.track[b].position_m - sc.track[a].position_m);
+  }
+  // Time is re-based so that sample k is at t = k * step_s, like the generated scenarios.
+  const double t0 = sc.track.front().t_s;
+  for (auto& s : sc.track) s.t_s -= t0;
+  sc.uav_start = StartSouthOf(sc.track.front().position_m);
+  result.scenario = std::move(sc);
+  return result;
+}
+
+CsvTrackResult MakeScenario(const std::string& name) {
+  CsvTrackResult r;
+  constexpr int32_t kStraightSteps = 300;
+  if (name == "straight1.3") {
+    r.scenario = StraightScenario(1.3, kStraightSteps);
+  } else if (name == "straight4.0") {
+    r.scenario = StraightScenario(4.0, kStraightSteps);
+  } else if (name == "straight11.0") {
+    r.scenario = StraightScenario(11.0, kStraightSteps);
+  } else if (name == "cycloid") {
+    r.scenario = CycloidScenario();
+  } else if (name == "arrowhead") {
+    r.scenario = ArrowheadScenario();
+  } else if (name == "zigzag") {
+    r.scenario = ZigzagScenario();
+  } else if (name.rfind("csv:", 0) == 0) {
+    return ReadCsvTrack(name.substr(4));
+  } else {
+    r.error = "unknown scenario '" + name +
+              "' (straight1.3, straight4.0, straight11.0, cycloid, arrowhead, zigzag, csv:FILE)";
+  }
+  return r;
+}
+
+std::vector<std::optional<Vec2>> Observe(const std::vector<TargetSample>& track,
+                                         const ObservationModel& model, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, std::sqrt(std::max(0.0, model.noise_variance_m2)));
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<std::optional<Vec2>> out;
+  out.reserve(track.size());
+  int32_t dropout_left = 0;
+  for (size_t k = 0; k < track.size(); ++k) {
+    // Draw noise and the dropout coin at every step so a stream's noise does not depend on
+    // the dropout settings.
+    const Vec2 n{noise(rng), noise(rng)};
+    const double coin = unit(rng);
+    if (k > 0 && dropout_left == 0 && coin < model.dropout_probability) {
+      dropout_left = std::max(1, model.dropout_burst_steps);
+    }
+    if (k > 0 && dropout_left > 0) {
+      --dropout_left;
+      out.emplace_back(std::nullopt);
+      continue;
+    }
+    out.emplace_back(track[k].position_m + n);
+  }
+  return out;
+}
+
+}  // namespace mdptrack::sim

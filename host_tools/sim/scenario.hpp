@@ -1,0 +1,84 @@
+#pragma once
+/// Target tracks (the paper's Figs. 6-9 and CSV files) and the observation stream.
+///
+/// A track is sampled at the decision step (1 Hz): sample k is the target at t = k * step_s.
+/// Each scenario also fixes the UAV's initial state (documented per generator).
+
+#include <cstdint>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/types.hpp"
+
+namespace mdptrack::sim {
+
+/// One sample of the true target motion.
+struct TargetSample {
+  double t_s = 0.0;
+  Vec2 position_m;
+  Vec2 velocity_m_s;  ///< True velocity at t_s (for tests and plots; controllers never see it).
+};
+
+/// A named target track with the UAV's initial state.
+struct Scenario {
+  std::string name;
+  std::vector<TargetSample> track;  ///< At least 2 samples, t_s = k * step_s.
+  UavState uav_start;
+};
+
+/// Straight line along +x from the origin at constant speed (Fig. 6). The UAV starts
+/// 150 m south of the target heading +x (parallel to it), a typical hand-over geometry.
+[[nodiscard]] Scenario StraightScenario(double speed_m_s, int32_t steps);
+
+/// Cycloid x = r (phi - sin phi), y = r (1 - cos phi), phi = 2 pi t / period_s, with
+/// r = max_speed / (2 * 2 pi / period): speed 2 r w |sin(phi/2)| goes 0 -> 11 m/s -> 0 and the
+/// direction reverses (a cusp) once per period (Fig. 7). Period 120 s, 3 periods (360 steps).
+/// The UAV starts 150 m south of the (parked) target heading +x.
+[[nodiscard]] Scenario CycloidScenario(int32_t steps = 360, double period_s = 120.0,
+                                       double max_speed_m_s = 11.0);
+
+/// Arrowhead (Fig. 8): from the origin along +x, legs with headings 0, 150, 270, 30, 45 deg and
+/// lengths 1200, 550, 550, 450, 700 m: three sharp turns (150, 120, 120 deg) and one slight
+/// turn (15 deg). Speed 13 m/s on the legs, braking/accelerating at 0.35 m/s^2 to 1.1 m/s at
+/// each sharp turn; the slight turn is taken at speed. The UAV starts 150 m south of the
+/// target heading +x. Returns as many 1 Hz samples as the path takes.
+[[nodiscard]] Scenario ArrowheadScenario();
+
+/// Zigzag (Fig. 9): legs alternating headings +45 and -45 deg (90 deg turns), 630 m each
+/// (60 s), at a constant 10.5 m/s; 6 legs (360 steps). The UAV starts 150 m south of the
+/// target heading +x.
+[[nodiscard]] Scenario ZigzagScenario(int32_t legs = 6, double leg_m = 630.0,
+                                      double speed_m_s = 10.5);
+
+/// Outcome of reading a CSV track.
+struct CsvTrackResult {
+  std::optional<Scenario> scenario;  ///< Set on success.
+  std::string error;                 ///< "line N: reason" on failure.
+};
+
+/// Reads `t,x,y` rows (s, m, m) at 1 Hz: an optional header line `t,x,y`, '#' comment lines
+/// and blank lines are skipped; t must start anywhere and advance by step_s (+-1e-6 s) per row;
+/// every value finite and |value| <= 1e7. Velocities are central differences. The UAV starts
+/// 150 m south of the first sample heading +x. Errors name the line.
+[[nodiscard]] CsvTrackResult ReadCsvTrack(const std::filesystem::path& path, double step_s = 1.0);
+
+/// Scenario by name: straight1.3, straight4.0, straight11.0 (each 300 steps), cycloid,
+/// arrowhead, zigzag, or csv:<path>. Unknown names and CSV errors set `error`.
+[[nodiscard]] CsvTrackResult MakeScenario(const std::string& name);
+
+/// Observation noise and dropouts.
+struct ObservationModel {
+  double noise_variance_m2 = 5.0;    ///< Per axis (paper: 5 m^2).
+  double dropout_probability = 0.0;  ///< Chance that a dropout burst starts at a step.
+  int32_t dropout_burst_steps = 1;   ///< Length of each burst.
+};
+
+/// Noisy observations of a track; std::nullopt marks a dropout. Reproducible per seed
+/// (std::mt19937_64). The first sample is never dropped, so every controller starts informed.
+[[nodiscard]] std::vector<std::optional<Vec2>> Observe(const std::vector<TargetSample>& track,
+                                                       const ObservationModel& model,
+                                                       uint64_t seed);
+
+}  // namespace mdptrack::sim

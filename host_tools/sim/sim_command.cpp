@@ -1,0 +1,207 @@
+#include "sim/sim_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+#include "config/default_paths.hpp"
+#include "sim/batch.hpp"
+#include "sim/output.hpp"
+
+namespace mdptrack::sim {
+namespace {
+
+struct SimOptions {
+  std::vector<std::string> scenarios = {"cycloid", "arrowhead", "zigzag"};
+  std::vector<std::string> controllers;
+  int32_t seeds = 5;
+  uint64_t first_seed = 1;
+  double noise_var_m2 = 5.0;
+  double dropout_probability = 0.0;
+  int32_t dropout_burst_steps = 1;
+  int32_t horizon = 32;
+  int32_t beam = 256;
+  double merge_cell_m = 1.0;
+  std::string policy;
+  std::string tables;
+  std::string config;
+  std::string out;
+  int32_t jobs = 2;
+  bool paper = false;
+  bool oracle_check = false;
+};
+
+const std::vector<std::string> kPaperPaths = {"cycloid", "arrowhead", "zigzag"};
+
+/// Every registered controller that can be built in this context, in registry order.
+std::vector<std::string> AvailableControllers(const ControllerContext& ctx, bool verbose) {
+  std::vector<std::string> names;
+  for (const auto& e : DefaultRegistry().entries()) {
+    std::string why;
+    if (e.factory(ctx, &why)) {
+      names.push_back(e.name);
+    } else if (verbose) {
+      std::cerr << "sim: skipping " << e.name << ": " << why << "\n";
+    }
+  }
+  return names;
+}
+
+/// The MDP controller drawn in Figs. 6-9: online, else lookup-fx, else lookup, else oracle.
+std::string Primary(const std::vector<std::string>& names) {
+  for (const char* want : {"online", "online-ref", "lookup-fx", "lookup", "oracle"}) {
+    for (const auto& n : names) {
+      if (n == want) return n;
+    }
+  }
+  return names.empty() ? std::string() : names.front();
+}
+
+/// RMSE of the oracle with a longer horizon and a wider beam, relative to the default.
+void OracleCheck(const SimOptions& o, const ControllerContext& ctx) {
+  const std::vector<std::pair<int32_t, int32_t>> variants = {
+      {o.horizon, o.beam}, {o.horizon + o.horizon / 2, o.beam}, {o.horizon, 2 * o.beam}};
+  for (const auto& s : kPaperPaths) {
+    double base = 0.0;
+    double worst = 0.0;
+    for (size_t v = 0; v < variants.size(); ++v) {
+      BatchOptions b;
+      b.scenarios = {s};
+      b.controllers = {"oracle"};
+      b.seeds = 1;
+      b.context = ctx;
+      b.context.oracle.horizon_steps = variants[v].first;
+      b.context.oracle.beam_width = variants[v].second;
+      b.keep_first_run = false;
+      const BatchResult r = RunBatch(b);
+      const double rmse = r.cells.front().rmse_m.mean;
+      if (v == 0)
+        base = rmse;
+      else
+        worst = std::max(worst, std::abs(rmse - base) / base);
+    }
+    std::printf("oracle_convergence_%s: %.5f\n", s.c_str(), worst);
+  }
+}
+
+int RunSim(const SimOptions& opt_in) {
+  SimOptions o = opt_in;
+  ControllerContext ctx;
+  const std::string policy_path = o.policy.empty() ? DefaultPolicyPath().string() : o.policy;
+  if (!policy_path.empty()) {
+    PolicyLoadResult p = LoadPolicy(policy_path);
+    if (p.policy) {
+      ctx.policy = std::make_shared<const DoublePolicy>(std::move(*p.policy));
+    } else {
+      std::cerr << "sim: " << p.error << "\n";
+      if (!o.policy.empty()) return 2;
+    }
+  }
+  ctx.tables_path = o.tables.empty() ? config::DefaultTablePath() : std::filesystem::path(o.tables);
+  ctx.config_path =
+      o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
+  ctx.oracle = {o.horizon, o.beam, o.merge_cell_m};
+  if (o.paper) {
+    o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
+    if (o.out.empty()) o.out = "mdptrack_paper";
+  }
+  if (o.controllers.empty()) o.controllers = AvailableControllers(ctx, true);
+  BatchOptions b;
+  b.scenarios = o.scenarios;
+  b.controllers = o.controllers;
+  b.seeds = o.seeds;
+  b.first_seed = o.first_seed;
+  b.observation = {o.noise_var_m2, o.dropout_probability, o.dropout_burst_steps};
+  b.context = ctx;
+  b.jobs = o.jobs;
+  b.keep_first_run = !o.out.empty();
+  const auto t0 = std::chrono::steady_clock::now();
+  const BatchResult r = RunBatch(b);
+  if (!r.error.empty()) {
+    std::cerr << "sim: " << r.error << "\n";
+    return 2;
+  }
+  const double wall_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::printf(
+      "# Table II analogue: %d seed(s), noise variance %.2f m^2/axis, dropout p %.3f "
+      "burst %d, oracle H=%d beam=%d\n",
+      o.seeds, o.noise_var_m2, o.dropout_probability, o.dropout_burst_steps, o.horizon, o.beam);
+  std::fputs(FormatTable(r).c_str(), stdout);
+  std::vector<std::string> headline;
+  for (const auto& s : kPaperPaths) {
+    for (const auto& have : o.scenarios) {
+      if (have == s) headline.push_back(s);
+    }
+  }
+  std::fputs(FormatHeadlines(r, headline).c_str(), stdout);
+  std::printf("sim_wall_s: %.2f\n", wall_s);
+  if (o.paper || o.oracle_check) OracleCheck(o, ctx);
+  if (!o.out.empty()) {
+    std::string log;
+    const auto pngs = WriteOutputs(r, o.out, Primary(o.controllers), &log);
+    std::cerr << log;
+    std::printf("# wrote CSV tracks and %zu plot(s) into %s\n", pngs.size(), o.out.c_str());
+    for (const auto& p : pngs) std::printf("# plot: %s\n", p.string().c_str());
+  }
+  std::fflush(stdout);
+  return 0;
+}
+
+}  // namespace
+
+void RegisterSimCommand(CLI::App& app) {
+  auto opt = std::make_shared<SimOptions>();
+  CLI::App* sub = app.add_subcommand(
+      "sim", "Closed-loop simulation: scenarios x controllers x seeds (Table II, Figs. 6-10)");
+  sub->add_option("--scenario", opt->scenarios,
+                  "straight1.3 straight4.0 straight11.0 cycloid arrowhead zigzag csv:FILE")
+      ->capture_default_str();
+  sub->add_option("--controller", opt->controllers,
+                  "registered controllers (default: every one available)");
+  sub->add_option("--seeds", opt->seeds, "runs per scenario and controller")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--seed", opt->first_seed, "first seed")->capture_default_str();
+  sub->add_option("--noise-var", opt->noise_var_m2, "observation noise variance per axis, m^2")
+      ->check(CLI::Range(0.0, 1e6))
+      ->capture_default_str();
+  sub->add_option("--dropout-prob", opt->dropout_probability,
+                  "probability per step that an observation dropout burst starts")
+      ->check(CLI::Range(0.0, 1.0))
+      ->capture_default_str();
+  sub->add_option("--dropout-burst", opt->dropout_burst_steps, "steps per dropout burst")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--horizon", opt->horizon, "oracle horizon, steps")
+      ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--beam", opt->beam, "oracle beam width")
+      ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--merge-cell", opt->merge_cell_m, "oracle merge grid, m")
+      ->check(CLI::Range(0.01, 100.0))
+      ->capture_default_str();
+  sub->add_option("--policy", opt->policy,
+                  "policy file from `mdptrack solve` for `lookup` (default: committed Table I)");
+  sub->add_option("--tables", opt->tables, "packed table set (default: committed Table I)");
+  sub->add_option("--config", opt->config, "model config (default: committed Table I)");
+  sub->add_option("--out", opt->out, "write CSV tracks, table2.csv and PNG plots here");
+  sub->add_option("--jobs", opt->jobs, "worker threads")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+  sub->add_flag("--paper", opt->paper,
+                "the paper's set: Figs. 6-10 scenarios, every controller, plots (default --out "
+                "mdptrack_paper), oracle convergence check");
+  sub->add_flag("--oracle-check", opt->oracle_check,
+                "print oracle RMSE change for a 1.5x horizon and a 2x beam");
+  sub->callback([opt] {
+    const int rc = RunSim(*opt);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace mdptrack::sim

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <string_view>
 
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/tracker/version.hpp"
@@ -46,17 +47,8 @@ void Check(bool ok, const char* what) {
   }
 }
 
-bool StringEquals(const char* a, const char* b) {
-  // Bounded by the ReadLine buffer size used below.
-  for (std::size_t i = 0; i < 256U; ++i) {
-    if (a[i] != b[i]) {
-      return false;
-    }
-    if (a[i] == '\0') {
-      return true;
-    }
-  }
-  return false;
+bool StringEquals(const char* text, std::string_view expected) {
+  return text != nullptr && std::string_view(text) == expected;
 }
 
 std::uintptr_t Address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
@@ -121,10 +113,11 @@ void CheckCounter(const char* what, std::uint32_t iterations) {
   const std::uint64_t expected =
       static_cast<std::uint64_t>(iterations) * platform::kCalibrationLoopInsnPerIteration;
   const std::uint64_t error = measured > expected ? measured - expected : expected - measured;
-  // Tolerance: 1e-4 of the count. The SysTick wrap interrupt runs ~10 instructions per 2^24
-  // ticks (every ~780k instructions at 168 MHz, ~5.2M at 25 MHz): about 1.3e-5 of the count
-  // at most. A wrong clock scale (e.g. the 21 MHz reference clock instead of the 168 MHz CPU
-  // clock, or a different -icount shift) is off by a factor of 2 or more.
+  // Tolerance: 1e-4 of the count. The SysTick wrap interrupt runs 5 instructions per 2^24
+  // ticks (every ~780k instructions at 168 MHz, ~5.2M at 25 MHz): about 6.4e-6 of the count
+  // at most, and tick quantisation is below one instruction. A wrong clock scale (e.g. the 21 MHz
+  // reference clock instead of the 168 MHz CPU clock, or a different -icount shift) is off by a
+  // factor of 2 or more.
   const std::uint64_t tolerance = expected / 10000U;
   platform::Write(what);
   platform::Write(": measured ");

@@ -143,8 +143,9 @@ extern "C" [[noreturn]] void mdptrack_Start() {
   asm volatile("dsb\n\tisb" ::: "memory");
   EnableStackGuard();
 
-  const std::uintptr_t init_count =
-      static_cast<std::uintptr_t>(mdptrack_init_array_end - mdptrack_init_array_start);
+  const std::uintptr_t init_count = (reinterpret_cast<std::uintptr_t>(mdptrack_init_array_end) -
+                                     reinterpret_cast<std::uintptr_t>(mdptrack_init_array_start)) /
+                                    sizeof(InitFunction);
   for (std::uintptr_t i = 0; i < init_count; ++i) {
     mdptrack_init_array_start[i]();
   }

@@ -61,8 +61,9 @@ struct ReadLineResult {
 void InsnCounterStart();
 
 /// Instructions executed since the last InsnCounterStart(), including the counter's own
-/// overhead (a few tens of instructions) and its SysTick wrap interrupts (about 10
-/// instructions per 2^24 SysTick ticks). Valid up to about 8e8 instructions.
+/// overhead (about 25 instructions) and its SysTick wrap interrupt (5 instructions per 2^24
+/// SysTick ticks: every ~780k instructions at 168 MHz, ~5.2M at 25 MHz). Valid up to about
+/// 8e8 instructions at 168 MHz (the tick-to-instruction product must fit in 64 bits).
 [[nodiscard]] std::uint64_t InsnCounterElapsed();
 
 /// Runs the calibration loop: a hand-written loop of exactly 4 instructions per iteration

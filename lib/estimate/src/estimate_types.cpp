@@ -27,13 +27,13 @@ EstimatorConfig DefaultConfig() {
   EstimatorConfig c{};
   c.step_ms = 1000;
   c.obs_sigma_mm = 5000;
-  c.accel_sigma_mm_s2 = 1000;
+  c.accel_sigma_mm_s2 = 500;
   c.gate_millisigma = 4000;
   c.gate_distance_mm = 50000;
   c.reinit_after_rejections = 3;
   c.stale_after_missed = 10;
-  c.hold_below_speed_mm_s = 500;
-  c.release_above_speed_mm_s = 1000;
+  c.hold_below_speed_mm_s = 1500;
+  c.release_above_speed_mm_s = 2500;
   return c;
 }
 

@@ -41,8 +41,12 @@ enum class ConfigStatus : uint8_t {
 /// Checks every field against the ranges above (which keep every fixed-point product in range).
 [[nodiscard]] ConfigStatus Validate(const EstimatorConfig& config);
 
-/// 1 s steps, sigma 5 m, acceleration sigma 1 m/s^2, 4-sigma / 50 m gates, re-initialise after
-/// 3 rejections, stale after 10 missed steps, hold below 0.5 m/s, release at 1.0 m/s.
+/// 1 s steps, observation sigma 5 m (the paper's noise), acceleration sigma 0.5 m/s^2 (a
+/// ground vehicle), 4-sigma / 50 m gates, re-initialise after 3 rejections in a row, stale
+/// after 10 missed steps, hold below 1.5 m/s and release at 2.5 m/s. The hold thresholds sit
+/// above the parked-target speed noise of this filter (per-axis velocity sigma ~1 m/s), and
+/// holding costs little there: for slow targets the optimal path is a near-circular orbit,
+/// nearly insensitive to the rotation of the target frame (paper Sec. IV, Fig. 6a).
 [[nodiscard]] EstimatorConfig DefaultConfig();
 
 /// How much the estimate can be trusted.

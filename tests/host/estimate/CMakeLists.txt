@@ -1,0 +1,1 @@
+mdptrack_add_host_test(estimate SOURCES estimate_test.cpp)

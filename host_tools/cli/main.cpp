@@ -1,11 +1,13 @@
 #include <CLI/CLI.hpp>
 
+#include "pack/pack_command.hpp"
 #include "solve/solve_command.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"mdptrack: MDP guidance for a fixed-wing UAV tracking a ground target"};
   app.require_subcommand(1);
   mdptrack::solve::RegisterSolveCommand(app);
+  mdptrack::pack::RegisterPackCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -1,0 +1,140 @@
+#include "pack/pack_command.hpp"
+
+#include <CLI/CLI.hpp>
+#include <cstdio>
+#include <fstream>
+#include <memory>
+
+#include "config/default_paths.hpp"
+#include "config/model_config.hpp"
+#include "pack/generated_cpp.hpp"
+
+namespace mdptrack::pack {
+namespace {
+
+bool WriteFile(const std::filesystem::path& path, const void* data, size_t size,
+               std::string* error) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
+  if (!out) {
+    *error = "cannot write " + path.string();
+    return false;
+  }
+  return true;
+}
+
+// A path as written in generated notices: relative to the source tree when inside it.
+std::string SourceRelative(const std::filesystem::path& path) {
+  std::error_code ec;
+  const auto abs = std::filesystem::weakly_canonical(path, ec);
+  const auto src = std::filesystem::weakly_canonical(config::SourceDir(), ec);
+  const auto rel = abs.lexically_relative(src);
+  if (!rel.empty() && rel.native().rfind("..", 0) != 0) return rel.generic_string();
+  return path.filename().generic_string();
+}
+
+struct PackArgs {
+  std::string policy;
+  std::string out_bin;
+  std::string out_cpp;
+  std::string config;
+};
+
+int RunPack(const PackArgs& a) {
+  std::string error;
+  const auto set = solve::ReadPolicyFile(a.policy, &error);
+  if (!set) {
+    std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
+    return 1;
+  }
+  if (!a.config.empty()) {
+    const auto params = config::LoadModelConfig(a.config, &error);
+    if (!params) {
+      std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
+      return 1;
+    }
+    if (model::ModelHash(*params) != set->model_hash) {
+      std::fprintf(stderr, "mdptrack pack: %s was solved for another model than %s\n",
+                   a.policy.c_str(), a.config.c_str());
+      return 1;
+    }
+  }
+  PackFilesRequest request;
+  request.out_bin = a.out_bin;
+  request.out_cpp = a.out_cpp;
+  request.policy_name = std::filesystem::path(a.policy).filename().generic_string();
+  request.config_name = a.config.empty() ? std::string("(none)") : SourceRelative(a.config);
+  std::vector<uint8_t> blob;
+  if (!PackToFiles(*set, request, &blob, &error)) {
+    std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
+    return 1;
+  }
+  std::printf("packed %zu speeds into %zu bytes, every state verified\n", set->speeds.size(),
+              blob.size());
+  return 0;
+}
+
+}  // namespace
+
+std::vector<SpeedActions> ActionsOf(const solve::PolicySet& set) {
+  std::vector<SpeedActions> out;
+  out.reserve(set.speeds.size());
+  for (const auto& s : set.speeds) out.push_back(s.action);
+  return out;
+}
+
+bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r, std::vector<uint8_t>* blob,
+                 std::string* error) {
+  const std::vector<SpeedActions> actions = ActionsOf(set);
+  PackResult packed = EncodeTable(set.params, actions);
+  if (packed.status != PackStatus::kOk) {
+    *error = std::string("encoder refused the policy: ") + PackStatusName(packed.status) + ": " +
+             packed.message;
+    return false;
+  }
+  const VerifyResult v = VerifyTable(packed.blob, set.params, actions);
+  if (!v.Ok()) {
+    *error = std::string("verification failed: load ") + table::StatusName(v.load_status) + ", " +
+             std::to_string(v.mismatches) + " mismatching states";
+    return false;
+  }
+  if (!r.out_bin.empty() && !WriteFile(r.out_bin, packed.blob.data(), packed.blob.size(), error)) {
+    return false;
+  }
+  if (!r.out_cpp.empty()) {
+    GeneratedNames names;
+    names.stem = r.out_cpp.stem().string();
+    names.function = FunctionNameForStem(names.stem);
+    names.config = r.config_name;
+    names.command = "mdptrack pack --policy " + r.policy_name + " --config " + r.config_name;
+    const std::string cpp = GenerateTableCpp(packed.blob, names);
+    const std::string hpp = GenerateTableHpp(names);
+    auto hpp_path = r.out_cpp;
+    hpp_path.replace_extension(".hpp");
+    if (!WriteFile(r.out_cpp, cpp.data(), cpp.size(), error) ||
+        !WriteFile(hpp_path, hpp.data(), hpp.size(), error)) {
+      return false;
+    }
+  }
+  *blob = std::move(packed.blob);
+  return true;
+}
+
+void RegisterPackCommand(CLI::App& app) {
+  auto args = std::make_shared<PackArgs>();
+  CLI::App* cmd = app.add_subcommand(
+      "pack", "Pack a solved policy set into the flash table format (.bin and generated C++)");
+  cmd->add_option("--policy", args->policy, "Policy file written by `mdptrack solve`")->required();
+  cmd->add_option("--out-bin", args->out_bin, "Packed table binary to write");
+  cmd->add_option("--out-cpp", args->out_cpp,
+                  "Generated C++ array to write (its .hpp is written beside it)");
+  cmd->add_option("--config", args->config,
+                  "Model config the policy was solved from (checked against its model hash, "
+                  "recorded in the generated notice)");
+  cmd->callback([args]() {
+    const int rc = RunPack(*args);
+    if (rc != 0) throw CLI::RuntimeError(rc);
+  });
+}
+
+}  // namespace mdptrack::pack

@@ -1,0 +1,75 @@
+#include "pack/generated_cpp.hpp"
+
+#include <CppUTest/TestHarness.h>
+
+#include <string>
+#include <vector>
+
+#include "pack/encoder.hpp"
+#include "pack/synthetic_policy.hpp"
+
+namespace mdptrack::pack {
+namespace {
+
+std::vector<uint8_t> SmallBlob() {
+  const model::ModelParams p = SmallTestParams();
+  std::vector<SpeedActions> set;
+  for (int32_t s = 0; s < p.target_speed_count; ++s) set.push_back(SyntheticSpeedActions(p, s, 4));
+  return EncodeTable(p, set).blob;
+}
+
+GeneratedNames Names() {
+  GeneratedNames n;
+  n.stem = "small";
+  n.function = FunctionNameForStem(n.stem);
+  n.command = "mdptrack pack --policy small.policy --config small.json";
+  n.config = "small.json";
+  return n;
+}
+
+}  // namespace
+
+TEST_GROUP(GeneratedCpp){};
+
+TEST(GeneratedCpp, FunctionNamesFollowTheStem) {
+  STRCMP_EQUAL("Table1Blob", FunctionNameForStem("table1").c_str());
+  STRCMP_EQUAL("FineGrid6mBlob", FunctionNameForStem("fine_grid-6m").c_str());
+}
+
+TEST(GeneratedCpp, FirstLineIsTheNoticeWithCommandConfigAndHash) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const std::string cpp = GenerateTableCpp(blob, Names());
+  CHECK_EQUAL(0U, cpp.find("// GENERATED FILE, DO NOT EDIT. Made by `mdptrack pack --policy"));
+  CHECK(cpp.find("small.json") < cpp.find('\n', cpp.find('\n') + 1));
+  char hash[32];
+  std::snprintf(hash, sizeof hash, "0x%016llx",
+                static_cast<unsigned long long>(model::ModelHash(SmallTestParams())));
+  CHECK(cpp.find(hash) != std::string::npos);
+  CHECK(cpp.find("__attribute__((section(\".tables\"), aligned(16))) const uint8_t") !=
+        std::string::npos);
+  CHECK(cpp.find("std::span<const uint8_t> SmallBlob()") != std::string::npos);
+}
+
+TEST(GeneratedCpp, ArrayHoldsEveryByteInOrder) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const std::string cpp = GenerateTableCpp(blob, Names());
+  size_t at = cpp.find("= {\n");
+  CHECK(at != std::string::npos);
+  for (const uint8_t b : blob) {
+    at = cpp.find("0x", at);
+    CHECK(at != std::string::npos);
+    LONGS_EQUAL(b, std::stoi(cpp.substr(at + 2, 2), nullptr, 16));
+    at += 4;
+  }
+  CHECK_EQUAL(std::string::npos, cpp.find("0x", at));
+}
+
+TEST(GeneratedCpp, OutputIsDeterministic) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  STRCMP_EQUAL(GenerateTableCpp(blob, Names()).c_str(),
+               GenerateTableCpp(SmallBlob(), Names()).c_str());
+  const std::string hpp = GenerateTableHpp(Names());
+  CHECK(hpp.find("[[nodiscard]] std::span<const uint8_t> SmallBlob();") != std::string::npos);
+}
+
+}  // namespace mdptrack::pack

@@ -1,0 +1,70 @@
+#pragma once
+/// The double-precision reference of lib/refine (paper Sec. III-B, Fig. 5).
+///
+/// Exactly the algorithm of mdptrack/refine/refiner.hpp, in double, with a run-time corridor
+/// shape and std::vector storage: roll the coarse lookup policy H steps forward, build the
+/// time-layered fine-grid corridor around the predicted path, solve it by one backward sweep
+/// at the estimated continuous target speed, and return the first action. The fixed-point
+/// library is tested against this (tests/host/refine); the Tracker's host pipeline and the
+/// simulator can call it directly.
+
+#include <cstdint>
+#include <functional>
+#include <vector>
+
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/refiner.hpp"
+#include "solve/policy_file.hpp"
+
+namespace mdptrack::refine::reference {
+
+/// The continuous start state.
+struct ReferenceInput {
+  double x_m = 0.0;           ///< UAV x in the target frame, metres.
+  double y_m = 0.0;           ///< UAV y, metres.
+  int32_t heading_index = 0;  ///< Any value; wrapped mod heading_count.
+  double speed_m_s = 0.0;     ///< Estimated continuous target speed, m/s (clamped).
+};
+
+/// The same input the fixed-point refiner sees, converted exactly.
+[[nodiscard]] ReferenceInput FromFixed(const RefineInput& input);
+
+/// Coarse lookup: action for (table speed index, coarse ix, iy, heading index); arguments are
+/// in range when called.
+using LookupCallback =
+    std::function<int32_t(int32_t speed_index, int32_t ix, int32_t iy, int32_t heading)>;
+
+/// A lookup over a solved policy set (nearest vertex, the given speed index). `set` must
+/// outlive the callback.
+[[nodiscard]] LookupCallback LookupFromPolicySet(const solve::PolicySet& set);
+
+/// Everything one decision computed.
+struct ReferenceResult {
+  int32_t action = 0;         ///< Chosen action (lookup action on any fallback).
+  int32_t lookup_action = 0;  ///< Coarse lookup action at the start state.
+  RefineStatus status = RefineStatus::kNotInitialised;
+  uint8_t flags = kFlagNone;
+  int32_t speed_index = 0;
+  int32_t layers_done = 0;
+  std::vector<double> q_m;  ///< Fine-grid Q(s0, a), metres, index a + (A-1)/2 (kOk only).
+  std::vector<int32_t> center_x, center_y, heading, path_action;  ///< The corridor, t = 0..H.
+};
+
+/// One decision. Same statuses and fallbacks as Refiner::Decide(); kBadModel / kBadConfig
+/// when Refiner::Init() would refuse (params, config, shape).
+[[nodiscard]] ReferenceResult RefineReference(const model::ModelParams& params,
+                                              const RefineConfig& config,
+                                              const CorridorShape& shape,
+                                              const ReferenceInput& input,
+                                              const LookupCallback& lookup);
+
+/// Convenience: only the first action (the lookup action on any fallback).
+[[nodiscard]] int32_t RefineFirstAction(const model::ModelParams& params,
+                                        const RefineConfig& config, const CorridorShape& shape,
+                                        const ReferenceInput& input, const LookupCallback& lookup);
+
+/// Stencil weights of eq. (1) for fraction (fx, fy) of a cell with epsilon eps (cells):
+/// corners (0,0), (1,0), (0,1), (1,1).
+[[nodiscard]] std::array<double, 4> StencilWeights(double fx, double fy, double eps);
+
+}  // namespace mdptrack::refine::reference

@@ -1,0 +1,413 @@
+#include "mdptrack/refine/refiner.hpp"
+
+#include <algorithm>
+
+#include "mdptrack/refine/refine_math.hpp"
+
+namespace mdptrack::refine {
+namespace {
+
+using detail::BitLength;
+using detail::FloorDiv;
+using detail::Isqrt64;
+using detail::kQ30One;
+using detail::kQ30Shift;
+using detail::RoundDivUp;
+using detail::RoundShift;
+
+constexpr int64_t kPpm = 1000000;
+// Corridor windows are at most 65 vertices wide (half width <= 32).
+constexpr int32_t kMaxWidth = 65;
+// Values must stay inside Q16 int32 (+-32768 m) with margin for rounding.
+constexpr int64_t kMaxValueMm = 30000000;
+
+constexpr int32_t Wrap(int32_t k, int32_t m) { return ((k % m) + m) % m; }
+constexpr int32_t Clamp(int32_t v, int32_t lo, int32_t hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+constexpr size_t Idx(int32_t i) { return static_cast<size_t>(i); }
+
+}  // namespace
+
+std::array<int32_t, 4> StencilWeightsQ30(int64_t fx_q30, int64_t fy_q30, int64_t eps_q30) {
+  const int64_t fx = std::clamp<int64_t>(fx_q30, 0, kQ30One);
+  const int64_t fy = std::clamp<int64_t>(fy_q30, 0, kQ30One);
+  const uint64_t eps = static_cast<uint64_t>(std::max<int64_t>(eps_q30, 1));
+  const std::array<int64_t, 4> dx{fx, kQ30One - fx, fx, kQ30One - fx};
+  const std::array<int64_t, 4> dy{fy, fy, kQ30One - fy, kQ30One - fy};
+  std::array<uint64_t, 4> inv{};
+  uint64_t sum = 0;
+  for (size_t c = 0; c < 4; ++c) {
+    const auto d2 = static_cast<uint64_t>(dx[c] * dx[c]) + static_cast<uint64_t>(dy[c] * dy[c]);
+    inv[c] = (uint64_t{1} << 62) / (Isqrt64(d2) + eps);  // d + eps >= 1: no division by 0.
+    sum += inv[c];
+  }
+  // Scale so the normaliser fits 32 bits; the quotient (inv << 30) / sum then fits 62.
+  const int32_t shift = std::max<int32_t>(0, BitLength(sum) - 32);
+  uint64_t sum_scaled = 0;
+  for (size_t c = 0; c < 4; ++c) {
+    inv[c] >>= shift;
+    sum_scaled += inv[c];
+  }
+  std::array<int32_t, 4> w{};
+  int64_t total = 0;
+  size_t largest = 0;
+  for (size_t c = 0; c < 4; ++c) {
+    w[c] = static_cast<int32_t>((inv[c] << 30) / sum_scaled);
+    total += w[c];
+    if (w[c] > w[largest]) largest = c;
+  }
+  w[largest] += static_cast<int32_t>(kQ30One - total);
+  return w;
+}
+
+RefineConfig DefaultConfig(const model::ModelParams& params) {
+  RefineConfig c{};
+  c.fine_cell_mm = 3000;
+  c.goal_reward_q16 = static_cast<int32_t>(
+      std::clamp<int64_t>(RoundDivUp(int64_t{params.c_max_mm} << 16, 1000), 0, INT32_MAX));
+  c.max_layer_backups = 0;
+  int32_t fastest_mm_s = params.uav_speed_mm_s;
+  if (params.target_speed_count >= 1 && params.target_speed_count <= model::kMaxTargetSpeeds) {
+    fastest_mm_s = std::max(fastest_mm_s, params.target_speed_mm_s[params.target_speed_count - 1]);
+  }
+  c.max_speed_q16 = static_cast<int32_t>(
+      std::clamp<int64_t>(RoundDivUp(int64_t{fastest_mm_s} << 16, 1000), 0, INT32_MAX));
+  return c;
+}
+
+RefineStatus Refiner::Init(const model::ModelParams& p, const RefineConfig& config) {
+  initialised_ = false;
+  if (model::Validate(p) != model::ModelStatus::kOk) return RefineStatus::kBadModel;
+  if (256 % p.heading_count != 0) return RefineStatus::kBadModel;
+  if (model::MaxActionSteps(p) > shape_.max_action_steps) return RefineStatus::kBadModel;
+  const CorridorShape& s = shape_;
+  if (s.horizon_steps < 1 || s.horizon_steps > 64 || s.half_width_cells < 1 ||
+      s.half_width_cells > 32 || s.half_band_headings < 1 || s.half_band_headings > 32 ||
+      s.max_action_steps < 0) {
+    return RefineStatus::kBadConfig;
+  }
+  const auto cells = Idx((2 * s.half_width_cells + 1) * (2 * s.half_width_cells + 1));
+  const auto band = Idx(2 * s.half_band_headings + 1);
+  const auto layers = Idx(s.horizon_steps + 1);
+  if (arena_.value.size() < band * cells || arena_.blur.size() < (band + 2) * cells ||
+      arena_.spread.size() < (band + Idx(2 * s.max_action_steps)) * cells ||
+      arena_.reward.size() < cells || arena_.center_x.size() < layers ||
+      arena_.center_y.size() < layers || arena_.heading.size() < layers ||
+      arena_.action.size() < layers || arena_.stencil.size() < Idx(p.heading_count) ||
+      arena_.stencil_valid.size() < Idx(p.heading_count)) {
+    return RefineStatus::kBadConfig;
+  }
+  if (config.fine_cell_mm < 500 || config.fine_cell_mm > p.cell_mm) {
+    return RefineStatus::kBadConfig;
+  }
+  if (config.goal_reward_q16 < 0 || config.goal_reward_q16 > (10000 << 16)) {
+    return RefineStatus::kBadConfig;
+  }
+  if (config.max_layer_backups < 0 || config.max_speed_q16 < 0 ||
+      config.max_speed_q16 > (100 << 16)) {
+    return RefineStatus::kBadConfig;
+  }
+  // Largest distance any corridor vertex can have from the target: the start (inside the
+  // coarse grid, diagonal), plus H steps of relative motion, plus the window.
+  const int64_t half_grid_mm =
+      int64_t{std::max(p.grid_vertices_x, p.grid_vertices_y) / 2 + 1} * p.cell_mm;
+  const int64_t v_max_mm_s = RoundDivUp(int64_t{config.max_speed_q16} * 1000, 1 << 16);
+  const int64_t reach_mm =
+      half_grid_mm * 3 / 2 +
+      int64_t{s.horizon_steps} * (p.uav_speed_mm_s + v_max_mm_s) * p.step_ms / 1000 +
+      int64_t{config.fine_cell_mm} * (s.half_width_cells + 2) * 2;
+  const int64_t value_bound_mm = (int64_t{p.c_max_mm} + reach_mm) * kPpm / (kPpm - p.discount_ppm) +
+                                 RoundDivUp(int64_t{config.goal_reward_q16} * 1000, 1 << 16);
+  if (value_bound_mm >= kMaxValueMm) return RefineStatus::kBadModel;
+  // Squared fine-vertex distances must fit the Q19 square root below (n << 38 < 2^63).
+  if (reach_mm / config.fine_cell_mm + 2 >= (1 << 12)) return RefineStatus::kBadModel;
+
+  params_ = p;
+  config_ = config;
+  if (config_.max_speed_q16 == 0) config_.max_speed_q16 = DefaultConfig(p).max_speed_q16;
+  u_step_um_ = int64_t{p.uav_speed_mm_s} * p.step_ms;
+  fine_um_ = int64_t{config.fine_cell_mm} * 1000;
+  eps_q30_ = std::max<int64_t>(1, RoundDivUp(int64_t{p.distance_epsilon_um} << 30, fine_um_));
+  side_q30_ = RoundDivUp((kPpm - p.heading_keep_ppm) << 29, kPpm);
+  keep_q30_ = kQ30One - 2 * side_q30_;
+  discount_q30_ = RoundDivUp(int64_t{p.discount_ppm} << 30, kPpm);
+  c_max_q16_ = RoundDivUp(int64_t{p.c_max_mm} << 16, 1000);
+  initialised_ = true;
+  return RefineStatus::kOk;
+}
+
+const HeadingStencil& Refiner::Stencil(int32_t heading) {
+  const size_t k = Idx(Wrap(heading, params_.heading_count));
+  HeadingStencil& st = arena_.stencil[k];
+  if (arena_.stencil_valid[k] != 0U) return st;
+  const int32_t kk = static_cast<int32_t>(k);
+  const int64_t cos_q30 = detail::CosQ30(kk, params_.heading_count);
+  const int64_t sin_q30 = detail::SinQ30(kk, params_.heading_count);
+  // Displacement (u cos(phi) - v, u sin(phi)) * dt in um Q30, then in fine cells Q30.
+  st.dx_q30 = RoundDivUp(u_step_um_ * cos_q30 - v_step_um_q16_ * (int64_t{1} << 14), fine_um_);
+  st.dy_q30 = RoundDivUp(u_step_um_ * sin_q30, fine_um_);
+  st.floor_x = static_cast<int32_t>(st.dx_q30 >> kQ30Shift);
+  st.floor_y = static_cast<int32_t>(st.dy_q30 >> kQ30Shift);
+  st.w_q30 = StencilWeightsQ30(st.dx_q30 - (int64_t{st.floor_x} << kQ30Shift),
+                               st.dy_q30 - (int64_t{st.floor_y} << kQ30Shift), eps_q30_);
+  arena_.stencil_valid[k] = 1U;
+  return st;
+}
+
+void Refiner::RewardLayer(int32_t t, bool tail) {
+  const int32_t hw = shape_.half_width_cells;
+  const int32_t width = 2 * hw + 1;
+  const int64_t gx0 = int64_t{arena_.center_x[Idx(t)]} - hw;
+  const int64_t gy0 = int64_t{arena_.center_y[Idx(t)]} - hw;
+  for (int32_t iy = 0; iy < width; ++iy) {
+    const int64_t gy = gy0 + iy;
+    for (int32_t ix = 0; ix < width; ++ix) {
+      const int64_t gx = gx0 + ix;
+      // |g| in cells Q19 (n < 2^24 by Init), then metres Q16.
+      const auto n = static_cast<uint64_t>(gx * gx + gy * gy);
+      const auto dist_q19 = static_cast<int64_t>(Isqrt64(n << 38));
+      const int64_t dist_q16 = RoundDivUp(dist_q19 * config_.fine_cell_mm, 8 * 1000);
+      int64_t r = c_max_q16_ - dist_q16;
+      if (tail) {
+        r = RoundDivUp(r * kPpm, kPpm - params_.discount_ppm) + config_.goal_reward_q16;
+      }
+      arena_.reward[Idx(iy * width + ix)] = detail::SaturateInt32(r);
+    }
+  }
+}
+
+void Refiner::BlurLayer() {
+  const int32_t width = 2 * shape_.half_width_cells + 1;
+  const auto cells = Idx(width * width);
+  const int32_t band = 2 * shape_.half_band_headings + 1;
+  for (int32_t plane = 0; plane < band + 2; ++plane) {
+    // Plane p holds next-layer relative heading p - b - 1; headings off the band replicate.
+    const int32_t* v_keep = &arena_.value[Idx(Clamp(plane - 1, 0, band - 1)) * cells];
+    const int32_t* v_minus = &arena_.value[Idx(Clamp(plane - 2, 0, band - 1)) * cells];
+    const int32_t* v_plus = &arena_.value[Idx(Clamp(plane, 0, band - 1)) * cells];
+    int32_t* out = &arena_.blur[Idx(plane) * cells];
+    for (size_t c = 0; c < cells; ++c) {
+      const int64_t acc =
+          keep_q30_ * v_keep[c] + side_q30_ * (int64_t{v_minus[c]} + int64_t{v_plus[c]});
+      out[c] = static_cast<int32_t>(RoundShift(acc, kQ30Shift));
+    }
+  }
+}
+
+void Refiner::BackupLayer(int32_t t) {
+  const int32_t hw = shape_.half_width_cells;
+  const int32_t width = 2 * hw + 1;
+  const auto cells = Idx(width * width);
+  const int32_t hb = shape_.half_band_headings;
+  const int32_t band = 2 * hb + 1;
+  const int32_t amax = model::MaxActionSteps(params_);
+  const int32_t planes = band + 2 * amax;
+  const int32_t dcx = arena_.center_x[Idx(t)] - arena_.center_x[Idx(t + 1)];
+  const int32_t dcy = arena_.center_y[Idx(t)] - arena_.center_y[Idx(t + 1)];
+  const int32_t a_t = arena_.action[Idx(t)];
+  const int32_t k_t = arena_.heading[Idx(t)];
+  std::array<int32_t, kMaxWidth> xs0{};
+  std::array<int32_t, kMaxWidth> xs1{};
+  // Position spread S(phi) for every intended heading phi = k_t + q - b - amax.
+  for (int32_t q = 0; q < planes; ++q) {
+    const int32_t phi_rel = q - hb - amax;
+    const HeadingStencil& st = Stencil(k_t + phi_rel);
+    const int32_t plane = Clamp(phi_rel - a_t + hb + 1, 0, band + 1);
+    const int32_t* blur = &arena_.blur[Idx(plane) * cells];
+    const int32_t ox = dcx + st.floor_x;
+    const int32_t oy = dcy + st.floor_y;
+    for (int32_t i = 0; i < width; ++i) {
+      xs0[Idx(i)] = Clamp(i + ox, 0, width - 1);
+      xs1[Idx(i)] = Clamp(i + ox + 1, 0, width - 1);
+    }
+    const int64_t w0 = st.w_q30[0];
+    const int64_t w1 = st.w_q30[1];
+    const int64_t w2 = st.w_q30[2];
+    const int64_t w3 = st.w_q30[3];
+    int32_t* out = &arena_.spread[Idx(q) * cells];
+    for (int32_t iy = 0; iy < width; ++iy) {
+      const int32_t* row0 = blur + Clamp(iy + oy, 0, width - 1) * width;
+      const int32_t* row1 = blur + Clamp(iy + oy + 1, 0, width - 1) * width;
+      for (int32_t ix = 0; ix < width; ++ix) {
+        const size_t x0 = Idx(xs0[Idx(ix)]);
+        const size_t x1 = Idx(xs1[Idx(ix)]);
+        const int64_t acc = w0 * row0[x0] + w1 * row0[x1] + w2 * row1[x0] + w3 * row1[x1];
+        out[Idx(iy * width + ix)] = static_cast<int32_t>(RoundShift(acc, kQ30Shift));
+      }
+    }
+  }
+  // Greedy backup: V(b) = r + gamma * max_a S(b + a).
+  for (int32_t b = 0; b < band; ++b) {
+    int32_t* v = &arena_.value[Idx(b) * cells];
+    const int32_t* first = &arena_.spread[Idx(b) * cells];
+    for (size_t c = 0; c < cells; ++c) {
+      int32_t best = first[c];
+      for (int32_t a = 1; a <= 2 * amax; ++a) best = std::max(best, first[Idx(a) * cells + c]);
+      v[c] = detail::SaturateInt32(int64_t{arena_.reward[c]} +
+                                   RoundShift(discount_q30_ * best, kQ30Shift));
+    }
+  }
+}
+
+RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& lookup) {
+  RefineResult result{};
+  if (!initialised_) {
+    result.status = RefineStatus::kNotInitialised;
+    return result;
+  }
+  if (lookup.fn == nullptr) {
+    result.status = RefineStatus::kNoLookup;
+    return result;
+  }
+  const model::ModelParams& p = params_;
+  const int32_t m = p.heading_count;
+  const int32_t amax = model::MaxActionSteps(p);
+  const int32_t horizon = shape_.horizon_steps;
+  const int32_t hw = shape_.half_width_cells;
+  const int32_t width = 2 * hw + 1;
+  const int32_t hb = shape_.half_band_headings;
+  const int32_t band = 2 * hb + 1;
+  const auto cells = Idx(width * width);
+
+  const int32_t k0 = Wrap(input.heading_index, m);
+  int32_t v_q16 = input.speed_q16;
+  if (v_q16 < 0 || v_q16 > config_.max_speed_q16) {
+    v_q16 = Clamp(v_q16, 0, config_.max_speed_q16);
+    result.flags |= kFlagSpeedClamped;
+  }
+  // Nearest table speed (ties to the slower one), compared in mm/s Q16.
+  int32_t speed_index = 0;
+  int64_t best_gap = INT64_MAX;
+  for (int32_t i = 0; i < p.target_speed_count; ++i) {
+    const int64_t gap = int64_t{v_q16} * 1000 - (int64_t{p.target_speed_mm_s[i]} << 16);
+    const int64_t mag = gap < 0 ? -gap : gap;
+    if (mag < best_gap) {
+      best_gap = mag;
+      speed_index = i;
+    }
+  }
+  result.speed_index = speed_index;
+  v_step_um_q16_ = int64_t{v_q16} * p.step_ms * 1000;
+  for (int32_t k = 0; k < m; ++k) arena_.stencil_valid[Idx(k)] = 0U;
+
+  // Start position in fine cells Q30; the start must lie in the coarse grid's capture area.
+  const int64_t x0_q30 =
+      RoundDivUp(int64_t{input.x_q16} * 1000 * (int64_t{1} << 14), config_.fine_cell_mm);
+  const int64_t y0_q30 =
+      RoundDivUp(int64_t{input.y_q16} * 1000 * (int64_t{1} << 14), config_.fine_cell_mm);
+  const auto coarse_index = [&](int64_t pos_q30, int32_t vertices) {
+    const int64_t den = int64_t{p.cell_mm} << kQ30Shift;
+    const int64_t rel = FloorDiv(pos_q30 * config_.fine_cell_mm + den / 2, den);
+    const int64_t half = (vertices - 1) / 2;
+    return static_cast<int32_t>(std::clamp<int64_t>(rel + half, 0, vertices - 1));
+  };
+  const auto lookup_action = [&](int64_t px, int64_t py, int32_t heading) {
+    const int32_t a = lookup.fn(lookup.context, speed_index, coarse_index(px, p.grid_vertices_x),
+                                coarse_index(py, p.grid_vertices_y), Wrap(heading, m));
+    if (a < -amax || a > amax) result.flags |= kFlagLookupClamped;
+    return Clamp(a, -amax, amax);
+  };
+  // The coarse grid's capture area: every point whose nearest vertex is in the grid.
+  const int64_t half_x_q16 = RoundDivUp(int64_t{p.grid_vertices_x} * p.cell_mm << 15, 1000);
+  const int64_t half_y_q16 = RoundDivUp(int64_t{p.grid_vertices_y} * p.cell_mm << 15, 1000);
+  const int64_t ax = input.x_q16 < 0 ? -int64_t{input.x_q16} : int64_t{input.x_q16};
+  const int64_t ay = input.y_q16 < 0 ? -int64_t{input.y_q16} : int64_t{input.y_q16};
+  if (ax > half_x_q16 || ay > half_y_q16) {
+    result.status = RefineStatus::kOutsideGrid;
+    result.lookup_action = lookup_action(x0_q30, y0_q30, k0);  // Clamped to the grid edge.
+    result.action = result.lookup_action;
+    return result;
+  }
+
+  // Roll the lookup policy forward: expected positions, nearest coarse vertex, H steps.
+  int64_t px = x0_q30;
+  int64_t py = y0_q30;
+  int32_t k = k0;
+  for (int32_t t = 0; t <= horizon; ++t) {
+    arena_.center_x[Idx(t)] = static_cast<int32_t>(RoundShift(px, kQ30Shift));
+    arena_.center_y[Idx(t)] = static_cast<int32_t>(RoundShift(py, kQ30Shift));
+    arena_.heading[Idx(t)] = k;
+    if (t == horizon) break;
+    const int32_t a = lookup_action(px, py, k);
+    arena_.action[Idx(t)] = a;
+    const HeadingStencil& st = Stencil(k + a);
+    px += st.dx_q30;
+    py += st.dy_q30;
+    k = Wrap(k + a, m);
+  }
+  arena_.action[Idx(horizon)] = 0;
+  const int32_t a0 = arena_.action[0];
+  result.lookup_action = a0;
+  result.action = a0;
+
+  // Goal layer H: reward tail r / (1 - gamma) plus the goal reward, every heading.
+  RewardLayer(horizon, true);
+  for (int32_t b = 0; b < band; ++b) {
+    std::copy_n(arena_.reward.begin(), cells,
+                arena_.value.begin() + static_cast<ptrdiff_t>(Idx(b) * cells));
+  }
+  // One backward sweep over layers H-1 .. 1: exact for the layered corridor.
+  const int32_t budget = config_.max_layer_backups > 0 ? config_.max_layer_backups : horizon;
+  for (int32_t t = horizon - 1; t >= 1; --t) {
+    if (result.layers_done >= budget) {
+      result.status = RefineStatus::kBudgetExhausted;
+      return result;
+    }
+    BlurLayer();
+    RewardLayer(t, false);
+    BackupLayer(t);
+    ++result.layers_done;
+  }
+  BlurLayer();
+
+  // Layer 0: the continuous start state, each action's own stencil into layer 1's window.
+  const uint64_t r2 = static_cast<uint64_t>(int64_t{input.x_q16} * input.x_q16) +
+                      static_cast<uint64_t>(int64_t{input.y_q16} * input.y_q16);
+  const int64_t r0_q16 = c_max_q16_ - static_cast<int64_t>(Isqrt64(r2));
+  const int64_t origin_x = (int64_t{arena_.center_x[1]} - hw) << kQ30Shift;
+  const int64_t origin_y = (int64_t{arena_.center_y[1]} - hw) << kQ30Shift;
+  for (int32_t a = -amax; a <= amax; ++a) {
+    const HeadingStencil& st = Stencil(k0 + a);
+    const int64_t rel_x = x0_q30 + st.dx_q30 - origin_x;
+    const int64_t rel_y = y0_q30 + st.dy_q30 - origin_y;
+    const int64_t fl_x = rel_x >> kQ30Shift;
+    const int64_t fl_y = rel_y >> kQ30Shift;
+    const std::array<int32_t, 4> w =
+        StencilWeightsQ30(rel_x - (fl_x << kQ30Shift), rel_y - (fl_y << kQ30Shift), eps_q30_);
+    const auto clampw = [&](int64_t i) {
+      return Idx(static_cast<int32_t>(std::clamp<int64_t>(i, 0, width - 1)));
+    };
+    const size_t x0 = clampw(fl_x);
+    const size_t x1 = clampw(fl_x + 1);
+    const size_t y0 = clampw(fl_y) * Idx(width);
+    const size_t y1 = clampw(fl_y + 1) * Idx(width);
+    const int32_t plane = Clamp(a - a0 + hb + 1, 0, band + 1);
+    const int32_t* blur = &arena_.blur[Idx(plane) * cells];
+    const int64_t acc = int64_t{w[0]} * blur[y0 + x0] + int64_t{w[1]} * blur[y0 + x1] +
+                        int64_t{w[2]} * blur[y1 + x0] + int64_t{w[3]} * blur[y1 + x1];
+    const int64_t spread = RoundShift(acc, kQ30Shift);
+    result.q_q16[Idx(a + amax)] =
+        detail::SaturateInt32(r0_q16 + RoundShift(discount_q30_ * spread, kQ30Shift));
+  }
+  // Argmax; ties keep the lookup action, then prefer smaller |a|, then a > 0.
+  int32_t best = a0;
+  for (int32_t mag = 0; mag <= amax; ++mag) {
+    for (int32_t sign = 1; sign >= -1; sign -= 2) {
+      const int32_t a = sign * mag;
+      if (result.q_q16[Idx(a + amax)] > result.q_q16[Idx(best + amax)]) best = a;
+      if (mag == 0) break;
+    }
+  }
+  result.action = best;
+  result.status = RefineStatus::kOk;
+  return result;
+}
+
+CorridorView Refiner::corridor() const {
+  const auto n = Idx(shape_.horizon_steps + 1);
+  return CorridorView{shape_.horizon_steps, arena_.center_x.first(n), arena_.center_y.first(n),
+                      arena_.heading.first(n), arena_.action.first(n)};
+}
+
+}  // namespace mdptrack::refine

@@ -11,6 +11,12 @@ ConfigStatus Validate(const EstimatorConfig& c) {
   if (!InRange(c.step_ms, 10, 10000)) return ConfigStatus::kBadStep;
   if (!InRange(c.obs_sigma_mm, 100, 100000)) return ConfigStatus::kBadObsSigma;
   if (!InRange(c.accel_sigma_mm_s2, 1, 20000)) return ConfigStatus::kBadAccelSigma;
+  // The process noise Q00 = a^2 dT^4 / 4 must stay well inside Q16 m^2 (saturating ops).
+  const fixed::Q16 dt_s = fixed::Q16::FromRatio(c.step_ms, 1000);
+  const fixed::Q16 dt2_s2 = dt_s * dt_s;
+  const fixed::Q16 a2 =
+      fixed::Q16::FromRatio(int64_t{c.accel_sigma_mm_s2} * c.accel_sigma_mm_s2, 1000000);
+  if (a2 * dt2_s2 * dt2_s2 > fixed::Q16::FromInt(4000)) return ConfigStatus::kBadAccelSigma;
   if (!InRange(c.gate_millisigma, 1000, 20000) || !InRange(c.gate_distance_mm, 1, 100000000)) {
     return ConfigStatus::kBadGate;
   }

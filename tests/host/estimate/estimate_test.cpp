@@ -233,6 +233,15 @@ TEST(Config, ValidationRefusesEachBadField) {
   c = mdptrack::estimate::DefaultConfig();
   c.stale_after_missed = 0;
   CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadStale);
+  c = mdptrack::estimate::DefaultConfig();
+  c.step_ms = 10000;
+  c.accel_sigma_mm_s2 = 20000;  // each in range, but Q00 = 400 * 10^4 / 4 m^2 would saturate
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadAccelSigma);
+  c.accel_sigma_mm_s2 = 1000;  // 1 * 10^4 = 1e4 > 4000: still refused
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadAccelSigma);
+  c.accel_sigma_mm_s2 = 500;  // 0.25 * 10^4 = 2500: accepted
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kOk);
+  c = mdptrack::estimate::DefaultConfig();
   c.obs_sigma_mm = -5;
   const CvKalmanFilter kf(c);  // falls back to the defaults and says so
   CHECK(kf.config_status() == mdptrack::estimate::ConfigStatus::kBadObsSigma);

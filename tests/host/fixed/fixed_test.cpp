@@ -248,11 +248,11 @@ TEST(FixedTrig, SinCosQ30MaxErrorOnRandomAndEdgeAngles) {
   };
   for (int i = 0; i < 300000; ++i) check(static_cast<int32_t>(rng()));
   for (int32_t k = 0; k < 256; ++k) {  // table points and the midpoints between them
-    const int32_t bam = static_cast<int32_t>(static_cast<uint32_t>(k) << 24);
-    check(bam);
-    check(bam + (1 << 23));
-    check(bam + (1 << 23) - 1);
-    check(bam - 1);
+    const uint32_t bam = static_cast<uint32_t>(k) << 24;  // wrap in uint32: no overflow
+    check(static_cast<int32_t>(bam));
+    check(static_cast<int32_t>(bam + (1U << 23)));
+    check(static_cast<int32_t>(bam + (1U << 23) - 1));
+    check(static_cast<int32_t>(bam - 1));
   }
   check(std::numeric_limits<int32_t>::min());
   check(std::numeric_limits<int32_t>::max());

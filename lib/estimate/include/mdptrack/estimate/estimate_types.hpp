@@ -38,7 +38,8 @@ enum class ConfigStatus : uint8_t {
   kBadHold,
 };
 
-/// Checks every field against the ranges above (which keep every fixed-point product in range).
+/// Checks every field against the ranges above (which keep every fixed-point product in range),
+/// and that accel_sigma^2 * dT^4 <= 4000 m^2 (so Q00 <= 1000 m^2 stays well inside Q16).
 [[nodiscard]] ConfigStatus Validate(const EstimatorConfig& config);
 
 /// 1 s steps, observation sigma 5 m (the paper's noise), acceleration sigma 0.5 m/s^2 (a

@@ -140,6 +140,8 @@ PackResult EncodeTable(const model::ModelParams& p, std::span<const SpeedActions
   const uint32_t count_bits = max_runs <= 16 ? 4U : 8U;
   const uint32_t start_bits = table::BitWidth(gx - 1U);
   const uint32_t action_bits = table::BitWidth(static_cast<uint32_t>(p.action_count) - 1U);
+  const auto action_count = static_cast<uint32_t>(p.action_count);
+  const uint32_t step_bits = table::StepBits(action_count);
 
   std::vector<uint8_t> data;
   std::vector<uint32_t> speed_bases(speeds, 0);
@@ -164,7 +166,10 @@ PackResult EncodeTable(const model::ModelParams& p, std::span<const SpeedActions
         stream.Put(runs[0].code, action_bits);
         for (size_t i = 1; i < runs.size(); ++i) {
           stream.Put(runs[i].start_x, start_bits);
-          stream.Put(runs[i].code, action_bits);
+          // Consecutive runs differ: code = (previous + 1 + step) mod action_count.
+          const uint32_t step =
+              (runs[i].code + 2U * action_count - runs[i - 1].code - 1U) % action_count;
+          stream.Put(step, step_bits);
         }
       }
     }
@@ -185,6 +190,7 @@ PackResult EncodeTable(const model::ModelParams& p, std::span<const SpeedActions
   h.count_bits = count_bits;
   h.start_bits = start_bits;
   h.action_bits = action_bits;
+  h.step_bits = step_bits;
   h.flags = table::kFlagMirrorFolded;
   h.params = p;
   const auto slices = speeds * headings;

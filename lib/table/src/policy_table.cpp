@@ -6,7 +6,7 @@ namespace mdptrack::table {
 namespace {
 
 // SWAR population count (Cortex-M4 has no popcount instruction): 12 data operations.
-constexpr uint32_t Popcount(uint32_t x) {
+__attribute__((always_inline)) constexpr uint32_t Popcount(uint32_t x) {
   x = x - ((x >> 1) & 0x55555555U);
   x = (x & 0x33333333U) + ((x >> 2) & 0x33333333U);
   x = (x + (x >> 4)) & 0x0F0F0F0FU;
@@ -14,26 +14,28 @@ constexpr uint32_t Popcount(uint32_t x) {
 }
 
 // Sum of the 8 nibbles of x (each <= 15, sum <= 120 fits the top byte).
-constexpr uint32_t NibbleSum(uint32_t x) {
+__attribute__((always_inline)) constexpr uint32_t NibbleSum(uint32_t x) {
   x = (x & 0x0F0F0F0FU) + ((x >> 4) & 0x0F0F0F0FU);
   return (x * 0x01010101U) >> 24;
 }
 
 // Sum of the 4 bytes of x (<= 1020, fits the top half-word).
-constexpr uint32_t ByteSum(uint32_t x) {
+__attribute__((always_inline)) constexpr uint32_t ByteSum(uint32_t x) {
   x = (x & 0x00FF00FFU) + ((x >> 8) & 0x00FF00FFU);
   return (x * 0x00010001U) >> 16;
 }
 
 // Run-count field j of a slice record (runs - 1).
-inline uint32_t CountField(const uint8_t* counts, uint32_t j, uint32_t count_bits) {
+__attribute__((always_inline)) inline uint32_t CountField(const uint8_t* counts, uint32_t j,
+                                                          uint32_t count_bits) {
   if (count_bits == 4U) return (counts[j >> 1] >> ((j & 1U) * 4U)) & 0xFU;
   return counts[j];
 }
 
 // Sum of the first n run-count fields; n < kMaxFoldedRows. Reads whole words, so up to 3 bytes
 // past the count area: covered by the following run bits or the run-data padding.
-inline uint32_t CountFieldSum(const uint8_t* counts, uint32_t n, uint32_t count_bits) {
+__attribute__((always_inline)) inline uint32_t CountFieldSum(const uint8_t* counts, uint32_t n,
+                                                             uint32_t count_bits) {
   uint32_t sum = 0;
   if (count_bits == 4U) {
     for (; n >= 8U; n -= 8U, counts += 4) sum += NibbleSum(LoadU32(counts));  // <= 3 words
@@ -46,8 +48,16 @@ inline uint32_t CountFieldSum(const uint8_t* counts, uint32_t n, uint32_t count_
 }
 
 // `bits` (<= 25) bits of an LSB-first stream from bit position `pos`.
-inline uint32_t ReadBits(const uint8_t* data, uint32_t pos, uint32_t bits) {
+__attribute__((always_inline)) inline uint32_t ReadBits(const uint8_t* data, uint32_t pos,
+                                                        uint32_t bits) {
   return (LoadU32(data + (pos >> 3)) >> (pos & 7U)) & ((1U << bits) - 1U);
+}
+
+// The action code of a run from the previous run's code and its step (see table_format.hpp).
+__attribute__((always_inline)) constexpr uint32_t NextCode(uint32_t previous, uint32_t step,
+                                                           uint32_t action_count) {
+  const uint32_t code = previous + 1U + step;
+  return code >= action_count ? code - action_count : code;
 }
 
 constexpr bool SectionInRange(const SectionExtent& s, uint32_t total_bytes) {
@@ -76,7 +86,8 @@ TableStatus CheckHeader(std::span<const uint8_t> blob, TableHeader* h) {
       h->grid_x > static_cast<uint32_t>(kMaxGridX) || h->folded_rows != FoldedRows(h->grid_y) ||
       h->folded_rows > static_cast<uint32_t>(kMaxFoldedRows) ||
       (h->count_bits != 4U && h->count_bits != 8U) || h->start_bits != BitWidth(h->grid_x - 1U) ||
-      h->action_bits != BitWidth(h->action_count - 1U) || h->flags != kFlagMirrorFolded) {
+      h->action_bits != BitWidth(h->action_count - 1U) ||
+      h->step_bits != StepBits(h->action_count) || h->flags != kFlagMirrorFolded) {
     return TableStatus::kBadGeometry;
   }
   const uint32_t slices = h->speed_count * h->heading_count;
@@ -124,24 +135,26 @@ TableStatus CheckRecords(const TableView& t) {
       for (uint32_t j = 0; j < literal; ++j) {
         const uint32_t runs = CountField(rec, j, t.count_bits) + 1U;
         if (runs > gx) return TableStatus::kBadRowData;
-        bits += runs * t.action_bits + (runs - 1U) * t.start_bits;
+        bits += t.action_bits + (runs - 1U) * (t.start_bits + t.step_bits);
       }
       if ((bits + 7U) >> 3 > room - count_bytes) return TableStatus::kBadRowData;
       const uint8_t* stream = rec + count_bytes;
       uint32_t pos = 0;
       for (uint32_t j = 0; j < literal; ++j) {  // <= 32 rows of <= grid_x runs
         const uint32_t runs = CountField(rec, j, t.count_bits) + 1U;
-        if (ReadBits(stream, pos, t.action_bits) >= actions) return TableStatus::kBadRowData;
+        uint32_t code = ReadBits(stream, pos, t.action_bits);
+        if (code >= actions) return TableStatus::kBadRowData;
         pos += t.action_bits;
         uint32_t previous_start = 0;
         for (uint32_t i = 1; i < runs; ++i) {
           const uint32_t start = ReadBits(stream, pos, t.start_bits);
-          const uint32_t code = ReadBits(stream, pos + t.start_bits, t.action_bits);
-          if (start <= previous_start || start >= gx || code >= actions) {
+          const uint32_t step = ReadBits(stream, pos + t.start_bits, t.step_bits);
+          if (start <= previous_start || start >= gx || step + 2U > actions) {
             return TableStatus::kBadRowData;
           }
+          code = NextCode(code, step, actions);
           previous_start = start;
-          pos += t.start_bits + t.action_bits;
+          pos += t.start_bits + t.step_bits;
         }
       }
     }
@@ -208,6 +221,7 @@ TableStatus Load(std::span<const uint8_t> blob, TableView* out) {
   t.count_bits = h.count_bits;
   t.start_bits = h.start_bits;
   t.action_bits = h.action_bits;
+  t.step_bits = h.step_bits;
   t.model_hash = h.model_hash;
   for (int s = 0; s < kSectionCount; ++s) t.sections[s] = h.sections[s];
   t.total_bytes = h.total_bytes;
@@ -256,16 +270,18 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
   const uint8_t* stream = rec + ((Popcount(bitmap) * cb + 7U) >> 3);
   const uint32_t sb = t.start_bits;
   const uint32_t ab = t.action_bits;
-  uint32_t pos = runs_before * ab + (runs_before - rank) * sb;
+  const uint32_t db = t.step_bits;
+  uint32_t pos = rank * ab + (runs_before - rank) * (sb + db);
   uint32_t code = ReadBits(stream, pos, ab);
   pos += ab;
   const uint32_t start_mask = (1U << sb) - 1U;
   const auto x = static_cast<uint32_t>(ix);
+  const auto actions = static_cast<uint32_t>(t.action_count);
   for (uint32_t i = 1; i < runs; ++i) {  // runs <= grid_x (checked at load)
-    const uint32_t run = ReadBits(stream, pos, sb + ab);
+    const uint32_t run = ReadBits(stream, pos, sb + db);
     if ((run & start_mask) > x) break;
-    code = run >> sb;
-    pos += sb + ab;
+    code = NextCode(code, run >> sb, actions);
+    pos += sb + db;
   }
   const int32_t action = static_cast<int32_t>(code) - ((t.action_count - 1) >> 1);
   return static_cast<int8_t>(mirrored ? -action : action);

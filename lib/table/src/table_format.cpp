@@ -42,6 +42,7 @@ bool ParseHeader(std::span<const uint8_t> bytes, TableHeader* out) {
   h.count_bits = LoadU32(b + offsets::kCountBits);
   h.start_bits = LoadU32(b + offsets::kStartBits);
   h.action_bits = LoadU32(b + offsets::kActionBits);
+  h.step_bits = LoadU32(b + offsets::kStepBits);
   h.flags = LoadU32(b + offsets::kFlags);
   for (int s = 0; s < kSectionCount; ++s) {
     const uint32_t at = offsets::kSections + 8U * static_cast<uint32_t>(s);
@@ -78,6 +79,7 @@ bool SerializeHeader(const TableHeader& h, std::span<uint8_t> bytes) {
   StoreU32(b + offsets::kCountBits, h.count_bits);
   StoreU32(b + offsets::kStartBits, h.start_bits);
   StoreU32(b + offsets::kActionBits, h.action_bits);
+  StoreU32(b + offsets::kStepBits, h.step_bits);
   StoreU32(b + offsets::kFlags, h.flags);
   for (int s = 0; s < kSectionCount; ++s) {
     const uint32_t at = offsets::kSections + 8U * static_cast<uint32_t>(s);

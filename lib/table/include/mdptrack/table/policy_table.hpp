@@ -51,6 +51,7 @@ struct TableView {
   uint32_t count_bits = 0;
   uint32_t start_bits = 0;
   uint32_t action_bits = 0;
+  uint32_t step_bits = 0;
   uint64_t model_hash = 0;
   SectionExtent sections[kSectionCount] = {};
   uint32_t total_bytes = 0;

@@ -12,10 +12,13 @@
 /// A slice record is the run counts of its literal rows (runs - 1, count_bits each, packed
 /// LSB first, padded to a byte), then the rows' runs as one LSB-first bit stream: per row the
 /// first run's action code (action_bits), then for every further run its start x (start_bits)
-/// followed by its action code. The action code is action + (action_count - 1) / 2.
+/// followed by its action step (step_bits = StepBits(action_count)). The action code is
+/// action + (action_count - 1) / 2; consecutive runs differ, so a run's code is coded as the
+/// step d in [0, action_count - 2] with code = (previous code + 1 + d) mod action_count.
 /// Only folded rows iy >= (grid_vertices_y - 1) / 2 are stored; the others follow from the
 /// mirror symmetry action(ix, iy, k) = -action(ix, ny - 1 - iy, (m - k) mod m).
 
+#include <bit>
 #include <cstddef>
 #include <cstdint>
 #include <span>
@@ -59,7 +62,8 @@ inline constexpr uint32_t kFlags = 68;
 inline constexpr uint32_t kSections = 72;      ///< kSectionCount x (offset u32, size u32).
 inline constexpr uint32_t kModelParams = 104;  ///< 45 x i32 in ModelParams declaration order.
 inline constexpr uint32_t kModelParamsWords = 13 + model::kMaxTargetSpeeds;
-inline constexpr uint32_t kReservedBegin = kModelParams + 4 * kModelParamsWords;  ///< Zeros.
+inline constexpr uint32_t kStepBits = kModelParams + 4 * kModelParamsWords;
+inline constexpr uint32_t kReservedBegin = kStepBits + 4;  ///< Zeros up to kHeaderBytes.
 }  // namespace offsets
 static_assert(offsets::kReservedBegin <= kHeaderBytes);
 
@@ -86,6 +90,7 @@ struct TableHeader {
   uint32_t count_bits;   ///< Bits per run-count field: 4 or 8.
   uint32_t start_bits;   ///< Bits per run start: bit width of grid_x - 1.
   uint32_t action_bits;  ///< Bits per action code: bit width of action_count - 1.
+  uint32_t step_bits;    ///< Bits per run action step: StepBits(action_count).
   uint32_t flags;
   SectionExtent sections[kSectionCount];
   model::ModelParams params;
@@ -99,6 +104,11 @@ struct TableHeader {
     ++w;
   }
   return w;
+}
+
+/// Bits of a run's action step: bit width of action_count - 2 (0 when action_count < 3).
+[[nodiscard]] constexpr uint32_t StepBits(uint32_t action_count) {
+  return action_count < 3U ? 0U : BitWidth(action_count - 2U);
 }
 
 /// Folded rows per slice: iy in [(ny - 1) / 2, ny - 1].
@@ -117,12 +127,18 @@ struct TableHeader {
 /// Precondition: bytes.size() >= kHeaderBytes (returns 0 otherwise).
 [[nodiscard]] uint32_t HeaderCrc(std::span<const uint8_t> bytes);
 
-/// Little-endian loads and stores, alignment-free.
-[[nodiscard]] inline uint32_t LoadU32(const uint8_t* p) {
+/// Little-endian loads and stores, alignment-free (one LDR on Cortex-M4, which allows
+/// unaligned word loads).
+[[nodiscard]] __attribute__((always_inline)) inline uint32_t LoadU32(const uint8_t* p) {
+  if constexpr (std::endian::native == std::endian::little) {
+    uint32_t v;
+    __builtin_memcpy(&v, p, sizeof v);
+    return v;
+  }
   return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8) |
          (static_cast<uint32_t>(p[2]) << 16) | (static_cast<uint32_t>(p[3]) << 24);
 }
-[[nodiscard]] inline uint32_t LoadU16(const uint8_t* p) {
+[[nodiscard]] __attribute__((always_inline)) inline uint32_t LoadU16(const uint8_t* p) {
   return static_cast<uint32_t>(p[0]) | (static_cast<uint32_t>(p[1]) << 8);
 }
 inline void StoreU32(uint8_t* p, uint32_t v) {

@@ -49,6 +49,10 @@ BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& regi
       return out;
     }
     s.scenario->name = name.rfind("csv:", 0) == 0 ? s.scenario->name : name;
+    if (options.max_steps >= 2 &&
+        s.scenario->track.size() > static_cast<size_t>(options.max_steps)) {
+      s.scenario->track.resize(static_cast<size_t>(options.max_steps));
+    }
     out.scenarios.push_back(std::move(*s.scenario));
   }
   for (const auto& name : options.controllers) {

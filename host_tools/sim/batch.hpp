@@ -14,6 +14,7 @@ namespace mdptrack::sim {
 struct BatchOptions {
   std::vector<std::string> scenarios;    ///< MakeScenario names.
   std::vector<std::string> controllers;  ///< Registry names.
+  int32_t max_steps = 0;                 ///< Truncate every track to this many steps (0: all).
   int32_t seeds = 5;                     ///< Runs per (scenario, controller), >= 1.
   uint64_t first_seed = 1;
   ObservationModel observation;

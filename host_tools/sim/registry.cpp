@@ -72,19 +72,24 @@ std::unique_ptr<Controller> ControllerRegistry::Make(const std::string& name,
   return e->factory(ctx, why);
 }
 
-const ControllerRegistry& DefaultRegistry() {
-  static const ControllerRegistry reg = [] {
-    ControllerRegistry r;
-    RegisterBuiltinControllers(r);
-    RegisterLibControllers(r);
-    return r;
-  }();
-  return reg;
+namespace {
+
+ControllerRegistry BuildDefaultRegistry() {
+  ControllerRegistry r;
+  RegisterBuiltinControllers(r);
+  RegisterLibControllers(r);
+  return r;
 }
 
-const std::vector<std::string>& BaselineNames() {
-  static const std::vector<std::string> names = {"rafi", "heuristic", "lgvf", "l1"};
-  return names;
-}
+// Built during static initialisation, before main: no lazy allocation shows up inside a
+// test's leak accounting.
+const ControllerRegistry kDefaultRegistry = BuildDefaultRegistry();
+const std::vector<std::string> kBaselineNames = {"rafi", "heuristic", "lgvf", "l1"};
+
+}  // namespace
+
+const ControllerRegistry& DefaultRegistry() { return kDefaultRegistry; }
+
+const std::vector<std::string>& BaselineNames() { return kBaselineNames; }
 
 }  // namespace mdptrack::sim

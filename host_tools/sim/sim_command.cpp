@@ -18,6 +18,7 @@ struct SimOptions {
   std::vector<std::string> scenarios = {"cycloid", "arrowhead", "zigzag"};
   std::vector<std::string> controllers;
   int32_t seeds = 5;
+  int32_t max_steps = 0;
   uint64_t first_seed = 1;
   double noise_var_m2 = 5.0;
   double dropout_probability = 0.0;
@@ -113,6 +114,7 @@ int RunSim(const SimOptions& opt_in) {
   b.scenarios = o.scenarios;
   b.controllers = o.controllers;
   b.seeds = o.seeds;
+  b.max_steps = o.max_steps;
   b.first_seed = o.first_seed;
   b.observation = {o.noise_var_m2, o.dropout_probability, o.dropout_burst_steps};
   b.context = ctx;
@@ -164,6 +166,9 @@ void RegisterSimCommand(CLI::App& app) {
                   "registered controllers (default: every one available)");
   sub->add_option("--seeds", opt->seeds, "runs per scenario and controller")
       ->check(CLI::Range(1, 1000))
+      ->capture_default_str();
+  sub->add_option("--steps", opt->max_steps, "truncate every scenario to N steps (0: full)")
+      ->check(CLI::Range(0, 100000))
       ->capture_default_str();
   sub->add_option("--seed", opt->first_seed, "first seed")->capture_default_str();
   sub->add_option("--noise-var", opt->noise_var_m2, "observation noise variance per axis, m^2")

@@ -49,9 +49,9 @@ struct Airframe {
   double uav_speed_m_s = 12.0;      ///< Constant airspeed u.
   double min_turn_radius_m = 60.0;  ///< R_min, the orbit radius of the baselines.
   double step_s = 1.0;              ///< Decision step Delta_T.
-  double heading_step_rad = 0.0;    ///< 2*pi / heading_count.
-  int32_t max_action_steps = 2;     ///< Actions are {-n..n} * heading_step_rad.
-  double c_max_m = 300.0;           ///< Camera range C_max.
+  double heading_step_rad = 2.0 * std::numbers::pi / 64.0;  ///< 2*pi / heading_count.
+  int32_t max_action_steps = 2;  ///< Actions are {-n..n} * heading_step_rad.
+  double c_max_m = 300.0;        ///< Camera range C_max.
 };
 
 /// Airframe of a validated model.

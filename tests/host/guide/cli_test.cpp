@@ -1,0 +1,115 @@
+#include <sys/wait.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "guide/session.hpp"
+#include "sim/baselines.hpp"
+#include "sim/registry.hpp"
+#include "sim/scenario.hpp"
+
+// CppUTest last: its leak detector redefines operator new.
+#include <CppUTest/TestHarness.h>
+
+// The real `mdptrack guide` binary as a subprocess: a file piped through it, from another
+// working directory, every output line checked against the in-process session.
+
+using namespace mdptrack;
+
+namespace {
+
+struct Piped {
+  int status = -1;
+  std::vector<std::string> lines;
+};
+
+Piped PipeThrough(const std::string& args, const std::filesystem::path& input) {
+  Piped p;
+  const std::string cmd =
+      "cd / && '" MDPTRACK_CLI_PATH "' guide " + args + " < '" + input.string() + "' 2>/dev/null";
+  FILE* f = popen(cmd.c_str(), "r");
+  if (f == nullptr) return p;
+  std::string cur;
+  for (int c = std::fgetc(f); c != EOF; c = std::fgetc(f)) {
+    if (c == '\n') {
+      p.lines.push_back(cur);
+      cur.clear();
+    } else {
+      cur.push_back(static_cast<char>(c));
+    }
+  }
+  if (!cur.empty()) p.lines.push_back(cur + "<no newline>");
+  const int raw = pclose(f);
+  p.status = WIFEXITED(raw) ? WEXITSTATUS(raw) : -1;
+  return p;
+}
+
+/// A noisy cycloid run as guide input, with dropouts and malformed lines mixed in.
+std::string MakeInput() {
+  const sim::Scenario sc = sim::CycloidScenario(60);
+  const auto obs = sim::Observe(sc.track, {5.0, 0.1, 2}, 9);
+  std::ostringstream os;
+  os.precision(17);
+  sim::UavState uav = sc.uav_start;
+  for (size_t k = 0; k < sc.track.size(); ++k) {
+    os << sc.track[k].t_s << ',';
+    if (obs[k])
+      os << obs[k]->x << ',' << obs[k]->y;
+    else
+      os << ',';
+    os << ',' << uav.position_m.x << ',' << uav.position_m.y << ',' << uav.heading_rad << '\n';
+    if (k % 17 == 5) os << "oops,1,2\n";
+    if (k % 23 == 7) os << sc.track[k].t_s + 0.5 << ",nan,0,0,0,0\n";
+    // The UAV flies straight in this file; the guide only answers.
+    uav = sim::StepUav(uav, 0.0, sim::AirframeFromModel(model::Table1Params()));
+  }
+  os << std::string(5000, ',') << "\n";
+  return os.str();
+}
+
+}  // namespace
+
+TEST_GROUP(GuideCli){};
+
+TEST(GuideCli, EveryLineAnsweredLikeTheInProcessSession) {
+  const auto path = std::filesystem::temp_directory_path() / "mdptrack_guide_cli_input.csv";
+  const std::string input = MakeInput();
+  std::ofstream(path) << input;
+  for (const char* name : {"rafi", "heuristic", "lgvf", "l1"}) {
+    const Piped got = PipeThrough(std::string("--controller ") + name, path);
+    LONGS_EQUAL_TEXT(0, got.status, name);
+    sim::ControllerSetup setup;
+    setup.airframe = sim::AirframeFromModel(model::Table1Params());
+    guide::GuideSession session(sim::DefaultRegistry().Make(name, {}, nullptr), setup);
+    std::istringstream in(input);
+    std::ostringstream want_text;
+    const size_t n = session.Run(in, want_text);
+    std::istringstream want_lines(want_text.str());
+    LONGS_EQUAL_TEXT(n, got.lines.size(), name);
+    size_t errors = 0;
+    for (const auto& line : got.lines) {
+      std::string want;
+      std::getline(want_lines, want);
+      STRCMP_EQUAL_TEXT(want.c_str(), line.c_str(), name);
+      if (line.find(",error,") != std::string::npos) ++errors;
+    }
+    // 4 "oops" lines, 3 NaN lines and the long line.
+    LONGS_EQUAL_TEXT(4 + 3 + 1, errors, name);
+  }
+}
+
+TEST(GuideCli, BadOptionsFailBeforeReading) {
+  const auto path = std::filesystem::temp_directory_path() / "mdptrack_guide_cli_empty.csv";
+  std::ofstream(path) << "";
+  const Piped unknown = PipeThrough("--controller autopilot", path);
+  CHECK(unknown.status != 0);
+  CHECK(unknown.lines.empty());
+  const Piped eof = PipeThrough("--controller rafi", path);
+  LONGS_EQUAL(0, eof.status);  // EOF at once: clean exit
+  CHECK(eof.lines.empty());
+}

@@ -223,7 +223,8 @@ model::ModelParams Parse(const json& config, const std::filesystem::path& base_d
   }
   p.target_speed_count = static_cast<int32_t>(speeds.size());
   for (size_t i = 0; i < speeds.size(); ++i) {
-    const std::string where = mdp.Where("target_speeds_m_s") + "[" + std::to_string(i) + "]";
+    const std::string where =
+        mdp.origin() + ": field \"target_speeds_m_s[" + std::to_string(i) + "]\"";
     if (!speeds[i].is_number()) {
       throw ConfigError(where + ": expected a number, got " + speeds[i].dump());
     }

@@ -53,7 +53,7 @@ TEST(Session, OneAnswerPerLineAndTheStreamContinues) {
   LONGS_EQUAL(10, lines.size());
   const char* expect_prefix[] = {"0,",
                                  "1,",
-                                 "-1,error,not_a_number:t",
+                                 "-1,error,field_count",
                                  "-1,error,empty_line",
                                  "2,",
                                  "2,error,time_not_increasing",

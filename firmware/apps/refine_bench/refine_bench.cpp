@@ -1,0 +1,128 @@
+// f405 benchmark of lib/refine on the committed Table I table, under QEMU -icount.
+// For each sample state of refine_bench_cases.hpp (random states plus grid-edge, speed and
+// heading-wrap cases, made by host_tools/refine/refine_bench_gen) it runs one decision and
+// prints, as `key: value` lines:
+//   refine_insn_mean, refine_insn_max     instructions per Decide()
+//   refine_arena_bytes                    the StaticRefiner's arena (static RAM)
+//   refine_stack_bytes                    deepest stack use below main's frame, by painting
+//   refine_action_agreement_pct           MCU fixed point vs the host double reference (x100)
+//   refine_host_bitexact_cases            cases whose action and Q values equal the host's
+// Exits non-zero if the MCU result is not bit-identical to the host fixed-point result.
+#include <cstdint>
+
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/platform/platform.hpp"
+#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/table/policy_table.hpp"
+#include "refine_bench_cases.hpp"
+#include "table1.hpp"
+
+namespace platform = mdptrack::platform;
+namespace refine = mdptrack::refine;
+namespace table = mdptrack::table;
+
+extern "C" std::uint32_t mdptrack_stack_bottom[];
+extern "C" const std::uint8_t mdptrack_stack_guard_size[];
+
+namespace {
+
+constexpr std::uint32_t kPaint = 0xC0FFEE55U;
+
+refine::StaticRefiner<> g_refiner;  // The arena, in .bss.
+table::TableView g_view;
+
+int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                    int32_t heading) {
+  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
+                       heading);
+}
+
+std::uint32_t QChecksum(const refine::RefineResult& r) {
+  std::uint32_t h = 2166136261U;  // Same FNV-1a as refine_bench_gen.
+  const auto mix = [&h](std::uint32_t v) {
+    for (int b = 0; b < 4; ++b) {
+      h ^= (v >> (8 * b)) & 0xffU;
+      h *= 16777619U;
+    }
+  };
+  mix(static_cast<std::uint32_t>(r.status));
+  mix(static_cast<std::uint32_t>(r.action));
+  for (const int32_t q : r.q_q16) mix(static_cast<std::uint32_t>(q));
+  return h;
+}
+
+std::uintptr_t StackPointer() {
+  std::uintptr_t sp = 0;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  return sp;
+}
+
+// Paints the free thread stack below the current frame (minus a small margin for this
+// function) from the top of the MPU guard up; returns the painted range's top.
+[[gnu::noinline]] std::uintptr_t PaintStack() {
+  const std::uintptr_t bottom = reinterpret_cast<std::uintptr_t>(mdptrack_stack_bottom) +
+                                reinterpret_cast<std::uintptr_t>(mdptrack_stack_guard_size);
+  const std::uintptr_t top = (StackPointer() - 64U) & ~std::uintptr_t{3};
+  for (std::uintptr_t p = bottom; p < top; p += 4U) *reinterpret_cast<std::uint32_t*>(p) = kPaint;
+  return top;
+}
+
+// Lowest painted word that was overwritten, scanning up from the guard.
+std::uintptr_t LowestTouched(std::uintptr_t top) {
+  const std::uintptr_t bottom = reinterpret_cast<std::uintptr_t>(mdptrack_stack_bottom) +
+                                reinterpret_cast<std::uintptr_t>(mdptrack_stack_guard_size);
+  for (std::uintptr_t p = bottom; p < top; p += 4U) {
+    if (*reinterpret_cast<const std::uint32_t*>(p) != kPaint) return p;
+  }
+  return top;
+}
+
+}  // namespace
+
+int main() {
+  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  if (table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params), &g_view) !=
+      table::TableStatus::kOk) {
+    platform::WriteLine("refine_bench: table load failed");
+    return 1;
+  }
+  if (g_refiner.Init(params, refine::DefaultConfig(params)) != refine::RefineStatus::kOk) {
+    platform::WriteLine("refine_bench: refiner init failed");
+    return 1;
+  }
+  const refine::CoarseLookup lookup{&TableLookup, &g_view};
+  const std::uintptr_t sp_main = StackPointer();
+  const std::uintptr_t painted_top = PaintStack();
+
+  std::uint64_t total = 0;
+  std::uint64_t max = 0;
+  std::uint32_t agree = 0;
+  std::uint32_t bitexact = 0;
+  std::uint32_t count = 0;
+  for (const refine_bench::Case& c : refine_bench::kCases) {
+    const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
+    platform::InsnCounterStart();
+    const refine::RefineResult r = g_refiner.Decide(in, lookup);
+    const std::uint64_t insn = platform::InsnCounterElapsed();
+    total += insn;
+    if (insn > max) max = insn;
+    if (r.action == c.double_action) ++agree;
+    if (r.action == c.fixed_action && QChecksum(r) == c.fixed_checksum) ++bitexact;
+    ++count;
+  }
+  const std::uintptr_t lowest = LowestTouched(painted_top);
+
+  platform::WriteKeyValue("refine_cases", count);
+  platform::WriteKeyValue("refine_insn_mean", static_cast<std::int64_t>(total / count));
+  platform::WriteKeyValue("refine_insn_max", static_cast<std::int64_t>(max));
+  platform::WriteKeyValue("refine_arena_bytes", static_cast<std::int64_t>(sizeof(g_refiner)));
+  platform::WriteKeyValue("refine_stack_bytes", static_cast<std::int64_t>(sp_main - lowest));
+  platform::Write("refine_action_agreement_pct: ");
+  const std::uint32_t pct_x100 = agree * 10000U / count;
+  platform::WriteUint(pct_x100 / 100U);
+  platform::Write(pct_x100 % 100U < 10U ? ".0" : ".");
+  platform::WriteUint(pct_x100 % 100U);
+  platform::Write("\n");
+  platform::WriteKeyValue("refine_host_bitexact_cases", bitexact);
+  return bitexact == count ? 0 : 1;
+}

@@ -1,0 +1,103 @@
+/* mdptrack C ABI: the Tracker for C firmware.
+ *
+ * The caller owns the storage (static, no heap): declare one mdptrack_tracker per tracked
+ * target, e.g. `static mdptrack_tracker tracker;`, initialise it with a table blob that must
+ * stay valid (normally the flash-resident Table I set), then call mdptrack_tracker_update()
+ * once per decision step (ModelParams::step_ms, 1 s for Table I).
+ *
+ * Units: positions in millimetres (int32), angles in radians Q16.16 (int32, value * 65536),
+ * counter-clockwise from world +x. The *_f variants take float metres and radians and check
+ * them (NaN, inf, out of range) without using floating-point arithmetic.
+ * Every function returns an mdptrack_status; MDPTRACK_OK is 0. */
+#ifndef MDPTRACK_MDPTRACK_H_
+#define MDPTRACK_MDPTRACK_H_
+
+#include <stddef.h>
+#include <stdint.h>
+
+#ifdef __cplusplus
+extern "C" {
+#endif
+
+/* Bytes of opaque storage for one tracker; checked against the C++ object at compile time. */
+#define MDPTRACK_TRACKER_BYTES 40960
+
+typedef struct mdptrack_tracker {
+  uint64_t opaque[MDPTRACK_TRACKER_BYTES / 8]; /* 8-byte aligned in C and C++ */
+} mdptrack_tracker;
+
+typedef enum mdptrack_status {
+  MDPTRACK_OK = 0,
+  MDPTRACK_ERR_NULL = 1,            /* a required pointer was NULL */
+  MDPTRACK_ERR_NOT_INITIALISED = 2, /* update before a successful init */
+  MDPTRACK_ERR_BAD_CONTROLLER = 3,  /* unknown mdptrack_controller value */
+  MDPTRACK_ERR_TRACKER_CONFIG = 4,  /* the Tracker refused its configuration */
+  MDPTRACK_ERR_BAD_INPUT = 5,       /* own state NaN, inf or out of range: heading held */
+  /* The table blob was refused: MDPTRACK_ERR_TABLE + the lib/table TableStatus code
+   * (1 too small, 2 bad magic, 3 bad version, ... see mdptrack/table/policy_table.hpp). */
+  MDPTRACK_ERR_TABLE = 64
+} mdptrack_status;
+
+typedef enum mdptrack_controller {
+  MDPTRACK_CONTROLLER_ONLINE = 0, /* lookup refined on the fine grid (default) */
+  MDPTRACK_CONTROLLER_LOOKUP = 1  /* table lookup only */
+} mdptrack_controller;
+
+typedef struct mdptrack_observation {
+  int32_t x_mm; /* target position, world frame */
+  int32_t y_mm;
+} mdptrack_observation;
+
+typedef struct mdptrack_own_state {
+  int32_t x_mm; /* UAV position, world frame */
+  int32_t y_mm;
+  int32_t heading_q16; /* course over ground, rad Q16, CCW from +x, any value (wrapped) */
+} mdptrack_own_state;
+
+typedef struct mdptrack_command {
+  int32_t action_steps;       /* heading change in steps of 2*pi/heading_count, e.g. -2..2 */
+  int32_t heading_change_q16; /* rad Q16 */
+  int32_t turn_rate_q16;      /* rad/s Q16 */
+  int32_t bank_angle_q16;     /* rad Q16, positive for a left turn */
+  uint32_t status_flags;      /* MDPTRACK_FLAG_* bits */
+  uint32_t source;            /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target */
+} mdptrack_command;
+
+/* Bits of mdptrack_command.status_flags (the same as mdptrack::tracker::StatusFlag). */
+#define MDPTRACK_FLAG_NOT_INITIALISED 0x0001u
+#define MDPTRACK_FLAG_NO_TARGET 0x0002u
+#define MDPTRACK_FLAG_NO_OBSERVATION 0x0004u
+#define MDPTRACK_FLAG_OBSERVATION_INVALID 0x0008u
+#define MDPTRACK_FLAG_OBSERVATION_REJECTED 0x0010u
+#define MDPTRACK_FLAG_ESTIMATE_STALE 0x0020u
+#define MDPTRACK_FLAG_COURSE_HELD 0x0040u
+#define MDPTRACK_FLAG_SPEED_CLAMPED 0x0080u
+#define MDPTRACK_FLAG_OUTSIDE_GRID 0x0100u
+#define MDPTRACK_FLAG_REFINE_FALLBACK 0x0200u
+
+/* Validates the table blob (magic, version, geometry, offsets, CRC) and initialises the
+ * tracker; controller is an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER).
+ * Uses
+ * the default configuration for the table's model. */
+mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
+                                      size_t table_bytes, int32_t controller);
+
+/* One decision step. observation may be NULL (no fix this step). On MDPTRACK_OK, *command
+ * holds the step's command; on an error *command is a defined hold-heading command. */
+mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
+                                        const mdptrack_observation* observation,
+                                        const mdptrack_own_state* own, mdptrack_command* command);
+
+/* The same with float metres and radians. has_observation = 0 means no fix this step. An
+ * observation that is NaN, inf or out of range is ignored (flagged OBSERVATION_INVALID); an
+ * own state that is returns MDPTRACK_ERR_BAD_INPUT with a hold-heading command. */
+mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, int has_observation,
+                                          float obs_x_m, float obs_y_m, float uav_x_m,
+                                          float uav_y_m, float uav_heading_rad,
+                                          mdptrack_command* command);
+
+#ifdef __cplusplus
+}
+#endif
+
+#endif /* MDPTRACK_MDPTRACK_H_ */

@@ -1,0 +1,166 @@
+#pragma once
+/// The top-level guidance object: observation in, heading command out, once per step.
+///
+/// Per Update() (one decision step of ModelParams::step_ms):
+///   1. the target estimator (Kalman by default, or the paper's finite difference) fuses the
+///      observation, or predicts through a dropout or a rejected observation;
+///   2. lib/frame moves the UAV into the target frame and quantises it to the grid state;
+///   3. lib/table looks the action up at the nearest table speed;
+///   4. in online mode lib/refine refines it on a fine-grid corridor (the default);
+///   5. the action becomes a Command: heading change, turn rate and bank angle.
+///
+/// Defined safe behaviour instead of failure:
+/// - no target estimate yet, or the Tracker not initialised: hold heading (action 0);
+/// - the UAV outside the coarse grid: turn toward the estimated target at the largest
+///   action that does not overshoot the bearing;
+/// - a speed beyond the table: the nearest table speed, flagged;
+/// - refinement that cannot run or runs out of budget: the lookup action, flagged.
+///
+/// Storage is static: a Tracker holds the estimators and the refinement arena as members
+/// (sizeof(Tracker) bytes, about 30 KB with the default corridor); put it in static storage.
+/// No heap, no float, every step bounded.
+#include <cstdint>
+
+#include "mdptrack/estimate/cv_kalman.hpp"
+#include "mdptrack/estimate/estimate_types.hpp"
+#include "mdptrack/estimate/finite_difference.hpp"
+#include "mdptrack/estimate/observation.hpp"
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/fixed/q.hpp"
+#include "mdptrack/frame/target_frame.hpp"
+#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/table/policy_table.hpp"
+
+namespace mdptrack::tracker {
+
+/// Which controller picks the action.
+enum class ControllerMode : uint8_t {
+  kOnline = 0,  ///< Table lookup refined online on the fine grid (paper Sec. III-B). Default.
+  kLookup = 1,  ///< Table lookup only.
+};
+
+/// Which target estimator feeds the frame transform.
+enum class EstimatorKind : uint8_t {
+  kKalman = 0,            ///< Constant-velocity Kalman filter (default).
+  kFiniteDifference = 1,  ///< The paper's finite difference, for reproduction.
+};
+
+struct TrackerConfig {
+  ControllerMode mode = ControllerMode::kOnline;
+  EstimatorKind estimator = EstimatorKind::kKalman;
+  estimate::EstimatorConfig estimator_config{};
+  refine::RefineConfig refine_config{};
+};
+
+/// Online mode, Kalman filter with estimate::DefaultConfig() at the model's step, and
+/// refine::DefaultConfig(params).
+[[nodiscard]] TrackerConfig DefaultConfig(const model::ModelParams& params);
+
+/// Why Init() refused.
+enum class InitStatus : uint8_t {
+  kOk = 0,
+  kEmptyTable,          ///< The view was never loaded (table::Load must succeed first).
+  kBadEstimatorConfig,  ///< estimate::Validate failed.
+  kStepMismatch,        ///< The estimator's step differs from the model's step.
+  kBadRefineConfig,     ///< The refinement refused the model or its config (online mode).
+};
+
+/// A short constant name for an InitStatus ("ok", "empty_table", ...).
+[[nodiscard]] const char* InitStatusName(InitStatus status);
+
+/// Bits of Command::status. Several may be set.
+enum StatusFlag : uint16_t {
+  kStatusNone = 0,
+  kStatusNotInitialised = 1U << 0,       ///< Init() has not succeeded: heading held.
+  kStatusNoTarget = 1U << 1,             ///< No target estimate yet: heading held.
+  kStatusNoObservation = 1U << 2,        ///< No observation this step: predicted (dropout).
+  kStatusObservationInvalid = 1U << 3,   ///< Observation NaN/inf/out of range: ignored.
+  kStatusObservationRejected = 1U << 4,  ///< Observation outside the estimator's gate.
+  kStatusEstimateStale = 1U << 5,        ///< Too many missed steps: target frozen (loiter).
+  kStatusCourseHeld = 1U << 6,           ///< Slow or new target: the frame's course is held.
+  kStatusSpeedClamped = 1U << 7,         ///< Target speed beyond the table: nearest used.
+  kStatusOutsideGrid = 1U << 8,          ///< Outside the coarse grid: turning toward target.
+  kStatusRefineFallback = 1U << 9,       ///< Refinement did not run: lookup action used.
+};
+
+/// Where the command's action came from.
+enum class CommandSource : uint8_t {
+  kHoldHeading = 0,   ///< No usable estimate (or not initialised).
+  kLookup = 1,        ///< The coarse table.
+  kRefine = 2,        ///< The online refinement.
+  kTurnToTarget = 3,  ///< Outside the coarse grid.
+};
+
+/// The UAV's own state in the world frame.
+struct OwnState {
+  int32_t x_mm;          ///< World x, millimetres.
+  int32_t y_mm;          ///< World y, millimetres.
+  fixed::Angle heading;  ///< Course over ground, CCW from world +x.
+};
+
+/// One step's guidance output.
+struct Command {
+  /// Heading change over the next step in heading steps of 2 pi / heading_count, in
+  /// [-(action_count - 1) / 2, +(action_count - 1) / 2]; positive is counter-clockwise.
+  int32_t action_steps;
+  /// The same as an angle, rad Q16 (action_steps * 2 pi / heading_count, rounded).
+  fixed::Q16 heading_change_rad;
+  /// Equivalent constant turn rate over the step, rad/s Q16 (heading change / step).
+  fixed::Q16 turn_rate_rad_s;
+  /// Coordinated-turn bank angle atan(u * turn_rate / g), rad Q16, positive for a left
+  /// (counter-clockwise) turn; for the autopilot's lateral loop.
+  fixed::Q16 bank_angle_rad;
+  uint16_t status;  ///< StatusFlag bits.
+  CommandSource source;
+};
+
+/// Diagnostics of the last Update(), for tests, logs and the simulator.
+struct StepInfo {
+  estimate::EstimateStatus estimate_status;
+  frame::TargetFrameState frame_state;
+  frame::GridState grid_state;
+  int32_t lookup_action;
+  refine::RefineResult refine;  ///< Valid in online mode when the grid state was used.
+};
+
+class Tracker {
+ public:
+  Tracker();
+  Tracker(const Tracker&) = delete;
+  Tracker& operator=(const Tracker&) = delete;
+
+  /// Binds a validated table (the view is copied; the blob it points to must outlive the
+  /// Tracker) and resets all state. On failure the Tracker stays uninitialised and Update()
+  /// holds heading with kStatusNotInitialised.
+  [[nodiscard]] InitStatus Init(const table::TableView& table, const TrackerConfig& config);
+
+  /// One decision step. `observation` is the target fix of this step, world frame, or
+  /// nullptr when there is none (dropout). Always returns a defined command.
+  [[nodiscard]] Command Update(const estimate::Observation* observation, const OwnState& own);
+
+  /// Forgets the target (estimators back to no estimate); keeps table and config.
+  void ResetTarget();
+
+  [[nodiscard]] bool initialised() const { return initialised_; }
+  [[nodiscard]] const estimate::TargetEstimate& estimate() const;
+  [[nodiscard]] const StepInfo& last_step() const { return last_; }
+  [[nodiscard]] const table::TableView& table() const { return table_; }
+  [[nodiscard]] const TrackerConfig& config() const { return config_; }
+
+ private:
+  [[nodiscard]] estimate::EstimateStatus StepEstimator(const estimate::Observation* observation);
+  [[nodiscard]] Command MakeCommand(int32_t action_steps, uint16_t status,
+                                    CommandSource source) const;
+  [[nodiscard]] int32_t TurnTowardTarget(const estimate::TargetEstimate& target,
+                                         const OwnState& own) const;
+
+  bool initialised_ = false;
+  table::TableView table_{};
+  TrackerConfig config_{};
+  estimate::CvKalmanFilter kalman_;
+  estimate::FiniteDifferenceEstimator finite_difference_;
+  refine::StaticRefiner<> refiner_;
+  StepInfo last_{};
+};
+
+}  // namespace mdptrack::tracker

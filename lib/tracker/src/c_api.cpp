@@ -1,0 +1,132 @@
+// The C ABI of mdptrack.h over tracker::Tracker, constructed in caller-owned storage.
+#include <new>
+
+#include "mdptrack/mdptrack.h"
+#include "mdptrack/tracker/tracker.hpp"
+
+namespace {
+
+using mdptrack::tracker::Tracker;
+
+static_assert(sizeof(Tracker) <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER_BYTES");
+static_assert(alignof(Tracker) <= 8, "mdptrack_tracker storage is 8-byte aligned");
+static_assert(MDPTRACK_FLAG_OUTSIDE_GRID == mdptrack::tracker::kStatusOutsideGrid);
+static_assert(MDPTRACK_FLAG_REFINE_FALLBACK == mdptrack::tracker::kStatusRefineFallback);
+static_assert(MDPTRACK_FLAG_NOT_INITIALISED == mdptrack::tracker::kStatusNotInitialised);
+
+// A tracker is live once init has constructed it; the marker word sits after the object.
+constexpr uint64_t kLiveMarker = 0x4d44505454524b52ULL;  // "MDPTTRKR"
+constexpr size_t kMarkerIndex = (sizeof(Tracker) + 7U) / 8U;
+static_assert(kMarkerIndex < MDPTRACK_TRACKER_BYTES / 8, "no room for the live marker");
+
+Tracker* Live(mdptrack_tracker* t) {
+  if (t == nullptr || t->opaque[kMarkerIndex] != kLiveMarker) return nullptr;
+  return std::launder(reinterpret_cast<Tracker*>(t->opaque));
+}
+
+void HoldHeading(mdptrack_command* command, uint32_t flags) {
+  *command = mdptrack_command{};
+  command->status_flags = flags;
+}
+
+void ToC(const mdptrack::tracker::Command& in, mdptrack_command* out) {
+  out->action_steps = in.action_steps;
+  out->heading_change_q16 = in.heading_change_rad.raw();
+  out->turn_rate_q16 = in.turn_rate_rad_s.raw();
+  out->bank_angle_q16 = in.bank_angle_rad.raw();
+  out->status_flags = in.status;
+  out->source = static_cast<uint32_t>(in.source);
+}
+
+}  // namespace
+
+extern "C" {
+
+mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
+                                      size_t table_bytes, int32_t controller) {
+  if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
+  if (controller != MDPTRACK_CONTROLLER_ONLINE && controller != MDPTRACK_CONTROLLER_LOOKUP) {
+    return MDPTRACK_ERR_BAD_CONTROLLER;
+  }
+  Tracker* live = Live(tracker);
+  if (live != nullptr) live->~Tracker();
+  tracker->opaque[kMarkerIndex] = 0;
+  mdptrack::table::TableView view;
+  const mdptrack::table::TableStatus table_status =
+      mdptrack::table::Load(std::span<const uint8_t>(table_blob, table_bytes), &view);
+  if (table_status != mdptrack::table::TableStatus::kOk) {
+    return static_cast<mdptrack_status>(MDPTRACK_ERR_TABLE + static_cast<int>(table_status));
+  }
+  auto* object = new (tracker->opaque) Tracker();
+  tracker->opaque[kMarkerIndex] = kLiveMarker;
+  mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
+  config.mode = controller == MDPTRACK_CONTROLLER_LOOKUP
+                    ? mdptrack::tracker::ControllerMode::kLookup
+                    : mdptrack::tracker::ControllerMode::kOnline;
+  if (object->Init(view, config) != mdptrack::tracker::InitStatus::kOk) {
+    return MDPTRACK_ERR_TRACKER_CONFIG;
+  }
+  return MDPTRACK_OK;
+}
+
+mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
+                                        const mdptrack_observation* observation,
+                                        const mdptrack_own_state* own, mdptrack_command* command) {
+  if (command == nullptr) return MDPTRACK_ERR_NULL;
+  if (own == nullptr || tracker == nullptr) {
+    HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
+    return MDPTRACK_ERR_NULL;
+  }
+  Tracker* live = Live(tracker);
+  if (live == nullptr || !live->initialised()) {
+    HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
+    return MDPTRACK_ERR_NOT_INITIALISED;
+  }
+  const mdptrack::tracker::OwnState own_state{
+      own->x_mm, own->y_mm,
+      mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(own->heading_q16))};
+  mdptrack::estimate::Observation obs{};
+  const mdptrack::estimate::Observation* obs_ptr = nullptr;
+  if (observation != nullptr) {
+    obs = {observation->x_mm, observation->y_mm};
+    obs_ptr = &obs;
+  }
+  ToC(live->Update(obs_ptr, own_state), command);
+  return MDPTRACK_OK;
+}
+
+mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, int has_observation,
+                                          float obs_x_m, float obs_y_m, float uav_x_m,
+                                          float uav_y_m, float uav_heading_rad,
+                                          mdptrack_command* command) {
+  if (command == nullptr) return MDPTRACK_ERR_NULL;
+  using mdptrack::estimate::MmFromMetres;
+  using mdptrack::estimate::ObservationStatus;
+  const auto x = MmFromMetres(uav_x_m);
+  const auto y = MmFromMetres(uav_y_m);
+  // MmFromMetres gives value * 1000: milliradians for the heading, which wraps (|h| < 1e6 rad).
+  const auto heading_mrad = MmFromMetres(uav_heading_rad);
+  if (x.status != ObservationStatus::kOk || y.status != ObservationStatus::kOk ||
+      heading_mrad.status != ObservationStatus::kOk || heading_mrad.mm > 1000000000 / 16) {
+    HoldHeading(command, 0);
+    return MDPTRACK_ERR_BAD_INPUT;
+  }
+  // Reduce the heading into (-2 pi, 2 pi) milliradians before Q16 so it cannot saturate.
+  const int64_t two_pi_mrad_scaled = 6283185307LL;  // 2 pi in 1e-9 rad
+  const int64_t heading_nrad = (int64_t{heading_mrad.mm} * 1000000) % two_pi_mrad_scaled;
+  const auto heading_q16 =
+      static_cast<int32_t>(mdptrack::fixed::RoundDiv(heading_nrad * 65536, 1000000000));
+  const mdptrack_own_state own{x.mm, y.mm, heading_q16};
+  if (has_observation == 0) return mdptrack_tracker_update(tracker, nullptr, &own, command);
+  const auto ox = MmFromMetres(obs_x_m);
+  const auto oy = MmFromMetres(obs_y_m);
+  if (ox.status != ObservationStatus::kOk || oy.status != ObservationStatus::kOk) {
+    const mdptrack_status status = mdptrack_tracker_update(tracker, nullptr, &own, command);
+    command->status_flags |= MDPTRACK_FLAG_OBSERVATION_INVALID;
+    return status;
+  }
+  const mdptrack_observation obs{ox.mm, oy.mm};
+  return mdptrack_tracker_update(tracker, &obs, &own, command);
+}
+
+}  // extern "C"

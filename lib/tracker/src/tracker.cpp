@@ -1,0 +1,194 @@
+#include "mdptrack/tracker/tracker.hpp"
+
+#include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/trig.hpp"
+
+namespace mdptrack::tracker {
+namespace {
+
+/// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
+constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
+
+int32_t LookupThunk(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                    int32_t heading) {
+  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
+                       heading);
+}
+
+constexpr int32_t Clamp(int32_t v, int32_t lo, int32_t hi) {
+  return v < lo ? lo : (v > hi ? hi : v);
+}
+
+}  // namespace
+
+TrackerConfig DefaultConfig(const model::ModelParams& params) {
+  TrackerConfig config;
+  config.estimator_config = estimate::DefaultConfig();
+  config.estimator_config.step_ms = params.step_ms;
+  config.refine_config = refine::DefaultConfig(params);
+  return config;
+}
+
+const char* InitStatusName(InitStatus status) {
+  switch (status) {
+    case InitStatus::kOk:
+      return "ok";
+    case InitStatus::kEmptyTable:
+      return "empty_table";
+    case InitStatus::kBadEstimatorConfig:
+      return "bad_estimator_config";
+    case InitStatus::kStepMismatch:
+      return "step_mismatch";
+    case InitStatus::kBadRefineConfig:
+      return "bad_refine_config";
+  }
+  return "unknown";
+}
+
+Tracker::Tracker()
+    : kalman_(estimate::DefaultConfig()), finite_difference_(estimate::DefaultConfig()) {}
+
+InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& config) {
+  initialised_ = false;
+  last_ = StepInfo{};
+  if (table.speed_count <= 0 || table.heading_count <= 0) return InitStatus::kEmptyTable;
+  if (estimate::Validate(config.estimator_config) != estimate::ConfigStatus::kOk) {
+    return InitStatus::kBadEstimatorConfig;
+  }
+  if (config.estimator_config.step_ms != table.params.step_ms) return InitStatus::kStepMismatch;
+  if (config.mode == ControllerMode::kOnline &&
+      refiner_.Init(table.params, config.refine_config) != refine::RefineStatus::kOk) {
+    return InitStatus::kBadRefineConfig;
+  }
+  table_ = table;
+  config_ = config;
+  kalman_ = estimate::CvKalmanFilter(config.estimator_config);
+  finite_difference_ = estimate::FiniteDifferenceEstimator(config.estimator_config);
+  initialised_ = true;
+  return InitStatus::kOk;
+}
+
+void Tracker::ResetTarget() {
+  kalman_.Reset();
+  finite_difference_.Reset();
+}
+
+const estimate::TargetEstimate& Tracker::estimate() const {
+  return config_.estimator == EstimatorKind::kKalman ? kalman_.estimate()
+                                                     : finite_difference_.estimate();
+}
+
+estimate::EstimateStatus Tracker::StepEstimator(const estimate::Observation* observation) {
+  const bool kalman = config_.estimator == EstimatorKind::kKalman;
+  if (observation != nullptr) {
+    const estimate::EstimateStatus status =
+        kalman ? kalman_.Step(*observation) : finite_difference_.Step(*observation);
+    // A refused observation leaves the estimate and the clock alone; the step still passes.
+    if (status != estimate::EstimateStatus::kRejectedNotFinite &&
+        status != estimate::EstimateStatus::kRejectedOutOfRange) {
+      return status;
+    }
+    const estimate::EstimateStatus predicted =
+        kalman ? kalman_.Predict() : finite_difference_.Predict();
+    (void)predicted;  // The refusal is what the caller must see; the flags say the rest.
+    return status;
+  }
+  return kalman ? kalman_.Predict() : finite_difference_.Predict();
+}
+
+Command Tracker::MakeCommand(int32_t action_steps, uint16_t status, CommandSource source) const {
+  Command command{};
+  command.action_steps = action_steps;
+  command.status = status;
+  command.source = source;
+  const int32_t m = table_.heading_count > 0 ? table_.heading_count : 1;
+  command.heading_change_rad = fixed::Angle::FromHeadingIndex(action_steps, m).ToRadQ16();
+  const int32_t step_ms = table_.params.step_ms > 0 ? table_.params.step_ms : 1000;
+  // rad / s = rad * 1000 / step_ms, rounded to nearest.
+  command.turn_rate_rad_s = fixed::Q16::FromRaw(fixed::SaturateToInt32(
+      fixed::RoundDiv(int64_t{command.heading_change_rad.raw()} * 1000, step_ms)));
+  // tan(bank) = u * omega / g: the angle of the vector (g, u * omega).
+  const fixed::Q16 uav_speed_m_s = fixed::Q16::FromMilli(table_.params.uav_speed_mm_s);
+  const fixed::Q16 lateral_m_s2 = uav_speed_m_s * command.turn_rate_rad_s;
+  command.bank_angle_rad = fixed::Atan2(lateral_m_s2.raw(), kGravityM_s2.raw()).ToRadQ16();
+  return command;
+}
+
+int32_t Tracker::TurnTowardTarget(const estimate::TargetEstimate& target,
+                                  const OwnState& own) const {
+  int64_t dx_mm = int64_t{target.x_mm} - own.x_mm;
+  int64_t dy_mm = int64_t{target.y_mm} - own.y_mm;
+  // Atan2 takes int32: halve both until they fit (the angle is unchanged). At most 1 pass.
+  for (int i = 0;
+       i < 2 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
+       ++i) {
+    dx_mm /= 2;
+    dy_mm /= 2;
+  }
+  const fixed::Angle bearing =
+      fixed::Atan2(static_cast<int32_t>(dy_mm), static_cast<int32_t>(dx_mm));
+  const fixed::Angle error = bearing - own.heading;
+  const int64_t step_bam32 = (int64_t{1} << 32) / table_.heading_count;
+  const auto steps = static_cast<int32_t>(fixed::RoundDiv(error.raw_bam32(), step_bam32));
+  const int32_t max_steps = model::MaxActionSteps(table_.params);
+  return Clamp(steps, -max_steps, max_steps);
+}
+
+Command Tracker::Update(const estimate::Observation* observation, const OwnState& own) {
+  if (!initialised_) {
+    return MakeCommand(0, kStatusNotInitialised, CommandSource::kHoldHeading);
+  }
+  uint16_t status = kStatusNone;
+  last_.estimate_status = StepEstimator(observation);
+  switch (last_.estimate_status) {
+    case estimate::EstimateStatus::kRejectedNotFinite:
+    case estimate::EstimateStatus::kRejectedOutOfRange:
+      status |= kStatusObservationInvalid;
+      break;
+    case estimate::EstimateStatus::kRejectedOutlier:
+      status |= kStatusObservationRejected;
+      break;
+    default:
+      break;
+  }
+  if (observation == nullptr) status |= kStatusNoObservation;
+
+  const estimate::TargetEstimate& target = estimate();
+  if (target.quality == estimate::EstimateQuality::kNone) {
+    return MakeCommand(0, static_cast<uint16_t>(status | kStatusNoTarget),
+                       CommandSource::kHoldHeading);
+  }
+  if (target.quality == estimate::EstimateQuality::kStale) status |= kStatusEstimateStale;
+  if (target.course_held) status |= kStatusCourseHeld;
+
+  const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
+  const frame::TargetMotion motion{target.x_mm, target.y_mm, target.course, target.speed_m_s};
+  last_.frame_state = frame::ToTargetFrame(pose, motion);
+  last_.grid_state = frame::ToGridState(last_.frame_state, table_.params);
+  const frame::GridState& grid = last_.grid_state;
+  if (grid.speed_clamped) status |= kStatusSpeedClamped;
+  if (!grid.in_grid || last_.frame_state.q16_saturated) {
+    last_.lookup_action = 0;
+    return MakeCommand(TurnTowardTarget(target, own),
+                       static_cast<uint16_t>(status | kStatusOutsideGrid),
+                       CommandSource::kTurnToTarget);
+  }
+  last_.lookup_action = table::Action(table_, grid.speed_index, grid.ix, grid.iy, grid.heading);
+  if (config_.mode == ControllerMode::kLookup) {
+    return MakeCommand(last_.lookup_action, status, CommandSource::kLookup);
+  }
+
+  refine::RefineInput input;
+  input.x_q16 = last_.frame_state.x_m.raw();
+  input.y_q16 = last_.frame_state.y_m.raw();
+  input.heading_index = grid.heading;
+  input.speed_q16 = last_.frame_state.speed_m_s.raw();
+  last_.refine = refiner_.Decide(input, refine::CoarseLookup{&LookupThunk, &table_});
+  if (last_.refine.status != refine::RefineStatus::kOk) {
+    return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
+                       CommandSource::kLookup);
+  }
+  return MakeCommand(last_.refine.action, status, CommandSource::kRefine);
+}
+
+}  // namespace mdptrack::tracker

@@ -16,6 +16,7 @@ using detail::RoundDivUp;
 using detail::RoundShift;
 
 constexpr int64_t kPpm = 1000000;
+constexpr int32_t kQ17Shift = 17;
 // Corridor windows are at most 65 vertices wide (half width <= 32).
 constexpr int32_t kMaxWidth = 65;
 // Values must stay inside Q16 int32 (+-32768 m) with margin for rounding.
@@ -120,8 +121,8 @@ RefineStatus Refiner::Init(const model::ModelParams& p, const RefineConfig& conf
   const int64_t value_bound_mm = (int64_t{p.c_max_mm} + reach_mm) * kPpm / (kPpm - p.discount_ppm) +
                                  RoundDivUp(int64_t{config.goal_reward_q16} * 1000, 1 << 16);
   if (value_bound_mm >= kMaxValueMm) return RefineStatus::kBadModel;
-  // Squared fine-vertex distances must fit the Q19 square root below (n << 38 < 2^63).
-  if (reach_mm / config.fine_cell_mm + 2 >= (1 << 12)) return RefineStatus::kBadModel;
+  // Squared fine-vertex distances must fit SqrtQ17 (n = gx^2 + gy^2 < 2^23).
+  if (reach_mm / config.fine_cell_mm + 2 >= (1 << 11)) return RefineStatus::kBadModel;
 
   params_ = p;
   config_ = config;
@@ -133,6 +134,7 @@ RefineStatus Refiner::Init(const model::ModelParams& p, const RefineConfig& conf
   keep_q30_ = kQ30One - 2 * side_q30_;
   discount_q30_ = RoundDivUp(int64_t{p.discount_ppm} << 30, kPpm);
   c_max_q16_ = RoundDivUp(int64_t{p.c_max_mm} << 16, 1000);
+  fine_m_q16_ = RoundDivUp(int64_t{config.fine_cell_mm} << 16, 1000);
   initialised_ = true;
   return RefineStatus::kOk;
 }
@@ -164,10 +166,10 @@ void Refiner::RewardLayer(int32_t t, bool tail) {
     const int64_t gy = gy0 + iy;
     for (int32_t ix = 0; ix < width; ++ix) {
       const int64_t gx = gx0 + ix;
-      // |g| in cells Q19 (n < 2^24 by Init), then metres Q16.
-      const auto n = static_cast<uint64_t>(gx * gx + gy * gy);
-      const auto dist_q19 = static_cast<int64_t>(Isqrt64(n << 38));
-      const int64_t dist_q16 = RoundDivUp(dist_q19 * config_.fine_cell_mm, 8 * 1000);
+      // |g| in cells Q17 (n < 2^23 by Init), then metres Q16.
+      const auto n = static_cast<uint32_t>(gx * gx + gy * gy);
+      const auto dist_q17 = static_cast<int64_t>(detail::SqrtQ17(n));
+      const int64_t dist_q16 = RoundShift(dist_q17 * fine_m_q16_, kQ17Shift);
       int64_t r = c_max_q16_ - dist_q16;
       if (tail) {
         r = RoundDivUp(r * kPpm, kPpm - params_.discount_ppm) + config_.goal_reward_q16;

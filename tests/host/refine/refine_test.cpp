@@ -109,6 +109,19 @@ TEST(Refine, SqrtAndRoundingHelpersAreExact) {
     CHECK(static_cast<unsigned __int128>(r) * r <= n);
     CHECK(static_cast<unsigned __int128>(r + 1) * (r + 1) > n);
   }
+  for (int i = 0; i < 20000; ++i) {
+    const auto n =
+        i < 4096 ? static_cast<uint32_t>(i) : static_cast<uint32_t>(rng() % (uint64_t{1} << 24));
+    // Round to nearest: within half a unit of sqrt(n) * 2^17 (long double has 64 bits).
+    const long double exact = std::sqrt(static_cast<long double>(n)) * 131072.0L;
+    CHECK(std::fabs(static_cast<long double>(detail::SqrtQ17Bitwise(n)) - exact) <= 0.5L + 1e-9L);
+  }
+  // The fast square root equals the bit-serial one (checked exhaustively once; here every
+  // 61st n, plus the ends, to stay fast under the sanitizers).
+  for (uint32_t n = 0; n < (1U << 24); n += 61U) {
+    if (detail::SqrtQ17(n) != detail::SqrtQ17Bitwise(n)) FAIL("SqrtQ17 differs");
+  }
+  LONGS_EQUAL(detail::SqrtQ17Bitwise((1U << 24) - 1), detail::SqrtQ17((1U << 24) - 1));
   LONGS_EQUAL(-2, detail::FloorDiv(-4, 3));
   LONGS_EQUAL(-1, detail::RoundDivUp(-3, 2));
 }

@@ -3,6 +3,8 @@
 /// how lib/fixed evolves (see lib/refine/README.md). Everything is exact integer arithmetic:
 /// the same inputs give bit-identical results on the host and on the MCU.
 
+#include <array>
+#include <bit>
 #include <cstdint>
 
 #include "mdptrack/refine/sin_table_q30.hpp"
@@ -29,6 +31,63 @@ inline constexpr int64_t kQ16One = int64_t{1} << kQ16Shift;
     bit >>= 2;
   }
   return root;
+}
+
+/// round(sqrt(n) * 2^17) for n < 2^24, to nearest (error <= 0.5 * 2^-17), in 32-bit
+/// arithmetic: the digit-by-digit square root over n's 12 bit pairs and 17 zero pairs.
+/// The remainder stays below 2 * root + 1 < 2^30, so every shift fits. 29 iterations.
+[[nodiscard]] constexpr uint32_t SqrtQ17Bitwise(uint32_t n) {
+  uint32_t rem = 0;
+  uint32_t root = 0;
+  for (int32_t i = 0; i < 12 + 17; ++i) {
+    const uint32_t pair = i < 12 ? (n >> (22 - 2 * i)) & 3U : 0U;
+    rem = (rem << 2) | pair;
+    root <<= 1;
+    const uint32_t test = (root << 1) | 1U;
+    if (rem >= test) {
+      rem -= test;
+      root |= 1U;
+    }
+  }
+  return rem > root ? root + 1U : root;  // sqrt >= root + 1/2  <=>  rem >= root + 1.
+}
+
+/// 1/sqrt(x) in Q30 at the midpoints of 48 buckets of x = (k + 16.5) / 64 in [0.25, 1)
+/// (generated: round(2^30 / sqrt((k + 16.5) / 64)), k = 0..47): the Newton start of SqrtQ17.
+inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
+    2114695713U, 2053387115U, 1997119227U, 1945237133U, 1897199172U, 1852552937U, 1810917218U,
+    1771968208U, 1735428857U, 1701060526U, 1668656406U, 1638036256U, 1609042172U, 1581535151U,
+    1555392273U, 1530504391U, 1506774204U, 1484114654U, 1462447584U, 1441702596U, 1421816090U,
+    1402730445U, 1384393311U, 1366757007U, 1349778000U, 1333416450U, 1317635818U, 1302402522U,
+    1287685637U, 1273456629U, 1259689126U, 1246358707U, 1233442724U, 1220920139U, 1208771378U,
+    1196978204U, 1185523604U, 1174391680U, 1163567563U, 1153037323U, 1142787899U, 1132807028U,
+    1123083182U, 1113605518U, 1104363818U, 1095348453U, 1086550331U, 1077960865U,
+};
+
+/// Same result as SqrtQ17Bitwise (round(sqrt(n) * 2^17), n < 2^24), in about 60 instead of
+/// about 430 Cortex-M4 instructions: normalise n by an even shift to m in [2^30, 2^32), three
+/// multiply-only Newton steps for 1/sqrt from kInvSqrtQ30 (error 1% -> 1e-4 -> 2e-8 -> Q30
+/// rounding), sqrt = m / sqrt(m), then an exact integer correction to round-to-nearest
+/// (at most 4 steps each way; two or fewer in practice). n >= 2^24 is clamped to 2^24 - 1.
+[[nodiscard]] constexpr uint32_t SqrtQ17(uint32_t n_in) {
+  const uint32_t n = n_in < (1U << 24) ? n_in : (1U << 24) - 1U;
+  if (n == 0) return 0;
+  const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 8
+  const uint32_t m = n << even_shift;
+  uint64_t y = kInvSqrtQ30[(m >> 26) - 16U];
+  for (int32_t i = 0; i < 3; ++i) {
+    const uint64_t y2 = (y * y) >> 30;
+    const uint64_t t = (uint64_t{m} * y2) >> 32;
+    y = (y * ((uint64_t{3} << 30) - t)) >> 31;
+  }
+  const uint64_t sqrt_x_q30 = (uint64_t{m} * y) >> 32;
+  const uint32_t shift = even_shift / 2U - 3U;  // >= 1
+  auto r = static_cast<uint32_t>((sqrt_x_q30 + (uint64_t{1} << (shift - 1))) >> shift);
+  // Exact round-to-nearest: r*r - r < N <= r*r + r with N = n * 2^34.
+  const uint64_t big_n = uint64_t{n} << 34;
+  for (int32_t i = 0; i < 4 && big_n > uint64_t{r} * r + r; ++i) ++r;
+  for (int32_t i = 0; i < 4 && r > 0 && big_n <= uint64_t{r} * r - r; ++i) --r;
+  return r;
 }
 
 /// floor(a / b) for b > 0 (C++ division truncates toward zero).
@@ -76,6 +135,9 @@ inline constexpr int64_t kQ16One = int64_t{1} << kQ16Shift;
 
 static_assert(Isqrt64(0) == 0 && Isqrt64(15) == 3 && Isqrt64(16) == 4);
 static_assert(Isqrt64(UINT64_MAX) == 0xffffffffULL);
+static_assert(SqrtQ17Bitwise(0) == 0 && SqrtQ17Bitwise((1U << 24) - 1) == 536870896U);
+static_assert(SqrtQ17(0) == 0 && SqrtQ17(1) == (1U << 17) && SqrtQ17(4) == (2U << 17));
+static_assert(SqrtQ17((1U << 24) - 1) == 536870896U);  // 4095.999878 * 2^17, rounded.
 static_assert(FloorDiv(-1, 3) == -1 && FloorDiv(-3, 3) == -1 && FloorDiv(4, 3) == 1);
 static_assert(RoundDivUp(5, 2) == 3 && RoundDivUp(-5, 2) == -2 && RoundDivUp(4, 3) == 1);
 static_assert(RoundShift(3, 1) == 2 && RoundShift(-3, 1) == -1);

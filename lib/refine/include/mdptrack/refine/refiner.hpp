@@ -167,13 +167,14 @@ class Refiner {
   bool initialised_ = false;
   model::ModelParams params_{};
   RefineConfig config_{};
-  int64_t u_step_um_ = 0;      ///< UAV travel per step, micrometres.
-  int64_t fine_um_ = 0;        ///< Fine cell, micrometres.
-  int64_t eps_q30_ = 0;        ///< Epsilon in fine cells Q30.
-  int64_t keep_q30_ = 0;       ///< p.
-  int64_t side_q30_ = 0;       ///< (1 - p) / 2; keep + 2 side = 2^30 exactly.
-  int64_t discount_q30_ = 0;   ///< gamma.
-  int64_t c_max_q16_ = 0;      ///< C_max, metres Q16.
+  int64_t u_step_um_ = 0;     ///< UAV travel per step, micrometres.
+  int64_t fine_um_ = 0;       ///< Fine cell, micrometres.
+  int64_t eps_q30_ = 0;       ///< Epsilon in fine cells Q30.
+  int64_t keep_q30_ = 0;      ///< p.
+  int64_t side_q30_ = 0;      ///< (1 - p) / 2; keep + 2 side = 2^30 exactly.
+  int64_t discount_q30_ = 0;  ///< gamma.
+  int64_t c_max_q16_ = 0;     ///< C_max, metres Q16.
+  int64_t fine_m_q16_ = 0;  ///< Fine cell, metres Q16 (exact for whole millimetres * 2^16 / 1000).
   int64_t v_step_um_q16_ = 0;  ///< This decision's target travel per step, um Q16.
 };
 

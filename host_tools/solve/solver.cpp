@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <thread>
 #include <vector>
@@ -109,15 +110,27 @@ class SpeedSolver {
         break;
       }
       evaluated = false;
+      // Change of the last sweep, V_new - V_old: its span bounds the error of V up to a
+      // constant, and the constant does not affect any greedy choice (it shifts every Q of
+      // a state equally), so the span decides convergence and the constant is extrapolated.
+      DeltaRange delta{};
       for (int32_t sweep = 0; sweep < options.max_sweeps_per_evaluation; ++sweep) {
-        const double delta = Sweep();
+        delta = Sweep();
         ++out.evaluation_sweeps;
-        ComputeMix();
-        if (delta <= eval_tol) {
+        if (delta.max - delta.min <= eval_tol) {
           evaluated = true;
           break;
         }
+        ComputeMix();
       }
+      // MacQueen bounds: V_pi lies in V + gamma/(1-gamma) [min delta, max delta]; take the
+      // middle. The shift is one constant for every state, so V stays exactly symmetric.
+      if (delta.min <= delta.max) {
+        const double gamma = transition_.discount();
+        const double shift = gamma / (1.0 - gamma) * 0.5 * (delta.min + delta.max);
+        for (double& v : value_) v += shift;
+      }
+      ComputeMix();
     }
     *converged_out = done;
     out.action = policy_;
@@ -130,6 +143,10 @@ class SpeedSolver {
   struct Row {
     int32_t heading;
     int32_t iy;
+  };
+  struct DeltaRange {
+    double min = std::numeric_limits<double>::infinity();
+    double max = -std::numeric_limits<double>::infinity();
   };
 
   size_t RowOffset(int32_t heading, int32_t iy) const {
@@ -178,13 +195,13 @@ class SpeedSolver {
   }
 
   // One Jacobi sweep of V <- r + gamma T_pi W over the computed rows, then the mirror copy.
-  // Returns max |V_new - V_old|.
-  double Sweep() {
+  // Returns the range of V_new - V_old.
+  DeltaRange Sweep() {
     const double gamma = transition_.discount();
     const auto pad = static_cast<size_t>(pad_);
-    std::vector<double> deltas(static_cast<size_t>(std::max(1, threads_)), 0.0);
+    std::vector<DeltaRange> deltas(static_cast<size_t>(std::max(1, threads_)));
     ParallelFor(rows_.size(), threads_, [&](size_t begin, size_t end, size_t worker) {
-      double delta = 0.0;
+      DeltaRange delta{};
       for (size_t r = begin; r < end; ++r) {
         const Row row = rows_[r];
         double* v = value_.data() + RowOffset(row.heading, row.iy);
@@ -199,7 +216,8 @@ class SpeedSolver {
           double acc = 0.0;
           for (size_t p = 0; p < kMaxStencilPoints; ++p) acc += wt[p] * w[off[p]];
           const double updated = rew[ix] + gamma * acc;
-          delta = std::max(delta, std::abs(updated - v[ix]));
+          delta.min = std::min(delta.min, updated - v[ix]);
+          delta.max = std::max(delta.max, updated - v[ix]);
           v[ix] = updated;
         }
       }
@@ -212,7 +230,12 @@ class SpeedSolver {
                   value_.data() + RowOffset(row.heading, row.iy),
                   static_cast<size_t>(nx_) * sizeof(double));
     }
-    return *std::max_element(deltas.begin(), deltas.end());
+    DeltaRange all{};
+    for (const DeltaRange& d : deltas) {
+      all.min = std::min(all.min, d.min);
+      all.max = std::max(all.max, d.max);
+    }
+    return all;
   }
 
   // Greedy improvement with the tie rule of solver.hpp over the computed rows, then the
@@ -328,6 +351,13 @@ bool CheckParams(const model::ModelParams& params, std::string* error) {
 std::optional<SpeedSolution> SolveSpeed(const model::ModelParams& params, int32_t target_speed_mm_s,
                                         const SolveOptions& options, std::string* error) {
   if (!CheckParams(params, error)) return std::nullopt;
+  if (options.max_sweeps_per_evaluation < 1 || options.max_improvement_steps < 1 ||
+      !(options.evaluation_tolerance_rel >= 0.0) || !(options.tie_tolerance_rel >= 0.0) ||
+      !std::isfinite(options.evaluation_tolerance_rel) ||
+      !std::isfinite(options.tie_tolerance_rel)) {
+    if (error != nullptr) *error = "solve options out of range";
+    return std::nullopt;
+  }
   if (target_speed_mm_s < 0 || target_speed_mm_s > 100000) {
     if (error != nullptr) *error = "target speed out of range [0, 100000] mm/s";
     return std::nullopt;

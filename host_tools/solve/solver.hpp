@@ -5,8 +5,12 @@
 ///   improvement: greedy action per state (tie rule below), then
 ///   evaluation: Jacobi sweeps V <- r + gamma * T_pi V, warm-started from the previous V,
 ///               at most max_sweeps_per_evaluation per improvement,
-/// until the improvement changes no action AND the last evaluation converged (sweep change
-/// below evaluation_tolerance, so |V - V_pi| <= gamma/(1-gamma) * that change).
+///               ending with the MacQueen extrapolation: with d = V_new - V_old of the
+///               last sweep, V_pi lies in V_new + gamma/(1-gamma) [min d, max d], so V is
+///               shifted by the constant gamma/(1-gamma) (min d + max d)/2,
+/// until the improvement changes no action AND the last evaluation converged (span
+/// max d - min d below evaluation_tolerance, so |V - V_pi| <= gamma/(1-gamma) * span / 2;
+/// a constant offset does not change any greedy choice).
 ///
 /// Tie rule (deterministic): with best = max_a Q(s, a) and tol = tie_tolerance, the current
 /// action is kept if Q(s, current) >= best - tol; otherwise the new action is chosen among
@@ -33,10 +37,12 @@ struct SolveOptions {
   /// Worker threads; 0 = std::thread::hardware_concurrency(). SolveAll spreads speeds over
   /// them; SolveSpeed splits each sweep over headings.
   int32_t threads = 0;
-  int32_t max_sweeps_per_evaluation = 40;
+  /// Bound on Jacobi sweeps per evaluation (>= 1); 20 measured fastest on Table I.
+  int32_t max_sweeps_per_evaluation = 20;
   int32_t max_improvement_steps = 500;
-  /// Convergence of the final evaluation: max |V_new - V_old| of one sweep, in metres,
-  /// relative to value_scale = max|r| / (1 - gamma). 1e-12 * 6000 m = 6e-9 m for Table I.
+  /// Convergence of an evaluation: span of V_new - V_old over one sweep, relative to
+  /// value_scale = max|r| / (1 - gamma). 1e-12 * 6000 m = 6e-9 m for Table I, so the value
+  /// error is <= 9.5 * 6e-9 m = 6e-8 m.
   double evaluation_tolerance_rel = 1e-12;
   /// Tie tolerance of the improvement, relative to value_scale (Table I: 6e-7 m).
   double tie_tolerance_rel = 1e-10;

@@ -2,6 +2,7 @@
 // the self-mirror tie rule, convergence bookkeeping, refusal of bad input.
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -135,6 +136,12 @@ TEST(Solver, RefusesBadInput) {
   error.clear();
   CHECK_FALSE(mdptrack::solve::SolveSpeed(p, -1, {}, &error).has_value());
   CHECK(!error.empty());
+  mdptrack::solve::SolveOptions bad;
+  bad.max_sweeps_per_evaluation = 0;
+  CHECK_FALSE(mdptrack::solve::SolveSpeed(p, 0, bad, &error).has_value());
+  bad = {};
+  bad.tie_tolerance_rel = std::numeric_limits<double>::quiet_NaN();
+  CHECK_FALSE(mdptrack::solve::SolveSpeed(p, 0, bad, &error).has_value());
   // An iteration budget too small to converge is reported, not returned as a result.
   mdptrack::solve::SolveOptions tight;
   tight.max_improvement_steps = 1;

@@ -189,6 +189,12 @@ void Refiner::BlurLayer() {
     const int32_t* v_minus = &arena_.value[Idx(Clamp(plane - 2, 0, band - 1)) * cells];
     const int32_t* v_plus = &arena_.value[Idx(Clamp(plane, 0, band - 1)) * cells];
     int32_t* out = &arena_.blur[Idx(plane) * cells];
+    if (plane == 0 || plane == band + 1) {
+      // Entirely off the band: all three noise headings replicate one plane, and
+      // keep + 2 side = 2^30 exactly, so the blur is that plane, bit for bit.
+      std::copy_n(v_keep, cells, out);
+      continue;
+    }
     for (size_t c = 0; c < cells; ++c) {
       const int64_t acc =
           keep_q30_ * v_keep[c] + side_q30_ * (int64_t{v_minus[c]} + int64_t{v_plus[c]});
@@ -239,15 +245,28 @@ void Refiner::BackupLayer(int32_t t) {
       }
     }
   }
-  // Greedy backup: V(b) = r + gamma * max_a S(b + a).
+  // Greedy backup: V(b) = r + gamma * max_a S(b + a). No saturation needed: Init() bounds
+  // |r| + gamma |V'| below 30000 m, and V is r plus gamma times a convex combination of V'.
+  const int32_t* reward = arena_.reward.data();
   for (int32_t b = 0; b < band; ++b) {
     int32_t* v = &arena_.value[Idx(b) * cells];
-    const int32_t* first = &arena_.spread[Idx(b) * cells];
+    const int32_t* s0 = &arena_.spread[Idx(b) * cells];
+    if (amax == 2) {  // Table I: 5 actions, unrolled.
+      const int32_t* s1 = s0 + cells;
+      const int32_t* s2 = s1 + cells;
+      const int32_t* s3 = s2 + cells;
+      const int32_t* s4 = s3 + cells;
+      for (size_t c = 0; c < cells; ++c) {
+        const int32_t best =
+            std::max(std::max(std::max(s0[c], s1[c]), std::max(s2[c], s3[c])), s4[c]);
+        v[c] = static_cast<int32_t>(reward[c] + RoundShift(discount_q30_ * best, kQ30Shift));
+      }
+      continue;
+    }
     for (size_t c = 0; c < cells; ++c) {
-      int32_t best = first[c];
-      for (int32_t a = 1; a <= 2 * amax; ++a) best = std::max(best, first[Idx(a) * cells + c]);
-      v[c] = detail::SaturateInt32(int64_t{arena_.reward[c]} +
-                                   RoundShift(discount_q30_ * best, kQ30Shift));
+      int32_t best = s0[c];
+      for (int32_t a = 1; a <= 2 * amax; ++a) best = std::max(best, s0[Idx(a) * cells + c]);
+      v[c] = static_cast<int32_t>(reward[c] + RoundShift(discount_q30_ * best, kQ30Shift));
     }
   }
 }

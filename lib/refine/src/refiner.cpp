@@ -40,7 +40,7 @@ std::array<int32_t, 4> StencilWeightsQ30(int64_t fx_q30, int64_t fy_q30, int64_t
   uint64_t sum = 0;
   for (size_t c = 0; c < 4; ++c) {
     const auto d2 = static_cast<uint64_t>(dx[c] * dx[c]) + static_cast<uint64_t>(dy[c] * dy[c]);
-    inv[c] = (uint64_t{1} << 62) / (Isqrt64(d2) + eps);  // d + eps >= 1: no division by 0.
+    inv[c] = (uint64_t{1} << 62) / (detail::IsqrtBelow62(d2) + eps);  // d + eps >= 1.
     sum += inv[c];
   }
   // Scale so the normaliser fits 32 bits; the quotient (inv << 30) / sum then fits 62.

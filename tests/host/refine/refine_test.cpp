@@ -122,6 +122,12 @@ TEST(Refine, SqrtAndRoundingHelpersAreExact) {
     if (detail::SqrtQ17(n) != detail::SqrtQ17Bitwise(n)) FAIL("SqrtQ17 differs");
   }
   LONGS_EQUAL(detail::SqrtQ17Bitwise((1U << 24) - 1), detail::SqrtQ17((1U << 24) - 1));
+  // The fast 62-bit floor sqrt equals the bit-serial one, on random magnitudes and squares.
+  for (int i = 0; i < 20000; ++i) {
+    const uint64_t root = rng() >> 33;
+    const uint64_t n = (i % 2 == 0) ? (rng() >> 2) >> (rng() % 62) : root * root - (i % 4 == 1);
+    CHECK(detail::Isqrt64(n) == detail::IsqrtBelow62(n));
+  }
   LONGS_EQUAL(-2, detail::FloorDiv(-4, 3));
   LONGS_EQUAL(-1, detail::RoundDivUp(-3, 2));
 }

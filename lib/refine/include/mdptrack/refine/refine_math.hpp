@@ -90,6 +90,27 @@ inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
   return r;
 }
 
+/// floor(sqrt(n)) for n < 2^62 (larger n are clamped), equal to Isqrt64 there, in about 70
+/// instead of about 450 Cortex-M4 instructions: the 32-bit Newton of SqrtQ17 on the top word
+/// of the even-normalised n, then an exact integer correction (at most 8 steps each way).
+[[nodiscard]] constexpr uint64_t IsqrtBelow62(uint64_t n_in) {
+  const uint64_t n = n_in < (uint64_t{1} << 62) ? n_in : (uint64_t{1} << 62) - 1U;
+  if (n == 0) return 0;
+  const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 2
+  const auto top = static_cast<uint32_t>((n << even_shift) >> 32);           // in [2^30, 2^32)
+  uint64_t y = kInvSqrtQ30[(top >> 26) - 16U];
+  for (int32_t i = 0; i < 3; ++i) {
+    const uint64_t y2 = (y * y) >> 30;
+    const uint64_t t = (uint64_t{top} * y2) >> 32;
+    y = (y * ((uint64_t{3} << 30) - t)) >> 31;
+  }
+  const uint64_t sqrt_x_q30 = (uint64_t{top} * y) >> 32;  // sqrt(top / 2^32) in Q30
+  uint64_t r = (sqrt_x_q30 << 2) >> (even_shift / 2U);
+  for (int32_t i = 0; i < 8 && (r + 1) * (r + 1) <= n; ++i) ++r;
+  for (int32_t i = 0; i < 8 && r * r > n; ++i) --r;
+  return r;
+}
+
 /// floor(a / b) for b > 0 (C++ division truncates toward zero).
 [[nodiscard]] constexpr int64_t FloorDiv(int64_t a, int64_t b) {
   const int64_t q = a / b;
@@ -138,6 +159,8 @@ static_assert(Isqrt64(UINT64_MAX) == 0xffffffffULL);
 static_assert(SqrtQ17Bitwise(0) == 0 && SqrtQ17Bitwise((1U << 24) - 1) == 536870896U);
 static_assert(SqrtQ17(0) == 0 && SqrtQ17(1) == (1U << 17) && SqrtQ17(4) == (2U << 17));
 static_assert(SqrtQ17((1U << 24) - 1) == 536870896U);  // 4095.999878 * 2^17, rounded.
+static_assert(IsqrtBelow62(0) == 0 && IsqrtBelow62(1) == 1 && IsqrtBelow62(99) == 9);
+static_assert(IsqrtBelow62((uint64_t{1} << 62) - 1) == (uint64_t{1} << 31) - 1);
 static_assert(FloorDiv(-1, 3) == -1 && FloorDiv(-3, 3) == -1 && FloorDiv(4, 3) == 1);
 static_assert(RoundDivUp(5, 2) == 3 && RoundDivUp(-5, 2) == -2 && RoundDivUp(4, 3) == 1);
 static_assert(RoundShift(3, 1) == 2 && RoundShift(-3, 1) == -1);

@@ -6,4 +6,6 @@ if(TARGET mdptrack_table1)
   add_executable(refine_bench_gen refine_bench_gen.cpp)
   target_link_libraries(refine_bench_gen PRIVATE mdptrack_tools mdptrack_table1
     mdptrack_warnings)
+  target_include_directories(refine_bench_gen PRIVATE
+    ${PROJECT_SOURCE_DIR}/firmware/apps/refine_bench)
 endif()

@@ -18,6 +18,7 @@
 #include "mdptrack/refine/refiner.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine/refine_reference.hpp"
+#include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace refine = mdptrack::refine;
@@ -29,20 +30,6 @@ int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_
                     int32_t heading) {
   return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
                        heading);
-}
-
-uint32_t QChecksum(const refine::RefineResult& r) {
-  uint32_t h = 2166136261U;  // FNV-1a over status, action and the Q words.
-  const auto mix = [&h](uint32_t v) {
-    for (int b = 0; b < 4; ++b) {
-      h ^= (v >> (8 * b)) & 0xffU;
-      h *= 16777619U;
-    }
-  };
-  mix(static_cast<uint32_t>(r.status));
-  mix(static_cast<uint32_t>(r.action));
-  for (const int32_t q : r.q_q16) mix(static_cast<uint32_t>(q));
-  return h;
 }
 
 }  // namespace
@@ -108,8 +95,8 @@ int main(int argc, char** argv) {
         params, config, refine::kDefaultShape, refine::reference::FromFixed(in), ref_lookup);
     if (db.action == fx.action) ++agree;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.heading_index << ", "
-        << in.speed_q16 << ", " << db.action << ", " << fx.action << ", " << QChecksum(fx)
-        << "U},\n";
+        << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "
+        << refine_bench::ResultChecksum(fx) << "U},\n";
   }
   out << "};\n\n}  // namespace refine_bench\n";
   std::printf("refine_bench_gen: %zu cases, host fixed vs double agreement %d\n", inputs.size(),

@@ -7,6 +7,9 @@
 //   refine_stack_bytes                    deepest stack use below main's frame, by painting
 //   refine_action_agreement_pct           MCU fixed point vs the host double reference (x100)
 //   refine_host_bitexact_cases            cases whose action and Q values equal the host's
+//   refine_insn_max_spiral_lookup         max over the cases with a lookup that always turns
+//                                         +2 (corridor headings spread the most: the most
+//                                         per-heading stencils a real table could ask for)
 // Exits non-zero if the MCU result is not bit-identical to the host fixed-point result.
 #include <cstdint>
 
@@ -15,6 +18,7 @@
 #include "mdptrack/refine/refiner.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine_bench_cases.hpp"
+#include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace platform = mdptrack::platform;
@@ -37,19 +41,7 @@ int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_
                        heading);
 }
 
-std::uint32_t QChecksum(const refine::RefineResult& r) {
-  std::uint32_t h = 2166136261U;  // Same FNV-1a as refine_bench_gen.
-  const auto mix = [&h](std::uint32_t v) {
-    for (int b = 0; b < 4; ++b) {
-      h ^= (v >> (8 * b)) & 0xffU;
-      h *= 16777619U;
-    }
-  };
-  mix(static_cast<std::uint32_t>(r.status));
-  mix(static_cast<std::uint32_t>(r.action));
-  for (const int32_t q : r.q_q16) mix(static_cast<std::uint32_t>(q));
-  return h;
-}
+int32_t SpiralLookup(const void*, int32_t, int32_t, int32_t, int32_t) { return 2; }
 
 std::uintptr_t StackPointer() {
   std::uintptr_t sp = 0;
@@ -99,6 +91,7 @@ int main() {
   std::uint32_t agree = 0;
   std::uint32_t bitexact = 0;
   std::uint32_t count = 0;
+  std::uint32_t refined = 0;
   for (const refine_bench::Case& c : refine_bench::kCases) {
     const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
     platform::InsnCounterStart();
@@ -107,12 +100,24 @@ int main() {
     total += insn;
     if (insn > max) max = insn;
     if (r.action == c.double_action) ++agree;
-    if (r.action == c.fixed_action && QChecksum(r) == c.fixed_checksum) ++bitexact;
+    if (r.status == refine::RefineStatus::kOk) ++refined;
+    if (r.action == c.fixed_action && refine_bench::ResultChecksum(r) == c.fixed_checksum)
+      ++bitexact;
     ++count;
+  }
+  std::uint64_t spiral_max = 0;
+  const refine::CoarseLookup spiral{&SpiralLookup, nullptr};
+  for (const refine_bench::Case& c : refine_bench::kCases) {
+    const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
+    platform::InsnCounterStart();
+    (void)g_refiner.Decide(in, spiral);
+    const std::uint64_t insn = platform::InsnCounterElapsed();
+    if (insn > spiral_max) spiral_max = insn;
   }
   const std::uintptr_t lowest = LowestTouched(painted_top);
 
   platform::WriteKeyValue("refine_cases", count);
+  platform::WriteKeyValue("refine_cases_refined", refined);
   platform::WriteKeyValue("refine_insn_mean", static_cast<std::int64_t>(total / count));
   platform::WriteKeyValue("refine_insn_max", static_cast<std::int64_t>(max));
   platform::WriteKeyValue("refine_arena_bytes", static_cast<std::int64_t>(sizeof(g_refiner)));
@@ -124,5 +129,6 @@ int main() {
   platform::WriteUint(pct_x100 % 100U);
   platform::Write("\n");
   platform::WriteKeyValue("refine_host_bitexact_cases", bitexact);
+  platform::WriteKeyValue("refine_insn_max_spiral_lookup", static_cast<std::int64_t>(spiral_max));
   return bitexact == count ? 0 : 1;
 }

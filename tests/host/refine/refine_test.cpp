@@ -316,3 +316,40 @@ TEST(Refine, BadSetupAndLookupAreReported) {
                              ref::LookupFromPolicySet(coarse.set))
             .status == RefineStatus::kBadConfig);
 }
+
+#if defined(MDPTRACK_REFINE_HAVE_TABLE1)
+#include "mdptrack/table/policy_table.hpp"
+#include "refine_bench_cases.hpp"
+#include "refine_bench_checksum.hpp"
+#include "table1.hpp"
+
+namespace {
+int32_t Table1Lookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                     int32_t heading) {
+  return mdptrack::table::Action(*static_cast<const mdptrack::table::TableView*>(context),
+                                 speed_index, ix, iy, heading);
+}
+}  // namespace
+
+// The committed benchmark cases (firmware/apps/refine_bench) were made by this lib/refine: if
+// this fails, regenerate them with the command in their first line.
+TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
+  const ModelParams params = mdptrack::model::Table1Params();
+  mdptrack::table::TableView view;
+  CHECK(mdptrack::table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params),
+                              &view) == mdptrack::table::TableStatus::kOk);
+  static StaticRefiner<> table_refiner;
+  CHECK(table_refiner.Init(params, DefaultConfig(params)) == RefineStatus::kOk);
+  const CoarseLookup table_lookup{&Table1Lookup, &view};
+  int checked = 0;
+  for (const refine_bench::Case& c : refine_bench::kCases) {
+    if (checked >= 300) break;  // A prefix keeps the sanitizer run short.
+    const RefineResult r =
+        table_refiner.Decide({c.x_q16, c.y_q16, c.heading_index, c.speed_q16}, table_lookup);
+    LONGS_EQUAL(c.fixed_action, r.action);
+    CHECK(refine_bench::ResultChecksum(r) == c.fixed_checksum);
+    ++checked;
+  }
+  CHECK(checked == 300);
+}
+#endif

@@ -272,7 +272,8 @@ TableSizes MeasureTable(const table::TableView& t) {
       z.literal_rows += literal;
       z.folded_rows += rows;
       for (uint32_t j = 0; j < literal; ++j) {
-        const uint32_t field = t.count_bits == 4U ? (rec[j / 2] >> (4U * (j & 1U))) & 0xFU : rec[j];
+        const uint32_t field =
+            t.count_bits == 4U ? (uint32_t{rec[j / 2]} >> (4U * (j & 1U))) & 0xFU : rec[j];
         z.runs += field + 1U;
         z.max_runs_per_row = std::max<size_t>(z.max_runs_per_row, field + 1U);
       }

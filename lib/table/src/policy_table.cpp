@@ -28,7 +28,7 @@ __attribute__((always_inline)) constexpr uint32_t ByteSum(uint32_t x) {
 // Run-count field j of a slice record (runs - 1).
 __attribute__((always_inline)) inline uint32_t CountField(const uint8_t* counts, uint32_t j,
                                                           uint32_t count_bits) {
-  if (count_bits == 4U) return (counts[j >> 1] >> ((j & 1U) * 4U)) & 0xFU;
+  if (count_bits == 4U) return (uint32_t{counts[j >> 1]} >> ((j & 1U) * 4U)) & 0xFU;
   return counts[j];
 }
 

@@ -1,7 +1,11 @@
 #pragma once
 /// The comparison guidance laws of the paper and of common autopilots, in double precision.
-/// Each uses a TargetEstimator (constant-velocity Kalman filter by default) and answers with
-/// one of the airframe's actions.
+/// Each answers with one of the airframe's actions. Each law's default estimator is the
+/// better of the two (EstimatorKind) on the three paper paths, 5 seeds, mean RMSE:
+///   rafi       finite difference 347 m vs Kalman 395 m (sum over the three paths);
+///   heuristic  finite difference 349 m vs Kalman 363 m;
+///   lgvf       Kalman 505 m vs finite difference 509 m;
+///   l1         Kalman (its PD terms amplify the finite difference's noise).
 
 #include <string>
 
@@ -14,7 +18,7 @@ namespace mdptrack::sim {
 /// step ahead (the tangent needing the smaller turn); fly straight while inside the circle.
 class RafiController final : public Controller {
  public:
-  explicit RafiController(EstimatorKind estimator = EstimatorKind::kKalman);
+  explicit RafiController(EstimatorKind estimator = EstimatorKind::kFiniteDifference);
   [[nodiscard]] std::string Name() const override { return "rafi"; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;
@@ -28,7 +32,7 @@ class RafiController final : public Controller {
 /// R_min from the target predicted one step ahead, x_{k+1} = x_k + dT v_k.
 class HeuristicController final : public Controller {
  public:
-  explicit HeuristicController(EstimatorKind estimator = EstimatorKind::kKalman);
+  explicit HeuristicController(EstimatorKind estimator = EstimatorKind::kFiniteDifference);
   [[nodiscard]] std::string Name() const override { return "heuristic"; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;

@@ -3,10 +3,14 @@
 /// and the UAV's exact state, and at every step searches the next `horizon` actions by beam
 /// search, minimising the sum of squared UAV-target distances over the horizon; it flies the
 /// first action of the best sequence (receding horizon). States that fall in the same
-/// merge cell (position on a `merge_cell_m` grid, exact heading index) keep the cheaper one.
+/// merge cell (position on a `merge_cell_m` grid, exact heading index) keep the cheaper one;
+/// the beam keeps the states with the least cost plus a lower bound of the cost to come.
+/// The previous step's plan, shifted and extended greedily, competes with the beam's best
+/// (warm start), so the plan in force is never lost to pruning.
 
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "sim/controller.hpp"
 
@@ -30,6 +34,8 @@ class OracleController final : public Controller {
  private:
   OracleOptions options_;
   ControllerSetup setup_;
+  std::vector<int32_t> plan_;  ///< Best action sequence found at plan_step_.
+  int64_t plan_step_ = -2;
 };
 
 }  // namespace mdptrack::sim

@@ -1,8 +1,11 @@
 #include "sim/policy.hpp"
 
+#include <fstream>
+#include <iterator>
 #include <system_error>
 
 #include "config/default_paths.hpp"
+#include "mdptrack/table/policy_table.hpp"
 
 #if __has_include("solve/policy_file.hpp")
 #include "solve/policy_file.hpp"
@@ -32,12 +35,69 @@ std::string CheckPolicy(const DoublePolicy& policy) {
   return {};
 }
 
+namespace {
+
+/// Decodes every state of a packed table (lib/table): the format is lossless, so the actions
+/// are the solver's.
+PolicyLoadResult FromPackedTable(const std::filesystem::path& path,
+                                 const std::vector<uint8_t>& blob) {
+  PolicyLoadResult r;
+  table::TableView view;
+  const table::TableStatus st = table::Load(blob, &view);
+  if (st != table::TableStatus::kOk) {
+    r.error = "table " + path.string() + " refused: " + table::StatusName(st);
+    return r;
+  }
+  DoublePolicy policy;
+  policy.params = view.params;
+  policy.model_hash = view.model_hash;
+  const model::ModelParams& p = view.params;
+  for (int32_t v = 0; v < p.target_speed_count; ++v) {
+    SpeedPolicy sp{p.target_speed_mm_s[v], std::vector<int8_t>(model::StatesPerSpeed(p), 0)};
+    for (int32_t k = 0; k < p.heading_count; ++k) {
+      for (int32_t iy = 0; iy < p.grid_vertices_y; ++iy) {
+        for (int32_t ix = 0; ix < p.grid_vertices_x; ++ix) {
+          sp.action[model::StateIndex(p, ix, iy, k)] = table::Action(view, v, ix, iy, k);
+        }
+      }
+    }
+    policy.speeds.push_back(std::move(sp));
+  }
+  const std::string bad = CheckPolicy(policy);
+  if (!bad.empty()) {
+    r.error = "table " + path.string() + ": " + bad;
+    return r;
+  }
+  r.policy = std::move(policy);
+  return r;
+}
+
+}  // namespace
+
 PolicyLoadResult LoadPolicy(const std::filesystem::path& path) {
   PolicyLoadResult r;
   std::error_code ec;
   if (!std::filesystem::exists(path, ec)) {
     r.error = "policy file not found: " + path.string();
     return r;
+  }
+  {
+    std::ifstream in(path, std::ios::binary);
+    char magic[8] = {};
+    in.read(magic, sizeof magic);
+    const bool packed = in.gcount() >= 4 && std::string(magic, 4) == "MDPT" &&
+                        !(in.gcount() == 8 && std::string(magic, 7) == "MDPTPOL");
+    if (packed) {
+      constexpr std::uintmax_t kMaxTableBytes = 64u << 20;
+      if (std::filesystem::file_size(path, ec) > kMaxTableBytes) {
+        r.error = "table " + path.string() + " is larger than 64 MiB";
+        return r;
+      }
+      in.seekg(0);
+      const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)),
+                                      std::istreambuf_iterator<char>());
+      return FromPackedTable(path, blob);
+    }
   }
 #if MDPTRACK_SIM_HAVE_SOLVER
   std::string error;
@@ -63,7 +123,7 @@ PolicyLoadResult LoadPolicy(const std::filesystem::path& path) {
 }
 
 std::filesystem::path DefaultPolicyPath() {
-  const auto p = config::SourceDir() / "tables" / "generated" / "table1.policy";
+  const auto p = config::DefaultTablePath();
   std::error_code ec;
   return std::filesystem::exists(p, ec) ? p : std::filesystem::path{};
 }

@@ -3,7 +3,7 @@
 ///
 /// A thin copy of what host_tools/solve's PolicySet holds (params, and per target speed the
 /// action of every state at the flat index model::StateIndex), so the simulator does not
-/// depend on the solver's internals; LoadPolicy converts a `.policy` file.
+/// depend on the solver's internals; LoadPolicy converts a `.policy` file or a packed table.
 
 #include <cstdint>
 #include <filesystem>
@@ -34,15 +34,17 @@ struct PolicyLoadResult {
   std::string error;  ///< Set when policy is empty.
 };
 
-/// Reads a `mdptrack solve` output file and checks it: valid params, hash match, one action
-/// vector of StatesPerSpeed entries per speed, every action within +-MaxActionSteps.
+/// Reads a policy: a `mdptrack solve` output file (magic "MDPTPOL"), or a packed table set
+/// (lib/table format, magic "MDPT", decoded losslessly state by state), and checks it: valid
+/// params, hash match, one action vector of StatesPerSpeed entries per speed, every action
+/// within +-MaxActionSteps.
 [[nodiscard]] PolicyLoadResult LoadPolicy(const std::filesystem::path& path);
 
 /// Checks a policy already in memory (the checks of LoadPolicy); empty string when fine.
 [[nodiscard]] std::string CheckPolicy(const DoublePolicy& policy);
 
-/// The default policy file: `<source>/tables/generated/table1.policy` if the project commits
-/// one, else empty.
+/// The default policy: the committed Table I set (config::DefaultTablePath(),
+/// tables/generated/table1.bin) if it exists, else empty.
 [[nodiscard]] std::filesystem::path DefaultPolicyPath();
 
 }  // namespace mdptrack::sim

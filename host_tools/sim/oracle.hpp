@@ -20,7 +20,7 @@ namespace mdptrack::sim {
 struct OracleOptions {
   int32_t horizon_steps = 32;  ///< H, actions searched ahead (>= 1).
   int32_t beam_width = 256;    ///< States kept per depth (>= 1).
-  double merge_cell_m = 1.0;   ///< Merge grid (> 0).
+  double merge_cell_m = 8.0;   ///< Merge grid (> 0); coarse cells keep the beam diverse.
 };
 
 class OracleController final : public Controller {

@@ -160,7 +160,7 @@ double ProcessController::Decide(const StepInput& in) {
     const ssize_t n = write(to_child_fd_, out.data() + written, out.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n <= 0) {
-      Fail(std::string("process: write to the child failed: ") + std::strerror(errno));
+      Fail(std::string("process: write to the child failed (died?): ") + std::strerror(errno));
       replies_.emplace_back();
       return 0.0;
     }

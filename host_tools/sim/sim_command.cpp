@@ -25,7 +25,7 @@ struct SimOptions {
   int32_t dropout_burst_steps = 1;
   int32_t horizon = 32;
   int32_t beam = 256;
-  double merge_cell_m = 1.0;
+  double merge_cell_m = 8.0;
   std::string policy;
   std::string tables;
   std::string config;

@@ -1,0 +1,157 @@
+// Budgets of the guide firmware (issue 8 item 3), under QEMU -icount, as `key: value` lines.
+// It runs the guide's code path (protocol parser, boot self-test, Tracker in online mode:
+// lookup + refinement + Kalman estimator) on the protocol lines given on stdin: by default
+// tests/firmware/guide/paper_requests.txt, the lines the simulator sent the guide firmware
+// in closed loop on the paper's cycloid, arrowhead and zigzag scenarios (recorded by the e2e
+// test). A line whose t does not increase starts a new run (fresh Tracker).
+//   image_flash_bytes    this image: code + rodata + tables + .data load image
+//   image_ram_bytes      static RAM: .data + .bss (the Tracker, its refinement arena, ...)
+//   image_stack_reserved_bytes  the thread + exception stack reservation (linker script)
+//   stack_peak_bytes     deepest thread-stack use of one Tracker::Update, by painting the
+//                        free stack before every update (max over all updates)
+//   update_insn_mean, update_insn_max   instructions per Tracker::Update
+//   updates, runs        how many updates and runs were measured
+// Exits 1 if the image is over its flash or RAM budget, or the stack peak reaches the guard.
+#include <cstddef>
+#include <cstdint>
+
+#include "guide_golden.hpp"
+#include "guide_protocol.hpp"
+#include "guide_selftest.hpp"
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/platform/platform.hpp"
+#include "mdptrack/tracker/tracker.hpp"
+#include "table1.hpp"
+
+namespace platform = mdptrack::platform;
+namespace guide_fw = mdptrack::guide_fw;
+namespace tracker = mdptrack::tracker;
+
+extern "C" const std::uint8_t mdptrack_vector_table[];
+extern "C" const std::uint8_t mdptrack_flash_end[];
+extern "C" std::uint8_t mdptrack_data_start[];
+extern "C" std::uint8_t mdptrack_bss_end[];
+extern "C" std::uint32_t mdptrack_stack_bottom[];
+extern "C" std::uint8_t mdptrack_handler_stack_top[];
+extern "C" const std::uint8_t mdptrack_stack_guard_size[];
+
+namespace {
+
+constexpr std::uint32_t kPaint = 0xC0FFEE55U;
+
+tracker::Tracker g_tracker;
+mdptrack::table::TableView g_view;
+char g_line[guide_fw::kMaxLineBytes + 2];
+
+std::uintptr_t Address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
+
+std::uintptr_t StackPointer() {
+  std::uintptr_t sp = 0;
+  asm volatile("mov %0, sp" : "=r"(sp));
+  return sp;
+}
+
+std::uintptr_t StackFloor() {
+  return Address(mdptrack_stack_bottom) + Address(mdptrack_stack_guard_size);
+}
+
+// Paints the free thread stack from the guard up to just below this frame; returns the top.
+[[gnu::noinline]] std::uintptr_t PaintStack() {
+  const std::uintptr_t top = (StackPointer() - 64U) & ~std::uintptr_t{3};
+  for (std::uintptr_t p = StackFloor(); p < top; p += 4U) {  // <= stack size / 4 words.
+    *reinterpret_cast<std::uint32_t*>(p) = kPaint;
+  }
+  return top;
+}
+
+std::uintptr_t LowestTouched(std::uintptr_t top) {
+  for (std::uintptr_t p = StackFloor(); p < top; p += 4U) {
+    if (*reinterpret_cast<const std::uint32_t*>(p) != kPaint) return p;
+  }
+  return top;
+}
+
+bool InitTracker() {
+  tracker::TrackerConfig config = tracker::DefaultConfig(mdptrack::model::Table1Params());
+  config.mode = tracker::ControllerMode::kOnline;
+  return g_tracker.Init(g_view, config) == tracker::InitStatus::kOk;
+}
+
+}  // namespace
+
+int main() {
+  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  const guide_fw::SelfTestResult st =
+      guide_fw::RunSelfTest(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params),
+                            guide_fw::kGoldenDecisions, &g_view);
+  if (st.status != guide_fw::SelfTestStatus::kOk || !InitTracker()) {
+    platform::WriteLine("guide_bench: self-test or tracker init failed");
+    return 1;
+  }
+  std::uint64_t total = 0;
+  std::uint64_t max = 0;
+  std::uint32_t updates = 0;
+  std::uint32_t runs = 1;
+  std::uintptr_t peak = 0;
+  bool have_t = false;
+  std::int64_t last_t_ns = 0;
+  // One iteration per input line; the input is finite.
+  while (true) {
+    const platform::ReadLineResult read = platform::ReadLine(g_line, sizeof(g_line));
+    if (read.status != platform::ReadLineStatus::kOk) break;
+    const guide_fw::ParsedLine p = guide_fw::ParseLine(g_line, read.length_bytes);
+    if (p.error != guide_fw::LineError::kNone) continue;
+    if (have_t && p.t_ns <= last_t_ns) {
+      if (!InitTracker()) return 1;
+      ++runs;
+    }
+    have_t = true;
+    last_t_ns = p.t_ns;
+    const mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+    const tracker::OwnState own{
+        p.uav_x_mm, p.uav_y_mm,
+        mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
+    const std::uintptr_t sp = StackPointer();
+    const std::uintptr_t painted_top = PaintStack();
+    platform::InsnCounterStart();
+    const tracker::Command command = g_tracker.Update(p.has_obs ? &obs : nullptr, own);
+    const std::uint64_t insn = platform::InsnCounterElapsed();
+    static_cast<void>(command);
+    const std::uintptr_t used = sp - LowestTouched(painted_top);
+    if (used > peak) peak = used;
+    total += insn;
+    if (insn > max) max = insn;
+    ++updates;
+  }
+  if (updates == 0) {
+    platform::WriteLine("guide_bench: no input lines");
+    return 1;
+  }
+  const std::uintptr_t flash = Address(mdptrack_flash_end) - Address(mdptrack_vector_table);
+  const std::uintptr_t ram = Address(mdptrack_bss_end) - Address(mdptrack_data_start);
+  const std::uintptr_t stacks =
+      Address(mdptrack_handler_stack_top) - Address(mdptrack_stack_bottom);
+  const std::uintptr_t stack_room = StackPointer() - StackFloor();
+  platform::WriteKeyValue("image_flash_bytes", static_cast<std::int64_t>(flash));
+  platform::WriteKeyValue("image_ram_bytes", static_cast<std::int64_t>(ram));
+  platform::WriteKeyValue("image_stack_reserved_bytes", static_cast<std::int64_t>(stacks));
+  platform::WriteKeyValue("stack_peak_bytes", static_cast<std::int64_t>(peak));
+  platform::WriteKeyValue("update_insn_mean", static_cast<std::int64_t>(total / updates));
+  platform::WriteKeyValue("update_insn_max", static_cast<std::int64_t>(max));
+  platform::WriteKeyValue("updates", updates);
+  platform::WriteKeyValue("runs", runs);
+  bool ok = true;
+  if (flash > MDPTRACK_GUIDE_FLASH_BUDGET_BYTES) {
+    platform::WriteLine("guide_bench: OVER BUDGET image_flash_bytes");
+    ok = false;
+  }
+  if (ram > MDPTRACK_GUIDE_RAM_BUDGET_BYTES) {
+    platform::WriteLine("guide_bench: OVER BUDGET image_ram_bytes");
+    ok = false;
+  }
+  if (peak + 64U >= stack_room) {
+    platform::WriteLine("guide_bench: OVER BUDGET stack_peak_bytes (reaches the guard)");
+    ok = false;
+  }
+  return ok ? 0 : 1;
+}

@@ -1,0 +1,362 @@
+#include "guide_protocol.hpp"
+
+namespace mdptrack::guide_fw {
+namespace {
+
+constexpr std::size_t kFieldCount = 6;
+constexpr std::uint64_t kMaxMantissa = 1000000000000000000ULL;  // 10^18: 19 digits fit below.
+// |decimal exponent| beyond which a non-zero mantissa (< 10^19) is certainly out of every
+// range (above) or rounds to 0 at every scale used here (below, scale <= 10^9).
+constexpr std::int32_t kExponentCap = 64;
+
+bool IsDigit(char c) { return c >= '0' && c <= '9'; }
+bool IsBlank(char c) { return c == ' ' || c == '\t'; }
+char Lower(char c) { return (c >= 'A' && c <= 'Z') ? static_cast<char>(c - 'A' + 'a') : c; }
+
+struct Span {
+  const char* data;
+  std::size_t length;
+};
+
+Span Trim(Span s) {
+  while (s.length > 0 && IsBlank(s.data[0])) {
+    ++s.data;
+    --s.length;
+  }
+  while (s.length > 0 && IsBlank(s.data[s.length - 1])) --s.length;
+  return s;
+}
+
+// Case-insensitive equality of s[0, n) with the lower-case literal `word`.
+bool EqualsLower(const char* s, std::size_t n, const char* word) {
+  std::size_t i = 0;
+  for (; i < n; ++i) {
+    if (word[i] == '\0' || Lower(s[i]) != word[i]) return false;
+  }
+  return word[i] == '\0';
+}
+
+bool IsNonFiniteSpelling(const char* s, std::size_t n) {
+  if (n > 0 && (s[0] == '+' || s[0] == '-')) {
+    ++s;
+    --n;
+  }
+  if (EqualsLower(s, n, "nan") || EqualsLower(s, n, "inf") || EqualsLower(s, n, "infinity")) {
+    return true;
+  }
+  return n >= 4 && EqualsLower(s, 4, "nan(");
+}
+
+// An exact decimal: (-1)^negative * mantissa * 10^exponent.
+struct Decimal {
+  bool negative = false;
+  std::uint64_t mantissa = 0;
+  std::int32_t exponent = 0;
+};
+
+// The grammar of host_tools/guide/protocol.hpp: [+|-] digits [. digits] | [+|-] . digits,
+// then optionally (e|E) [+|-] digits.
+bool ParseDecimal(const char* s, std::size_t n, Decimal* out) {
+  std::size_t i = 0;
+  Decimal d;
+  if (i < n && (s[i] == '+' || s[i] == '-')) {
+    d.negative = s[i] == '-';
+    ++i;
+  }
+  std::size_t digits = 0;
+  std::int32_t exponent = 0;  // Bounded by +-n (one step per input byte).
+  for (; i < n && IsDigit(s[i]); ++i, ++digits) {
+    if (d.mantissa < kMaxMantissa) {
+      d.mantissa = d.mantissa * 10U + static_cast<std::uint64_t>(s[i] - '0');
+    } else {
+      ++exponent;  // A dropped integer digit still scales the value.
+    }
+  }
+  if (i < n && s[i] == '.') {
+    ++i;
+    for (; i < n && IsDigit(s[i]); ++i, ++digits) {
+      if (d.mantissa < kMaxMantissa) {
+        d.mantissa = d.mantissa * 10U + static_cast<std::uint64_t>(s[i] - '0');
+        --exponent;
+      }
+    }
+  }
+  if (digits == 0) return false;
+  if (i < n && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    bool exp_negative = false;
+    if (i < n && (s[i] == '+' || s[i] == '-')) {
+      exp_negative = s[i] == '-';
+      ++i;
+    }
+    std::size_t exp_digits = 0;
+    std::int32_t exp_value = 0;
+    for (; i < n && IsDigit(s[i]); ++i, ++exp_digits) {
+      if (exp_value < 100000) exp_value = exp_value * 10 + (s[i] - '0');  // Saturates early.
+    }
+    if (exp_digits == 0) return false;
+    exponent += exp_negative ? -exp_value : exp_value;
+  }
+  if (i != n) return false;
+  d.exponent = exponent;
+  *out = d;
+  return true;
+}
+
+// A 128-bit unsigned value in four 32-bit limbs, least significant first.
+struct Wide {
+  std::uint32_t limb[4] = {0, 0, 0, 0};
+};
+
+Wide FromU64(std::uint64_t v) {
+  Wide w;
+  w.limb[0] = static_cast<std::uint32_t>(v);
+  w.limb[1] = static_cast<std::uint32_t>(v >> 32U);
+  return w;
+}
+
+// w *= factor; false when the product leaves 128 bits.
+bool MulSmall(Wide* w, std::uint32_t factor) {
+  std::uint64_t carry = 0;
+  for (std::uint32_t& limb : w->limb) {
+    const std::uint64_t p = std::uint64_t{limb} * factor + carry;
+    limb = static_cast<std::uint32_t>(p);
+    carry = p >> 32U;
+  }
+  return carry == 0;
+}
+
+// w /= 10; returns the remainder.
+std::uint32_t DivTen(Wide* w) {
+  std::uint64_t rem = 0;
+  for (int k = 3; k >= 0; --k) {
+    const std::uint64_t cur = (rem << 32U) | w->limb[k];
+    w->limb[k] = static_cast<std::uint32_t>(cur / 10U);
+    rem = cur % 10U;
+  }
+  return static_cast<std::uint32_t>(rem);
+}
+
+bool FitsU64(const Wide& w) { return w.limb[2] == 0 && w.limb[3] == 0; }
+std::uint64_t ToU64(const Wide& w) {
+  return (std::uint64_t{w.limb[1]} << 32U) | std::uint64_t{w.limb[0]};
+}
+
+// round(|d| * scale), ties away from zero; *exceeds = exact |d| * scale > limit.
+bool ScaleMagnitude(const Decimal& d, std::uint32_t scale, std::uint64_t limit,
+                    std::uint64_t* rounded, bool* exceeds) {
+  *exceeds = false;
+  if (d.mantissa == 0) {
+    *rounded = 0;
+    return true;
+  }
+  if (d.exponent > kExponentCap) {
+    *exceeds = true;
+    return true;
+  }
+  Wide w = FromU64(d.mantissa);
+  if (!MulSmall(&w, scale)) {
+    *exceeds = true;
+    return true;
+  }
+  bool inexact = false;
+  std::uint32_t last_remainder = 0;
+  if (d.exponent >= 0) {
+    for (std::int32_t k = 0; k < d.exponent; ++k) {  // <= kExponentCap steps.
+      if (!MulSmall(&w, 10U) || !FitsU64(w)) {
+        *exceeds = true;
+        return true;
+      }
+    }
+  } else {
+    const std::int32_t steps = d.exponent < -kExponentCap ? kExponentCap : -d.exponent;
+    for (std::int32_t k = 0; k < steps; ++k) {  // <= kExponentCap steps.
+      last_remainder = DivTen(&w);
+      if (last_remainder != 0) inexact = true;
+    }
+    if (d.exponent < -kExponentCap) inexact = true;  // Anything left is far below 1 unit.
+  }
+  if (!FitsU64(w)) {
+    *exceeds = true;
+    return true;
+  }
+  const std::uint64_t floor = ToU64(w);
+  *exceeds = floor > limit || (floor == limit && inexact);
+  // The most significant dropped digit decides: >= 5 rounds the magnitude up (ties away).
+  *rounded = floor + (last_remainder >= 5U ? 1U : 0U);
+  return true;
+}
+
+struct FieldResult {
+  NumberStatus status;
+  std::int64_t value;
+};
+
+FieldResult ConvertField(Span s, std::uint32_t scale, std::uint64_t limit, bool non_negative) {
+  if (IsNonFiniteSpelling(s.data, s.length)) return {NumberStatus::kNotFinite, 0};
+  Decimal d;
+  if (!ParseDecimal(s.data, s.length, &d)) return {NumberStatus::kNotANumber, 0};
+  std::uint64_t magnitude = 0;
+  bool exceeds = false;
+  static_cast<void>(ScaleMagnitude(d, scale, limit, &magnitude, &exceeds));
+  if (exceeds) return {NumberStatus::kOutOfRange, 0};
+  if (non_negative && d.negative && d.mantissa != 0) return {NumberStatus::kOutOfRange, 0};
+  // limit < 2^63 for every field, and magnitude <= limit + 1.
+  const auto signed_magnitude = static_cast<std::int64_t>(magnitude);
+  return {NumberStatus::kOk, d.negative ? -signed_magnitude : signed_magnitude};
+}
+
+constexpr std::uint64_t kMaxTimeNs = 1000000000ULL * 1000000000ULL;  // 1e9 s.
+constexpr std::uint64_t kMaxPositionMm = 2147483647ULL;        // int32 mm (< the host's 1e7 m).
+constexpr std::uint64_t kMaxHeadingQ16 = 10000ULL * 65536ULL;  // 1e4 rad.
+
+}  // namespace
+
+NumberStatus ParseScaled(const char* text, std::size_t length_bytes, std::uint32_t scale,
+                         std::uint64_t limit, std::int64_t* out) {
+  if (text == nullptr || out == nullptr) return NumberStatus::kNotANumber;
+  const FieldResult r = ConvertField({text, length_bytes}, scale, limit, false);
+  if (r.status == NumberStatus::kOk) *out = r.value;
+  return r.status;
+}
+
+ParsedLine ParseLine(const char* text, std::size_t length_bytes) {
+  ParsedLine line;
+  if (text == nullptr) length_bytes = 0;
+  if (length_bytes > 0 && text[length_bytes - 1] == '\r') --length_bytes;
+  if (length_bytes > kMaxLineBytes) {
+    line.error = LineError::kLineTooLong;
+    return line;
+  }
+  if (Trim({text, length_bytes}).length == 0) {
+    line.error = LineError::kEmptyLine;
+    return line;
+  }
+  Span fields[kFieldCount] = {};
+  std::size_t count = 0;
+  std::size_t start = 0;
+  for (std::size_t i = 0; i <= length_bytes; ++i) {  // <= kMaxLineBytes + 1 steps.
+    if (i == length_bytes || text[i] == ',') {
+      if (count < kFieldCount) fields[count] = Trim({text + start, i - start});
+      ++count;
+      start = i + 1;
+    }
+  }
+  // t first, so that every later error can echo it.
+  const FieldResult t = ConvertField(fields[0], 1000000000U, kMaxTimeNs, true);
+  if (t.status == NumberStatus::kOk) {
+    line.t_valid = true;
+    line.t_text = fields[0].data;
+    line.t_length = fields[0].length;
+    line.t_ns = t.value;
+  }
+  if (count != kFieldCount) {
+    line.error = LineError::kFieldCount;
+    return line;
+  }
+  const bool obs_empty[2] = {fields[1].length == 0, fields[2].length == 0};
+  const bool dropout = obs_empty[0] && obs_empty[1];
+  std::int64_t values[kFieldCount] = {};
+  for (std::size_t i = 0; i < kFieldCount; ++i) {
+    const bool is_obs = i == 1 || i == 2;
+    if (is_obs && dropout) continue;
+    if (is_obs && obs_empty[i - 1]) {
+      line.error = LineError::kHalfObservation;
+      return line;
+    }
+    const FieldResult r = i == 0   ? t
+                          : i == 5 ? ConvertField(fields[i], 65536U, kMaxHeadingQ16, false)
+                                   : ConvertField(fields[i], 1000U, kMaxPositionMm, false);
+    if (r.status != NumberStatus::kOk) {
+      line.field = static_cast<Field>(i);
+      line.error = r.status == NumberStatus::kNotFinite    ? LineError::kNotFinite
+                   : r.status == NumberStatus::kOutOfRange ? LineError::kOutOfRange
+                                                           : LineError::kNotANumber;
+      return line;
+    }
+    values[i] = r.value;
+  }
+  // Every value is within int32 by the limits above (the rounded magnitude is at most the
+  // limit: a value just above a limit that rounds onto it is refused as exceeding).
+  line.has_obs = !dropout;
+  line.obs_x_mm = static_cast<std::int32_t>(values[1]);
+  line.obs_y_mm = static_cast<std::int32_t>(values[2]);
+  line.uav_x_mm = static_cast<std::int32_t>(values[3]);
+  line.uav_y_mm = static_cast<std::int32_t>(values[4]);
+  line.uav_heading_q16 = static_cast<std::int32_t>(values[5]);
+  return line;
+}
+
+const char* FieldName(Field field) {
+  switch (field) {
+    case Field::kT:
+      return "t";
+    case Field::kObsX:
+      return "obs_x";
+    case Field::kObsY:
+      return "obs_y";
+    case Field::kUavX:
+      return "uav_x";
+    case Field::kUavY:
+      return "uav_y";
+    case Field::kUavHeading:
+      return "uav_heading";
+  }
+  return "?";
+}
+
+const char* ErrorName(LineError error) {
+  switch (error) {
+    case LineError::kNone:
+      return "";
+    case LineError::kEmptyLine:
+      return "empty_line";
+    case LineError::kLineTooLong:
+      return "line_too_long";
+    case LineError::kFieldCount:
+      return "field_count";
+    case LineError::kHalfObservation:
+      return "half_observation";
+    case LineError::kTimeNotIncreasing:
+      return "time_not_increasing";
+    case LineError::kNotANumber:
+      return "not_a_number";
+    case LineError::kNotFinite:
+      return "not_finite";
+    case LineError::kOutOfRange:
+      return "out_of_range";
+  }
+  return "?";
+}
+
+std::size_t FormatQ16(std::int32_t value_q16, char* out, std::size_t capacity_bytes) {
+  if (out == nullptr || capacity_bytes < 32) return 0;
+  std::size_t n = 0;
+  const bool negative = value_q16 < 0;
+  // Magnitude in 32 bits: |INT32_MIN| = 2^31 fits.
+  const std::uint32_t magnitude =
+      negative ? 0U - static_cast<std::uint32_t>(value_q16) : static_cast<std::uint32_t>(value_q16);
+  if (negative) out[n++] = '-';
+  std::uint32_t integer = magnitude >> 16U;
+  char digits[10];
+  std::size_t d = 0;
+  do {  // <= 10 digits.
+    digits[d++] = static_cast<char>('0' + integer % 10U);
+    integer /= 10U;
+  } while (integer != 0);
+  while (d > 0) out[n++] = digits[--d];
+  out[n++] = '.';
+  // frac / 2^16 = frac * 5^16 / 10^16: exactly 16 decimal digits.
+  std::uint64_t frac = std::uint64_t{magnitude & 0xffffU} * 152587890625ULL;
+  char frac_digits[16];
+  for (int k = 15; k >= 0; --k) {
+    frac_digits[k] = static_cast<char>('0' + frac % 10U);
+    frac /= 10U;
+  }
+  std::size_t last = 16;
+  while (last > 1 && frac_digits[last - 1] == '0') --last;
+  for (std::size_t k = 0; k < last; ++k) out[n++] = frac_digits[k];
+  return n;
+}
+
+}  // namespace mdptrack::guide_fw

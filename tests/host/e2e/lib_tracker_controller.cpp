@@ -1,0 +1,44 @@
+#include "lib_tracker_controller.hpp"
+
+#include "guide_protocol.hpp"
+#include "mdptrack/model/model_params.hpp"
+#include "sim/process_controller.hpp"
+#include "table1.hpp"
+
+namespace mdptrack::e2e {
+
+LibTrackerController::LibTrackerController(tracker::ControllerMode mode) : mode_(mode) {}
+
+void LibTrackerController::Reset(const sim::ControllerSetup& setup) {
+  static_cast<void>(setup);
+  changes_q16_.clear();
+  error_.clear();
+  const model::ModelParams params = model::Table1Params();
+  if (table::Load(tables::Table1Blob(), model::ModelHash(params), &view_) !=
+      table::TableStatus::kOk) {
+    error_ = "table load failed";
+    return;
+  }
+  tracker_ = std::make_unique<tracker::Tracker>();
+  tracker::TrackerConfig config = tracker::DefaultConfig(params);
+  config.mode = mode_;
+  if (tracker_->Init(view_, config) != tracker::InitStatus::kOk) error_ = "tracker init failed";
+}
+
+double LibTrackerController::Decide(const sim::StepInput& in) {
+  const std::string line = sim::FormatStepLine(in);
+  const guide_fw::ParsedLine p = guide_fw::ParseLine(line.data(), line.size());
+  if (p.error != guide_fw::LineError::kNone || !error_.empty() || !tracker_) {
+    if (error_.empty()) error_ = std::string("refused line '") + line + "'";
+    changes_q16_.push_back(0);
+    return 0.0;
+  }
+  const estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+  const tracker::OwnState own{p.uav_x_mm, p.uav_y_mm,
+                              fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(p.uav_heading_q16))};
+  const tracker::Command c = tracker_->Update(p.has_obs ? &obs : nullptr, own);
+  changes_q16_.push_back(c.heading_change_rad.raw());
+  return static_cast<double>(c.heading_change_rad.raw()) / 65536.0;
+}
+
+}  // namespace mdptrack::e2e

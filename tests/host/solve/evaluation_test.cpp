@@ -74,9 +74,10 @@ TEST(PolicyEvaluation, FixedPointMatchesExactSparseSolve) {
       worst_rel = std::max(worst_rel, std::abs(sol.value[static_cast<size_t>(i)] - ref) /
                                           std::max(1.0, std::abs(ref)));
     }
-    // The bound. The solver stops at a sweep change of 1e-12 * value scale, so its
-    // error is <= 19x that (~1e-10 relative); 1e-6 leaves ample margin but catches any
-    // transition or layout mismatch, which would show at the 1e-3 level.
+    // The bound. The solver stops when the span of one sweep's change is below
+    // 1e-12 * value scale, so its error is <= 9.5x that (~1e-11 relative); 1e-6 leaves
+    // ample margin for the LU solve but catches any transition, padding or layout mismatch
+    // between the solver's sweeps and TransitionRow(), which shows at the 1e-3 level.
     CHECK(worst_rel < 1e-6);
   }
 }

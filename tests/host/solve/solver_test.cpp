@@ -56,8 +56,8 @@ TEST(Solver, GreedyWithRespectToItsOwnValue) {
   for (const int32_t speed_mm_s : {0, 4000, 11000}) {
     const SpeedSolution sol = Solve(p, speed_mm_s);
     // Residual recomputed independently of the solver's sweeps (QValues, unpadded,
-    // clamped indices): bounded by the tie tolerance (1e-10 * 6000 m) plus the evaluation
-    // error (<= 19 * 6e-9 m): 1e-6 m.
+    // clamped indices): bounded by the tie tolerance (1e-10 * 6000 m = 6e-7 m) plus the
+    // evaluation error (<= 9.5 * 6e-9 m): 1e-6 m.
     const double residual = mdptrack::solve::BellmanResidual(p, speed_mm_s, sol.value);
     CHECK(residual < 1e-6);
     CHECK(sol.bellman_residual < 1e-6);

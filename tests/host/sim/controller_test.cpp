@@ -1,4 +1,6 @@
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <memory>
 #include <numbers>
 
@@ -8,6 +10,7 @@
 #include "sim/oracle.hpp"
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
+#include "solve/policy_file.hpp"
 
 // CppUTest last: its leak detector redefines operator new.
 #include <CppUTest/TestHarness.h>
@@ -205,4 +208,40 @@ TEST(Oracle, OrbitsAParkedTargetNearTheMinimumRadius) {
   OracleController blind;
   blind.Reset(Table1Setup());
   DOUBLES_EQUAL(0.0, blind.Decide({0.0, Vec2{}, {0.0, 0.0}, 0.0}), 0.0);
+}
+
+TEST(Lookup, ReadsSolverFilesAndRefusesCorruptOnes) {
+  model::ModelParams p = model::Table1Params();
+  p.grid_vertices_x = 5;
+  p.grid_vertices_y = 3;
+  p.target_speed_count = 1;
+  for (int32_t i = 1; i < model::kMaxTargetSpeeds; ++i) p.target_speed_mm_s[i] = 0;
+  mdptrack::solve::PolicySet set;
+  set.params = p;
+  set.model_hash = model::ModelHash(p);
+  const size_t n = model::StatesPerSpeed(p);
+  mdptrack::solve::SpeedSolution sol;
+  sol.target_speed_mm_s = 0;
+  for (size_t i = 0; i < n; ++i) {
+    sol.action.push_back(static_cast<int8_t>(static_cast<int>((i * 7) % 5) - 2));
+    sol.value.push_back(1.0);
+  }
+  set.speeds.push_back(sol);
+  const auto path = std::filesystem::temp_directory_path() / "mdptrack_sim_test.policy";
+  std::string error;
+  CHECK_TEXT(mdptrack::solve::WritePolicyFile(path, set, &error), error.c_str());
+  const PolicyLoadResult r = LoadPolicy(path);
+  CHECK_TEXT(r.policy.has_value(), r.error.c_str());
+  LONGS_EQUAL(1, r.policy->speeds.size());
+  CHECK(r.policy->speeds[0].action == sol.action);
+  // Truncated by one byte: refused with the reader's reason, no crash.
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) - 1);
+  const PolicyLoadResult bad = LoadPolicy(path);
+  CHECK_FALSE(bad.policy.has_value());
+  CHECK(bad.error.find("cannot read policy") != std::string::npos);
+  // A blob that claims to be a packed table but is garbage.
+  std::ofstream(path, std::ios::binary) << "MDPT garbage";
+  const PolicyLoadResult junk = LoadPolicy(path);
+  CHECK_FALSE(junk.policy.has_value());
+  CHECK(junk.error.find("refused") != std::string::npos);
 }

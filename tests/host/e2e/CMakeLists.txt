@@ -1,6 +1,6 @@
 # End-to-end tests of the guide firmware (issue 8) and the host side of its golden data.
 #   guide_golden_gen   prints firmware/apps/guide/guide_golden.hpp from the committed table
-#   host.e2e           protocol parser (the firmware's, built for the host), golden header
+#   host.e2e           (groups not named E2e*) protocol parser (the firmware's, built for the host), golden header
 #                      freshness, process controller; no QEMU
 #   host.e2e_qemu      the paper's scenarios closed loop through the guide firmware in QEMU
 #                      vs the host-built lib/ Tracker; SKIPPED (exit 77) when the f405 guide
@@ -17,7 +17,7 @@ add_executable(e2e_test protocol_fw_test.cpp golden_test.cpp process_controller_
   ${guide_fw_dir}/guide_selftest.cpp ${PROJECT_SOURCE_DIR}/host_tools/sim/process_controller.cpp)
 target_link_libraries(e2e_test PRIVATE mdptrack_test_main mdptrack mdptrack_warnings
   mdptrack_tools mdptrack_table1)
-add_test(NAME host.e2e COMMAND e2e_test -v -xg E2eQemu -xg E2eReference)
+add_test(NAME host.e2e COMMAND e2e_test -v -xg E2e)
 target_include_directories(e2e_test PRIVATE ${guide_fw_dir} ${CMAKE_CURRENT_SOURCE_DIR})
 find_program(MDPTRACK_QEMU_FOR_E2E qemu-system-arm)
 target_compile_definitions(e2e_test PRIVATE

@@ -64,7 +64,7 @@ TEST(ProcessController, ChildThatDiesIsACleanError) {
 }
 
 TEST(ProcessController, HangingChildTimesOut) {
-  sim::ProcessController c(Shell("sleep 30", 200));
+  sim::ProcessController c(Shell("exec sleep 30", 200));
   c.Reset({});
   DOUBLES_EQUAL(0.0, c.Decide(Step(0.0, true)), 0.0);
   CHECK(c.error().find("no reply within 200 ms") != std::string::npos);

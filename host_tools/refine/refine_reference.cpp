@@ -33,12 +33,13 @@ RefineStatus Check(const model::ModelParams& params, const RefineConfig& config,
   const auto cells = Idx((2 * s.half_width_cells + 1) * (2 * s.half_width_cells + 1));
   const auto band = Idx(2 * s.half_band_headings + 1);
   const auto layers = Idx(s.horizon_steps + 1);
-  std::vector<int32_t> value(band * cells), blur((band + 2) * cells),
+  const auto padded = Idx((2 * s.half_width_cells + 3) * (2 * s.half_width_cells + 3));
+  std::vector<int32_t> value(band * cells), blur((band + 2) * padded), tail(cells),
       spread((band + Idx(2 * s.max_action_steps)) * cells), reward(cells), cx(layers), cy(layers),
       hd(layers), ac(layers);
   std::vector<HeadingStencil> st(Idx(model::kMaxHeadings));
   std::vector<uint8_t> valid(Idx(model::kMaxHeadings));
-  Refiner refiner(s, ArenaView{value, blur, spread, reward, cx, cy, hd, ac, st, valid});
+  Refiner refiner(s, ArenaView{value, blur, spread, reward, tail, cx, cy, hd, ac, st, valid});
   return refiner.Init(params, config);
 }
 
@@ -188,35 +189,49 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
   result.action = a0;
 
   std::vector<double> reward(cells);
-  const auto reward_layer = [&](int32_t t, bool tail) {
+  std::vector<double> tail(cells);
+  const auto reward_layer = [&](int32_t t) {
     for (int32_t iy = 0; iy < width; ++iy) {
       for (int32_t ix = 0; ix < width; ++ix) {
         const double gx = result.center_x[Idx(t)] - hw + ix;
         const double gy = result.center_y[Idx(t)] - hw + iy;
-        double r = c_max_m - fine_m * std::sqrt(gx * gx + gy * gy);
-        if (tail) r = r / (1.0 - gamma) + goal_m;
-        reward[Idx(iy * width + ix)] = r;
+        reward[Idx(iy * width + ix)] = c_max_m - fine_m * std::sqrt(gx * gx + gy * gy);
       }
     }
   };
   std::vector<double> value(Idx(band) * cells);
-  std::vector<double> blur(Idx(band + 2) * cells);
+  const int32_t padded_width = width + 2;
+  const auto padded = Idx(padded_width * padded_width);
+  std::vector<double> blur(Idx(band + 2) * padded);
+  const auto tail_from_reward = [&]() {
+    for (size_t c = 0; c < cells; ++c) tail[c] = reward[c] / (1.0 - gamma);
+  };
   std::vector<double> spread(Idx(band + 2 * amax) * cells);
+  // Padded planes: window plus a one-vertex ring; off the band and on the ring the value is
+  // the exit value (tail) of the nearest window vertex.
   const auto blur_layer = [&]() {
     for (int32_t plane = 0; plane < band + 2; ++plane) {
-      const size_t keep_b = Idx(Clamp(plane - 1, 0, band - 1)) * cells;
-      const size_t minus_b = Idx(Clamp(plane - 2, 0, band - 1)) * cells;
-      const size_t plus_b = Idx(Clamp(plane, 0, band - 1)) * cells;
-      for (size_t c = 0; c < cells; ++c) {
-        blur[Idx(plane) * cells + c] =
-            keep * value[keep_b + c] + side * (value[minus_b + c] + value[plus_b + c]);
+      const bool off_band = plane == 0 || plane == band + 1;
+      const int32_t centre = plane - 1;
+      for (int32_t qy = 0; qy < padded_width; ++qy) {
+        for (int32_t qx = 0; qx < padded_width; ++qx) {
+          const size_t c = Idx(Clamp(qy - 1, 0, width - 1) * width + Clamp(qx - 1, 0, width - 1));
+          double out = tail[c];
+          if (!off_band && qy > 0 && qx > 0 && qy < padded_width - 1 && qx < padded_width - 1) {
+            const double v_minus = centre - 1 >= 0 ? value[Idx(centre - 1) * cells + c] : tail[c];
+            const double v_plus = centre + 1 < band ? value[Idx(centre + 1) * cells + c] : tail[c];
+            out = keep * value[Idx(centre) * cells + c] + side * (v_minus + v_plus);
+          }
+          blur[Idx(plane) * padded + Idx(qy * padded_width + qx)] = out;
+        }
       }
     }
   };
 
-  reward_layer(horizon, true);
+  reward_layer(horizon);
+  tail_from_reward();
   for (int32_t b = 0; b < band; ++b) {
-    std::copy(reward.begin(), reward.end(), value.begin() + static_cast<ptrdiff_t>(Idx(b) * cells));
+    for (size_t c = 0; c < cells; ++c) value[Idx(b) * cells + c] = tail[c] + goal_m;
   }
   const int32_t budget = config.max_layer_backups > 0 ? config.max_layer_backups : horizon;
   for (int32_t t = horizon - 1; t >= 1; --t) {
@@ -225,7 +240,7 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
       return result;
     }
     blur_layer();
-    reward_layer(t, false);
+    reward_layer(t);
     const int32_t dcx = result.center_x[Idx(t)] - result.center_x[Idx(t + 1)];
     const int32_t dcy = result.center_y[Idx(t)] - result.center_y[Idx(t + 1)];
     const int32_t a_t = result.path_action[Idx(t)];
@@ -233,15 +248,15 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
     for (int32_t q = 0; q < band + 2 * amax; ++q) {
       const int32_t phi_rel = q - hb - amax;
       const Stencil& st = stencil(k_t + phi_rel);
-      const size_t plane = Idx(Clamp(phi_rel - a_t + hb + 1, 0, band + 1)) * cells;
-      const int32_t ox = dcx + st.floor_x;
-      const int32_t oy = dcy + st.floor_y;
+      const size_t plane = Idx(Clamp(phi_rel - a_t + hb + 1, 0, band + 1)) * padded;
+      const int32_t ox = dcx + st.floor_x + 1;
+      const int32_t oy = dcy + st.floor_y + 1;
       for (int32_t iy = 0; iy < width; ++iy) {
-        const size_t r0 = Idx(Clamp(iy + oy, 0, width - 1) * width);
-        const size_t r1 = Idx(Clamp(iy + oy + 1, 0, width - 1) * width);
+        const size_t r0 = Idx(Clamp(iy + oy, 0, padded_width - 1) * padded_width);
+        const size_t r1 = Idx(Clamp(iy + oy + 1, 0, padded_width - 1) * padded_width);
         for (int32_t ix = 0; ix < width; ++ix) {
-          const size_t c0 = Idx(Clamp(ix + ox, 0, width - 1));
-          const size_t c1 = Idx(Clamp(ix + ox + 1, 0, width - 1));
+          const size_t c0 = Idx(Clamp(ix + ox, 0, padded_width - 1));
+          const size_t c1 = Idx(Clamp(ix + ox + 1, 0, padded_width - 1));
           spread[Idx(q) * cells + Idx(iy * width + ix)] =
               st.w[0] * blur[plane + r0 + c0] + st.w[1] * blur[plane + r0 + c1] +
               st.w[2] * blur[plane + r1 + c0] + st.w[3] * blur[plane + r1 + c1];
@@ -257,6 +272,7 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
         value[Idx(b) * cells + c] = reward[c] + gamma * best;
       }
     }
+    tail_from_reward();
     ++result.layers_done;
   }
   blur_layer();
@@ -272,14 +288,14 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
     const double fl_x = std::floor(rel_x);
     const double fl_y = std::floor(rel_y);
     const std::array<double, 4> w = StencilWeights(rel_x - fl_x, rel_y - fl_y, eps_cells);
-    const auto clampw = [&](double i) {
-      return Idx(static_cast<int32_t>(std::clamp(i, 0.0, width - 1.0)));
+    const auto clampw = [&](double i) {  // Window index -> padded index, ring-clamped.
+      return Idx(static_cast<int32_t>(std::clamp(i + 1.0, 0.0, width + 1.0)));
     };
     const size_t c0 = clampw(fl_x);
     const size_t c1 = clampw(fl_x + 1);
-    const size_t w0 = clampw(fl_y) * Idx(width);
-    const size_t w1 = clampw(fl_y + 1) * Idx(width);
-    const size_t plane = Idx(Clamp(a - a0 + hb + 1, 0, band + 1)) * cells;
+    const size_t w0 = clampw(fl_y) * Idx(padded_width);
+    const size_t w1 = clampw(fl_y + 1) * Idx(padded_width);
+    const size_t plane = Idx(Clamp(a - a0 + hb + 1, 0, band + 1)) * padded;
     const double s = w[0] * blur[plane + w0 + c0] + w[1] * blur[plane + w0 + c1] +
                      w[2] * blur[plane + w1 + c0] + w[3] * blur[plane + w1 + c1];
     result.q_m[Idx(a + amax)] = r0 + gamma * s;

@@ -66,7 +66,7 @@ RefineConfig DefaultConfig(const model::ModelParams& params) {
   RefineConfig c{};
   c.fine_cell_mm = 3000;
   c.goal_reward_q16 = static_cast<int32_t>(
-      std::clamp<int64_t>(RoundDivUp(int64_t{params.c_max_mm} << 16, 1000), 0, INT32_MAX));
+      std::clamp<int64_t>(RoundDivUp(int64_t{params.c_max_mm} * 10 << 16, 1000), 0, 10000 << 16));
   c.max_layer_backups = 0;
   int32_t fastest_mm_s = params.uav_speed_mm_s;
   if (params.target_speed_count >= 1 && params.target_speed_count <= model::kMaxTargetSpeeds) {
@@ -91,7 +91,9 @@ RefineStatus Refiner::Init(const model::ModelParams& p, const RefineConfig& conf
   const auto cells = Idx((2 * s.half_width_cells + 1) * (2 * s.half_width_cells + 1));
   const auto band = Idx(2 * s.half_band_headings + 1);
   const auto layers = Idx(s.horizon_steps + 1);
-  if (arena_.value.size() < band * cells || arena_.blur.size() < (band + 2) * cells ||
+  const auto padded = Idx((2 * s.half_width_cells + 3) * (2 * s.half_width_cells + 3));
+  if (arena_.value.size() < band * cells || arena_.blur.size() < (band + 2) * padded ||
+      arena_.tail.size() < cells ||
       arena_.spread.size() < (band + Idx(2 * s.max_action_steps)) * cells ||
       arena_.reward.size() < cells || arena_.center_x.size() < layers ||
       arena_.center_y.size() < layers || arena_.heading.size() < layers ||
@@ -135,6 +137,7 @@ RefineStatus Refiner::Init(const model::ModelParams& p, const RefineConfig& conf
   discount_q30_ = RoundDivUp(int64_t{p.discount_ppm} << 30, kPpm);
   c_max_q16_ = RoundDivUp(int64_t{p.c_max_mm} << 16, 1000);
   fine_m_q16_ = RoundDivUp(int64_t{config.fine_cell_mm} << 16, 1000);
+  inv_one_minus_gamma_q30_ = RoundDivUp(kPpm << 30, kPpm - p.discount_ppm);
   initialised_ = true;
   return RefineStatus::kOk;
 }
@@ -157,7 +160,7 @@ const HeadingStencil& Refiner::Stencil(int32_t heading) {
   return st;
 }
 
-void Refiner::RewardLayer(int32_t t, bool tail) {
+void Refiner::RewardLayer(int32_t t) {
   const int32_t hw = shape_.half_width_cells;
   const int32_t width = 2 * hw + 1;
   const int64_t gx0 = int64_t{arena_.center_x[Idx(t)]} - hw;
@@ -170,35 +173,68 @@ void Refiner::RewardLayer(int32_t t, bool tail) {
       const auto n = static_cast<uint32_t>(gx * gx + gy * gy);
       const auto dist_q17 = static_cast<int64_t>(detail::SqrtQ17(n));
       const int64_t dist_q16 = RoundShift(dist_q17 * fine_m_q16_, kQ17Shift);
-      int64_t r = c_max_q16_ - dist_q16;
-      if (tail) {
-        r = RoundDivUp(r * kPpm, kPpm - params_.discount_ppm) + config_.goal_reward_q16;
-      }
-      arena_.reward[Idx(iy * width + ix)] = detail::SaturateInt32(r);
+      arena_.reward[Idx(iy * width + ix)] = detail::SaturateInt32(c_max_q16_ - dist_q16);
     }
+  }
+}
+
+void Refiner::TailFromReward() {
+  const auto cells = Idx((2 * shape_.half_width_cells + 1) * (2 * shape_.half_width_cells + 1));
+  for (size_t c = 0; c < cells; ++c) {
+    arena_.tail[c] = static_cast<int32_t>(
+        RoundShift(int64_t{arena_.reward[c]} * inv_one_minus_gamma_q30_, kQ30Shift));
   }
 }
 
 void Refiner::BlurLayer() {
   const int32_t width = 2 * shape_.half_width_cells + 1;
+  const int32_t padded_width = width + 2;
   const auto cells = Idx(width * width);
+  const auto padded = Idx(padded_width * padded_width);
   const int32_t band = 2 * shape_.half_band_headings + 1;
+  const int32_t* tail = arena_.tail.data();
   for (int32_t plane = 0; plane < band + 2; ++plane) {
-    // Plane p holds next-layer relative heading p - b - 1; headings off the band replicate.
-    const int32_t* v_keep = &arena_.value[Idx(Clamp(plane - 1, 0, band - 1)) * cells];
-    const int32_t* v_minus = &arena_.value[Idx(Clamp(plane - 2, 0, band - 1)) * cells];
-    const int32_t* v_plus = &arena_.value[Idx(Clamp(plane, 0, band - 1)) * cells];
-    int32_t* out = &arena_.blur[Idx(plane) * cells];
-    if (plane == 0 || plane == band + 1) {
-      // Entirely off the band: all three noise headings replicate one plane, and
-      // keep + 2 side = 2^30 exactly, so the blur is that plane, bit for bit.
-      std::copy_n(v_keep, cells, out);
+    // Plane p holds next-layer relative heading p - b - 1, on the window plus a one-vertex
+    // ring. Off the band (p = 0, band + 1) and on the ring the value is the exit value
+    // (tail) of the nearest window vertex: leaving the corridor ends the corridor MDP.
+    int32_t* out = &arena_.blur[Idx(plane) * padded];
+    const bool off_band = plane == 0 || plane == band + 1;
+    const int32_t centre = plane - 1;
+    const int32_t* v_keep = off_band ? tail : &arena_.value[Idx(centre) * cells];
+    const int32_t* v_minus =
+        centre - 1 >= 0 && !off_band ? &arena_.value[Idx(centre - 1) * cells] : tail;
+    const int32_t* v_plus =
+        centre + 1 < band && !off_band ? &arena_.value[Idx(centre + 1) * cells] : tail;
+    // The ring (and whole off-band planes): the tail of the nearest window vertex. Plane 0
+    // is built first and is the template for the others' rings.
+    const int32_t* tail_plane = arena_.blur.data();
+    if (plane == 0) {
+      for (int32_t py = 0; py < padded_width; ++py) {
+        const int32_t* tail_row = tail + Clamp(py - 1, 0, width - 1) * width;
+        int32_t* out_row = out + py * padded_width;
+        out_row[0] = tail_row[0];
+        std::copy_n(tail_row, width, out_row + 1);
+        out_row[padded_width - 1] = tail_row[width - 1];
+      }
       continue;
     }
-    for (size_t c = 0; c < cells; ++c) {
-      const int64_t acc =
-          keep_q30_ * v_keep[c] + side_q30_ * (int64_t{v_minus[c]} + int64_t{v_plus[c]});
-      out[c] = static_cast<int32_t>(RoundShift(acc, kQ30Shift));
+    if (off_band) {
+      std::copy_n(tail_plane, padded, out);
+      continue;
+    }
+    std::copy_n(tail_plane, padded_width, out);
+    std::copy_n(tail_plane + padded - Idx(padded_width), padded_width, out + padded - padded_width);
+    for (int32_t iy = 0; iy < width; ++iy) {
+      int32_t* out_row = out + (iy + 1) * padded_width + 1;
+      const size_t row = Idx(iy * width);
+      out_row[-1] = tail[row];
+      out_row[width] = tail[row + Idx(width) - 1];
+      for (int32_t ix = 0; ix < width; ++ix) {
+        const size_t c = row + Idx(ix);
+        const int64_t acc =
+            keep_q30_ * v_keep[c] + side_q30_ * (int64_t{v_minus[c]} + int64_t{v_plus[c]});
+        out_row[ix] = static_cast<int32_t>(RoundShift(acc, kQ30Shift));
+      }
     }
   }
 }
@@ -211,6 +247,8 @@ void Refiner::BackupLayer(int32_t t) {
   const int32_t band = 2 * hb + 1;
   const int32_t amax = model::MaxActionSteps(params_);
   const int32_t planes = band + 2 * amax;
+  const int32_t padded_width = width + 2;
+  const auto padded = Idx(padded_width * padded_width);
   const int32_t dcx = arena_.center_x[Idx(t)] - arena_.center_x[Idx(t + 1)];
   const int32_t dcy = arena_.center_y[Idx(t)] - arena_.center_y[Idx(t + 1)];
   const int32_t a_t = arena_.action[Idx(t)];
@@ -222,12 +260,13 @@ void Refiner::BackupLayer(int32_t t) {
     const int32_t phi_rel = q - hb - amax;
     const HeadingStencil& st = Stencil(k_t + phi_rel);
     const int32_t plane = Clamp(phi_rel - a_t + hb + 1, 0, band + 1);
-    const int32_t* blur = &arena_.blur[Idx(plane) * cells];
-    const int32_t ox = dcx + st.floor_x;
-    const int32_t oy = dcy + st.floor_y;
+    const int32_t* blur = &arena_.blur[Idx(plane) * padded];
+    // Window index i lands on padded index i + o + 1; beyond the ring it clamps to the ring.
+    const int32_t ox = dcx + st.floor_x + 1;
+    const int32_t oy = dcy + st.floor_y + 1;
     for (int32_t i = 0; i < width; ++i) {
-      xs0[Idx(i)] = Clamp(i + ox, 0, width - 1);
-      xs1[Idx(i)] = Clamp(i + ox + 1, 0, width - 1);
+      xs0[Idx(i)] = Clamp(i + ox, 0, padded_width - 1);
+      xs1[Idx(i)] = Clamp(i + ox + 1, 0, padded_width - 1);
     }
     const int64_t w0 = st.w_q30[0];
     const int64_t w1 = st.w_q30[1];
@@ -235,8 +274,8 @@ void Refiner::BackupLayer(int32_t t) {
     const int64_t w3 = st.w_q30[3];
     int32_t* out = &arena_.spread[Idx(q) * cells];
     for (int32_t iy = 0; iy < width; ++iy) {
-      const int32_t* row0 = blur + Clamp(iy + oy, 0, width - 1) * width;
-      const int32_t* row1 = blur + Clamp(iy + oy + 1, 0, width - 1) * width;
+      const int32_t* row0 = blur + Clamp(iy + oy, 0, padded_width - 1) * padded_width;
+      const int32_t* row1 = blur + Clamp(iy + oy + 1, 0, padded_width - 1) * padded_width;
       for (int32_t ix = 0; ix < width; ++ix) {
         const size_t x0 = Idx(xs0[Idx(ix)]);
         const size_t x1 = Idx(xs1[Idx(ix)]);
@@ -362,8 +401,10 @@ RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& looku
   result.lookup_action = a0;
   result.action = a0;
 
-  // Goal layer H: reward tail r / (1 - gamma) plus the goal reward, every heading.
-  RewardLayer(horizon, true);
+  // Goal layer H: exit value r / (1 - gamma) plus the goal reward, inside the corridor.
+  RewardLayer(horizon);
+  TailFromReward();
+  for (size_t c = 0; c < cells; ++c) arena_.reward[c] = arena_.tail[c] + config_.goal_reward_q16;
   for (int32_t b = 0; b < band; ++b) {
     std::copy_n(arena_.reward.begin(), cells,
                 arena_.value.begin() + static_cast<ptrdiff_t>(Idx(b) * cells));
@@ -376,8 +417,9 @@ RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& looku
       return result;
     }
     BlurLayer();
-    RewardLayer(t, false);
+    RewardLayer(t);
     BackupLayer(t);
+    TailFromReward();
     ++result.layers_done;
   }
   BlurLayer();
@@ -396,15 +438,15 @@ RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& looku
     const int64_t fl_y = rel_y >> kQ30Shift;
     const std::array<int32_t, 4> w =
         StencilWeightsQ30(rel_x - (fl_x << kQ30Shift), rel_y - (fl_y << kQ30Shift), eps_q30_);
-    const auto clampw = [&](int64_t i) {
-      return Idx(static_cast<int32_t>(std::clamp<int64_t>(i, 0, width - 1)));
+    const auto clampw = [&](int64_t i) {  // Window index -> padded index, ring-clamped.
+      return Idx(static_cast<int32_t>(std::clamp<int64_t>(i + 1, 0, width + 1)));
     };
     const size_t x0 = clampw(fl_x);
     const size_t x1 = clampw(fl_x + 1);
-    const size_t y0 = clampw(fl_y) * Idx(width);
-    const size_t y1 = clampw(fl_y + 1) * Idx(width);
+    const size_t y0 = clampw(fl_y) * Idx(width + 2);
+    const size_t y1 = clampw(fl_y + 1) * Idx(width + 2);
     const int32_t plane = Clamp(a - a0 + hb + 1, 0, band + 1);
-    const int32_t* blur = &arena_.blur[Idx(plane) * cells];
+    const int32_t* blur = &arena_.blur[Idx(plane) * Idx((width + 2) * (width + 2))];
     const int64_t acc = int64_t{w[0]} * blur[y0 + x0] + int64_t{w[1]} * blur[y0 + x1] +
                         int64_t{w[2]} * blur[y1 + x0] + int64_t{w[3]} * blur[y1 + x1];
     const int64_t spread = RoundShift(acc, kQ30Shift);

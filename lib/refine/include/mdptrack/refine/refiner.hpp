@@ -58,7 +58,9 @@ enum RefineFlag : uint8_t {
 struct RefineConfig {
   int32_t fine_cell_mm = 3000;  ///< Fine cell width (Table I: 3 m); 500..cell_mm.
   /// Extra value of goal states (last layer, inside the corridor), metres Q16: the paper's
-  /// "large reward". 0 turns the goal layer into the plain reward tail r / (1 - gamma).
+  /// "large reward". Every state's exit value (leaving the corridor, or reaching the goal
+  /// layer) is r / (1 - gamma); goal states get this on top, so it is also the penalty for
+  /// leaving the corridor early.
   int32_t goal_reward_q16 = 0;
   /// Work cap, in corridor layers backed up (each costs a fixed, known amount). If the
   /// corridor needs more, Decide() returns the lookup action with kBudgetExhausted.
@@ -119,9 +121,10 @@ struct HeadingStencil {
 /// The arena as spans; StaticRefiner owns the storage.
 struct ArenaView {
   std::span<int32_t> value;     ///< V of one layer: band * cells.
-  std::span<int32_t> blur;      ///< Heading-blurred next-layer V: (band + 2) * cells.
+  std::span<int32_t> blur;      ///< Heading-blurred next-layer V: (band + 2) * padded cells.
   std::span<int32_t> spread;    ///< Position-spread per intended heading: (band + 2A) * cells.
   std::span<int32_t> reward;    ///< r of one layer's window: cells.
+  std::span<int32_t> tail;      ///< Exit value r / (1 - gamma) of the next layer: cells.
   std::span<int32_t> center_x;  ///< H + 1.
   std::span<int32_t> center_y;  ///< H + 1.
   std::span<int32_t> heading;   ///< H + 1.
@@ -158,7 +161,8 @@ class Refiner {
 
  private:
   const HeadingStencil& Stencil(int32_t heading);
-  void RewardLayer(int32_t t, bool tail);
+  void RewardLayer(int32_t t);
+  void TailFromReward();
   void BlurLayer();
   void BackupLayer(int32_t t);
 
@@ -167,13 +171,14 @@ class Refiner {
   bool initialised_ = false;
   model::ModelParams params_{};
   RefineConfig config_{};
-  int64_t u_step_um_ = 0;     ///< UAV travel per step, micrometres.
-  int64_t fine_um_ = 0;       ///< Fine cell, micrometres.
-  int64_t eps_q30_ = 0;       ///< Epsilon in fine cells Q30.
-  int64_t keep_q30_ = 0;      ///< p.
-  int64_t side_q30_ = 0;      ///< (1 - p) / 2; keep + 2 side = 2^30 exactly.
-  int64_t discount_q30_ = 0;  ///< gamma.
-  int64_t c_max_q16_ = 0;     ///< C_max, metres Q16.
+  int64_t u_step_um_ = 0;                ///< UAV travel per step, micrometres.
+  int64_t fine_um_ = 0;                  ///< Fine cell, micrometres.
+  int64_t eps_q30_ = 0;                  ///< Epsilon in fine cells Q30.
+  int64_t keep_q30_ = 0;                 ///< p.
+  int64_t side_q30_ = 0;                 ///< (1 - p) / 2; keep + 2 side = 2^30 exactly.
+  int64_t discount_q30_ = 0;             ///< gamma.
+  int64_t c_max_q16_ = 0;                ///< C_max, metres Q16.
+  int64_t inv_one_minus_gamma_q30_ = 0;  ///< 1 / (1 - gamma) in Q30.
   int64_t fine_m_q16_ = 0;  ///< Fine cell, metres Q16 (exact for whole millimetres * 2^16 / 1000).
   int64_t v_step_um_q16_ = 0;  ///< This decision's target travel per step, um Q16.
 };
@@ -183,9 +188,11 @@ class Refiner {
   const auto width = static_cast<size_t>(2 * s.half_width_cells + 1);
   const auto band = static_cast<size_t>(2 * s.half_band_headings + 1);
   const size_t cells = width * width;
+  const size_t padded = (width + 2) * (width + 2);
   const auto actions = static_cast<size_t>(2 * s.max_action_steps);
   const auto layers = static_cast<size_t>(s.horizon_steps + 1);
-  return sizeof(int32_t) * (cells * (band + (band + 2) + (band + actions) + 1) + 4 * layers) +
+  return sizeof(int32_t) *
+             (cells * (band + (band + actions) + 2) + padded * (band + 2) + 4 * layers) +
          (sizeof(HeadingStencil) + 1) * static_cast<size_t>(model::kMaxHeadings);
 }
 
@@ -212,8 +219,8 @@ class StaticRefiner {
   static constexpr size_t kArenaBytes = ArenaBytes(kShape);
 
   StaticRefiner()
-      : refiner_(kShape, ArenaView{value_, blur_, spread_, reward_, center_x_, center_y_, heading_,
-                                   action_, stencil_, stencil_valid_}) {}
+      : refiner_(kShape, ArenaView{value_, blur_, spread_, reward_, tail_, center_x_, center_y_,
+                                   heading_, action_, stencil_, stencil_valid_}) {}
   StaticRefiner(const StaticRefiner&) = delete;
   StaticRefiner& operator=(const StaticRefiner&) = delete;
 
@@ -227,9 +234,12 @@ class StaticRefiner {
 
  private:
   std::array<int32_t, kBand * kCells> value_{};
-  std::array<int32_t, (kBand + 2) * kCells> blur_{};
+  static constexpr size_t kPaddedCells =
+      static_cast<size_t>(2 * kHalfWidthCells + 3) * static_cast<size_t>(2 * kHalfWidthCells + 3);
+  std::array<int32_t, (kBand + 2) * kPaddedCells> blur_{};
   std::array<int32_t, (kBand + 2 * static_cast<size_t>(kMaxActionSteps)) * kCells> spread_{};
   std::array<int32_t, kCells> reward_{};
+  std::array<int32_t, kCells> tail_{};
   std::array<int32_t, kLayers> center_x_{};
   std::array<int32_t, kLayers> center_y_{};
   std::array<int32_t, kLayers> heading_{};
@@ -239,8 +249,9 @@ class StaticRefiner {
   Refiner refiner_;
 };
 
-/// The documented defaults for a model: 3 m cells, goal reward C_max (one step of the best
-/// reward), no work cap beyond the corridor, speed clamp max(u, fastest table speed).
+/// The documented defaults for a model: 3 m cells, goal reward 10 * C_max (3000 m for
+/// Table I; see README.md for why it must be large), no work cap beyond the corridor, speed
+/// clamp max(u, fastest table speed).
 [[nodiscard]] RefineConfig DefaultConfig(const model::ModelParams& params);
 
 }  // namespace mdptrack::refine

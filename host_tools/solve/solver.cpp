@@ -79,6 +79,7 @@ class SpeedSolver {
             s.points[p].dx_cells;
         weights_[static_cast<size_t>(j)][p] = s.points[p].weight;
       }
+      counts_.push_back(s.point_count);
     }
     // Computed rows: y > 0 for all headings, and y = 0 for headings 0..m/2.
     const int32_t cy = (ny_ - 1) / 2;
@@ -168,7 +169,11 @@ class SpeedSolver {
     const double side = transition_.heading_side();
     const auto pad = static_cast<size_t>(pad_);
     const auto nx = static_cast<size_t>(nx_);
-    ParallelFor(static_cast<size_t>(m_), threads_, [&](size_t begin, size_t end, size_t) {
+    // Planes 0..m/2 are computed; plane m-j is plane j with its (padded) rows reversed:
+    // W_{m-j}(x, -y) = p V_{m-j}(x, -y) + (1-p)/2 (V_{m-j-1} + V_{m-j+1})(x, -y) equals
+    // W_j(x, y) to the bit, since V is exactly symmetric and a + b == b + a.
+    const size_t computed = static_cast<size_t>(m_ / 2) + 1;
+    ParallelFor(computed, threads_, [&](size_t begin, size_t end, size_t) {
       for (size_t j = begin; j < end; ++j) {
         const auto jj = static_cast<int32_t>(j);
         double* plane = mix_.data() + j * plane_;
@@ -192,6 +197,19 @@ class SpeedSolver {
         }
       }
     });
+    const size_t rows = plane_ / stride_;
+    ParallelFor(static_cast<size_t>(m_) - computed, threads_,
+                [&](size_t begin, size_t end, size_t) {
+                  for (size_t i = begin; i < end; ++i) {
+                    const size_t j = computed + i;
+                    const double* src = mix_.data() + (static_cast<size_t>(m_) - j) * plane_;
+                    double* dst = mix_.data() + j * plane_;
+                    for (size_t r = 0; r < rows; ++r) {
+                      std::memcpy(dst + r * stride_, src + (rows - 1 - r) * stride_,
+                                  stride_ * sizeof(double));
+                    }
+                  }
+                });
   }
 
   // One Jacobi sweep of V <- r + gamma T_pi W over the computed rows, then the mirror copy.
@@ -213,8 +231,15 @@ class SpeedSolver {
           const double* w = mix_.data() + j * plane_ + row_base + ix;
           const std::array<ptrdiff_t, kMaxStencilPoints>& off = offsets_[j];
           const std::array<double, kMaxStencilPoints>& wt = weights_[j];
-          double acc = 0.0;
-          for (size_t p = 0; p < kMaxStencilPoints; ++p) acc += wt[p] * w[off[p]];
+          // Same order as QValues(); a 4-point stencil's unused points would add +0.0.
+          double acc = wt[0] * w[off[0]];
+          acc += wt[1] * w[off[1]];
+          acc += wt[2] * w[off[2]];
+          acc += wt[3] * w[off[3]];
+          if (counts_[j] > 4) {
+            acc += wt[4] * w[off[4]];
+            acc += wt[5] * w[off[5]];
+          }
           const double updated = rew[ix] + gamma * acc;
           delta.min = std::min(delta.min, updated - v[ix]);
           delta.max = std::max(delta.max, updated - v[ix]);
@@ -333,6 +358,7 @@ class SpeedSolver {
   std::vector<double> reward_;
   std::vector<std::array<ptrdiff_t, kMaxStencilPoints>> offsets_;
   std::vector<std::array<double, kMaxStencilPoints>> weights_;
+  std::vector<int32_t> counts_;  // Used points per stencil (4 or 6).
   std::vector<Row> rows_;
 };
 

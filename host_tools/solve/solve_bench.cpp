@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <ctime>
 #include <string>
 
 #include "mdptrack/model/model_params.hpp"
@@ -32,6 +33,7 @@ int main(int argc, char** argv) {
 
   const ModelParams table1 = mdptrack::model::Table1Params();
   const auto start = std::chrono::steady_clock::now();
+  const std::clock_t cpu_start = std::clock();
   std::string error;
   const auto set = mdptrack::solve::SolveAll(table1, options, &error);
   const double total_s =
@@ -45,6 +47,9 @@ int main(int argc, char** argv) {
                 static_cast<double>(s.target_speed_mm_s) * 1e-3, s.solve_seconds,
                 s.evaluation_sweeps, s.improvement_steps, s.bellman_residual);
   }
+  // CPU seconds of all threads: a load-independent figure (others may share the cores).
+  std::printf("solve_table1_cpu_s: %.3f\n",
+              static_cast<double>(std::clock() - cpu_start) / CLOCKS_PER_SEC);
   std::printf("solve_table1_total_s: %.3f\n", total_s);
 
   // 6 m cells over the same 700 m extent: 117 x 117 vertices x 64 headings.

@@ -4,12 +4,13 @@
 // fixed starts; the policy is the committed Table I lookup, or lib/refine on top of it with a
 // given goal reward. Prints the mean range to the target after a transient, per target speed.
 //
-//   refine_eval [goal_reward_m ...]     (default: 0 and C_max)
+//   refine_eval [default|long|wide|short] [goal_reward_m ...]   (default goal: 10 * C_max)
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <numbers>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "mdptrack/model/model_params.hpp"
@@ -29,8 +30,9 @@ int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_
 }
 
 // Mean range (m) over steps [transient, steps) and starts; goal < 0 means lookup only.
+template <typename Refiner>
 double MeanRange(const mdptrack::model::ModelParams& p, const table::TableView& view,
-                 refine::StaticRefiner<>& refiner, double goal_m, double speed_m_s) {
+                 Refiner& refiner, double goal_m, double speed_m_s) {
   const refine::CoarseLookup lookup{&TableLookup, &view};
   constexpr int kStarts = 8;
   constexpr int kSteps = 160;
@@ -67,20 +69,12 @@ double MeanRange(const mdptrack::model::ModelParams& p, const table::TableView& 
   return sum / n;
 }
 
-}  // namespace
-
-int main(int argc, char** argv) {
-  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
-  table::TableView view;
-  if (table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(p), &view) !=
-      table::TableStatus::kOk) {
-    return 1;
-  }
-  std::vector<double> goals{-1.0};
-  for (int i = 1; i < argc; ++i) goals.push_back(std::atof(argv[i]));
-  if (argc < 2) goals = {-1.0, 0.0, p.c_max_mm / 1000.0};
-  static refine::StaticRefiner<> refiner;
-  std::printf("speed_m_s");
+template <typename Refiner>
+int Run(const mdptrack::model::ModelParams& p, const table::TableView& view,
+        const std::vector<double>& goals) {
+  static Refiner refiner;
+  std::printf("shape H %d w %d b %d\nspeed_m_s", Refiner::kShape.horizon_steps,
+              Refiner::kShape.half_width_cells, Refiner::kShape.half_band_headings);
   for (const double g : goals) {
     if (g < 0.0) {
       std::printf("  lookup");
@@ -100,4 +94,24 @@ int main(int argc, char** argv) {
     std::printf("\n");
   }
   return 0;
+}
+
+}  // namespace
+
+// refine_eval [shape] [goal_reward_m ...]; shape: default | long (H 12) | wide (w 7, b 6).
+int main(int argc, char** argv) {
+  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
+  table::TableView view;
+  if (table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(p), &view) !=
+      table::TableStatus::kOk) {
+    return 1;
+  }
+  const std::string shape = argc > 1 ? argv[1] : "default";
+  std::vector<double> goals{-1.0};
+  for (int i = 2; i < argc; ++i) goals.push_back(std::atof(argv[i]));
+  if (argc < 3) goals = {-1.0, 10.0 * p.c_max_mm / 1000.0};
+  if (shape == "long") return Run<refine::StaticRefiner<12, 5, 4, 2>>(p, view, goals);
+  if (shape == "wide") return Run<refine::StaticRefiner<8, 7, 6, 2>>(p, view, goals);
+  if (shape == "short") return Run<refine::StaticRefiner<4, 5, 4, 2>>(p, view, goals);
+  return Run<refine::StaticRefiner<>>(p, view, goals);
 }

@@ -21,6 +21,8 @@
 ///              f64[N]   value V(s) per state
 ///   trailer    u32      CRC-32 (IEEE 802.3, reflected, init and xorout 0xFFFFFFFF) of every
 ///                       byte before it.
+/// Everything but solve_seconds is deterministic: the same config gives the same policies and
+/// values to the bit, on any thread count.
 /// ReadPolicyFile checks magic, version, header size, params (model::Validate), hash, counts,
 /// the exact file size, action ranges, finite values and the CRC, and reports the first
 /// failure in *error. It never crashes or over-allocates on a bad file: the size implied by

@@ -102,6 +102,10 @@ class Transition {
 void QValues(const Transition& transition, std::span<const double> value, int32_t ix, int32_t iy,
              int32_t heading, std::span<double> q_out);
 
+/// Note: the solver computes only the y >= 0 half and mirrors V and the policy exactly;
+/// QValues() at a mirrored state may differ from the mirrored Q by an ulp when the stencil
+/// has 6 points (summation order), which no tie rule or table check should depend on.
+///
 /// Convenience overload: builds the Transition of (params, speed) first (~10 us).
 void QValues(const model::ModelParams& params, int32_t target_speed_mm_s,
              std::span<const double> value, int32_t ix, int32_t iy, int32_t heading,

@@ -78,15 +78,15 @@ int main(int argc, char** argv) {
   }
 
   std::ofstream out(argv[1]);
-  out << "// GENERATED FILE, DO NOT EDIT. Made by `refine_bench_gen " << argv[1] << " " << samples
-      << "` (host_tools/refine)\n// from the committed Table I table (model hash 0x" << std::hex
-      << mdptrack::model::ModelHash(params) << std::dec
-      << "), lib/refine kDefaultShape, DefaultConfig(Table1Params()).\n"
+  out << "// GENERATED FILE, DO NOT EDIT. Made by (host build, host_tools/refine):\n//   "
+      << "refine_bench_gen " << argv[1] << " " << samples << "\n"
+      << "// from the committed Table I table (model hash 0x" << std::hex
+      << mdptrack::model::ModelHash(params) << std::dec << "),\n"
+      << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()).\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct Case {\n  int32_t x_q16, y_q16, heading_index, speed_q16;\n"
-      << "  int8_t double_action;  // host_tools/refine reference\n"
-      << "  int8_t fixed_action;   // lib/refine on the host\n"
-      << "  uint32_t fixed_checksum;  // FNV-1a of status, action, Q values (host)\n};\n\n"
+      << "  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.\n"
+      << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr Case kCases[] = {\n";
   int agree = 0;
   for (const refine::RefineInput& in : inputs) {

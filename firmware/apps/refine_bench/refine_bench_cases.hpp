@@ -1,5 +1,7 @@
-// GENERATED FILE, DO NOT EDIT. Made by `refine_bench_gen firmware/apps/refine_bench/refine_bench_cases.hpp 2000` (host_tools/refine)
-// from the committed Table I table (model hash 0xd875e4a983cc4668), lib/refine kDefaultShape, DefaultConfig(Table1Params()).
+// GENERATED FILE, DO NOT EDIT. Made by (host build, host_tools/refine):
+//   refine_bench_gen firmware/apps/refine_bench/refine_bench_cases.hpp 2000
+// from the committed Table I table (model hash 0xd875e4a983cc4668),
+// lib/refine kDefaultShape, DefaultConfig(Table1Params()).
 #pragma once
 #include <cstdint>
 
@@ -7,9 +9,10 @@ namespace refine_bench {
 
 struct Case {
   int32_t x_q16, y_q16, heading_index, speed_q16;
-  int8_t double_action;  // host_tools/refine reference
-  int8_t fixed_action;   // lib/refine on the host
-  uint32_t fixed_checksum;  // FNV-1a of status, action, Q values (host)
+  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.
+  int8_t double_action;
+  int8_t fixed_action;
+  uint32_t fixed_checksum;
 };
 
 inline constexpr Case kCases[] = {

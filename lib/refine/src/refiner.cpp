@@ -180,9 +180,11 @@ void Refiner::RewardLayer(int32_t t) {
 
 void Refiner::TailFromReward() {
   const auto cells = Idx((2 * shape_.half_width_cells + 1) * (2 * shape_.half_width_cells + 1));
+  const int32_t* reward = arena_.reward.data();
+  int32_t* tail = arena_.tail.data();
   for (size_t c = 0; c < cells; ++c) {
-    arena_.tail[c] = static_cast<int32_t>(
-        RoundShift(int64_t{arena_.reward[c]} * inv_one_minus_gamma_q30_, kQ30Shift));
+    const int64_t exit_q16 = RoundShift(int64_t{reward[c]} * inv_one_minus_gamma_q30_, kQ30Shift);
+    tail[c] = static_cast<int32_t>(exit_q16);
   }
 }
 

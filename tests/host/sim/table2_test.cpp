@@ -27,8 +27,12 @@ BatchResult ShortPaperRuns() {
   b.jobs = 2;
   b.keep_first_run = false;
   // A smaller search than the CLI default (H 32, beam 256) for speed; still the floor.
-  b.context.oracle = {20, 96, 1.0};
-  b.context.policy = nullptr;
+  b.context.oracle = {20, 96, 8.0};
+  // The committed Table I set, when present, brings the double reference lookup in.
+  if (!DefaultPolicyPath().empty()) {
+    PolicyLoadResult p = LoadPolicy(DefaultPolicyPath());
+    if (p.policy) b.context.policy = std::make_shared<const DoublePolicy>(std::move(*p.policy));
+  }
   for (const auto& e : DefaultRegistry().entries()) {
     std::string why;
     if (e.factory(b.context, &why)) b.controllers.push_back(e.name);
@@ -52,6 +56,8 @@ void OracleBeatsEveryControllerOnEverySeed(const BatchResult& r) {
       }
     }
     CHECK(others >= BaselineNames().size());
+    // With the committed Table I set present, the reference lookup is part of the race.
+    if (!DefaultPolicyPath().empty()) CHECK(r.Find(path, "lookup") != nullptr);
   }
 }
 

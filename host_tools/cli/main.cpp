@@ -1,6 +1,8 @@
 #include <CLI/CLI.hpp>
 
+#include "guide/guide_command.hpp"
 #include "pack/pack_command.hpp"
+#include "sim/sim_command.hpp"
 #include "solve/solve_command.hpp"
 
 int main(int argc, char** argv) {
@@ -8,6 +10,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   mdptrack::solve::RegisterSolveCommand(app);
   mdptrack::pack::RegisterPackCommand(app);
+  mdptrack::sim::RegisterSimCommand(app);
+  mdptrack::guide::RegisterGuideCommand(app);
   CLI11_PARSE(app, argc, argv);
   return 0;
 }

@@ -1,5 +1,6 @@
 #include <sys/wait.h>
 
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,6 +11,7 @@
 
 #include "guide/session.hpp"
 #include "sim/baselines.hpp"
+#include "sim/policy.hpp"
 #include "sim/registry.hpp"
 #include "sim/scenario.hpp"
 
@@ -100,6 +102,27 @@ TEST(GuideCli, EveryLineAnsweredLikeTheInProcessSession) {
     }
     // 4 "oops" lines, 3 NaN lines and the long line.
     LONGS_EQUAL_TEXT(4 + 3 + 1, errors, name);
+  }
+}
+
+TEST(GuideCli, NoOptionsFromAnotherDirectory) {
+  // Default controller and the committed Table I set, found from any working directory.
+  if (sim::DefaultPolicyPath().empty()) return;  // no committed table in this checkout
+  const auto path = std::filesystem::temp_directory_path() / "mdptrack_guide_cli_default.csv";
+  const std::string input = MakeInput();
+  std::ofstream(path) << input;
+  const Piped got = PipeThrough("", path);
+  LONGS_EQUAL(0, got.status);
+  size_t lines = 0;
+  for (const char c : input) lines += c == '\n' ? 1U : 0U;
+  LONGS_EQUAL(lines, got.lines.size());
+  const double step = 2.0 * 3.14159265358979323846 / 64.0;
+  for (const auto& line : got.lines) {
+    if (line.find(",error,") != std::string::npos) continue;
+    const double change = std::stod(line.substr(line.find(',') + 1));
+    // One of the five actions, up to the rounding of k * step.
+    DOUBLES_EQUAL(std::round(change / step), change / step, 1e-9);
+    CHECK(std::abs(change) <= 2.0 * step + 1e-12);
   }
 }
 

@@ -1,6 +1,7 @@
 #include "sim/registry.hpp"
 
 #include "sim/baselines.hpp"
+#include "sim/lib_tracker.hpp"
 #include "sim/lookup.hpp"
 
 namespace mdptrack::sim {
@@ -35,12 +36,36 @@ void RegisterBuiltinControllers(ControllerRegistry& reg) {
            }});
 }
 
-/// REGISTRATION POINT: the lead adds `lookup-fx`, `online` and `online-ref` here, e.g.
-///   reg.Add({"online", ControllerRole::kMdp, "...", [](const ControllerContext& ctx,
-///            std::string* why) { ... }});
+/// The fixed-point lib/ Tracker, compiled for the host: `lookup-fx` (table lookup only) and
+/// `online` (lookup refined on the fine grid, the Tracker's default), both on the packed table
+/// at ctx.tables_path.
+ControllerFactory LibTracker(const char* name, tracker::ControllerMode mode) {
+  return
+      [name, mode](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
+        std::string error;
+        std::vector<uint8_t> blob = ReadTableBlob(ctx.tables_path.string(), &error);
+        if (blob.empty()) {
+          if (why) *why = error;
+          return nullptr;
+        }
+        auto controller = std::make_unique<LibTrackerController>(name, mode, std::move(blob));
+        if (!controller->ok()) {
+          if (why) *why = controller->error();
+          return nullptr;
+        }
+        return controller;
+      };
+}
+
 /// Controllers added here appear in `mdptrack sim`, `mdptrack guide --controller` and the
 /// Table II regression without further edits.
-void RegisterLibControllers(ControllerRegistry& reg) { static_cast<void>(reg); }
+void RegisterLibControllers(ControllerRegistry& reg) {
+  reg.Add({"lookup-fx", ControllerRole::kMdp, "lib/ Tracker, fixed point, table lookup only",
+           LibTracker("lookup-fx", tracker::ControllerMode::kLookup)});
+  reg.Add({"online", ControllerRole::kMdp,
+           "lib/ Tracker, fixed point, lookup refined online on the 3 m corridor",
+           LibTracker("online", tracker::ControllerMode::kOnline)});
+}
 
 }  // namespace
 

@@ -1,0 +1,68 @@
+#include "sim/lib_tracker.hpp"
+
+#include <cmath>
+#include <fstream>
+#include <iterator>
+
+#include "mdptrack/estimate/observation.hpp"
+
+namespace mdptrack::sim {
+
+std::vector<uint8_t> ReadTableBlob(const std::string& path, std::string* why) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    *why = "cannot open table " + path;
+    return {};
+  }
+  std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  if (blob.empty()) *why = "empty table " + path;
+  return blob;
+}
+
+LibTrackerController::LibTrackerController(std::string name, tracker::ControllerMode mode,
+                                           std::vector<uint8_t> blob)
+    : name_(std::move(name)), mode_(mode), blob_(std::move(blob)) {
+  const table::TableStatus status = table::Load(blob_, &view_);
+  if (status != table::TableStatus::kOk) {
+    error_ = std::string("table refused: ") + table::StatusName(status);
+  }
+}
+
+void LibTrackerController::Reset(const ControllerSetup& setup) {
+  static_cast<void>(setup);  // The model, step and speeds come from the table itself.
+  if (!ok()) return;
+  tracker_ = std::make_unique<tracker::Tracker>();
+  tracker::TrackerConfig config = tracker::DefaultConfig(view_.params);
+  config.mode = mode_;
+  const tracker::InitStatus status = tracker_->Init(view_, config);
+  if (status != tracker::InitStatus::kOk) {
+    error_ = std::string("tracker init: ") + tracker::InitStatusName(status);
+  }
+}
+
+double LibTrackerController::Decide(const StepInput& in) {
+  if (!ok() || !tracker_) return 0.0;
+  const auto x = estimate::MmFromMetres(in.uav_position_m.x);
+  const auto y = estimate::MmFromMetres(in.uav_position_m.y);
+  if (x.status != estimate::ObservationStatus::kOk ||
+      y.status != estimate::ObservationStatus::kOk || !std::isfinite(in.uav_heading_rad)) {
+    return 0.0;  // The Tracker's own safe command for a bad own state: hold heading.
+  }
+  const double wrapped_rad = std::remainder(in.uav_heading_rad, 2.0 * M_PI);
+  const tracker::OwnState own{x.mm, y.mm,
+                              fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(
+                                  static_cast<int32_t>(std::lround(wrapped_rad * 65536.0))))};
+  estimate::Observation obs{};
+  const estimate::Observation* obs_ptr = nullptr;
+  if (in.obs_m) {
+    const auto r = estimate::ObservationFromMetres(in.obs_m->x, in.obs_m->y);
+    if (r.status == estimate::ObservationStatus::kOk) {
+      obs = r.obs;
+      obs_ptr = &obs;
+    }
+  }
+  const tracker::Command command = tracker_->Update(obs_ptr, own);
+  return static_cast<double>(command.heading_change_rad.raw()) / 65536.0;
+}
+
+}  // namespace mdptrack::sim

@@ -32,7 +32,7 @@ ConfigStatus Validate(const EstimatorConfig& c) {
 EstimatorConfig DefaultConfig() {
   EstimatorConfig c{};
   c.step_ms = 1000;
-  c.obs_sigma_mm = 5000;
+  c.obs_sigma_mm = 2236;
   c.accel_sigma_mm_s2 = 500;
   c.gate_millisigma = 4000;
   c.gate_distance_mm = 50000;

@@ -410,7 +410,7 @@ TEST(Kalman, OutliersAreGatedCountedAndReinitialiseAfterN) {
 
 TEST(Kalman, ParkedTargetHoldsCourse) {
   std::mt19937_64 rng(34);
-  std::normal_distribution<double> noise(0.0, 5.0);
+  std::normal_distribution<double> noise(0.0, std::sqrt(5.0));  // the paper: variance 5 m^2
   const EstimatorConfig c = mdptrack::estimate::DefaultConfig();
   CvKalmanFilter kf(c);
   // Drive east at 8 m/s for 60 s, then park for 300 s.
@@ -439,8 +439,8 @@ TEST(Kalman, ParkedTargetHoldsCourse) {
   // The held course is the driving course (east) to within the noise of the last estimates
   // before the hold engaged: within 45 degrees (1/8 turn = 2^29 BAM32).
   CHECK(std::abs(held_course.raw_bam32()) < (1 << 29));
-  // With sigma 5 m and accel sigma 0.5 m/s^2 the parked speed estimate has a per-axis sigma
-  // of about 1 m/s, mostly under the 2.5 m/s release threshold: require the hold on at least
+  // With sigma 2.24 m and accel sigma 0.5 m/s^2 the parked speed estimate has a per-axis
+  // sigma below 1 m/s, mostly under the 2.5 m/s release threshold: require the hold on at least
   // 90% of the parked steps (measured: all of them).
   CHECK(held >= 243);
 }

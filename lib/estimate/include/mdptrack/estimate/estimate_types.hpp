@@ -42,10 +42,11 @@ enum class ConfigStatus : uint8_t {
 /// and that accel_sigma^2 * dT^4 <= 4000 m^2 (so Q00 <= 1000 m^2 stays well inside Q16).
 [[nodiscard]] ConfigStatus Validate(const EstimatorConfig& config);
 
-/// 1 s steps, observation sigma 5 m (the paper's noise), acceleration sigma 0.5 m/s^2 (a
+/// 1 s steps, observation sigma 2.236 m (the paper's noise: variance 5 m^2 per axis; a 5 m
+/// sigma made the filter lag the arrowhead's turns by 8-12% RMSE), acceleration sigma 0.5 m/s^2 (a
 /// ground vehicle), 4-sigma / 50 m gates, re-initialise after 3 rejections in a row, stale
 /// after 10 missed steps, hold below 1.5 m/s and release at 2.5 m/s. The hold thresholds sit
-/// above the parked-target speed noise of this filter (per-axis velocity sigma ~1 m/s), and
+/// above the parked-target speed noise of this filter (per-axis velocity sigma < 1 m/s), and
 /// holding costs little there: for slow targets the optimal path is a near-circular orbit,
 /// nearly insensitive to the rotation of the target frame (paper Sec. IV, Fig. 6a).
 [[nodiscard]] EstimatorConfig DefaultConfig();

@@ -20,3 +20,8 @@ mdptrack_add_firmware(guide_bench SOURCES guide_bench.cpp ${guide_common}
   LIBS mdptrack_table1 mdptrack)
 target_compile_definitions(guide_bench PRIVATE
   MDPTRACK_GUIDE_FLASH_BUDGET_BYTES=131072 MDPTRACK_GUIDE_RAM_BUDGET_BYTES=65536)
+
+# `--target bench`: lib/'s share of the guide image (lib_flash_bytes, lib_ram_bytes, ...).
+mdptrack_add_bench(lib_footprint
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lib_footprint.sh $<TARGET_FILE:guide>
+  DEPENDS guide)

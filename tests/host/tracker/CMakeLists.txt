@@ -1,2 +1,6 @@
 mdptrack_add_host_test(version SOURCES version_test.cpp)
 mdptrack_add_host_test(tracker SOURCES tracker_test.cpp LIBS mdptrack_tools)
+
+# `--target bench`: lookup_action_agreement_pct, fixed-point pipeline vs double (issue 5).
+mdptrack_add_bench(lookup_agreement COMMAND $<TARGET_FILE:tracker_test> -g TrackerLookupAgreement
+  DEPENDS tracker_test)

@@ -187,8 +187,10 @@ TEST(TrackerLookupAgreement, FixedMatchesDoubleOnRandomStates) {
     ++boundary;
   }
   const double agreement_pct = 100.0 * agree / kSamples;
-  std::printf("\nlookup_action_agreement_pct: %.4f (%d boundary cases of %d)\n", agreement_pct,
-              boundary, kSamples);
+  std::printf(
+      "\nlookup_action_agreement_pct: %.4f\nlookup_boundary_disagreements: %d\n"
+      "lookup_agreement_samples: %d\n",
+      agreement_pct, boundary, kSamples);
   CHECK(agreement_pct >= 99.9);
 }
 

@@ -74,7 +74,7 @@ PackResult EncodeTable(const model::ModelParams& p, std::span<const SpeedActions
   const uint32_t rows = table::FoldedRows(gy);
   if (gx > static_cast<uint32_t>(table::kMaxGridX) ||
       rows > static_cast<uint32_t>(table::kMaxFoldedRows)) {
-    return Refuse(PackStatus::kUnsupportedGeometry, "grid too large for format version 1");
+    return Refuse(PackStatus::kUnsupportedGeometry, "grid too large for the table format");
   }
   if (actions.size() != speeds) {
     return Refuse(PackStatus::kBadPolicyShape, "speed count differs from the model");
@@ -143,33 +143,39 @@ PackResult EncodeTable(const model::ModelParams& p, std::span<const SpeedActions
   const auto action_count = static_cast<uint32_t>(p.action_count);
   const uint32_t step_bits = table::StepBits(action_count);
 
-  std::vector<uint8_t> data;
+  std::vector<uint8_t> data(table::kLeadPadBytes, 0);
   std::vector<uint32_t> speed_bases(speeds, 0);
   std::vector<uint32_t> slice_offsets(speeds * headings, 0);
   for (uint32_t s = 0; s < speeds; ++s) {
     speed_bases[s] = static_cast<uint32_t>(data.size());
     for (uint32_t k = 0; k < headings; ++k) {
       const uint32_t slice = s * headings + k;
+      // Run counts backward, ending at the stream start: count j occupies the bits
+      // [B - (j + 1) * count_bits, B - j * count_bits) of the count bytes read as one
+      // little-endian number of B bits.
+      const size_t literal_rows = literal[slice].size();
+      const size_t count_bytes = (literal_rows * count_bits + 7U) / 8U;
+      std::vector<uint8_t> counts(count_bytes, 0);
+      for (size_t j = 0; j < literal_rows; ++j) {
+        const auto field = static_cast<uint32_t>(literal[slice][j].size() - 1U);
+        const size_t top_bit = 8U * count_bytes - (j + 1U) * count_bits;  // field's low bit
+        const size_t byte = top_bit / 8U;
+        counts[byte] = static_cast<uint8_t>(counts[byte] | (field << (top_bit % 8U)));
+      }
+      data.insert(data.end(), counts.begin(), counts.end());
       const size_t offset = data.size() - speed_bases[s];
       if (offset > 0xFFFFU) {
         return Refuse(PackStatus::kSpeedTooLarge, "speed " + std::to_string(s) + " over 64 KiB");
       }
       slice_offsets[slice] = static_cast<uint32_t>(offset);
-      {
-        BitWriter counts(&data);
-        for (const auto& runs : literal[slice]) {
-          counts.Put(static_cast<uint32_t>(runs.size() - 1U), count_bits);
-        }
-      }
       BitWriter stream(&data);
       for (const auto& runs : literal[slice]) {
         stream.Put(runs[0].code, action_bits);
         for (size_t i = 1; i < runs.size(); ++i) {
-          stream.Put(runs[i].start_x, start_bits);
           // Consecutive runs differ: code = (previous + 1 + step) mod action_count.
           const uint32_t step =
               (runs[i].code + 2U * action_count - runs[i - 1].code - 1U) % action_count;
-          stream.Put(step, step_bits);
+          stream.Put((runs[i].start_x << step_bits) | step, start_bits + step_bits);
         }
       }
     }
@@ -265,15 +271,18 @@ TableSizes MeasureTable(const table::TableView& t) {
     for (int32_t k = 0; k < t.heading_count; ++k) {
       const auto slice = static_cast<uint32_t>(s * t.heading_count + k);
       const uint32_t bitmap = table::LoadU32(t.row_bitmaps + 4U * slice);
-      const uint8_t* rec = t.run_data +
-                           table::LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(s)) +
-                           table::LoadU16(t.slice_offsets + 2U * slice);
+      const uint8_t* stream = t.run_data +
+                              table::LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(s)) +
+                              table::LoadU16(t.slice_offsets + 2U * slice);
       const auto literal = static_cast<uint32_t>(std::popcount(bitmap));
       z.literal_rows += literal;
       z.folded_rows += rows;
       for (uint32_t j = 0; j < literal; ++j) {
+        // Counts are stored backward below the stream (table_format.hpp).
         const uint32_t field =
-            t.count_bits == 4U ? (uint32_t{rec[j / 2]} >> (4U * (j & 1U))) & 0xFU : rec[j];
+            t.count_bits == 4U
+                ? (uint32_t{stream[-1 - static_cast<ptrdiff_t>(j / 2)]} >> (4U * (~j & 1U))) & 0xFU
+                : stream[-1 - static_cast<ptrdiff_t>(j)];
         z.runs += field + 1U;
         z.max_runs_per_row = std::max<size_t>(z.max_runs_per_row, field + 1U);
       }

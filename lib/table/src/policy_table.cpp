@@ -2,62 +2,72 @@
 
 #include "mdptrack/table/crc32.hpp"
 
+#if defined(__ARM_FEATURE_SIMD32) && __ARM_FEATURE_SIMD32
+#include <arm_acle.h>
+#endif
+
 namespace mdptrack::table {
 namespace {
 
-// SWAR population count (Cortex-M4 has no popcount instruction): 12 data operations.
-__attribute__((always_inline)) constexpr uint32_t Popcount(uint32_t x) {
-  x = x - ((x >> 1) & 0x55555555U);
-  x = (x & 0x33333333U) + ((x >> 2) & 0x33333333U);
-  x = (x + (x >> 4)) & 0x0F0F0F0FU;
-  return (x * 0x01010101U) >> 24;
-}
-
-// Sum of the 8 nibbles of x (each <= 15, sum <= 120 fits the top byte).
-__attribute__((always_inline)) constexpr uint32_t NibbleSum(uint32_t x) {
-  x = (x & 0x0F0F0F0FU) + ((x >> 4) & 0x0F0F0F0FU);
-  return (x * 0x01010101U) >> 24;
-}
-
-// Sum of the 4 bytes of x (<= 1020, fits the top half-word).
-__attribute__((always_inline)) constexpr uint32_t ByteSum(uint32_t x) {
+// Sum of the 4 bytes of x: one USAD8 (sum of absolute differences against 0) where the DSP
+// extension is there (Cortex-M4/M7), a SWAR fold elsewhere.
+__attribute__((always_inline)) inline uint32_t ByteSum(uint32_t x) {
+#if defined(__ARM_FEATURE_SIMD32) && __ARM_FEATURE_SIMD32
+  return __usad8(x, 0U);
+#else
   x = (x & 0x00FF00FFU) + ((x >> 8) & 0x00FF00FFU);
   return (x * 0x00010001U) >> 16;
+#endif
 }
 
-// Run-count field j of a slice record (runs - 1).
-__attribute__((always_inline)) inline uint32_t CountField(const uint8_t* counts, uint32_t j,
+// SWAR population count (Cortex-M4 has no popcount instruction): bits per nibble pair, then
+// the byte sum.
+__attribute__((always_inline)) inline uint32_t Popcount(uint32_t x) {
+  x = x - ((x >> 1) & 0x55555555U);
+  x = (x & 0x33333333U) + ((x >> 2) & 0x33333333U);
+  return ByteSum((x + (x >> 4)) & 0x0F0F0F0FU);
+}
+
+// Sum of the 8 nibbles of x (each <= 15, sum <= 120).
+__attribute__((always_inline)) inline uint32_t NibbleSum(uint32_t x) {
+  return ByteSum((x & 0x0F0F0F0FU) + ((x >> 4) & 0x0F0F0F0FU));
+}
+
+// Run-count field j (runs - 1) of the slice whose run stream starts at `stream`: the counts
+// are stored backward, below the stream (see table_format.hpp).
+__attribute__((always_inline)) inline uint32_t CountField(const uint8_t* stream, uint32_t j,
                                                           uint32_t count_bits) {
-  if (count_bits == 4U) return (uint32_t{counts[j >> 1]} >> ((j & 1U) * 4U)) & 0xFU;
-  return counts[j];
+  if (count_bits == 4U) {
+    return (uint32_t{*(stream - 1 - (j >> 1))} >> ((~j & 1U) * 4U)) & 0xFU;
+  }
+  return *(stream - 1 - j);
 }
 
-// Sum of the first n run-count fields; n < kMaxFoldedRows. Reads whole words, so up to 3 bytes
-// past the count area: covered by the following run bits or the run-data padding.
-__attribute__((always_inline)) inline uint32_t CountFieldSum(const uint8_t* counts, uint32_t n,
+// The runs of the literal rows before row `rank` (< kMaxFoldedRows) beyond one per row, and
+// the count field of row `rank` itself, read downward in words from `stream`. Reads up to 3
+// bytes below the count area: covered by the previous record or the run-data lead padding.
+struct CountPrefix {
+  uint32_t extra_runs_before;  // sum of count fields 0 .. rank-1
+  uint32_t more_runs;          // count field of row rank: runs - 1
+};
+__attribute__((always_inline)) inline CountPrefix ReadCounts(const uint8_t* stream, uint32_t rank,
                                                              uint32_t count_bits) {
+  const uint8_t* p = stream - 4;
   uint32_t sum = 0;
   if (count_bits == 4U) {
-    for (; n >= 8U; n -= 8U, counts += 4) sum += NibbleSum(LoadU32(counts));  // <= 3 words
-    if (n != 0U) sum += NibbleSum(LoadU32(counts) & ((1U << (4U * n)) - 1U));
-  } else {
-    for (; n >= 4U; n -= 4U, counts += 4) sum += ByteSum(LoadU32(counts));  // <= 7 words
-    if (n != 0U) sum += ByteSum(LoadU32(counts) & ((1U << (8U * n)) - 1U));
+    for (; rank >= 8U; rank -= 8U, p -= 4) sum += NibbleSum(LoadU32(p));  // <= 3 words
+    const uint32_t w = LoadU32(p) >> (28U - 4U * rank);
+    return {sum + NibbleSum(w >> 4), w & 0xFU};
   }
-  return sum;
+  for (; rank >= 4U; rank -= 4U, p -= 4) sum += ByteSum(LoadU32(p));  // <= 7 words
+  const uint32_t w = LoadU32(p) >> (24U - 8U * rank);
+  return {sum + ByteSum(w >> 8), w & 0xFFU};
 }
 
 // `bits` (<= 25) bits of an LSB-first stream from bit position `pos`.
 __attribute__((always_inline)) inline uint32_t ReadBits(const uint8_t* data, uint32_t pos,
                                                         uint32_t bits) {
   return (LoadU32(data + (pos >> 3)) >> (pos & 7U)) & ((1U << bits) - 1U);
-}
-
-// The action code of a run from the previous run's code and its step (see table_format.hpp).
-__attribute__((always_inline)) constexpr uint32_t NextCode(uint32_t previous, uint32_t step,
-                                                           uint32_t action_count) {
-  const uint32_t code = previous + 1U + step;
-  return code >= action_count ? code - action_count : code;
 }
 
 constexpr bool SectionInRange(const SectionExtent& s, uint32_t total_bytes) {
@@ -110,6 +120,9 @@ TableStatus CheckHeader(std::span<const uint8_t> blob, TableHeader* h) {
 TableStatus CheckRecords(const TableView& t) {
   const uint32_t rows = FoldedRows(static_cast<uint32_t>(t.grid_y));
   const uint32_t limit = t.run_data_bytes - kReadPadBytes;  // last record byte + 1
+  for (uint32_t i = 0; i < kLeadPadBytes; ++i) {
+    if (t.run_data[i] != 0U) return TableStatus::kBadSliceMap;
+  }
   for (uint32_t i = limit; i < t.run_data_bytes; ++i) {
     if (t.run_data[i] != 0U) return TableStatus::kBadSliceMap;
   }
@@ -126,35 +139,35 @@ TableStatus CheckRecords(const TableView& t) {
       }
       const uint32_t off = LoadU16(t.slice_offsets + 2U * slice);
       if (off > limit - base) return TableStatus::kBadSliceMap;
+      const uint32_t at = base + off;  // stream start, <= limit
       const uint32_t literal = Popcount(bitmap);
       const uint32_t count_bytes = (literal * t.count_bits + 7U) >> 3;
-      const uint32_t room = limit - base - off;
-      if (count_bytes > room) return TableStatus::kBadSliceMap;
-      const uint8_t* rec = t.run_data + base + off;
+      if (at < kLeadPadBytes + count_bytes) return TableStatus::kBadSliceMap;
+      const uint32_t room = limit - at;
+      const uint8_t* stream = t.run_data + at;
       uint32_t bits = 0;
       for (uint32_t j = 0; j < literal; ++j) {
-        const uint32_t runs = CountField(rec, j, t.count_bits) + 1U;
+        const uint32_t runs = CountField(stream, j, t.count_bits) + 1U;
         if (runs > gx) return TableStatus::kBadRowData;
-        bits += t.action_bits + (runs - 1U) * (t.start_bits + t.step_bits);
+        bits += t.action_bits + (runs - 1U) * t.field_bits;
       }
-      if ((bits + 7U) >> 3 > room - count_bytes) return TableStatus::kBadRowData;
-      const uint8_t* stream = rec + count_bytes;
+      if ((bits + 7U) >> 3 > room) return TableStatus::kBadRowData;
       uint32_t pos = 0;
       for (uint32_t j = 0; j < literal; ++j) {  // <= 32 rows of <= grid_x runs
-        const uint32_t runs = CountField(rec, j, t.count_bits) + 1U;
-        uint32_t code = ReadBits(stream, pos, t.action_bits);
+        const uint32_t runs = CountField(stream, j, t.count_bits) + 1U;
+        const uint32_t code = ReadBits(stream, pos, t.action_bits);
         if (code >= actions) return TableStatus::kBadRowData;
         pos += t.action_bits;
         uint32_t previous_start = 0;
         for (uint32_t i = 1; i < runs; ++i) {
-          const uint32_t start = ReadBits(stream, pos, t.start_bits);
-          const uint32_t step = ReadBits(stream, pos + t.start_bits, t.step_bits);
+          const uint32_t field = ReadBits(stream, pos, t.field_bits);
+          const uint32_t start = field >> t.step_bits;
+          const uint32_t step = field & t.step_mask;
           if (start <= previous_start || start >= gx || step + 2U > actions) {
             return TableStatus::kBadRowData;
           }
-          code = NextCode(code, step, actions);
           previous_start = start;
-          pos += t.start_bits + t.step_bits;
+          pos += t.field_bits;
         }
       }
     }
@@ -222,6 +235,12 @@ TableStatus Load(std::span<const uint8_t> blob, TableView* out) {
   t.start_bits = h.start_bits;
   t.action_bits = h.action_bits;
   t.step_bits = h.step_bits;
+  t.field_bits = h.start_bits + h.step_bits;
+  t.field_mask = (1U << t.field_bits) - 1U;
+  t.step_mask = (1U << h.step_bits) - 1U;
+  t.action_mask = (1U << h.action_bits) - 1U;
+  t.center_y = (t.grid_y - 1) >> 1;
+  t.action_offset = (t.action_count - 1) >> 1;
   t.model_hash = h.model_hash;
   for (int s = 0; s < kSectionCount; ++s) t.sections[s] = h.sections[s];
   t.total_bytes = h.total_bytes;
@@ -250,40 +269,39 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
       static_cast<uint32_t>(heading) >= static_cast<uint32_t>(t.heading_count)) {
     return 0;
   }
-  const int32_t center = (t.grid_y - 1) >> 1;
-  const bool mirrored = iy < center;
+  const bool mirrored = iy < t.center_y;
   if (mirrored) {
     iy = t.grid_y - 1 - iy;
     heading = heading == 0 ? 0 : t.heading_count - heading;
   }
-  const auto row = static_cast<uint32_t>(iy - center);  // < kMaxFoldedRows
+  const auto row = static_cast<uint32_t>(iy - t.center_y);  // < kMaxFoldedRows
   const auto slice = static_cast<uint32_t>(speed_index * t.heading_count + heading);
-  const uint32_t bitmap = LoadU32(t.row_bitmaps + 4U * slice);
-  // Literal rows at or below `row`; bit 0 is set (checked at load), so rank >= 0.
-  const uint32_t rank = Popcount(bitmap & (0xFFFFFFFFU >> (31U - row))) - 1U;
-  const uint8_t* rec = t.run_data +
-                       LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(speed_index)) +
-                       LoadU16(t.slice_offsets + 2U * slice);
-  const uint32_t cb = t.count_bits;
-  const uint32_t runs_before = CountFieldSum(rec, rank, cb) + rank;
-  const uint32_t runs = CountField(rec, rank, cb) + 1U;
-  const uint8_t* stream = rec + ((Popcount(bitmap) * cb + 7U) >> 3);
-  const uint32_t sb = t.start_bits;
-  const uint32_t ab = t.action_bits;
-  const uint32_t db = t.step_bits;
-  uint32_t pos = rank * ab + (runs_before - rank) * (sb + db);
-  uint32_t code = ReadBits(stream, pos, ab);
-  pos += ab;
-  const uint32_t start_mask = (1U << sb) - 1U;
-  const auto x = static_cast<uint32_t>(ix);
-  const auto actions = static_cast<uint32_t>(t.action_count);
-  for (uint32_t i = 1; i < runs; ++i) {  // runs <= grid_x (checked at load)
-    const uint32_t run = ReadBits(stream, pos, sb + db);
-    if ((run & start_mask) > x) break;
-    code = NextCode(code, run >> sb, actions);
-    pos += sb + db;
+  // Literal rows at or below `row` (the shift drops the rows above it); bit 0 is set (checked
+  // at load), so rank >= 0.
+  const uint32_t rank = Popcount(LoadU32(t.row_bitmaps + 4U * slice) << (31U - row)) - 1U;
+  const uint8_t* stream = t.run_data +
+                          LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(speed_index)) +
+                          LoadU16(t.slice_offsets + 2U * slice);
+  const CountPrefix counts = ReadCounts(stream, rank, t.count_bits);
+  const uint32_t fb = t.field_bits;
+  uint32_t pos = rank * t.action_bits + counts.extra_runs_before * fb;
+  // Codes accumulate unreduced: code = (first + sum(1 + step)) mod action_count.
+  uint32_t code_sum = (LoadU32(stream + (pos >> 3)) >> (pos & 7U)) & t.action_mask;
+  pos += t.action_bits;
+  // field = start << step_bits | step, so field >= limit exactly when start > ix.
+  const uint32_t limit = (static_cast<uint32_t>(ix) + 1U) << t.step_bits;
+  const uint32_t field_mask = t.field_mask;
+  const uint32_t step_mask = t.step_mask;
+  uint32_t left = counts.more_runs;
+  for (; left != 0U; --left) {  // <= grid_x - 1 runs (checked at load)
+    const uint32_t field = (LoadU32(stream + (pos >> 3)) >> (pos & 7U)) & field_mask;
+    if (field >= limit) break;
+    code_sum += field & step_mask;
+    pos += fb;
   }
-  const int32_t action = static_cast<int32_t>(code) - ((t.action_count - 1) >> 1);
+  code_sum += counts.more_runs - left;
+  const auto code = static_cast<int32_t>(code_sum % static_cast<uint32_t>(t.action_count));
+  const int32_t action = code - t.action_offset;
   return static_cast<int8_t>(mirrored ? -action : action);
 }
 

@@ -52,6 +52,13 @@ struct TableView {
   uint32_t start_bits = 0;
   uint32_t action_bits = 0;
   uint32_t step_bits = 0;
+  // Derived at load, so that Action() does not recompute them per lookup.
+  uint32_t field_bits = 0;    ///< start_bits + step_bits: one run field.
+  uint32_t field_mask = 0;    ///< (1 << field_bits) - 1.
+  uint32_t step_mask = 0;     ///< (1 << step_bits) - 1.
+  uint32_t action_mask = 0;   ///< (1 << action_bits) - 1.
+  int32_t center_y = 0;       ///< (grid_y - 1) / 2: the first folded row.
+  int32_t action_offset = 0;  ///< (action_count - 1) / 2: action = code - action_offset.
   uint64_t model_hash = 0;
   SectionExtent sections[kSectionCount] = {};
   uint32_t total_bytes = 0;

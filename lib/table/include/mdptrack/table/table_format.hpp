@@ -5,14 +5,18 @@
 ///   row bitmaps   u32 per slice (speed, heading): bit r set = folded row r is stored literally;
 ///                 a row whose bit is clear equals the nearest literal row below it (bit 0 is
 ///                 always set).
-///   speed bases   u32 per speed: byte offset of the speed's first slice record in run data.
-///   slice offsets u16 per slice: byte offset of the slice record from its speed base.
-///   run data      slice records, then kReadPadBytes zero bytes (lets the decoder read 32-bit
-///                 windows without a bounds test).
-/// A slice record is the run counts of its literal rows (runs - 1, count_bits each, packed
-/// LSB first, padded to a byte), then the rows' runs as one LSB-first bit stream: per row the
-/// first run's action code (action_bits), then for every further run its start x (start_bits)
-/// followed by its action step (step_bits = StepBits(action_count)). The action code is
+///   speed bases   u32 per speed: byte offset in run data that the speed's slice offsets add to.
+///   slice offsets u16 per slice: byte offset, from its speed base, of the slice's run stream
+///                 (the byte just past its run counts).
+///   run data      kLeadPadBytes zero bytes, the slice records, then kReadPadBytes zero bytes
+///                 (the pads let the decoder read 32-bit windows without a bounds test).
+/// A slice record is the run counts of its literal rows (runs - 1, count_bits each), stored
+/// backward so that the decoder reads them down from the stream start: count j sits in the
+/// bits [B - (j + 1) * count_bits, B - j * count_bits) of the little-endian number formed by
+/// the record's count bytes (B = 8 x their number; for 4-bit counts, row 0 is the high nibble
+/// of the byte just before the stream). Then the rows' runs as one LSB-first bit stream: per
+/// row the first run's action code (action_bits), then for every further run one field of
+/// start_bits + step_bits bits, field = start_x << step_bits | step. The action code is
 /// action + (action_count - 1) / 2; consecutive runs differ, so a run's code is coded as the
 /// step d in [0, action_count - 2] with code = (previous code + 1 + d) mod action_count.
 /// Only folded rows iy >= (grid_vertices_y - 1) / 2 are stored; the others follow from the
@@ -28,10 +32,11 @@
 namespace mdptrack::table {
 
 inline constexpr uint32_t kMagic = 0x5450444DU;  ///< "MDPT" read as a little-endian u32.
-inline constexpr uint32_t kFormatVersion = 1;
+inline constexpr uint32_t kFormatVersion = 2;    ///< 2: backward run counts, start-high fields.
 inline constexpr uint32_t kHeaderBytes = 288;
-inline constexpr uint32_t kReadPadBytes = 4;
-inline constexpr uint32_t kFlagMirrorFolded = 1U;  ///< The only layout of version 1.
+inline constexpr uint32_t kReadPadBytes = 4;       ///< Zero bytes closing the run data.
+inline constexpr uint32_t kLeadPadBytes = 4;       ///< Zero bytes opening the run data.
+inline constexpr uint32_t kFlagMirrorFolded = 1U;  ///< The only layout of version 2.
 
 /// Format limits beyond those of model::Validate.
 inline constexpr int32_t kMaxGridX = 256;      ///< start_bits <= 8.

@@ -32,13 +32,14 @@ uint64_t MergeKey(double x, double y, int32_t heading, int32_t heading_count, do
          static_cast<uint64_t>(h);
 }
 
-constexpr int64_t kBoundStride = 4;
+constexpr double kHuge = 1e300;
 
 }  // namespace
 
 OracleController::OracleController(OracleOptions options) : options_(options) {
   options_.horizon_steps = std::max(1, options_.horizon_steps);
   options_.beam_width = std::max(1, options_.beam_width);
+  options_.tail_steps = std::max(0, options_.tail_steps);
   if (!(options_.merge_cell_m > 0.0)) options_.merge_cell_m = 1.0;
 }
 
@@ -80,6 +81,46 @@ double OracleController::Decide(const StepInput& in) {
     c.cost += dx * dx + dy * dy;
   };
   const int32_t n = a.max_action_steps;
+  // Pursuit thresholds: action m when the target is within (m + 1/2) heading steps ahead.
+  std::vector<double> tan_half(static_cast<size_t>(n));
+  for (int32_t m = 0; m < n; ++m) {
+    const double angle_rad = (m + 0.5) * a.heading_step_rad;
+    tan_half[static_cast<size_t>(m)] =
+        angle_rad < 0.5 * std::numbers::pi ? std::tan(angle_rad) : kHuge;
+  }
+  // Cost to come, estimated by a rollout of quantised pure pursuit (turn towards where the
+  // target will be) for tail_steps steps after step j: a feasible continuation, so the
+  // estimate is an upper bound that sees the UAV's heading, unlike a closing-speed bound.
+  auto tail = [&](const Node& from, int64_t j) {
+    Node c = from;
+    c.cost = 0.0;
+    for (int64_t i = 1; i <= options_.tail_steps; ++i) {
+      const auto t = static_cast<size_t>(std::min(k + j + i, last));
+      int32_t h = c.heading % heading_count;
+      if (h < 0) h += heading_count;
+      const Vec2 d = dir[static_cast<size_t>(h)];
+      const Vec2 r{truth[t].position_m.x - c.x, truth[t].position_m.y - c.y};
+      const double ahead = Dot(d, r);
+      const double side = Cross(d, r);
+      int32_t act = n;
+      for (int32_t m = 0; m < n; ++m) {
+        if (ahead > 0.0 && std::abs(side) <= tan_half[static_cast<size_t>(m)] * ahead) {
+          act = m;
+          break;
+        }
+      }
+      if (side < 0.0) act = -act;
+      c.heading += act;
+      h = c.heading % heading_count;
+      if (h < 0) h += heading_count;
+      c.x += hop * dir[static_cast<size_t>(h)].x;
+      c.y += hop * dir[static_cast<size_t>(h)].y;
+      const double dx = c.x - truth[t].position_m.x;
+      const double dy = c.y - truth[t].position_m.y;
+      c.cost += dx * dx + dy * dy;
+    }
+    return c.cost;
+  };
   const size_t width = static_cast<size_t>(options_.beam_width);
   // layers[j] holds the states kept after j actions; parent/act link back to layer j - 1.
   std::vector<std::vector<Node>> layers(static_cast<size_t>(depth) + 1);
@@ -94,16 +135,7 @@ double OracleController::Decide(const StepInput& in) {
         fly(c, act, j);
         c.parent = static_cast<int32_t>(b);
         c.act = act;
-        // Lower bound of the rest: the UAV closes at most hop metres per step, so at step
-        // j + i it is at least |u - p_{j+i}| - i * hop from the target. Sampled every
-        // kBoundStride steps, each sample standing for its stride (a ranking estimate).
-        double rest = 0.0;
-        for (int64_t i = kBoundStride; j + i <= depth; i += kBoundStride) {
-          const Vec2 p = truth[static_cast<size_t>(k + j + i)].position_m;
-          const double gap = std::hypot(c.x - p.x, c.y - p.y) - static_cast<double>(i) * hop;
-          if (gap > 0.0) rest += kBoundStride * gap * gap;
-        }
-        c.rank = c.cost + rest;
+        c.rank = c.cost + tail(c, j);
         c.key = MergeKey(c.x, c.y, c.heading, heading_count, options_.merge_cell_m);
         next.push_back(c);
       }
@@ -121,8 +153,15 @@ double OracleController::Decide(const StepInput& in) {
     }
   }
   const std::vector<Node>& final_layer = layers[static_cast<size_t>(depth)];
-  const auto best = std::min_element(final_layer.begin(), final_layer.end(),
-                                     [](const Node& l, const Node& r) { return l.cost < r.cost; });
+  auto best = final_layer.begin();
+  double plan_cost = std::numeric_limits<double>::infinity();
+  for (auto it = final_layer.begin(); it != final_layer.end(); ++it) {
+    const double total = it->cost + tail(*it, depth);
+    if (total < plan_cost) {
+      plan_cost = total;
+      best = it;
+    }
+  }
   std::vector<int32_t> plan(static_cast<size_t>(depth));
   int32_t idx = static_cast<int32_t>(best - final_layer.begin());
   for (int64_t j = depth; j >= 1; --j) {
@@ -130,7 +169,6 @@ double OracleController::Decide(const StepInput& in) {
     plan[static_cast<size_t>(j - 1)] = node.act;
     idx = node.parent;
   }
-  double plan_cost = best->cost;
   // Warm start: the rest of the previous plan, extended greedily, is still feasible (the
   // plant is exact); keep it when the beam found nothing better, so pruning never makes
   // the oracle abandon a good plan.
@@ -153,8 +191,9 @@ double OracleController::Decide(const StepInput& in) {
       c = best_next;
       warm.push_back(best_act);
     }
-    if (c.cost < plan_cost) {
-      plan_cost = c.cost;
+    const double total = c.cost + tail(c, depth);
+    if (total < plan_cost) {
+      plan_cost = total;
       plan = std::move(warm);
     }
   }

@@ -19,8 +19,9 @@ namespace mdptrack::sim {
 /// Search settings of the oracle.
 struct OracleOptions {
   int32_t horizon_steps = 32;  ///< H, actions searched ahead (>= 1).
-  int32_t beam_width = 256;    ///< States kept per depth (>= 1).
+  int32_t beam_width = 128;    ///< States kept per depth (>= 1).
   double merge_cell_m = 8.0;   ///< Merge grid (> 0); coarse cells keep the beam diverse.
+  int32_t tail_steps = 24;     ///< Pursuit rollout after each state (>= 0): cost-to-come estimate.
 };
 
 class OracleController final : public Controller {

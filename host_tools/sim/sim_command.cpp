@@ -1,11 +1,14 @@
 #include "sim/sim_command.hpp"
 
 #include <CLI/CLI.hpp>
+#include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 #include "config/default_paths.hpp"
 #include "sim/batch.hpp"
@@ -24,8 +27,9 @@ struct SimOptions {
   double dropout_probability = 0.0;
   int32_t dropout_burst_steps = 1;
   int32_t horizon = 32;
-  int32_t beam = 256;
+  int32_t beam = 128;
   double merge_cell_m = 8.0;
+  int32_t tail = 24;
   std::string policy;
   std::string tables;
   std::string config;
@@ -61,30 +65,62 @@ std::string Primary(const std::vector<std::string>& names) {
   return names.empty() ? std::string() : names.front();
 }
 
-/// RMSE of the oracle with a longer horizon and a wider beam, relative to the default.
-void OracleCheck(const SimOptions& o, const ControllerContext& ctx) {
-  const std::vector<std::pair<int32_t, int32_t>> variants = {
-      {o.horizon, o.beam}, {o.horizon + o.horizon / 2, o.beam}, {o.horizon, 2 * o.beam}};
+/// RMSE of the oracle with a longer horizon and a wider beam, relative to the default. The
+/// default's RMSE comes from the main batch when it ran the oracle there (`main`); the
+/// variant runs are spread over `o.jobs` threads.
+void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchResult& main) {
+  struct Variant {
+    std::string scenario;
+    int32_t horizon;
+    int32_t beam;
+    double rmse_m = 0.0;
+  };
+  std::vector<Variant> runs;
   for (const auto& s : kPaperPaths) {
-    double base = 0.0;
-    double worst = 0.0;
-    for (size_t v = 0; v < variants.size(); ++v) {
+    runs.push_back({s, o.horizon, o.beam});
+    runs.push_back({s, o.horizon + o.horizon / 2, o.beam});
+    runs.push_back({s, o.horizon, 2 * o.beam});
+  }
+  std::atomic<size_t> next{0};
+  auto worker = [&] {
+    while (true) {
+      const size_t j = next.fetch_add(1);
+      if (j >= runs.size()) return;
+      Variant& v = runs[j];
+      const CellResult* have = main.Find(v.scenario, "oracle");
+      if (v.horizon == o.horizon && v.beam == o.beam && have != nullptr) {
+        v.rmse_m = have->rmse_m.mean;
+        continue;
+      }
       BatchOptions b;
-      b.scenarios = {s};
+      b.scenarios = {v.scenario};
       b.controllers = {"oracle"};
       b.seeds = 1;
+      b.jobs = 1;
+      b.max_steps = o.max_steps;
       b.context = ctx;
-      b.context.oracle.horizon_steps = variants[v].first;
-      b.context.oracle.beam_width = variants[v].second;
+      b.context.oracle.horizon_steps = v.horizon;
+      b.context.oracle.beam_width = v.beam;
       b.keep_first_run = false;
-      const BatchResult r = RunBatch(b);
-      const double rmse = r.cells.front().rmse_m.mean;
-      if (v == 0)
-        base = rmse;
-      else
-        worst = std::max(worst, std::abs(rmse - base) / base);
+      v.rmse_m = RunBatch(b).cells.front().rmse_m.mean;
     }
-    std::printf("oracle_convergence_%s: %.5f\n", s.c_str(), worst);
+  };
+  std::vector<std::thread> pool;
+  for (int32_t t = 1; t < std::clamp(o.jobs, 1, 64); ++t) pool.emplace_back(worker);
+  worker();
+  for (auto& t : pool) t.join();
+  for (size_t i = 0; i + 2 < runs.size(); i += 3) {
+    const double base = runs[i].rmse_m;
+    const double longer = (runs[i + 1].rmse_m - base) / base;
+    const double wider = (runs[i + 2].rmse_m - base) / base;
+    std::printf("oracle_rmse_%s_m: %.3f (H=%d beam=%d)\n", runs[i].scenario.c_str(), base,
+                o.horizon, o.beam);
+    std::printf("oracle_longer_horizon_change_%s: %+.5f (H=%d)\n", runs[i].scenario.c_str(), longer,
+                runs[i + 1].horizon);
+    std::printf("oracle_wider_beam_change_%s: %+.5f (beam=%d)\n", runs[i].scenario.c_str(), wider,
+                runs[i + 2].beam);
+    std::printf("oracle_convergence_%s: %.5f\n", runs[i].scenario.c_str(),
+                std::max(std::abs(longer), std::abs(wider)));
   }
 }
 
@@ -104,7 +140,7 @@ int RunSim(const SimOptions& opt_in) {
   ctx.tables_path = o.tables.empty() ? config::DefaultTablePath() : std::filesystem::path(o.tables);
   ctx.config_path =
       o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
-  ctx.oracle = {o.horizon, o.beam, o.merge_cell_m};
+  ctx.oracle = {o.horizon, o.beam, o.merge_cell_m, o.tail};
   if (o.paper) {
     o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
     if (o.out.empty()) o.out = "mdptrack_paper";
@@ -141,7 +177,7 @@ int RunSim(const SimOptions& opt_in) {
   }
   std::fputs(FormatHeadlines(r, headline).c_str(), stdout);
   std::printf("sim_wall_s: %.2f\n", wall_s);
-  if (o.paper || o.oracle_check) OracleCheck(o, ctx);
+  if (o.paper || o.oracle_check) OracleCheck(o, ctx, r);
   if (!o.out.empty()) {
     std::string log;
     const auto pngs = WriteOutputs(r, o.out, Primary(o.controllers), &log);
@@ -186,6 +222,9 @@ void RegisterSimCommand(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--beam", opt->beam, "oracle beam width")
       ->check(CLI::Range(1, 100000))
+      ->capture_default_str();
+  sub->add_option("--tail", opt->tail, "oracle pursuit rollout after the horizon, steps")
+      ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   sub->add_option("--merge-cell", opt->merge_cell_m, "oracle merge grid, m")
       ->check(CLI::Range(0.01, 100.0))

@@ -94,6 +94,47 @@ TEST(TableCorruption, NullOutputIsRefused) {
   CHECK(Load(blob, nullptr) != TableStatus::kOk);
 }
 
+// The run-data section of a blob (from its header).
+SectionExtent RunData(const std::vector<uint8_t>& blob) {
+  TableHeader h{};
+  if (!ParseHeader(blob, &h)) return {0, 0};
+  return h.sections[static_cast<int>(Section::kRunData)];
+}
+
+// The decoder reads run counts downward from a stream start and may read up to 3 bytes below
+// the first record: the lead padding must be zero and every count area must lie above it.
+TEST(TableCorruption, NonzeroLeadPaddingIsRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const SectionExtent run = RunData(blob);
+  CHECK(run.size > kLeadPadBytes + kReadPadBytes);
+  for (uint32_t i = 0; i < kLeadPadBytes; ++i) {
+    std::vector<uint8_t> bad = blob;
+    bad[run.offset + i] = 0x5A;
+    RepairHashAndCrcs(&bad);
+    TableView view;
+    ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadSliceMap),
+                    static_cast<int>(Load(bad, &view)));
+    POINTERS_EQUAL(nullptr, view.run_data);
+  }
+}
+
+TEST(TableCorruption, CountAreaReachingIntoTheLeadPaddingIsRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  TableHeader h{};
+  CHECK(ParseHeader(blob, &h));
+  const uint32_t slice0 = h.sections[static_cast<int>(Section::kSliceOffsets)].offset;
+  const uint32_t off = LoadU16(blob.data() + slice0);
+  CHECK(off >= 1U);  // the first slice has at least one count byte above the speed base
+  for (uint32_t shorter = 1; shorter <= off; ++shorter) {
+    std::vector<uint8_t> bad = blob;
+    StoreU16(bad.data() + slice0, off - shorter);
+    RepairHashAndCrcs(&bad);
+    TableView view;
+    ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadSliceMap),
+                    static_cast<int>(Load(bad, &view)));
+  }
+}
+
 // Crafted blobs that pass both CRCs and the hash: either refused (with an empty view) or
 // every lookup stays in range (and, under ASan, inside the buffer).
 TEST(TableCorruption, CraftedBlobsWithValidCrcsStayInBounds) {

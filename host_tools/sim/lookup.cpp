@@ -38,22 +38,24 @@ GridState NearestState(const model::ModelParams& p, const std::vector<SpeedPolic
 }
 
 LookupController::LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name)
-    : policy_(std::move(policy)), name_(std::move(name)), est_(EstimatorKind::kKalman, 5.0) {}
+    : policy_(std::move(policy)), name_(std::move(name)), est_(estimate::DefaultConfig()) {}
 
 void LookupController::Reset(const ControllerSetup& setup) {
   setup_ = setup;
-  est_ = TargetEstimator(EstimatorKind::kKalman, setup.noise_variance_m2);
-  target_heading_rad_ = 0.0;
+  // The lib/ Tracker's estimator configuration (its DefaultConfig at the model's step), so
+  // this double pipeline is the twin of `lookup-fx` (see lib_twin_estimator.hpp).
+  estimate::EstimatorConfig config = estimate::DefaultConfig();
+  config.step_ms = policy_->params.step_ms;
+  est_ = LibTwinKalman(config);
 }
 
 double LookupController::Decide(const StepInput& in) {
-  const TargetEstimate e = est_.Update(in.t_s, in.obs_m);
+  const LibTwinKalman::Output e = est_.Step(in.obs_m);
   if (!e.valid) return 0.0;
-  const double speed = Norm(e.velocity_m_s);
-  if (speed >= kParkedSpeedMS) target_heading_rad_ = std::atan2(e.velocity_m_s.y, e.velocity_m_s.x);
+  const double speed = e.speed_m_s;
   const model::ModelParams& p = policy_->params;
   const GridState s = NearestState(p, policy_->speeds, in.uav_position_m, in.uav_heading_rad,
-                                   e.position_m, target_heading_rad_, speed);
+                                   e.position_m, e.course_rad, speed);
   const double step = 2.0 * std::numbers::pi / p.heading_count;
   if (!s.inside) {
     const Vec2 to = e.position_m - in.uav_position_m;

@@ -8,6 +8,7 @@
 
 #include "sim/controller.hpp"
 #include "sim/estimator.hpp"
+#include "sim/lib_twin_estimator.hpp"
 #include "sim/policy.hpp"
 
 namespace mdptrack::sim {
@@ -33,7 +34,6 @@ struct GridState {
 /// it turns toward the target (nearest action), the defined safe behaviour.
 class LookupController final : public Controller {
  public:
-  static constexpr double kParkedSpeedMS = 0.3;
   explicit LookupController(std::shared_ptr<const DoublePolicy> policy,
                             std::string name = "lookup");
   [[nodiscard]] std::string Name() const override { return name_; }
@@ -44,8 +44,7 @@ class LookupController final : public Controller {
   std::shared_ptr<const DoublePolicy> policy_;
   std::string name_;
   ControllerSetup setup_;
-  TargetEstimator est_;
-  double target_heading_rad_ = 0.0;
+  LibTwinKalman est_;
 };
 
 }  // namespace mdptrack::sim

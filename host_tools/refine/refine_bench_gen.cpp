@@ -48,7 +48,9 @@ int main(int argc, char** argv) {
     return 1;
   }
   static refine::StaticRefiner<> refiner;
-  const refine::RefineConfig config = refine::DefaultConfig(params);
+  // The speed gate off: every case runs the full refinement (the worst case is the same).
+  refine::RefineConfig config = refine::DefaultConfig(params);
+  config.refine_max_speed_q16 = 0;
   if (refiner.Init(params, config) != refine::RefineStatus::kOk) return 1;
   const refine::CoarseLookup lookup{&TableLookup, &view};
   const auto ref_lookup = [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
@@ -82,7 +84,7 @@ int main(int argc, char** argv) {
       << "refine_bench_gen " << argv[1] << " " << samples << "\n"
       << "// from the committed Table I table (model hash 0x" << std::hex
       << mdptrack::model::ModelHash(params) << std::dec << "),\n"
-      << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()).\n"
+      << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct Case {\n  int32_t x_q16, y_q16, heading_index, speed_q16;\n"
       << "  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.\n"

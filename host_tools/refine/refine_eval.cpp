@@ -87,6 +87,7 @@ int Run(const mdptrack::model::ModelParams& p, const table::TableView& view,
     std::printf("%9.1f", v);
     for (const double g : goals) {
       refine::RefineConfig config = refine::DefaultConfig(p);
+      config.refine_max_speed_q16 = 0;  // Refine at every speed: this loop compares speeds.
       config.goal_reward_q16 = g < 0.0 ? 0 : static_cast<int32_t>(std::lround(g * 65536.0));
       if (refiner.Init(p, config) != refine::RefineStatus::kOk) return 1;
       std::printf("  %7.2f", MeanRange(p, view, refiner, g, v));

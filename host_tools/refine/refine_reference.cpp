@@ -165,6 +165,12 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
     result.action = result.lookup_action;
     return result;
   }
+  if (config.refine_max_speed_q16 > 0 && v > config.refine_max_speed_q16 / 65536.0) {
+    result.status = RefineStatus::kSpeedGated;
+    result.lookup_action = lookup_action(x0, y0, k0);
+    result.action = result.lookup_action;
+    return result;
+  }
 
   result.center_x.resize(Idx(horizon + 1));
   result.center_y.resize(Idx(horizon + 1));

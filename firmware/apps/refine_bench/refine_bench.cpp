@@ -78,7 +78,10 @@ int main() {
     platform::WriteLine("refine_bench: table load failed");
     return 1;
   }
-  if (g_refiner.Init(params, refine::DefaultConfig(params)) != refine::RefineStatus::kOk) {
+  // The speed gate off: every case runs the full refinement (its worst case is the same).
+  refine::RefineConfig config = refine::DefaultConfig(params);
+  config.refine_max_speed_q16 = 0;
+  if (g_refiner.Init(params, config) != refine::RefineStatus::kOk) {
     platform::WriteLine("refine_bench: refiner init failed");
     return 1;
   }

@@ -1,7 +1,7 @@
 // GENERATED FILE, DO NOT EDIT. Made by (host build, host_tools/refine):
 //   refine_bench_gen firmware/apps/refine_bench/refine_bench_cases.hpp 2000
 // from the committed Table I table (model hash 0xd875e4a983cc4668),
-// lib/refine kDefaultShape, DefaultConfig(Table1Params()).
+// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.
 #pragma once
 #include <cstdint>
 

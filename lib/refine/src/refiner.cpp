@@ -74,6 +74,9 @@ RefineConfig DefaultConfig(const model::ModelParams& params) {
   }
   c.max_speed_q16 = static_cast<int32_t>(
       std::clamp<int64_t>(RoundDivUp(int64_t{fastest_mm_s} << 16, 1000), 0, INT32_MAX));
+  // Half the UAV speed: above it refinement lost to the lookup in the closed loop (README).
+  c.refine_max_speed_q16 = static_cast<int32_t>(
+      std::clamp<int64_t>(RoundDivUp(int64_t{params.uav_speed_mm_s} << 15, 1000), 0, 100 << 16));
   return c;
 }
 
@@ -108,7 +111,8 @@ RefineStatus Refiner::Init(const model::ModelParams& p, const RefineConfig& conf
     return RefineStatus::kBadConfig;
   }
   if (config.max_layer_backups < 0 || config.max_speed_q16 < 0 ||
-      config.max_speed_q16 > (100 << 16)) {
+      config.max_speed_q16 > (100 << 16) || config.refine_max_speed_q16 < 0 ||
+      config.refine_max_speed_q16 > (100 << 16)) {
     return RefineStatus::kBadConfig;
   }
   // Largest distance any corridor vertex can have from the target: the start (inside the
@@ -378,6 +382,12 @@ RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& looku
   if (ax > half_x_q16 || ay > half_y_q16) {
     result.status = RefineStatus::kOutsideGrid;
     result.lookup_action = lookup_action(x0_q30, y0_q30, k0);  // Clamped to the grid edge.
+    result.action = result.lookup_action;
+    return result;
+  }
+  if (config_.refine_max_speed_q16 > 0 && v_q16 > config_.refine_max_speed_q16) {
+    result.status = RefineStatus::kSpeedGated;
+    result.lookup_action = lookup_action(x0_q30, y0_q30, k0);
     result.action = result.lookup_action;
     return result;
   }

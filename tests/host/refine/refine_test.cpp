@@ -69,6 +69,13 @@ int32_t PolicyLookup(const void* context, int32_t speed_index, int32_t ix, int32
 
 int32_t BadLookup(const void*, int32_t, int32_t, int32_t, int32_t) { return 7; }
 
+// The defaults without the speed gate: these tests exercise the refinement at every speed.
+RefineConfig UngatedConfig(const ModelParams& p) {
+  RefineConfig c = DefaultConfig(p);
+  c.refine_max_speed_q16 = 0;
+  return c;
+}
+
 RefineInput RandomInput(std::mt19937& rng, const ModelParams& p, double speed_max_m_s) {
   const double half_m = (p.grid_vertices_x - 1) / 2 * p.cell_mm / 1000.0;
   std::uniform_real_distribution<double> pos(-half_m, half_m);
@@ -86,7 +93,7 @@ RefineInput RandomInput(std::mt19937& rng, const ModelParams& p, double speed_ma
 
 TEST_GROUP(Refine) {
   const Coarse& coarse = SolvedCoarse();
-  RefineConfig config = DefaultConfig(coarse.params);
+  RefineConfig config = UngatedConfig(coarse.params);
   CoarseLookup lookup{&PolicyLookup, &coarse.set};
   StaticRefiner<>* refiner = nullptr;
   void setup() override {
@@ -272,6 +279,46 @@ TEST(Refine, BudgetCapFallsBackToLookup) {
   }
 }
 
+TEST(Refine, SpeedGateReturnsTheLookupActionAboveHalfTheUavSpeed) {
+  RefineConfig gated = DefaultConfig(coarse.params);
+  // u / 2 in m/s Q16, rounded half up like DefaultConfig.
+  const int32_t half_u_q16 =
+      static_cast<int32_t>((int64_t{coarse.params.uav_speed_mm_s} * 32768 + 500) / 1000);
+  CHECK_EQUAL(half_u_q16, gated.refine_max_speed_q16);
+  static StaticRefiner<> gated_refiner;
+  CHECK(gated_refiner.Init(coarse.params, gated) == RefineStatus::kOk);
+  std::mt19937 rng(7);
+  int gated_count = 0;
+  int refined_count = 0;
+  for (int i = 0; i < 200; ++i) {
+    const RefineInput in = RandomInput(rng, coarse.params, 14.0);
+    const RefineResult g = gated_refiner.Decide(in, lookup);
+    const RefineResult full = refiner->Decide(in, lookup);
+    const ref::ReferenceResult r =
+        ref::RefineReference(coarse.params, gated, kDefaultShape, ref::FromFixed(in),
+                             ref::LookupFromPolicySet(coarse.set));
+    CHECK(g.status == r.status);
+    CHECK_EQUAL(r.action, g.action);
+    if (in.speed_q16 > half_u_q16) {
+      CHECK(g.status == RefineStatus::kSpeedGated);
+      CHECK_EQUAL(g.lookup_action, g.action);
+      CHECK_EQUAL(full.lookup_action, g.lookup_action);
+      ++gated_count;
+    } else {
+      CHECK(g.status == RefineStatus::kOk);
+      CHECK_EQUAL(full.action, g.action);  // Below the gate: the same refinement.
+      ++refined_count;
+    }
+  }
+  CHECK(gated_count > 20);
+  CHECK(refined_count > 20);
+  RefineConfig bad = gated;
+  bad.refine_max_speed_q16 = -1;
+  CHECK(gated_refiner.Init(coarse.params, bad) == RefineStatus::kBadConfig);
+  bad.refine_max_speed_q16 = (100 << 16) + 1;
+  CHECK(gated_refiner.Init(coarse.params, bad) == RefineStatus::kBadConfig);
+}
+
 TEST(Refine, DeterministicAcrossCalls) {
   std::mt19937 rng(13);
   for (int i = 0; i < 50; ++i) {
@@ -339,7 +386,7 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
   CHECK(mdptrack::table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params),
                               &view) == mdptrack::table::TableStatus::kOk);
   static StaticRefiner<> table_refiner;
-  CHECK(table_refiner.Init(params, DefaultConfig(params)) == RefineStatus::kOk);
+  CHECK(table_refiner.Init(params, UngatedConfig(params)) == RefineStatus::kOk);
   const CoarseLookup table_lookup{&Table1Lookup, &view};
   int checked = 0;
   for (const refine_bench::Case& c : refine_bench::kCases) {

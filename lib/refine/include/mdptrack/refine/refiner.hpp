@@ -45,6 +45,9 @@ enum class RefineStatus : uint8_t {
   kNoLookup,         ///< CoarseLookup without a function: action 0.
   kOutsideGrid,      ///< Start outside the coarse grid: lookup action at the clamped vertex.
   kBudgetExhausted,  ///< max_layer_backups smaller than the corridor needs: lookup action.
+  /// The (clamped) target speed is above RefineConfig::refine_max_speed_q16: lookup action,
+  /// by design (the corridor is too short for the relative motion there; see README.md).
+  kSpeedGated,
 };
 
 /// Flags on a result; several may be set.
@@ -67,6 +70,10 @@ struct RefineConfig {
   int32_t max_layer_backups = 0;
   /// Speeds above this (m/s Q16) are clamped; DefaultConfig: max(u, fastest table speed).
   int32_t max_speed_q16 = 0;
+  /// Speed gate, m/s Q16: above this (clamped) target speed Decide() returns the lookup
+  /// action with kSpeedGated, without refining. 0 = no gate (refine at every speed).
+  /// DefaultConfig: u / 2 (6 m/s for Table I), the closed-loop optimum (README.md).
+  int32_t refine_max_speed_q16 = 0;
 };
 
 /// One decision's input: the continuous target-frame state.
@@ -251,7 +258,7 @@ class StaticRefiner {
 
 /// The documented defaults for a model: 3 m cells, goal reward 10 * C_max (3000 m for
 /// Table I; see README.md for why it must be large), no work cap beyond the corridor, speed
-/// clamp max(u, fastest table speed).
+/// clamp max(u, fastest table speed), speed gate u / 2.
 [[nodiscard]] RefineConfig DefaultConfig(const model::ModelParams& params);
 
 }  // namespace mdptrack::refine

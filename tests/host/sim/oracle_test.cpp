@@ -1,0 +1,99 @@
+#include <cmath>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "config/default_paths.hpp"
+#include "sim/batch.hpp"
+#include "sim/oracle.hpp"
+#include "sim/runner.hpp"
+#include "sim/scenario.hpp"
+
+// CppUTest last: its leak detector redefines operator new.
+#include <CppUTest/TestHarness.h>
+
+using namespace mdptrack::sim;
+
+// The oracle as the floor on the straight targets (Fig. 6), where a myopic search once lost
+// to the reference lookup, and the effect of its pursuit-rollout cost-to-come. Reduced
+// searches and shortened tracks keep the test fast under sanitizers.
+
+namespace {
+
+/// A reduced oracle: H 16, beam 32, 8 m merge cells, 24-step rollout.
+constexpr OracleOptions kSmall = {16, 32, 8.0, 24};
+
+ControllerContext AvailableContext() {
+  ControllerContext ctx;
+  ctx.oracle = kSmall;
+  if (!DefaultPolicyPath().empty()) {
+    PolicyLoadResult p = LoadPolicy(DefaultPolicyPath());
+    if (p.policy) ctx.policy = std::make_shared<const DoublePolicy>(std::move(*p.policy));
+  }
+  ctx.tables_path = mdptrack::config::DefaultTablePath();
+  return ctx;
+}
+
+double OracleRmse(const std::string& scenario, int32_t steps, OracleOptions options) {
+  CsvTrackResult s = MakeScenario(scenario);
+  CHECK(s.scenario.has_value());
+  s.scenario->track.resize(static_cast<size_t>(steps));
+  ControllerSetup setup;
+  setup.airframe = AirframeFromModel(mdptrack::model::Table1Params());
+  OracleController oracle(options);
+  return RunClosedLoop(*s.scenario, {}, oracle, setup).metrics.rmse_m;
+}
+
+}  // namespace
+
+TEST_GROUP(OracleFloor){};
+
+TEST(OracleFloor, BeatsEveryControllerOnTheStraightTargets) {
+  BatchOptions b;
+  b.scenarios = {"straight1.3", "straight4.0", "straight11.0"};
+  // The whole 300 s tracks: cut at 120 s the fast target's slow approach dominates, and
+  // there the reduced search and the lookup are within 1% of each other.
+  b.max_steps = 0;
+  b.seeds = 2;
+  b.jobs = 2;
+  b.keep_first_run = false;
+  b.context = AvailableContext();
+  for (const auto& e : DefaultRegistry().entries()) {
+    std::string why;
+    if (e.factory(b.context, &why)) b.controllers.push_back(e.name);
+  }
+  const BatchResult r = RunBatch(b);
+  STRCMP_EQUAL("", r.error.c_str());
+  for (const auto& path : b.scenarios) {
+    const CellResult* oracle = r.Find(path, "oracle");
+    CHECK(oracle != nullptr);
+    for (const auto& c : r.cells) {
+      if (c.scenario != path || c.role == ControllerRole::kOracle) continue;
+      // Strictly below every other controller's mean RMSE: no tolerance, it is the floor.
+      CHECK_TEXT(oracle->rmse_m.mean < c.rmse_m.mean, (c.controller + " on " + path).c_str());
+    }
+  }
+}
+
+TEST(OracleFloor, RolloutCostToComeLowersItsRmse) {
+  // Without the rollout the search ranks by cost so far only and ends its plans wherever the
+  // horizon cuts them; with it, the same search must do at least as well on the slow
+  // straight target and the cycloid (the two the old search lost most on).
+  OracleOptions bare = kSmall;
+  bare.tail_steps = 0;
+  for (const char* path : {"straight4.0", "cycloid"}) {
+    const double with_rollout = OracleRmse(path, 120, kSmall);
+    const double without = OracleRmse(path, 120, bare);
+    CHECK_TEXT(with_rollout <= without, path);
+  }
+}
+
+TEST(OracleFloor, ClampsBadOptions) {
+  // Zero or negative sizes and a NaN cell fall back to the smallest valid search; it still
+  // flies actions and stays finite.
+  const double rmse =
+      OracleRmse("straight4.0", 20, {0, -3, std::numeric_limits<double>::quiet_NaN(), -5});
+  CHECK(std::isfinite(rmse));
+  CHECK(rmse > 0.0);
+}

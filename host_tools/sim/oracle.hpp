@@ -1,12 +1,15 @@
 #pragma once
 /// `oracle`: the physical floor. It knows the target's true future (ControllerSetup::truth)
 /// and the UAV's exact state, and at every step searches the next `horizon` actions by beam
-/// search, minimising the sum of squared UAV-target distances over the horizon; it flies the
-/// first action of the best sequence (receding horizon). States that fall in the same
-/// merge cell (position on a `merge_cell_m` grid, exact heading index) keep the cheaper one;
-/// the beam keeps the states with the least cost plus a lower bound of the cost to come.
-/// The previous step's plan, shifted and extended greedily, competes with the beam's best
-/// (warm start), so the plan in force is never lost to pruning.
+/// search, minimising the sum of squared UAV-target distances over the horizon plus a
+/// terminal cost; it flies the first action of the best sequence (receding horizon). States
+/// that fall in the same merge cell (position on a `merge_cell_m` grid, exact heading index)
+/// keep the one with the least cost so far. The beam keeps the states with the least cost
+/// so far plus a cost-to-come estimate: the squared distances of a `tail_steps` rollout of
+/// quantised pure pursuit (a feasible continuation that sees the UAV's heading); the same
+/// rollout after the last action is the terminal cost, which stops plans from ending
+/// wherever the horizon cuts them. The previous step's plan, shifted and extended greedily,
+/// competes with the beam's best (warm start), so the plan in force is never lost to pruning.
 
 #include <cstdint>
 #include <string>

@@ -29,7 +29,7 @@ BatchResult ShortPaperRuns() {
   b.seeds = 3;
   b.jobs = 2;
   b.keep_first_run = false;
-  // A smaller search than the CLI default (H 32, beam 256) for speed; still the floor.
+  // A smaller search than the CLI default (H 32, beam 128) for speed; still the floor.
   b.context.oracle = {20, 96, 8.0};
   // The committed Table I set, when present, brings the double reference lookup in.
   if (!DefaultPolicyPath().empty()) {

@@ -1,14 +1,14 @@
 # cmake --install of this build into a scratch prefix, then a separate project that uses
 # find_package(mdptrack) and the C ABI (issue 5 item 6).
-set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
-set(consumer_build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
-add_test(NAME host.install.install
-  COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix})
 # Packaging is checked in the plain host build only: a sanitizer build installs an
 # instrumented archive that an integrator would never link.
 if(MDPTRACK_SANITIZE)
   return()
 endif()
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+set(consumer_build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
+add_test(NAME host.install.install
+  COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix})
 add_test(NAME host.install.configure
   COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${consumer_build}
           -G Ninja -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)

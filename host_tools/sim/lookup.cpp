@@ -1,5 +1,7 @@
 #include "sim/lookup.hpp"
 
+#include "refine/refine_reference.hpp"
+
 #include <cmath>
 #include <numbers>
 
@@ -16,6 +18,7 @@ GridState NearestState(const model::ModelParams& p, const std::vector<SpeedPolic
   const double cell_m = 1e-3 * p.cell_mm;
   const double fx = std::round(rel.x / cell_m) + (p.grid_vertices_x - 1) / 2;
   const double fy = std::round(rel.y / cell_m) + (p.grid_vertices_y - 1) / 2;
+  s.position_m = rel;
   s.inside = fx >= 0.0 && fx < p.grid_vertices_x && fy >= 0.0 && fy < p.grid_vertices_y;
   if (s.inside) {
     s.ix = static_cast<int32_t>(fx);
@@ -37,8 +40,12 @@ GridState NearestState(const model::ModelParams& p, const std::vector<SpeedPolic
   return s;
 }
 
-LookupController::LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name)
-    : policy_(std::move(policy)), name_(std::move(name)), est_(estimate::DefaultConfig()) {}
+LookupController::LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name,
+                                   bool refine)
+    : policy_(std::move(policy)),
+      name_(std::move(name)),
+      refine_(refine),
+      est_(estimate::DefaultConfig()) {}
 
 void LookupController::Reset(const ControllerSetup& setup) {
   setup_ = setup;
@@ -64,7 +71,16 @@ double LookupController::Decide(const StepInput& in) {
   }
   const int8_t act =
       policy_->speeds[s.speed_index].action[model::StateIndex(p, s.ix, s.iy, s.heading)];
-  return act * step;
+  if (!refine_) return act * step;
+  const DoublePolicy& policy = *policy_;
+  const refine::reference::LookupCallback lookup = [&policy](int32_t speed_index, int32_t ix,
+                                                             int32_t iy, int32_t heading) {
+    return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
+                       .action[model::StateIndex(policy.params, ix, iy, heading)]};
+  };
+  const refine::reference::ReferenceInput input{s.position_m.x, s.position_m.y, s.heading, speed};
+  return step * refine::reference::RefineFirstAction(p, refine::DefaultConfig(p),
+                                                     refine::kDefaultShape, input, lookup);
 }
 
 }  // namespace mdptrack::sim

@@ -1,7 +1,9 @@
 #pragma once
-/// The double-precision reference of the table lookup: estimate the target (Kalman filter),
-/// transform the UAV into the target frame, take the nearest grid vertex, heading and table
-/// speed, and fly that state's action.
+/// The double-precision reference pipelines of the lib/ Tracker: estimate the target (the
+/// double twin of lib/estimate's Kalman filter), transform the UAV into the target frame,
+/// take the nearest grid vertex, heading and table speed, and fly that state's action
+/// (`lookup`, the reference of `lookup-fx`), or refine it with the double reference of
+/// lib/refine (`online-ref`, the reference of `online`).
 
 #include <memory>
 #include <string>
@@ -20,6 +22,7 @@ struct GridState {
   int32_t iy = 0;
   int32_t heading = 0;     ///< In [0, heading_count).
   size_t speed_index = 0;  ///< Nearest solved target speed.
+  Vec2 position_m;         ///< The continuous target-frame position.
 };
 
 /// Target frame: origin at the target, +x along its velocity (angle target_heading_rad).
@@ -29,13 +32,14 @@ struct GridState {
                                      double uav_heading_rad, Vec2 target_m,
                                      double target_heading_rad, double target_speed_m_s);
 
-/// Lookup controller on a DoublePolicy. Below kParkedSpeed the target's heading is held
-/// (the last one seen, initially +x), since a parked target has no direction. Off the grid
-/// it turns toward the target (nearest action), the defined safe behaviour.
+/// Lookup controller on a DoublePolicy, optionally refined online. Below the estimator's hold
+/// speed the target's course is held (lib/estimate's heading hold). Off the grid it turns
+/// toward the target (nearest action), the defined safe behaviour.
 class LookupController final : public Controller {
  public:
-  explicit LookupController(std::shared_ptr<const DoublePolicy> policy,
-                            std::string name = "lookup");
+  /// refine: run the double reference refinement (lib/refine's defaults) on the lookup.
+  explicit LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name = "lookup",
+                            bool refine = false);
   [[nodiscard]] std::string Name() const override { return name_; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;
@@ -43,6 +47,7 @@ class LookupController final : public Controller {
  private:
   std::shared_ptr<const DoublePolicy> policy_;
   std::string name_;
+  bool refine_;
   ControllerSetup setup_;
   LibTwinKalman est_;
 };

@@ -60,6 +60,15 @@ ControllerFactory LibTracker(const char* name, tracker::ControllerMode mode) {
 /// Controllers added here appear in `mdptrack sim`, `mdptrack guide --controller` and the
 /// Table II regression without further edits.
 void RegisterLibControllers(ControllerRegistry& reg) {
+  reg.Add({"online-ref", ControllerRole::kMdp,
+           "double reference of online: lookup refined by host_tools/refine in double",
+           [](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
+             if (!ctx.policy) {
+               if (why) *why = "online-ref needs a policy (--policy FILE or the committed table)";
+               return nullptr;
+             }
+             return std::make_unique<LookupController>(ctx.policy, "online-ref", true);
+           }});
   reg.Add({"lookup-fx", ControllerRole::kMdp, "lib/ Tracker, fixed point, table lookup only",
            LibTracker("lookup-fx", tracker::ControllerMode::kLookup)});
   reg.Add({"online", ControllerRole::kMdp,

@@ -5,6 +5,12 @@
 # Dependencies point down this list: fixed <- model <- table, frame, estimate <- refine <- tracker.
 set(MDPTRACK_LIB_MODULES fixed model table frame estimate refine tracker)
 
+# Used on its own (an integrator's add_subdirectory(path/to/mdptrack/lib)), lib/ brings its
+# own compile policy; in mdptrack's build the top level has defined it already.
+if(NOT TARGET mdptrack_embedded)
+  include(${CMAKE_CURRENT_LIST_DIR}/../cmake/MdptrackFlags.cmake)
+endif()
+
 add_library(mdptrack STATIC)
 add_library(mdptrack::mdptrack ALIAS mdptrack)
 target_compile_features(mdptrack PUBLIC cxx_std_20)
@@ -24,11 +30,16 @@ foreach(module IN LISTS MDPTRACK_LIB_MODULES)
 endforeach()
 target_include_directories(mdptrack PUBLIC $<INSTALL_INTERFACE:include>)
 
+# Install and package rules belong to mdptrack's own build (find_package(mdptrack) after
+# cmake --install); an integrator's add_subdirectory build does not install us.
+if(NOT PROJECT_NAME STREQUAL "mdptrack")
+  return()
+endif()
 include(GNUInstallDirs)
 install(TARGETS mdptrack EXPORT mdptrackTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
 install(EXPORT mdptrackTargets NAMESPACE mdptrack:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
 include(CMakePackageConfigHelpers)
-configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/mdptrackConfig.cmake.in
+configure_package_config_file(${CMAKE_CURRENT_LIST_DIR}/../cmake/mdptrackConfig.cmake.in
   ${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfig.cmake
   INSTALL_DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
 write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfigVersion.cmake

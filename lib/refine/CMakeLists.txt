@@ -4,5 +4,5 @@ target_sources(mdptrack PRIVATE src/refiner.cpp)
 # optimised firmware builds (-O2 after the preset's -Os: 1.67 M vs 2.10 M instructions per
 # decision on f405), and emit per-function stack frames for the static stack figure
 # (firmware/apps/refine_bench).
-set_source_files_properties(src/refiner.cpp DIRECTORY ${PROJECT_SOURCE_DIR}/lib
+set_source_files_properties(src/refiner.cpp DIRECTORY ${CMAKE_CURRENT_LIST_DIR}/..
   PROPERTIES COMPILE_OPTIONS "-O2;-fstack-usage")

@@ -20,3 +20,15 @@ set_tests_properties(host.install.configure PROPERTIES
 set_tests_properties(host.install.build PROPERTIES
   FIXTURES_REQUIRED mdptrack_consumer_configured FIXTURES_SETUP mdptrack_consumer_built)
 set_tests_properties(host.install.run PROPERTIES FIXTURES_REQUIRED mdptrack_consumer_built)
+
+# The same integrator check with add_subdirectory(lib) + add_subdirectory(tables).
+set(subdir_build ${CMAKE_CURRENT_BINARY_DIR}/subdir-consumer-build)
+add_test(NAME host.install.subdir_configure
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/subdir_consumer -B ${subdir_build}
+          -G Ninja -DMDPTRACK_SOURCE=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release)
+add_test(NAME host.install.subdir_build COMMAND ${CMAKE_COMMAND} --build ${subdir_build})
+add_test(NAME host.install.subdir_run COMMAND ${subdir_build}/consumer)
+set_tests_properties(host.install.subdir_configure PROPERTIES FIXTURES_SETUP mdptrack_subdir_cfg)
+set_tests_properties(host.install.subdir_build PROPERTIES
+  FIXTURES_REQUIRED mdptrack_subdir_cfg FIXTURES_SETUP mdptrack_subdir_built)
+set_tests_properties(host.install.subdir_run PROPERTIES FIXTURES_REQUIRED mdptrack_subdir_built)

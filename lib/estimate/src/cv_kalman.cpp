@@ -192,15 +192,7 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
 
 EstimateStatus CvKalmanFilter::StepFromMetres(float x_m, float y_m) {
   const ObservationResult r = ObservationFromMetres(x_m, y_m);
-  switch (r.status) {
-    case ObservationStatus::kOk:
-      return Step(r.obs);
-    case ObservationStatus::kNotFinite:
-      return EstimateStatus::kRejectedNotFinite;
-    case ObservationStatus::kOutOfRange:
-      break;
-  }
-  return EstimateStatus::kRejectedOutOfRange;
+  return r.status == ObservationStatus::kOk ? Step(r.obs) : RejectionStatus(r.status);
 }
 
 EstimateStatus CvKalmanFilter::Predict() {

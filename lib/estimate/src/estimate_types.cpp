@@ -43,6 +43,11 @@ EstimatorConfig DefaultConfig() {
   return c;
 }
 
+EstimateStatus RejectionStatus(ObservationStatus status) {
+  return status == ObservationStatus::kNotFinite ? EstimateStatus::kRejectedNotFinite
+                                                 : EstimateStatus::kRejectedOutOfRange;
+}
+
 fixed::Angle CourseHold::Update(fixed::Q16 vx_m_s, fixed::Q16 vy_m_s, fixed::Q16 speed_m_s,
                                 const EstimatorConfig& config) {
   const int64_t speed_mm_s = speed_m_s.ToMilli();

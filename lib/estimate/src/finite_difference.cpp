@@ -108,15 +108,7 @@ EstimateStatus FiniteDifferenceEstimator::Step(const Observation& obs) {
 
 EstimateStatus FiniteDifferenceEstimator::StepFromMetres(float x_m, float y_m) {
   const ObservationResult r = ObservationFromMetres(x_m, y_m);
-  switch (r.status) {
-    case ObservationStatus::kOk:
-      return Step(r.obs);
-    case ObservationStatus::kNotFinite:
-      return EstimateStatus::kRejectedNotFinite;
-    case ObservationStatus::kOutOfRange:
-      break;
-  }
-  return EstimateStatus::kRejectedOutOfRange;
+  return r.status == ObservationStatus::kOk ? Step(r.obs) : RejectionStatus(r.status);
 }
 
 EstimateStatus FiniteDifferenceEstimator::Predict() {

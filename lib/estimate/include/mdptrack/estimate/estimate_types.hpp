@@ -10,6 +10,7 @@
 
 #include <cstdint>
 
+#include "mdptrack/estimate/observation.hpp"
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/fixed/q.hpp"
 
@@ -73,6 +74,10 @@ enum class EstimateStatus : uint8_t {
   kRejectedOutOfRange,  ///< Input beyond kMaxObservationMm: unchanged, time not advanced.
   kNotInitialised,      ///< Predict() before any observation: nothing to predict.
 };
+
+/// The status of refusing an observation that failed its check: kRejectedNotFinite for
+/// ObservationStatus::kNotFinite, kRejectedOutOfRange otherwise (kOk is not a refusal).
+[[nodiscard]] EstimateStatus RejectionStatus(ObservationStatus status);
 
 /// The published estimate (world frame).
 struct TargetEstimate {

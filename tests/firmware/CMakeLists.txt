@@ -33,10 +33,10 @@ set_tests_properties(fw.timeout PROPERTIES
 mdptrack_add_nm_guard(NAME nm_guard.lib LIBRARY mdptrack)
 
 # The canary is never linked into firmware: it exists to prove the guard can fail.
-add_library(mdptrack_nm_canary STATIC nm_canary/nm_canary.cpp)
-target_link_libraries(mdptrack_nm_canary PRIVATE mdptrack_embedded)
-mdptrack_add_nm_guard(NAME nm_guard.canary LIBRARY mdptrack_nm_canary WILL_FAIL)
-mdptrack_add_nm_guard(NAME nm_guard.canary_report LIBRARY mdptrack_nm_canary)
+add_library(nm_guard_canary STATIC nm_canary/nm_canary.cpp)
+target_link_libraries(nm_guard_canary PRIVATE mdptrack_embedded)
+mdptrack_add_nm_guard(NAME nm_guard.canary LIBRARY nm_guard_canary WILL_FAIL)
+mdptrack_add_nm_guard(NAME nm_guard.canary_report LIBRARY nm_guard_canary)
 set_tests_properties(nm_guard.canary_report PROPERTIES
   PASS_REGULAR_EXPRESSION "nm-guard: 4 forbidden symbol\\(s\\): _ZdlPvj _Znwj __aeabi_fmul malloc")
 

@@ -104,13 +104,6 @@ void CvKalmanFilter::PredictState() {
   Recentre();
 }
 
-void CvKalmanFilter::CountMissed() {
-  if (estimate_.missed_steps < fixed::kInt32Max) ++estimate_.missed_steps;
-  if (estimate_.missed_steps >= config_.stale_after_missed) {
-    estimate_.quality = EstimateQuality::kStale;
-  }
-}
-
 void CvKalmanFilter::Recentre() {
   // Moves whole metres from the Q16 offset into the integer-mm origin: exact.
   auto move = [](Q16& p, int32_t& origin_mm) {
@@ -170,7 +163,7 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
       Initialise(obs);
       return EstimateStatus::kReinitialised;
     }
-    CountMissed();
+    CountMissedStep(config_, &estimate_);
     Publish();
     return EstimateStatus::kRejectedOutlier;
   }
@@ -207,7 +200,7 @@ EstimateStatus CvKalmanFilter::Predict() {
       PredictState();
       break;
   }
-  CountMissed();
+  CountMissedStep(config_, &estimate_);
   Publish();
   return estimate_.quality == EstimateQuality::kStale ? EstimateStatus::kStale
                                                       : EstimateStatus::kPredicted;

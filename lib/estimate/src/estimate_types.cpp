@@ -1,5 +1,6 @@
 #include "mdptrack/estimate/estimate_types.hpp"
 
+#include "mdptrack/fixed/rounding.hpp"
 #include "mdptrack/fixed/trig.hpp"
 
 namespace mdptrack::estimate {
@@ -46,6 +47,13 @@ EstimatorConfig DefaultConfig() {
 EstimateStatus RejectionStatus(ObservationStatus status) {
   return status == ObservationStatus::kNotFinite ? EstimateStatus::kRejectedNotFinite
                                                  : EstimateStatus::kRejectedOutOfRange;
+}
+
+void CountMissedStep(const EstimatorConfig& config, TargetEstimate* estimate) {
+  if (estimate->missed_steps < fixed::kInt32Max) ++estimate->missed_steps;
+  if (estimate->missed_steps >= config.stale_after_missed) {
+    estimate->quality = EstimateQuality::kStale;
+  }
 }
 
 fixed::Angle CourseHold::Update(fixed::Q16 vx_m_s, fixed::Q16 vy_m_s, fixed::Q16 speed_m_s,

@@ -47,13 +47,6 @@ void FiniteDifferenceEstimator::Initialise(const Observation& obs) {
   Publish();
 }
 
-void FiniteDifferenceEstimator::CountMissed() {
-  if (estimate_.missed_steps < fixed::kInt32Max) ++estimate_.missed_steps;
-  if (estimate_.missed_steps >= config_.stale_after_missed) {
-    estimate_.quality = EstimateQuality::kStale;
-  }
-}
-
 void FiniteDifferenceEstimator::Publish() {
   const int64_t since_ms = int64_t{estimate_.missed_steps} * config_.step_ms;
   estimate_.x_mm = fixed::SaturateToInt32(last_.x_mm + Travel(estimate_.vx_m_s, since_ms));
@@ -90,7 +83,7 @@ EstimateStatus FiniteDifferenceEstimator::Step(const Observation& obs) {
         Initialise(obs);
         return EstimateStatus::kReinitialised;
       }
-      CountMissed();
+      CountMissedStep(config_, &estimate_);
       Publish();
       return EstimateStatus::kRejectedOutlier;
     }
@@ -114,7 +107,7 @@ EstimateStatus FiniteDifferenceEstimator::StepFromMetres(float x_m, float y_m) {
 EstimateStatus FiniteDifferenceEstimator::Predict() {
   if (estimate_.quality == EstimateQuality::kNone) return EstimateStatus::kNotInitialised;
   if (estimate_.quality == EstimateQuality::kStale) return EstimateStatus::kStale;
-  CountMissed();
+  CountMissedStep(config_, &estimate_);
   Publish();
   return estimate_.quality == EstimateQuality::kStale ? EstimateStatus::kStale
                                                       : EstimateStatus::kPredicted;

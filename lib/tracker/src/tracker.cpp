@@ -62,6 +62,10 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
   }
   table_ = table;
   config_ = config;
+  const int32_t max_steps = model::MaxActionSteps(table.params);
+  for (int32_t a = -max_steps; a <= max_steps; ++a) {
+    command_by_action_[static_cast<size_t>(a + max_steps)] = ComputeActionCommand(a);
+  }
   kalman_ = estimate::CvKalmanFilter(config.estimator_config);
   finite_difference_ = estimate::FiniteDifferenceEstimator(config.estimator_config);
   initialised_ = true;
@@ -96,11 +100,9 @@ estimate::EstimateStatus Tracker::StepEstimator(const estimate::Observation* obs
   return kalman ? kalman_.Predict() : finite_difference_.Predict();
 }
 
-Command Tracker::MakeCommand(int32_t action_steps, uint16_t status, CommandSource source) const {
+Command Tracker::ComputeActionCommand(int32_t action_steps) const {
   Command command{};
   command.action_steps = action_steps;
-  command.status = status;
-  command.source = source;
   const int32_t m = table_.heading_count > 0 ? table_.heading_count : 1;
   command.heading_change_rad = fixed::Angle::FromHeadingIndex(action_steps, m).ToRadQ16();
   const int32_t step_ms = table_.params.step_ms > 0 ? table_.params.step_ms : 1000;
@@ -111,6 +113,20 @@ Command Tracker::MakeCommand(int32_t action_steps, uint16_t status, CommandSourc
   const fixed::Q16 uav_speed_m_s = fixed::Q16::FromMilli(table_.params.uav_speed_mm_s);
   const fixed::Q16 lateral_m_s2 = uav_speed_m_s * command.turn_rate_rad_s;
   command.bank_angle_rad = fixed::Atan2(lateral_m_s2.raw(), kGravityM_s2.raw()).ToRadQ16();
+  return command;
+}
+
+Command Tracker::MakeCommand(int32_t action_steps, uint16_t status, CommandSource source) const {
+  // Actions come from the table, the refiner or TurnTowardTarget, all within +-max steps;
+  // the clamp only keeps the index in range if that ever changed.
+  Command command{};  // Hold heading: all zero, the only command without a valid table.
+  if (initialised_) {
+    const int32_t max_steps = model::MaxActionSteps(table_.params);
+    const int32_t index = Clamp(action_steps, -max_steps, max_steps) + max_steps;
+    command = command_by_action_[static_cast<size_t>(index)];
+  }
+  command.status = status;
+  command.source = source;
   return command;
 }
 

@@ -61,7 +61,6 @@ class CvKalmanFilter {
   void Initialise(const Observation& obs);
   void TwoPointInitialise(const Observation& obs);
   void PredictState();
-  void CountMissed();
   void Recentre();
   void Publish();
 

@@ -94,6 +94,10 @@ struct TargetEstimate {
   uint32_t rejected_total;         ///< All gate rejections since construction (saturating).
 };
 
+/// One step without an accepted observation, shared by both estimators: missed_steps + 1
+/// (saturating), and the estimate turns stale at config.stale_after_missed.
+void CountMissedStep(const EstimatorConfig& config, TargetEstimate* estimate);
+
 /// The heading-hold state machine shared by both estimators.
 class CourseHold {
  public:

@@ -32,7 +32,6 @@ class FiniteDifferenceEstimator {
 
  private:
   void Initialise(const Observation& obs);
-  void CountMissed();
   void Publish();
 
   EstimatorConfig config_;

@@ -19,6 +19,7 @@
 /// Storage is static: a Tracker holds the estimators and the refinement arena as members
 /// (sizeof(Tracker) bytes, about 30 KB with the default corridor); put it in static storage.
 /// No heap, no float, every step bounded.
+#include <array>
 #include <cstdint>
 
 #include "mdptrack/estimate/cv_kalman.hpp"
@@ -151,6 +152,8 @@ class Tracker {
   [[nodiscard]] estimate::EstimateStatus StepEstimator(const estimate::Observation* observation);
   [[nodiscard]] Command MakeCommand(int32_t action_steps, uint16_t status,
                                     CommandSource source) const;
+  /// The action-dependent part of a Command (heading change, turn rate, bank angle).
+  [[nodiscard]] Command ComputeActionCommand(int32_t action_steps) const;
   [[nodiscard]] int32_t TurnTowardTarget(const estimate::TargetEstimate& target,
                                          const OwnState& own) const;
 
@@ -160,6 +163,9 @@ class Tracker {
   estimate::CvKalmanFilter kalman_;
   estimate::FiniteDifferenceEstimator finite_difference_;
   refine::StaticRefiner<> refiner_;
+  /// ComputeActionCommand of every action, index action + max steps, filled by Init(): the
+  /// per-step path does no trigonometry. All zero (= the action-0 command) before Init().
+  std::array<Command, model::kMaxActions> command_by_action_{};
   StepInfo last_{};
 };
 

@@ -64,6 +64,8 @@ mdptrack_add_link_failure_test(flash_overflow link_canary/flash_overflow.cpp
 mdptrack_add_link_failure_test(ram_overflow link_canary/ram_overflow.cpp
   "mdptrack: RAM overflow|region `[A-Z0-9]+' overflowed")
 
+add_subdirectory(unit)  # fw.unit.*: the portable lib/ unit tests in QEMU (unit/README.md)
+
 # The guide firmware's tests and budget gates (tests/firmware/guide/CMakeLists.txt).
 if(TARGET guide)
   add_subdirectory(guide)

@@ -1,1 +1,3 @@
-mdptrack_add_host_test(fixed SOURCES fixed_test.cpp)
+# fixed_test.cpp is portable (also a firmware test: tests/firmware/unit); fixed_host_test.cpp
+# is host-only.
+mdptrack_add_host_test(fixed SOURCES fixed_test.cpp fixed_host_test.cpp)

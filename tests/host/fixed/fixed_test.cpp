@@ -1,5 +1,6 @@
-// Host tests of lib/fixed: Q arithmetic (rounding, saturation, division by zero), angles and
-// heading indices, the sin/cos tables, atan2 and sqrt/hypot against exact or double references.
+// Portable tests of lib/fixed (host under CppUTest, firmware under tests/firmware/unit): Q
+// arithmetic (rounding, saturation, division by zero), angles and heading indices, the sin/cos
+// tables, atan2 and hypot against exact or double references. Host-only: fixed_host_test.cpp.
 #include <CppUTest/TestHarness.h>
 
 #include <cmath>
@@ -20,24 +21,27 @@ using mdptrack::fixed::Acc32;
 using mdptrack::fixed::Angle;
 using mdptrack::fixed::Q16;
 using mdptrack::fixed::Q30;
-using i128 = __int128;
+// The exact references below need at most 60 bits (products of two int32 are < 2^62, Q16
+// quotients' numerators < 2^48, 32-term sums of products of 28-bit values < 2^59): int64 is
+// exact, and it exists on 32-bit targets, where __int128 does not.
+using Wide = std::int64_t;
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kBamPerRad = 4294967296.0 / kTwoPi;
 
-// Exact reference: n / 2^shift rounded to nearest, ties away from zero, in 128 bits.
-i128 RefRoundShift(i128 n, int shift) {
-  const i128 half = i128{1} << (shift - 1);
+// Exact reference: n / 2^shift rounded to nearest, ties away from zero.
+Wide RefRoundShift(Wide n, int shift) {
+  const Wide half = Wide{1} << (shift - 1);
   return n >= 0 ? (n + half) >> shift : -((-n + half) >> shift);
 }
-i128 RefRoundDiv(i128 n, i128 d) {
+Wide RefRoundDiv(Wide n, Wide d) {
   const bool neg = (n < 0) != (d < 0);
-  const i128 an = n < 0 ? -n : n;
-  const i128 ad = d < 0 ? -d : d;
-  const i128 q = (2 * an + ad) / (2 * ad);  // floor(an/ad + 1/2): ties away from zero
+  const Wide an = n < 0 ? -n : n;
+  const Wide ad = d < 0 ? -d : d;
+  const Wide q = (2 * an + ad) / (2 * ad);  // floor(an/ad + 1/2): ties away from zero
   return neg ? -q : q;
 }
-int32_t Sat32(i128 v) {
+int32_t Sat32(Wide v) {
   if (v > std::numeric_limits<int32_t>::max()) return std::numeric_limits<int32_t>::max();
   if (v < std::numeric_limits<int32_t>::min()) return std::numeric_limits<int32_t>::min();
   return static_cast<int32_t>(v);
@@ -74,9 +78,9 @@ TEST(FixedQ, MultiplyRoundsToNearestTiesAwayAndSaturates) {
   for (int i = 0; i < 200000; ++i) {
     const int32_t a = RandomRaw(rng);
     const int32_t b = RandomRaw(rng);
-    const int32_t expected = Sat32(RefRoundShift(i128{a} * b, 16));
+    const int32_t expected = Sat32(RefRoundShift(Wide{a} * b, 16));
     LONGS_EQUAL(expected, (Q16::FromRaw(a) * Q16::FromRaw(b)).raw());
-    const int32_t expected30 = Sat32(RefRoundShift(i128{a} * b, 30));
+    const int32_t expected30 = Sat32(RefRoundShift(Wide{a} * b, 30));
     LONGS_EQUAL(expected30, (Q30::FromRaw(a) * Q30::FromRaw(b)).raw());
   }
   // Ties: 0.5 LSB goes away from zero on both signs.
@@ -93,7 +97,7 @@ TEST(FixedQ, DivideRoundsAndDivisionByZeroSaturates) {
     const int32_t a = RandomRaw(rng);
     const int32_t b = RandomRaw(rng);
     if (b == 0) continue;
-    const int32_t expected = Sat32(RefRoundDiv(i128{a} * 65536, b));
+    const int32_t expected = Sat32(RefRoundDiv(Wide{a} * 65536, b));
     LONGS_EQUAL(expected, (Q16::FromRaw(a) / Q16::FromRaw(b)).raw());
   }
   CHECK(Q16::FromRaw(1) / Q16() == Q16::Max());
@@ -108,9 +112,9 @@ TEST(FixedQ, AddSubtractNegateSaturate) {
   for (int i = 0; i < 100000; ++i) {
     const int32_t a = RandomRaw(rng);
     const int32_t b = RandomRaw(rng);
-    LONGS_EQUAL(Sat32(i128{a} + b), (Q16::FromRaw(a) + Q16::FromRaw(b)).raw());
-    LONGS_EQUAL(Sat32(i128{a} - b), (Q16::FromRaw(a) - Q16::FromRaw(b)).raw());
-    LONGS_EQUAL(Sat32(-i128{a}), (-Q16::FromRaw(a)).raw());
+    LONGS_EQUAL(Sat32(Wide{a} + b), (Q16::FromRaw(a) + Q16::FromRaw(b)).raw());
+    LONGS_EQUAL(Sat32(Wide{a} - b), (Q16::FromRaw(a) - Q16::FromRaw(b)).raw());
+    LONGS_EQUAL(Sat32(-Wide{a}), (-Q16::FromRaw(a)).raw());
     CHECK((Q16::FromRaw(a) < Q16::FromRaw(b)) == (a < b));
   }
   CHECK(Q16::Max() + Q16::Max() == Q16::Max());
@@ -122,7 +126,7 @@ TEST(FixedQ, MilliConversionsRoundAndRoundTrip) {
   std::mt19937_64 rng(4);
   for (int i = 0; i < 100000; ++i) {
     const int32_t mm = RandomRaw(rng);
-    const int32_t expected = Sat32(RefRoundDiv(i128{mm} * 65536, 1000));
+    const int32_t expected = Sat32(RefRoundDiv(Wide{mm} * 65536, 1000));
     LONGS_EQUAL(expected, Q16::FromMilli(mm).raw());
     // 1 LSB of Q16 is 0.015 mm < 0.5 mm, so mm -> Q16 -> mm is exact inside the range.
     if (mm > -32767000 && mm < 32767000) LONGS_EQUAL(mm, Q16::FromMilli(mm).ToMilli());
@@ -138,12 +142,12 @@ TEST(FixedQ, AccumulatorSumsProductsExactlyAndRoundsOnce) {
   std::mt19937_64 rng(5);
   for (int trial = 0; trial < 2000; ++trial) {
     Acc32 acc;
-    i128 exact = 0;
+    Wide exact = 0;
     for (int i = 0; i < 32; ++i) {
       const int32_t a = RandomRaw(rng) >> 4;
       const int32_t b = RandomRaw(rng) >> 4;
       acc.AddProduct(Q16::FromRaw(a), Q16::FromRaw(b));
-      exact += i128{a} * b;
+      exact += Wide{a} * b;
     }
     LONGS_EQUAL(Sat32(RefRoundShift(exact, 16)), acc.ToQ<16>().raw());
   }
@@ -170,7 +174,7 @@ TEST(FixedAngle, NearestHeadingIndexIsExactIncludingAroundZeroAndTwoPi) {
     const auto u = static_cast<uint32_t>(rng());
     const int32_t m = 4 * static_cast<int32_t>(1 + rng() % 64);
     // Exact: u * m / 2^32 is exact in 128-bit integers; round half up, modulo m.
-    const auto k_ref = static_cast<int32_t>(((i128{u} * m + (i128{1} << 31)) >> 32) % m);
+    const auto k_ref = static_cast<int32_t>(((Wide{u} * m + (Wide{1} << 31)) >> 32) % m);
     LONGS_EQUAL(k_ref, Angle::FromBam32(static_cast<int32_t>(u)).NearestHeadingIndex(m));
   }
   // Around 0 / 2 pi: half a heading either side of 0 maps to 0, beyond it to 1 or m-1.
@@ -289,33 +293,6 @@ TEST(FixedTrig, Atan2MaxErrorOnRandomTinyHugeAndAxes) {
 }
 
 TEST_GROUP(FixedSqrt){};
-
-TEST(FixedSqrt, IsqrtFloorAndRoundedAreExact) {
-  std::mt19937_64 rng(10);
-  auto check = [](uint64_t n) {
-    const uint64_t r = mdptrack::fixed::IsqrtFloor(n);
-    CHECK(static_cast<unsigned __int128>(r) * r <= n);
-    CHECK(static_cast<unsigned __int128>(r + 1) * (r + 1) > n);
-    const uint64_t rr = mdptrack::fixed::IsqrtRounded(n);
-    // |rr - sqrt(n)| <= 1/2  <=>  (2 rr - 1)^2 <= 4 n <= (2 rr + 1)^2.
-    const unsigned __int128 four_n = static_cast<unsigned __int128>(n) * 4;
-    const unsigned __int128 lo = rr == 0 ? 0 : static_cast<unsigned __int128>(2 * rr - 1);
-    CHECK(lo * lo <= four_n);
-    CHECK(static_cast<unsigned __int128>(2 * rr + 1) * (2 * rr + 1) >= four_n);
-  };
-  for (int i = 0; i < 200000; ++i) {
-    const uint64_t n = rng() >> (rng() % 64);
-    check(n);
-  }
-  for (uint64_t s = 0; s < 70000; s += 7) {  // perfect squares and neighbours
-    check(s * s);
-    check(s * s + 1);
-    if (s > 0) check(s * s - 1);
-  }
-  check(0);
-  check(~uint64_t{0});
-  check(~uint64_t{0} - 1);
-}
 
 TEST(FixedSqrt, HypotMaxErrorHalfUnitWithoutOverflow) {
   std::mt19937_64 rng(11);

@@ -1,0 +1,52 @@
+# Firmware unit tests: the portable lib/ unit tests of tests/host/<unit>/ (the same source
+# files the host runs under CppUTest) built against the CppUTest-compatible shim in include/
+# and run in QEMU as fw.unit.<unit> (see README.md).
+set(MDPTRACK_HOST_TESTS_DIR ${PROJECT_SOURCE_DIR}/tests/host)
+
+# The shim: registry, checks and runner, main(), and the test images' syscall layer (heap from
+# the end of .bss to the end of RAM, stdout on the console). An OBJECT library so the
+# syscalls are linked as objects, ahead of newlib, which needs them.
+add_library(mdptrack_fwunit OBJECT src/runner.cpp src/main.cpp src/syscalls.cpp)
+target_include_directories(mdptrack_fwunit PUBLIC include)
+target_link_libraries(mdptrack_fwunit PRIVATE mdptrack_platform mdptrack_embedded
+  mdptrack_warnings)
+# Every board's RAM region starts at 0x20000000 (linker/*.ld); the heap may use all of it
+# above .bss (the stacks sit at its bottom).
+math(EXPR mdptrack_fwunit_ram_end "0x20000000 + ${MDPTRACK_RAM_BYTES}" OUTPUT_FORMAT HEXADECIMAL)
+target_link_options(mdptrack_fwunit INTERFACE
+  -Wl,--defsym=mdptrack_fwunit_heap_end=${mdptrack_fwunit_ram_end}
+  -u _printf_float)
+target_link_libraries(mdptrack_fwunit INTERFACE m)
+
+# mdptrack_add_unit_firmware(<unit> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>]
+#                            [SCALE <n>])
+# Builds bin/fw_unit_<unit>.elf and registers CTest test fw.unit.<unit>. SCALE becomes
+# MDPTRACK_TEST_SCALE: the portable tests divide their large random sample counts by it
+# (1 on the host), to fit the firmware run into the CI time budget.
+function(mdptrack_add_unit_firmware unit)
+  cmake_parse_arguments(ARG "" "TIMEOUT;SCALE" "SOURCES;LIBS" ${ARGN})
+  if(NOT ARG_TIMEOUT)
+    set(ARG_TIMEOUT 60)
+  endif()
+  if(NOT ARG_SCALE)
+    set(ARG_SCALE 1)
+  endif()
+  mdptrack_add_firmware(fw_unit_${unit} SOURCES ${ARG_SOURCES}
+    LIBS mdptrack_fwunit ${ARG_LIBS} mdptrack STACK_SIZE 16384)
+  target_compile_definitions(fw_unit_${unit} PRIVATE MDPTRACK_TEST_SCALE=${ARG_SCALE})
+  mdptrack_add_qemu_test(NAME fw.unit.${unit} ELF fw_unit_${unit} TIMEOUT ${ARG_TIMEOUT})
+endfunction()
+
+mdptrack_add_unit_firmware(fixed SOURCES ${MDPTRACK_HOST_TESTS_DIR}/fixed/fixed_test.cpp)
+
+# The canary: must fail (exit status 1), and its report must name what failed.
+mdptrack_add_firmware(fw_unit_canary SOURCES canary/canary_test.cpp LIBS mdptrack_fwunit)
+mdptrack_add_qemu_test(NAME fw.unit.canary ELF fw_unit_canary WILL_FAIL TIMEOUT 20)
+mdptrack_add_qemu_test(NAME fw.unit.canary_report ELF fw_unit_canary TIMEOUT 20)
+# Passes on the output alone (the exit status is checked by fw.unit.canary): both failure
+# lines with expression and values, and the summary; fails if the test body went on after
+# its failed CHECK.
+set_tests_properties(fw.unit.canary_report PROPERTIES
+  PASS_REGULAR_EXPRESSION
+    "canary_test.cpp:[0-9]+: FAILED CHECK\\(two \\+ 2 == 5\\).*canary_test.cpp:[0-9]+: FAILED LONGS_EQUAL\\(5, two \\+ 2\\) expected 5 but was 4.*unit: 3 tests, 2 failures, 3 checks"
+  FAIL_REGULAR_EXPRESSION "still running after a failed check")

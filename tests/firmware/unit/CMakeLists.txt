@@ -38,6 +38,31 @@ function(mdptrack_add_unit_firmware unit)
 endfunction()
 
 mdptrack_add_unit_firmware(fixed SOURCES ${MDPTRACK_HOST_TESTS_DIR}/fixed/fixed_test.cpp)
+mdptrack_add_unit_firmware(model SOURCES ${MDPTRACK_HOST_TESTS_DIR}/model/model_params_test.cpp)
+mdptrack_add_unit_firmware(frame SOURCES ${MDPTRACK_HOST_TESTS_DIR}/frame/frame_test.cpp)
+mdptrack_add_unit_firmware(estimate SOURCES ${MDPTRACK_HOST_TESTS_DIR}/estimate/estimate_test.cpp)
+mdptrack_add_unit_firmware(table SOURCES ${MDPTRACK_HOST_TESTS_DIR}/table/crc32_test.cpp)
+# The tracker tests run on the committed Table I (src/tracker_table1.cpp provides Shared()).
+# The C ABI tests are an image of their own: both sets' buffers do not fit 128 KB together.
+mdptrack_add_unit_firmware(tracker
+  SOURCES ${MDPTRACK_HOST_TESTS_DIR}/tracker/tracker_test.cpp
+    ${MDPTRACK_HOST_TESTS_DIR}/tracker/version_test.cpp src/tracker_table1.cpp
+  LIBS mdptrack_table1)
+target_compile_definitions(fw_unit_tracker PRIVATE MDPTRACK_PROJECT_VERSION="${PROJECT_VERSION}")
+mdptrack_add_unit_firmware(tracker_capi
+  SOURCES ${MDPTRACK_HOST_TESTS_DIR}/tracker/tracker_capi_test.cpp src/tracker_table1.cpp
+  LIBS mdptrack_table1)
+# The refine tests run on the committed Table I too (src/refine_table1.cpp: TestCoarse()),
+# including the committed f405 benchmark cases of firmware/apps/refine_bench.
+mdptrack_add_unit_firmware(refine
+  SOURCES ${MDPTRACK_HOST_TESTS_DIR}/refine/refine_test.cpp src/refine_table1.cpp
+  LIBS mdptrack_table1)
+target_include_directories(fw_unit_refine PRIVATE ${MDPTRACK_HOST_TESTS_DIR}/refine
+  ${PROJECT_SOURCE_DIR}/firmware/apps/refine_bench)
+target_compile_definitions(fw_unit_refine PRIVATE MDPTRACK_REFINE_HAVE_TABLE1=1)
+foreach(image fw_unit_tracker fw_unit_tracker_capi)
+  target_include_directories(${image} PRIVATE ${MDPTRACK_HOST_TESTS_DIR}/tracker)
+endforeach()
 
 # The canary: must fail (exit status 1), and its report must name what failed.
 mdptrack_add_firmware(fw_unit_canary SOURCES canary/canary_test.cpp LIBS mdptrack_fwunit)

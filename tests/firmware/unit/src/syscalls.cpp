@@ -38,6 +38,12 @@ extern "C" void* _sbrk(std::ptrdiff_t increment) {
   const std::uintptr_t old_top = start + g_heap_used_bytes;
   if (increment < 0 ? static_cast<std::uintptr_t>(-increment) > g_heap_used_bytes
                     : static_cast<std::uintptr_t>(increment) > end - old_top) {
+    // Reported here: the allocation then fails (operator new aborts: exit status 1).
+    mdptrack::platform::Write("unit: heap exhausted: ");
+    mdptrack::platform::WriteInt(increment);
+    mdptrack::platform::Write(" more bytes requested, ");
+    mdptrack::platform::WriteUint(end - old_top);
+    mdptrack::platform::WriteLine(" left");
     errno = ENOMEM;
     return reinterpret_cast<void*>(-1);  // NOLINT: sbrk's documented failure value
   }

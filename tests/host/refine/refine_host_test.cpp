@@ -1,0 +1,268 @@
+// Host-only tests of lib/refine (fixed point) against host_tools/refine (double reference),
+// the 128-bit and long double checks of its helpers, and the solved coarse model that
+// TestCoarse() provides to the portable tests (refine_test.cpp) on the host.
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <limits>
+#include <random>
+#include <string>
+
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/refine_math.hpp"
+#include "mdptrack/refine/refiner.hpp"
+#include "refine/refine_reference.hpp"
+#include "refine_test_coarse.hpp"
+#include "solve/solver.hpp"
+
+// CppUTest last: its leak-detection macros must not see the standard headers.
+#include <CppUTest/TestHarness.h>
+// clang-format off
+#include <CppUTest/MemoryLeakWarningPlugin.h>
+// clang-format on
+
+namespace {
+
+using mdptrack::model::ModelParams;
+using namespace mdptrack::refine;
+namespace ref = mdptrack::refine::reference;
+
+// Fixed-point error bound on any fine-grid Q-value (lib/refine/README.md, "Error bound"):
+// <= 32 LSB of Q16 = 4.9e-4 m; we state 5e-4 m.
+constexpr double kQErrorBoundM = 5e-4;
+
+// A small coarse model solved once by the real solver: Table I physics on a 31 x 31 grid of
+// 12 m cells (360 m), speeds 0, 3, 6, 9, 12 m/s. Solving takes well under a second.
+struct Coarse {
+  ModelParams params{};
+  mdptrack::solve::PolicySet set;
+};
+
+const Coarse& SolvedCoarse() {
+  // Solved once for all tests; kept out of CppUTest's per-test leak accounting.
+  MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+  static const Coarse coarse = [] {
+    Coarse c;
+    c.params = mdptrack::model::Table1Params();
+    c.params.grid_vertices_x = 31;
+    c.params.grid_vertices_y = 31;
+    c.params.target_speed_count = 5;
+    for (int32_t& v : c.params.target_speed_mm_s) v = 0;
+    for (int32_t i = 0; i < 5; ++i) c.params.target_speed_mm_s[i] = 3000 * i;
+    mdptrack::solve::SolveOptions options;
+    options.threads = 2;
+    std::string error;
+    auto set = mdptrack::solve::SolveAll(c.params, options, &error);
+    if (!set) FAIL(("solver failed: " + error).c_str());
+    c.set = std::move(*set);
+    return c;
+  }();
+  MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+  return coarse;
+}
+
+int32_t PolicyLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                     int32_t heading) {
+  const auto* set = static_cast<const mdptrack::solve::PolicySet*>(context);
+  return set->speeds[static_cast<size_t>(speed_index)]
+      .action[mdptrack::model::StateIndex(set->params, ix, iy, heading)];
+}
+
+}  // namespace
+
+const mdptrack::test::RefineTestCoarse& mdptrack::test::TestCoarse() {
+  static const RefineTestCoarse coarse{SolvedCoarse().params,
+                                       CoarseLookup{&PolicyLookup, &SolvedCoarse().set}};
+  return coarse;
+}
+
+namespace {
+using mdptrack::test::RandomInput;
+using mdptrack::test::UngatedConfig;
+}  // namespace
+
+TEST_GROUP(RefineHost) {
+  const Coarse& coarse = SolvedCoarse();
+  RefineConfig config = UngatedConfig(coarse.params);
+  CoarseLookup lookup{&PolicyLookup, &coarse.set};
+  StaticRefiner<>* refiner = nullptr;
+  void setup() override {
+    static StaticRefiner<> storage;  // ~20 KB: keep it off the stack.
+    refiner = &storage;
+    CHECK(refiner->Init(coarse.params, config) == RefineStatus::kOk);
+  }
+  ref::ReferenceResult Reference(const RefineInput& in) {
+    return ref::RefineReference(coarse.params, config, kDefaultShape, ref::FromFixed(in),
+                                ref::LookupFromPolicySet(coarse.set));
+  }
+};
+
+TEST(RefineHost, SqrtAndRoundingHelpersAreExact) {
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 20000; ++i) {
+    const uint64_t n = rng() >> (rng() % 64);
+    const uint64_t r = detail::Isqrt64(n);
+    // floor(sqrt(n)): r^2 <= n < (r+1)^2, checked in wide arithmetic.
+    CHECK(static_cast<unsigned __int128>(r) * r <= n);
+    CHECK(static_cast<unsigned __int128>(r + 1) * (r + 1) > n);
+  }
+  for (int i = 0; i < 20000; ++i) {
+    const auto n =
+        i < 4096 ? static_cast<uint32_t>(i) : static_cast<uint32_t>(rng() % (uint64_t{1} << 24));
+    // Round to nearest: within half a unit of sqrt(n) * 2^17 (long double has 64 bits).
+    const long double exact = std::sqrt(static_cast<long double>(n)) * 131072.0L;
+    CHECK(std::fabs(static_cast<long double>(detail::SqrtQ17Bitwise(n)) - exact) <= 0.5L + 1e-9L);
+  }
+  // The fast square root equals the bit-serial one (checked exhaustively once; here every
+  // 61st n, plus the ends, to stay fast under the sanitizers).
+  for (uint32_t n = 0; n < (1U << 24); n += 61U) {
+    if (detail::SqrtQ17(n) != detail::SqrtQ17Bitwise(n)) FAIL("SqrtQ17 differs");
+  }
+  LONGS_EQUAL(detail::SqrtQ17Bitwise((1U << 24) - 1), detail::SqrtQ17((1U << 24) - 1));
+  // The fast 62-bit floor sqrt equals the bit-serial one, on random magnitudes and squares.
+  for (int i = 0; i < 20000; ++i) {
+    const uint64_t root = rng() >> 33;
+    const uint64_t n = (i % 2 == 0) ? (rng() >> 2) >> (rng() % 62) : root * root - (i % 4 == 1);
+    CHECK(detail::Isqrt64(n) == detail::IsqrtBelow62(n));
+  }
+  LONGS_EQUAL(-2, detail::FloorDiv(-4, 3));
+  LONGS_EQUAL(-1, detail::RoundDivUp(-3, 2));
+}
+
+TEST(RefineHost, StencilWeightsMatchEquationOne) {
+  std::mt19937 rng(3);
+  std::uniform_int_distribution<int64_t> frac(0, (int64_t{1} << 30) - 1);
+  const int64_t eps_q30 = 35791;  // 1e-4 m in 3 m cells.
+  double worst = 0.0;
+  for (int i = 0; i < 20000; ++i) {
+    const int64_t fx = i == 0 ? 0 : frac(rng);
+    const int64_t fy = i == 1 ? 0 : frac(rng);
+    const auto w = StencilWeightsQ30(fx, fy, eps_q30);
+    LONGS_EQUAL(1 << 30, w[0] + w[1] + w[2] + w[3]);
+    const auto wd = ref::StencilWeights(static_cast<double>(fx) / 1073741824.0,
+                                        static_cast<double>(fy) / 1073741824.0,
+                                        static_cast<double>(eps_q30) / 1073741824.0);
+    for (size_t c = 0; c < 4; ++c) {
+      CHECK(w[c] >= 0);
+      worst = std::max(worst, std::fabs(w[c] / 1073741824.0 - wd[c]));
+    }
+  }
+  // Documented: each weight within 2^-27 (Q30 distances from a floor sqrt, a scaled
+  // normaliser, and the remainder given to the largest weight).
+  std::printf("\nstencil weight error max: %g\n", worst);
+  CHECK(worst <= std::ldexp(1.0, -27));
+  // On a vertex nearly all mass goes to it (eq. 1 with epsilon).
+  const auto on_vertex = StencilWeightsQ30(0, 0, eps_q30);
+  CHECK(on_vertex[0] > (1 << 30) - (1 << 17));
+}
+
+TEST(RefineHost, FixedAgreesWithDoubleOnRandomStates) {
+  std::mt19937 rng(11);
+  constexpr int kStates = 600;
+  int agree = 0;
+  int refined_differs = 0;
+  double worst_q_err = 0.0;
+  for (int i = 0; i < kStates; ++i) {
+    const RefineInput in = RandomInput(rng, coarse.params, 12.5);
+    const RefineResult fx = refiner->Decide(in, lookup);
+    const ref::ReferenceResult db = Reference(in);
+    CHECK(fx.status == RefineStatus::kOk);
+    CHECK(db.status == RefineStatus::kOk);
+    LONGS_EQUAL(db.lookup_action, fx.lookup_action);
+    const CorridorView cv = refiner->corridor();
+    for (size_t t = 0; t < cv.center_x.size(); ++t) {
+      LONGS_EQUAL(db.center_x[t], cv.center_x[t]);
+      LONGS_EQUAL(db.center_y[t], cv.center_y[t]);
+    }
+    for (size_t a = 0; a < db.q_m.size(); ++a) {
+      const double e = std::fabs(fx.q_q16[a] / 65536.0 - db.q_m[a]);
+      worst_q_err = std::max(worst_q_err, e);
+    }
+    if (fx.action == db.action) {
+      ++agree;
+    } else {
+      // A disagreement must be a near-tie in the double Q-values.
+      const double gap =
+          db.q_m[static_cast<size_t>(db.action + 2)] - db.q_m[static_cast<size_t>(fx.action + 2)];
+      CHECK(gap >= 0.0);
+      CHECK(gap <= 2.0 * kQErrorBoundM);
+    }
+    if (db.action != db.lookup_action) ++refined_differs;
+  }
+  std::printf("\nq error max %g m, agree %d / %d, refined != lookup %d\n", worst_q_err, agree,
+              kStates, refined_differs);
+  CHECK(worst_q_err <= kQErrorBoundM);
+  CHECK(agree * 100 >= 99 * kStates);
+  // The refinement must actually do something on a real policy (a few % of states at least).
+  CHECK(refined_differs * 100 >= kStates);
+}
+
+TEST(RefineHost, NeverWorseThanLookupByFineGridValue) {
+  std::mt19937 rng(5);
+  for (int i = 0; i < 300; ++i) {
+    const RefineInput in = RandomInput(rng, coarse.params, 14.0);
+    const RefineResult fx = refiner->Decide(in, lookup);
+    const ref::ReferenceResult db = Reference(in);
+    CHECK(db.status == RefineStatus::kOk);
+    const auto li = static_cast<size_t>(db.lookup_action + 2);
+    CHECK(db.q_m[static_cast<size_t>(db.action + 2)] >= db.q_m[li]);
+    CHECK(fx.q_q16[static_cast<size_t>(fx.action + 2)] >= fx.q_q16[li]);
+    // The fixed-point choice, valued in double, loses at most the two-sided error bound.
+    CHECK(db.q_m[static_cast<size_t>(fx.action + 2)] >= db.q_m[li] - 2.0 * kQErrorBoundM);
+  }
+}
+
+TEST(RefineHost, SpeedGateReturnsTheLookupActionAboveHalfTheUavSpeed) {
+  RefineConfig gated = DefaultConfig(coarse.params);
+  // u / 2 in m/s Q16, rounded half up like DefaultConfig.
+  const int32_t half_u_q16 =
+      static_cast<int32_t>((int64_t{coarse.params.uav_speed_mm_s} * 32768 + 500) / 1000);
+  CHECK_EQUAL(half_u_q16, gated.refine_max_speed_q16);
+  static StaticRefiner<> gated_refiner;
+  CHECK(gated_refiner.Init(coarse.params, gated) == RefineStatus::kOk);
+  std::mt19937 rng(7);
+  int gated_count = 0;
+  int refined_count = 0;
+  for (int i = 0; i < 200; ++i) {
+    const RefineInput in = RandomInput(rng, coarse.params, 14.0);
+    const RefineResult g = gated_refiner.Decide(in, lookup);
+    const RefineResult full = refiner->Decide(in, lookup);
+    const ref::ReferenceResult r =
+        ref::RefineReference(coarse.params, gated, kDefaultShape, ref::FromFixed(in),
+                             ref::LookupFromPolicySet(coarse.set));
+    CHECK(g.status == r.status);
+    CHECK_EQUAL(r.action, g.action);
+    if (in.speed_q16 > half_u_q16) {
+      CHECK(g.status == RefineStatus::kSpeedGated);
+      CHECK_EQUAL(g.lookup_action, g.action);
+      CHECK_EQUAL(full.lookup_action, g.lookup_action);
+      ++gated_count;
+    } else {
+      CHECK(g.status == RefineStatus::kOk);
+      CHECK_EQUAL(full.action, g.action);  // Below the gate: the same refinement.
+      ++refined_count;
+    }
+  }
+  CHECK(gated_count > 20);
+  CHECK(refined_count > 20);
+  RefineConfig bad = gated;
+  bad.refine_max_speed_q16 = -1;
+  CHECK(gated_refiner.Init(coarse.params, bad) == RefineStatus::kBadConfig);
+  bad.refine_max_speed_q16 = (100 << 16) + 1;
+  CHECK(gated_refiner.Init(coarse.params, bad) == RefineStatus::kBadConfig);
+}
+
+TEST(RefineHost, ReferenceRefusesTheBadSetupsLibRefineRefuses) {
+  // The setups BadSetupAndLookupAreReported (refine_test.cpp) has lib/refine refuse.
+  ModelParams bad = coarse.params;
+  bad.action_count = 7;
+  RefineConfig bad_config = config;
+  bad_config.max_layer_backups = -1;
+  CHECK(ref::RefineReference(bad, config, kDefaultShape, {}, ref::LookupFromPolicySet(coarse.set))
+            .status == RefineStatus::kBadModel);
+  CHECK(ref::RefineReference(coarse.params, bad_config, kDefaultShape, {},
+                             ref::LookupFromPolicySet(coarse.set))
+            .status == RefineStatus::kBadConfig);
+}

@@ -1,0 +1,102 @@
+// Portable tests of the C ABI (mdptrack.h) over lib/tracker (host under CppUTest, firmware
+// under tests/firmware/unit), on the table Shared() provides (tracker_test_table.hpp). A file
+// of its own so that on f405 (128 KB of RAM) it is an image of its own: its 48 KB blob copy
+// and 40 KB trackers do not fit next to tracker_test.cpp's.
+#include <cstdint>
+#include <limits>
+#include <memory>
+#include <vector>
+
+#include "mdptrack/mdptrack.h"
+#include "mdptrack/tracker/tracker.hpp"
+#include "tracker_test_table.hpp"
+
+// CppUTest last: its leak-detector macros redefine new.
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+using mdptrack::fixed::Angle;
+using mdptrack::fixed::Q16;
+namespace tracker = mdptrack::tracker;
+namespace table = mdptrack::table;
+using mdptrack::test::Shared;
+
+}  // namespace
+
+// One C ABI storage object (40 KB) for all CApi tests, and the C++ reference tracker on the
+// heap, not the stack: the f405 firmware test image has 128 KB of RAM and a 16 KB stack.
+// Each test initialises the storage itself, so the tests stay independent of their order.
+TEST_GROUP(CApi) {
+  mdptrack_tracker& storage = Storage();
+  static mdptrack_tracker& Storage() {
+    static mdptrack_tracker object;
+    return object;
+  }
+};
+
+TEST(CApi, InitValidatesTheBlob) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_ERR_NULL,
+              mdptrack_tracker_init(nullptr, blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_BAD_CONTROLLER,
+              mdptrack_tracker_init(&storage, blob.data(), blob.size(), 7));
+  std::vector<uint8_t> corrupt(blob.begin(), blob.end());
+  corrupt[corrupt.size() / 2] ^= 0x5a;
+  LONGS_EQUAL(
+      MDPTRACK_ERR_TABLE + static_cast<int>(table::TableStatus::kBadPayloadCrc),
+      mdptrack_tracker_init(&storage, corrupt.data(), corrupt.size(), MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_TABLE + static_cast<int>(table::TableStatus::kTooSmall),
+              mdptrack_tracker_init(&storage, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
+  // A failed init leaves no live tracker behind.
+  mdptrack_own_state own{0, 0, 0};
+  mdptrack_command cmd{};
+  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED, mdptrack_tracker_update(&storage, nullptr, &own, &cmd));
+  CHECK(cmd.status_flags & MDPTRACK_FLAG_NOT_INITIALISED);
+}
+
+TEST(CApi, UpdateMatchesTheCppObject) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
+  const std::unique_ptr<tracker::Tracker> reference_owner = std::make_unique<tracker::Tracker>();
+  tracker::Tracker& reference = *reference_owner;
+  auto config = tracker::DefaultConfig(Shared().params);
+  config.mode = tracker::ControllerMode::kLookup;
+  CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
+  for (int step = 0; step < 30; ++step) {
+    const mdptrack_observation obs{3000 * step, 1000 * step};
+    const mdptrack_own_state own{3000 * step - 80000, 40000, 65536 / 4};
+    mdptrack_command cmd{};
+    LONGS_EQUAL(MDPTRACK_OK,
+                mdptrack_tracker_update(&storage, step % 4 == 3 ? nullptr : &obs, &own, &cmd));
+    const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm};
+    const auto expect =
+        reference.Update(step % 4 == 3 ? nullptr : &cobs,
+                         {own.x_mm, own.y_mm, Angle::FromRadQ16(Q16::FromRaw(own.heading_q16))});
+    LONGS_EQUAL(expect.action_steps, cmd.action_steps);
+    LONGS_EQUAL(expect.status, cmd.status_flags);
+    LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);
+  }
+}
+
+TEST(CApi, FloatBoundaryRejectsNanAndInf) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
+  mdptrack_command cmd{};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  const float inf = std::numeric_limits<float>::infinity();
+  LONGS_EQUAL(MDPTRACK_ERR_BAD_INPUT,
+              mdptrack_tracker_update_f(&storage, 1, 0.0f, 0.0f, nan, 0.0f, 0.0f, &cmd));
+  LONGS_EQUAL(0, cmd.action_steps);
+  LONGS_EQUAL(MDPTRACK_ERR_BAD_INPUT,
+              mdptrack_tracker_update_f(&storage, 1, 0.0f, 0.0f, 0.0f, 0.0f, inf, &cmd));
+  LONGS_EQUAL(MDPTRACK_OK,
+              mdptrack_tracker_update_f(&storage, 1, 10.0f, 20.0f, -50.0f, 0.0f, 0.5f, &cmd));
+  LONGS_EQUAL(MDPTRACK_OK,
+              mdptrack_tracker_update_f(&storage, 1, nan, 20.0f, -50.0f, 0.0f, 0.5f, &cmd));
+  CHECK(cmd.status_flags & MDPTRACK_FLAG_OBSERVATION_INVALID);
+  LONGS_EQUAL(MDPTRACK_ERR_NULL,
+              mdptrack_tracker_update_f(&storage, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, nullptr));
+}

@@ -18,30 +18,30 @@ target_link_options(mdptrack_fwunit INTERFACE
   -u _printf_float)
 target_link_libraries(mdptrack_fwunit INTERFACE m)
 
-# mdptrack_add_unit_firmware(<unit> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>]
-#                            [SCALE <n>])
-# Builds bin/fw_unit_<unit>.elf and registers CTest test fw.unit.<unit>. SCALE becomes
-# MDPTRACK_TEST_SCALE: the portable tests divide their large random sample counts by it
-# (1 on the host), to fit the firmware run into the CI time budget.
+# mdptrack_add_unit_firmware(<unit> SOURCES <files...> [LIBS <targets...>] [TIMEOUT <s>])
+# Builds bin/fw_unit_<unit>.elf (16 KB thread stack) and registers CTest test fw.unit.<unit>.
+# The sample sizes are the host's: every image runs in seconds in QEMU (README.md), so there
+# is no firmware-only reduction. TIMEOUT (default 30 s) is several times the measured time.
 function(mdptrack_add_unit_firmware unit)
-  cmake_parse_arguments(ARG "" "TIMEOUT;SCALE" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(ARG "" "TIMEOUT" "SOURCES;LIBS" ${ARGN})
   if(NOT ARG_TIMEOUT)
-    set(ARG_TIMEOUT 60)
-  endif()
-  if(NOT ARG_SCALE)
-    set(ARG_SCALE 1)
+    set(ARG_TIMEOUT 30)
   endif()
   mdptrack_add_firmware(fw_unit_${unit} SOURCES ${ARG_SOURCES}
     LIBS mdptrack_fwunit ${ARG_LIBS} mdptrack STACK_SIZE 16384)
-  target_compile_definitions(fw_unit_${unit} PRIVATE MDPTRACK_TEST_SCALE=${ARG_SCALE})
   mdptrack_add_qemu_test(NAME fw.unit.${unit} ELF fw_unit_${unit} TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-mdptrack_add_unit_firmware(fixed SOURCES ${MDPTRACK_HOST_TESTS_DIR}/fixed/fixed_test.cpp)
+# fixed: ~10 s in QEMU on f405 (1.6 M checks on 200k-sample loops, soft-float double refs).
+mdptrack_add_unit_firmware(fixed SOURCES ${MDPTRACK_HOST_TESTS_DIR}/fixed/fixed_test.cpp
+  TIMEOUT 60)
 mdptrack_add_unit_firmware(model SOURCES ${MDPTRACK_HOST_TESTS_DIR}/model/model_params_test.cpp)
 mdptrack_add_unit_firmware(frame SOURCES ${MDPTRACK_HOST_TESTS_DIR}/frame/frame_test.cpp)
 mdptrack_add_unit_firmware(estimate SOURCES ${MDPTRACK_HOST_TESTS_DIR}/estimate/estimate_test.cpp)
-mdptrack_add_unit_firmware(table SOURCES ${MDPTRACK_HOST_TESTS_DIR}/table/crc32_test.cpp)
+mdptrack_add_unit_firmware(table
+  SOURCES ${MDPTRACK_HOST_TESTS_DIR}/table/crc32_test.cpp
+    ${MDPTRACK_HOST_TESTS_DIR}/table/table1_test.cpp
+  LIBS mdptrack_table1)
 # The tracker tests run on the committed Table I (src/tracker_table1.cpp provides Shared()).
 # The C ABI tests are an image of their own: both sets' buffers do not fit 128 KB together.
 mdptrack_add_unit_firmware(tracker

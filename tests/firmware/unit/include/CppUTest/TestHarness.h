@@ -1,6 +1,7 @@
 // mdptrack's firmware unit-test shim: the subset of the CppUTest test macros that the portable
-// lib/ unit tests use (tests/host/<unit>/*_portable_test.cpp), so the same test source runs
-// under CppUTest on the host and as a firmware image in QEMU (tests/firmware/unit).
+// lib/ unit tests use (the portable files of tests/host/<unit>/, listed in
+// tests/firmware/unit/README.md), so the same test source runs under CppUTest on the host and
+// as a firmware image in QEMU (tests/firmware/unit).
 //
 // Written for mdptrack (not derived from CppUTest). Differences from CppUTest:
 // - No exceptions or longjmp: a failed check records the failure and `return`s from the

@@ -72,7 +72,7 @@ std::array<double, 4> StencilWeights(double fx, double fy, double eps) {
 
 ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig& config_in,
                                 const CorridorShape& shape, const ReferenceInput& input,
-                                const LookupCallback& lookup) {
+                                const LookupCallback& lookup, const TerminalValueFn* terminal) {
   ReferenceResult result;
   const RefineStatus init = Check(p, config_in, shape);
   if (init != RefineStatus::kOk) {
@@ -215,6 +215,14 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
   std::vector<double> spread(Idx(band + 2 * amax) * cells);
   // Padded planes: window plus a one-vertex ring; off the band and on the ring the value is
   // the exit value (tail) of the nearest window vertex.
+  // With a terminal hook the exit value is instead the hook's value at the exit state itself
+  // (the ring vertex's own position; for off-band planes the heading mix of the hook).
+  int32_t value_layer = horizon;  // The corridor layer whose values `value` holds.
+  const auto terminal_at = [&](int32_t t, int32_t wx, int32_t wy, int32_t heading_rel) {
+    const double gx = result.center_x[Idx(t)] - hw + wx;
+    const double gy = result.center_y[Idx(t)] - hw + wy;
+    return (*terminal)(gx * fine_m, gy * fine_m, result.heading[Idx(t)] + heading_rel, v);
+  };
   const auto blur_layer = [&]() {
     for (int32_t plane = 0; plane < band + 2; ++plane) {
       const bool off_band = plane == 0 || plane == band + 1;
@@ -222,11 +230,31 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
       for (int32_t qy = 0; qy < padded_width; ++qy) {
         for (int32_t qx = 0; qx < padded_width; ++qx) {
           const size_t c = Idx(Clamp(qy - 1, 0, width - 1) * width + Clamp(qx - 1, 0, width - 1));
-          double out = tail[c];
-          if (!off_band && qy > 0 && qx > 0 && qy < padded_width - 1 && qx < padded_width - 1) {
-            const double v_minus = centre - 1 >= 0 ? value[Idx(centre - 1) * cells + c] : tail[c];
-            const double v_plus = centre + 1 < band ? value[Idx(centre + 1) * cells + c] : tail[c];
-            out = keep * value[Idx(centre) * cells + c] + side * (v_minus + v_plus);
+          const bool inside =
+              !off_band && qy > 0 && qx > 0 && qy < padded_width - 1 && qx < padded_width - 1;
+          double out = 0.0;
+          if (terminal == nullptr) {
+            out = tail[c];
+            if (inside) {
+              const double v_minus = centre - 1 >= 0 ? value[Idx(centre - 1) * cells + c] : tail[c];
+              const double v_plus =
+                  centre + 1 < band ? value[Idx(centre + 1) * cells + c] : tail[c];
+              out = keep * value[Idx(centre) * cells + c] + side * (v_minus + v_plus);
+            }
+          } else {
+            const int32_t h = centre - hb;
+            const auto term = [&](int32_t dh) {
+              return terminal_at(value_layer, qx - 1, qy - 1, h + dh);
+            };
+            if (inside) {
+              const double v_minus =
+                  centre - 1 >= 0 ? value[Idx(centre - 1) * cells + c] : term(-1);
+              const double v_plus =
+                  centre + 1 < band ? value[Idx(centre + 1) * cells + c] : term(1);
+              out = keep * value[Idx(centre) * cells + c] + side * (v_minus + v_plus);
+            } else {
+              out = keep * term(0) + side * (term(-1) + term(1));
+            }
           }
           blur[Idx(plane) * padded + Idx(qy * padded_width + qx)] = out;
         }
@@ -237,7 +265,12 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
   reward_layer(horizon);
   tail_from_reward();
   for (int32_t b = 0; b < band; ++b) {
-    for (size_t c = 0; c < cells; ++c) value[Idx(b) * cells + c] = tail[c] + goal_m;
+    for (size_t c = 0; c < cells; ++c) {
+      const auto wx = static_cast<int32_t>(c % Idx(width));
+      const auto wy = static_cast<int32_t>(c / Idx(width));
+      const double exit_m = terminal ? terminal_at(horizon, wx, wy, b - hb) : tail[c];
+      value[Idx(b) * cells + c] = exit_m + goal_m;
+    }
   }
   const int32_t budget = config.max_layer_backups > 0 ? config.max_layer_backups : horizon;
   for (int32_t t = horizon - 1; t >= 1; --t) {
@@ -279,6 +312,7 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
       }
     }
     tail_from_reward();
+    value_layer = t;
     ++result.layers_done;
   }
   blur_layer();

@@ -38,6 +38,15 @@ using LookupCallback =
 /// outlive the callback.
 [[nodiscard]] LookupCallback LookupFromPolicySet(const solve::PolicySet& set);
 
+/// An optional terminal value, metres: V(x_m, y_m, heading_index, speed_m_s) at a
+/// target-frame position (any, also outside the corridor), a heading index (unwrapped: wrap
+/// it yourself) and the decision's clamped continuous speed. A study hook: when given, it
+/// replaces the exit value r / (1 - gamma) everywhere (goal layer, window ring, off-band
+/// headings); the goal reward is still added on the goal layer's band. lib/refine has no
+/// such hook (a coarse value function does not fit in flash; see lib/refine/README.md).
+using TerminalValueFn =
+    std::function<double(double x_m, double y_m, int32_t heading_index, double speed_m_s)>;
+
 /// Everything one decision computed.
 struct ReferenceResult {
   int32_t action = 0;         ///< Chosen action (lookup action on any fallback).
@@ -52,11 +61,14 @@ struct ReferenceResult {
 
 /// One decision. Same statuses and fallbacks as Refiner::Decide(); kBadModel / kBadConfig
 /// when Refiner::Init() would refuse (params, config, shape).
+/// `terminal` (may be null) is the study hook above; without it the result is exactly the
+/// algorithm of lib/refine.
 [[nodiscard]] ReferenceResult RefineReference(const model::ModelParams& params,
                                               const RefineConfig& config,
                                               const CorridorShape& shape,
                                               const ReferenceInput& input,
-                                              const LookupCallback& lookup);
+                                              const LookupCallback& lookup,
+                                              const TerminalValueFn* terminal = nullptr);
 
 /// Convenience: only the first action (the lookup action on any fallback).
 [[nodiscard]] int32_t RefineFirstAction(const model::ModelParams& params,

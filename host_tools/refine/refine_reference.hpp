@@ -39,11 +39,12 @@ using LookupCallback =
 [[nodiscard]] LookupCallback LookupFromPolicySet(const solve::PolicySet& set);
 
 /// An optional terminal value, metres: V(x_m, y_m, heading_index, speed_m_s) at a
-/// target-frame position (any, also outside the corridor), a heading index (unwrapped: wrap
-/// it yourself) and the decision's clamped continuous speed. A study hook: when given, it
-/// replaces the exit value r / (1 - gamma) everywhere (goal layer, window ring, off-band
-/// headings); the goal reward is still added on the goal layer's band. lib/refine has no
-/// such hook (a coarse value function does not fit in flash; see lib/refine/README.md).
+/// target-frame position (any, also outside the corridor), a heading index (the layer's heading in
+/// [0, m) plus an offset of at most b + 1: wrap it yourself) and the decision's clamped continuous
+/// speed. A study hook: when given, it replaces the exit value r / (1 - gamma) everywhere (goal
+/// layer, window ring, off-band headings); the goal reward is still added on the goal layer's band.
+/// lib/refine has no such hook (a coarse value function does not fit in flash; see
+/// lib/refine/README.md).
 using TerminalValueFn =
     std::function<double(double x_m, double y_m, int32_t heading_index, double speed_m_s)>;
 

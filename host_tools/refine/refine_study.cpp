@@ -65,6 +65,19 @@ struct StudyOptions {
   int32_t rollout_steps = 30;
   int32_t rollout_samples = 1;  // > 1: heading noise p sampled (common random numbers)
   int32_t rollout_squared = 0;  // 1: reward -d^2 instead of C_max - d
+  // hybrid: expectimax-value at or below this speed, rollout above
+  double hybrid_speed_m_s = 9.0;
+  // expectimax-value only within this range of the target (0: everywhere); lookup outside
+  double value_range_m = 0.0;
+  // rollout: plain lookup for speeds in [lookup_band_lo, lookup_band_hi)
+  double lookup_band_lo_m_s = 0.0;
+  double lookup_band_hi_m_s = 0.0;
+  // maneuver gate: plain lookup while the estimated course changed by more than this over
+  // the last maneuver_steps steps (0: off)
+  double maneuver_deg = 0.0;
+  int32_t maneuver_steps = 3;
+  // speed gate on acceleration: plain lookup while |v_k - v_(k-maneuver_steps)| exceeds this
+  double accel_m_s = 0.0;
   // value degradation
   int32_t value_stride_xy = 1;
   int32_t value_stride_heading = 1;
@@ -193,7 +206,14 @@ void DegradeValues(solve::PolicySet& set, int32_t stride_xy, int32_t stride_head
   }
 }
 
-enum class Variant { kCorridor, kCorridorValue, kExpectimaxValue, kRollout };
+enum class Variant {
+  kCorridor,
+  kCorridorValue,
+  kExpectimaxValue,
+  kRollout,
+  kHybrid,
+  kCorridorRollout
+};
 
 /// One study controller: estimate, target-frame state, then the variant's decision.
 class StudyController : public sim::Controller {
@@ -212,6 +232,8 @@ class StudyController : public sim::Controller {
     estimate::EstimatorConfig config = estimate::DefaultConfig();
     config.step_ms = value_->params().step_ms;
     estimator_ = sim::LibTwinKalman(config);
+    courses_.clear();
+    speeds_.clear();
   }
 
   [[nodiscard]] double Decide(const sim::StepInput& in) override {
@@ -225,6 +247,24 @@ class StudyController : public sim::Controller {
     const double x_m = c * d.x + s * d.y;
     const double y_m = -s * d.x + c * d.y;
     const double heading_rad = in.uav_heading_rad - e.course_rad;
+    courses_.push_back(e.course_rad);
+    speeds_.push_back(e.speed_m_s);
+    bool maneuvering = false;
+    if (options_.maneuver_deg > 0.0) {
+      const size_t n = courses_.size();
+      const auto back = static_cast<size_t>(options_.maneuver_steps);
+      if (n > back) {
+        const double change = std::fabs(sim::WrapPi(courses_[n - 1] - courses_[n - 1 - back]));
+        maneuvering = change > options_.maneuver_deg * std::numbers::pi / 180.0;
+      }
+    }
+    if (options_.accel_m_s > 0.0) {
+      const size_t n = speeds_.size();
+      const auto back = static_cast<size_t>(options_.maneuver_steps);
+      if (n > back && std::fabs(speeds_[n - 1] - speeds_[n - 1 - back]) > options_.accel_m_s) {
+        maneuvering = true;
+      }
+    }
     const double half_m = (p.grid_vertices_x - 1) / 2 * p.cell_mm / 1000.0;
     if (std::fabs(x_m) > half_m || std::fabs(y_m) > half_m) {
       const Vec2 to = e.position_m - in.uav_position_m;
@@ -232,12 +272,29 @@ class StudyController : public sim::Controller {
              step_rad;
     }
     int32_t action = 0;
+    if (maneuvering) return value_->Lookup(x_m, y_m, heading_rad, e.speed_m_s) * step_rad;
     switch (variant_) {
       case Variant::kCorridor:
       case Variant::kCorridorValue:
         action = Corridor(x_m, y_m, heading_rad, e.speed_m_s);
         break;
+      case Variant::kCorridorRollout:
+        action = e.speed_m_s > options_.hybrid_speed_m_s
+                     ? Rollout(x_m, y_m, heading_rad, e.speed_m_s)
+                     : Corridor(x_m, y_m, heading_rad, e.speed_m_s);
+        break;
+      case Variant::kHybrid:
+        if (e.speed_m_s > options_.hybrid_speed_m_s) {
+          action = Rollout(x_m, y_m, heading_rad, e.speed_m_s);
+          break;
+        }
+        [[fallthrough]];
       case Variant::kExpectimaxValue: {
+        if (options_.value_range_m > 0.0 &&
+            (std::fabs(x_m) > options_.value_range_m || std::fabs(y_m) > options_.value_range_m)) {
+          action = value_->Lookup(x_m, y_m, heading_rad, e.speed_m_s);
+          break;
+        }
         double best = -1e300;
         for (const int32_t a : ActionOrder()) {
           const double q = ExpectimaxQ(x_m, y_m, heading_rad, e.speed_m_s, a, options_.depth);
@@ -249,7 +306,10 @@ class StudyController : public sim::Controller {
         break;
       }
       case Variant::kRollout:
-        action = Rollout(x_m, y_m, heading_rad, e.speed_m_s);
+        action =
+            e.speed_m_s >= options_.lookup_band_lo_m_s && e.speed_m_s < options_.lookup_band_hi_m_s
+                ? value_->Lookup(x_m, y_m, heading_rad, e.speed_m_s)
+                : Rollout(x_m, y_m, heading_rad, e.speed_m_s);
         break;
     }
     return action * step_rad;
@@ -287,7 +347,7 @@ class StudyController : public sim::Controller {
     int32_t k = static_cast<int32_t>(std::lround(heading_rad / value_->heading_step_rad())) % m;
     if (k < 0) k += m;
     const refine::reference::ReferenceInput input{x_m, y_m, k, v_m_s};
-    if (variant_ == Variant::kCorridor) {
+    if (variant_ != Variant::kCorridorValue) {
       return refine::reference::RefineReference(p, config, shape, input, lookup).action;
     }
     if (options_.goal_m < 0.0) config.goal_reward_q16 = 0;
@@ -377,6 +437,8 @@ class StudyController : public sim::Controller {
   std::shared_ptr<const CoarseValue> value_;
   StudyOptions options_;
   sim::LibTwinKalman estimator_;
+  std::vector<double> courses_;
+  std::vector<double> speeds_;
 };
 
 int Run(const StudyOptions& o) {
@@ -397,7 +459,9 @@ int Run(const StudyOptions& o) {
       {"corridor", Variant::kCorridor},
       {"corridor-value", Variant::kCorridorValue},
       {"expectimax-value", Variant::kExpectimaxValue},
-      {"rollout", Variant::kRollout}};
+      {"rollout", Variant::kRollout},
+      {"hybrid", Variant::kHybrid},
+      {"corridor-rollout", Variant::kCorridorRollout}};
   for (const auto& [name, variant] : names) {
     registry.Add({name, sim::ControllerRole::kMdp, "refine_study variant",
                   [name, variant, value, o](const sim::ControllerContext&, std::string*) {
@@ -470,6 +534,13 @@ int main(int argc, char** argv) {
       ->check(CLI::Range(1, 256));
   app.add_option("--rollout-squared", o.rollout_squared,
                  "rollout reward -d^2 (1) or C_max - d (0)");
+  app.add_option("--hybrid-speed", o.hybrid_speed_m_s, "hybrid: rollout above this speed, m/s");
+  app.add_option("--value-range", o.value_range_m, "expectimax only within +-R m (0: all)");
+  app.add_option("--lookup-band-lo", o.lookup_band_lo_m_s, "rollout: lookup from this speed");
+  app.add_option("--lookup-band-hi", o.lookup_band_hi_m_s, "rollout: ... to this speed");
+  app.add_option("--maneuver-deg", o.maneuver_deg, "lookup while the course changes > deg");
+  app.add_option("--accel", o.accel_m_s, "lookup while the speed changed by more than this, m/s");
+  app.add_option("--maneuver-steps", o.maneuver_steps, "... over this many steps");
   app.add_option("--value-stride-xy", o.value_stride_xy, "keep every n-th vertex of V")
       ->check(CLI::Range(1, 8));
   app.add_option("--value-stride-heading", o.value_stride_heading, "keep every n-th heading of V")

@@ -199,6 +199,46 @@ TEST(RefineHost, FixedAgreesWithDoubleOnRandomStates) {
   CHECK(refined_differs * 100 >= kStates);
 }
 
+// The reference's terminal-value hook (a study tool: host_tools/refine/refine_study) must
+// actually value the corridor's exits: a hook that pays 1e4 m per heading index of left turn
+// (from the start heading) pulls the refined first action to the hardest left turn, and the
+// mirrored hook to the hardest right turn. Not on every state: where the lookup path itself
+// swings the other way, the goal layer's far band end can be worth more than an early exit.
+// Without the hook the choices follow the lookup (no such pull).
+TEST(RefineHost, TerminalHookValuesTheExits) {
+  std::mt19937 rng(23);
+  constexpr int kStates = 60;
+  const int32_t m = coarse.params.heading_count;
+  std::array<int32_t, 2> hard_turns{};  // [0]: +2 under the left hook, [1]: -2 under the right
+  int32_t without_hook = 0;             // hard turns of the matching sign without the hook
+  for (int i = 0; i < kStates; ++i) {
+    const RefineInput in = RandomInput(rng, coarse.params, 5.0);
+    const ref::ReferenceInput input = ref::FromFixed(in);
+    const int32_t plain = Reference(in).action;
+    for (size_t side = 0; side < 2; ++side) {
+      const double sign = side == 0 ? 1.0 : -1.0;
+      // Heading offset from the start, wrapped to [-m/2, m/2): the corridor stays within
+      // 2H + b + 1 = 21 < 32 indices of it.
+      const ref::TerminalValueFn hook = [&](double, double, int32_t heading, double) {
+        const int32_t offset = ((heading - in.heading_index) % m + m + m / 2) % m - m / 2;
+        return sign * 1e4 * offset;
+      };
+      const ref::ReferenceResult with_hook = ref::RefineReference(
+          coarse.params, config, kDefaultShape, input, ref::LookupFromPolicySet(coarse.set), &hook);
+      CHECK(with_hook.status == RefineStatus::kOk);
+      const int32_t hard = side == 0 ? 2 : -2;
+      if (with_hook.action == hard) ++hard_turns[side];
+      if (plain == hard) ++without_hook;
+    }
+  }
+  std::printf("\nhook: hard left %d, hard right %d of %d; without hook %d of %d\n", hard_turns[0],
+              hard_turns[1], kStates, without_hook, 2 * kStates);
+  // The pull: at least 80% of the states on each side, far above the plain refinement.
+  CHECK(hard_turns[0] * 10 >= 8 * kStates);
+  CHECK(hard_turns[1] * 10 >= 8 * kStates);
+  CHECK(without_hook * 10 < 6 * kStates * 2);
+}
+
 TEST(RefineHost, NeverWorseThanLookupByFineGridValue) {
   std::mt19937 rng(5);
   for (int i = 0; i < 300; ++i) {

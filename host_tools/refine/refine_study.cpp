@@ -78,6 +78,10 @@ struct StudyOptions {
   int32_t maneuver_steps = 3;
   // speed gate on acceleration: plain lookup while |v_k - v_(k-maneuver_steps)| exceeds this
   double accel_m_s = 0.0;
+  // 1: while gated (maneuver / acceleration), use the corridor instead of the plain lookup
+  int32_t gated_corridor = 0;
+  // 1: rollouts start from the nearest heading index (what lib/ sees), not the exact heading
+  int32_t rollout_snap_heading = 0;
   // value degradation
   int32_t value_stride_xy = 1;
   int32_t value_stride_heading = 1;
@@ -272,7 +276,10 @@ class StudyController : public sim::Controller {
              step_rad;
     }
     int32_t action = 0;
-    if (maneuvering) return value_->Lookup(x_m, y_m, heading_rad, e.speed_m_s) * step_rad;
+    if (maneuvering) {
+      if (options_.gated_corridor) return Corridor(x_m, y_m, heading_rad, e.speed_m_s) * step_rad;
+      return value_->Lookup(x_m, y_m, heading_rad, e.speed_m_s) * step_rad;
+    }
     switch (variant_) {
       case Variant::kCorridor:
       case Variant::kCorridorValue:
@@ -408,7 +415,10 @@ class StudyController : public sim::Controller {
       for (int32_t sample = 0; sample < samples; ++sample) {
         double x = x0_m;
         double y = y0_m;
-        double heading = heading0_rad + a * step_rad;
+        double heading =
+            (options_.rollout_snap_heading ? std::round(heading0_rad / step_rad) * step_rad
+                                           : heading0_rad) +
+            a * step_rad;
         double discount = 1.0;
         for (int32_t t = 0; t < options_.rollout_steps; ++t) {
           x += u_m * std::cos(heading) - v_m;
@@ -540,6 +550,8 @@ int main(int argc, char** argv) {
   app.add_option("--lookup-band-hi", o.lookup_band_hi_m_s, "rollout: ... to this speed");
   app.add_option("--maneuver-deg", o.maneuver_deg, "lookup while the course changes > deg");
   app.add_option("--accel", o.accel_m_s, "lookup while the speed changed by more than this, m/s");
+  app.add_option("--gated-corridor", o.gated_corridor, "1: corridor (not lookup) while gated");
+  app.add_option("--rollout-snap-heading", o.rollout_snap_heading, "1: start at nearest heading");
   app.add_option("--maneuver-steps", o.maneuver_steps, "... over this many steps");
   app.add_option("--value-stride-xy", o.value_stride_xy, "keep every n-th vertex of V")
       ->check(CLI::Range(1, 8));

@@ -12,6 +12,14 @@ static_assert(sizeof(Tracker) <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER
 static_assert(alignof(Tracker) <= 8, "mdptrack_tracker storage is 8-byte aligned");
 static_assert(MDPTRACK_FLAG_OUTSIDE_GRID == mdptrack::tracker::kStatusOutsideGrid);
 static_assert(MDPTRACK_FLAG_REFINE_FALLBACK == mdptrack::tracker::kStatusRefineFallback);
+static_assert(MDPTRACK_CONTROLLER_ONLINE ==
+              static_cast<int>(mdptrack::tracker::ControllerMode::kOnline));
+static_assert(MDPTRACK_CONTROLLER_LOOKUP ==
+              static_cast<int>(mdptrack::tracker::ControllerMode::kLookup));
+static_assert(MDPTRACK_CONTROLLER_CORRIDOR ==
+              static_cast<int>(mdptrack::tracker::ControllerMode::kCorridor));
+static_assert(MDPTRACK_CONTROLLER_ROLLOUT ==
+              static_cast<int>(mdptrack::tracker::ControllerMode::kRollout));
 static_assert(MDPTRACK_FLAG_NOT_INITIALISED == mdptrack::tracker::kStatusNotInitialised);
 
 // A tracker is live once init has constructed it; the marker word sits after the object.
@@ -45,7 +53,7 @@ extern "C" {
 mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
                                       size_t table_bytes, int32_t controller) {
   if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
-  if (controller != MDPTRACK_CONTROLLER_ONLINE && controller != MDPTRACK_CONTROLLER_LOOKUP) {
+  if (controller < MDPTRACK_CONTROLLER_ONLINE || controller > MDPTRACK_CONTROLLER_ROLLOUT) {
     return MDPTRACK_ERR_BAD_CONTROLLER;
   }
   Tracker* live = Live(tracker);
@@ -60,9 +68,8 @@ mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* 
   auto* object = new (tracker->opaque) Tracker();
   tracker->opaque[kMarkerIndex] = kLiveMarker;
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
-  config.mode = controller == MDPTRACK_CONTROLLER_LOOKUP
-                    ? mdptrack::tracker::ControllerMode::kLookup
-                    : mdptrack::tracker::ControllerMode::kOnline;
+  // The C values equal the ControllerMode values (static_asserts above).
+  config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
   if (object->Init(view, config) != mdptrack::tracker::InitStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }

@@ -26,6 +26,7 @@ TrackerConfig DefaultConfig(const model::ModelParams& params) {
   config.estimator_config = estimate::DefaultConfig();
   config.estimator_config.step_ms = params.step_ms;
   config.refine_config = refine::DefaultConfig(params);
+  config.rollout_config = refine::DefaultRolloutConfig(params);
   return config;
 }
 
@@ -56,10 +57,22 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
     return InitStatus::kBadEstimatorConfig;
   }
   if (config.estimator_config.step_ms != table.params.step_ms) return InitStatus::kStepMismatch;
-  if (config.mode == ControllerMode::kOnline &&
-      refiner_.Init(table.params, config.refine_config) != refine::RefineStatus::kOk) {
+  const bool corridor =
+      config.mode == ControllerMode::kOnline || config.mode == ControllerMode::kCorridor;
+  const bool rollout =
+      config.mode == ControllerMode::kOnline || config.mode == ControllerMode::kRollout;
+  if (corridor && refiner_.Init(table.params, config.refine_config) != refine::RefineStatus::kOk) {
     return InitStatus::kBadRefineConfig;
   }
+  if (rollout && rollout_.Init(table.params, config.rollout_config) != refine::RefineStatus::kOk) {
+    return InitStatus::kBadRefineConfig;
+  }
+  if (config.steady_window_steps < 1 || config.steady_window_steps > kMaxSteadyWindow ||
+      config.steady_speed_change_q16 < 0) {
+    return InitStatus::kBadRefineConfig;
+  }
+  speed_history_count_ = 0;
+  speed_history_next_ = 0;
   table_ = table;
   config_ = config;
   const int32_t max_steps = model::MaxActionSteps(table.params);
@@ -75,6 +88,20 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
 void Tracker::ResetTarget() {
   kalman_.Reset();
   finite_difference_.Reset();
+  speed_history_count_ = 0;
+  speed_history_next_ = 0;
+}
+
+bool Tracker::PushSpeedAndCheckSteady(int32_t speed_q16) {
+  constexpr int32_t kSlots = kMaxSteadyWindow + 1;
+  speed_history_q16_[static_cast<size_t>(speed_history_next_)] = speed_q16;
+  speed_history_next_ = (speed_history_next_ + 1) % kSlots;
+  if (speed_history_count_ < kSlots) ++speed_history_count_;
+  const int32_t window = config_.steady_window_steps;
+  if (speed_history_count_ <= window) return true;  // Not enough history yet: steady.
+  const int32_t past = (speed_history_next_ - 1 - window + 2 * kSlots) % kSlots;
+  const int64_t change = int64_t{speed_q16} - speed_history_q16_[static_cast<size_t>(past)];
+  return (change < 0 ? -change : change) <= config_.steady_speed_change_q16;
 }
 
 const estimate::TargetEstimate& Tracker::estimate() const {
@@ -177,6 +204,9 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   if (target.quality == estimate::EstimateQuality::kStale) status |= kStatusEstimateStale;
   if (target.course_held) status |= kStatusCourseHeld;
 
+  // Every step with an estimate enters the speed history, whatever happens below.
+  const bool steady = PushSpeedAndCheckSteady(target.speed_m_s.raw());
+
   const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
   const frame::TargetMotion motion{target.x_mm, target.y_mm, target.course, target.speed_m_s};
   last_.frame_state = frame::ToTargetFrame(pose, motion);
@@ -192,6 +222,23 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   last_.lookup_action = table::Action(table_, grid.speed_index, grid.ix, grid.iy, grid.heading);
   if (config_.mode == ControllerMode::kLookup) {
     return MakeCommand(last_.lookup_action, status, CommandSource::kLookup);
+  }
+
+  const bool use_rollout = config_.mode == ControllerMode::kRollout ||
+                           (config_.mode == ControllerMode::kOnline && steady);
+  last_.rollout_ran = use_rollout;
+  if (use_rollout) {
+    refine::RolloutInput rollout_input;
+    rollout_input.x_q16 = last_.frame_state.x_m.raw();
+    rollout_input.y_q16 = last_.frame_state.y_m.raw();
+    rollout_input.theta = last_.frame_state.theta;
+    rollout_input.speed_q16 = last_.frame_state.speed_m_s.raw();
+    last_.rollout = rollout_.Decide(rollout_input, refine::CoarseLookup{&LookupThunk, &table_});
+    if (last_.rollout.status != refine::RefineStatus::kOk) {
+      return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
+                         CommandSource::kLookup);
+    }
+    return MakeCommand(last_.rollout.action, status, CommandSource::kRefine);
   }
 
   refine::RefineInput input;

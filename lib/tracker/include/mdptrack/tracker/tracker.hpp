@@ -6,7 +6,9 @@
 ///      observation, or predicts through a dropout or a rejected observation;
 ///   2. lib/frame moves the UAV into the target frame and quantises it to the grid state;
 ///   3. lib/table looks the action up at the nearest table speed;
-///   4. in online mode lib/refine refines it on a fine-grid corridor (the default);
+///   4. in online mode (the default) lib/refine refines it: by Monte Carlo rollouts of the
+///      lookup policy while the target's estimated speed is steady, on the fine-grid corridor
+///      while it is changing (lib/refine/README.md, "Which refinement when");
 ///   5. the action becomes a Command: heading change, turn rate and bank angle.
 ///
 /// Defined safe behaviour instead of failure:
@@ -30,14 +32,19 @@
 #include "mdptrack/fixed/q.hpp"
 #include "mdptrack/frame/target_frame.hpp"
 #include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 
 namespace mdptrack::tracker {
 
 /// Which controller picks the action.
 enum class ControllerMode : uint8_t {
-  kOnline = 0,  ///< Table lookup refined online on the fine grid (paper Sec. III-B). Default.
-  kLookup = 1,  ///< Table lookup only.
+  /// Table lookup refined online (default): rollouts when the speed estimate is steady,
+  /// otherwise the fine-grid corridor of paper Sec. III-B.
+  kOnline = 0,
+  kLookup = 1,    ///< Table lookup only.
+  kCorridor = 2,  ///< Always the fine-grid corridor (paper Sec. III-B, Fig. 5).
+  kRollout = 3,   ///< Always the rollout refinement.
 };
 
 /// Which target estimator feeds the frame transform.
@@ -51,10 +58,18 @@ struct TrackerConfig {
   EstimatorKind estimator = EstimatorKind::kKalman;
   estimate::EstimatorConfig estimator_config{};
   refine::RefineConfig refine_config{};
+  refine::RolloutConfig rollout_config{};
+  /// Online mode: the speed estimate is "steady" (rollouts) when it changed by at most
+  /// steady_speed_change_q16 (m/s Q16) over the last steady_window_steps steps, or when there
+  /// is not yet that much history; otherwise the corridor runs. Window 1..kMaxSteadyWindow.
+  int32_t steady_speed_change_q16 = 3 << 15;  ///< 1.5 m/s.
+  int32_t steady_window_steps = 10;
 };
 
-/// Online mode, Kalman filter with estimate::DefaultConfig() at the model's step, and
-/// refine::DefaultConfig(params).
+inline constexpr int32_t kMaxSteadyWindow = 32;
+
+/// Online mode, Kalman filter with estimate::DefaultConfig() at the model's step,
+/// refine::DefaultConfig(params) and refine::DefaultRolloutConfig(params).
 [[nodiscard]] TrackerConfig DefaultConfig(const model::ModelParams& params);
 
 /// Why Init() refused.
@@ -63,7 +78,7 @@ enum class InitStatus : uint8_t {
   kEmptyTable,          ///< The view was never loaded (table::Load must succeed first).
   kBadEstimatorConfig,  ///< estimate::Validate failed.
   kStepMismatch,        ///< The estimator's step differs from the model's step.
-  kBadRefineConfig,     ///< The refinement refused the model or its config (online mode).
+  kBadRefineConfig,     ///< A refinement refused the model or its config, or a bad window.
 };
 
 /// A short constant name for an InitStatus ("ok", "empty_table", ...).
@@ -121,7 +136,9 @@ struct StepInfo {
   frame::TargetFrameState frame_state;
   frame::GridState grid_state;
   int32_t lookup_action;
-  refine::RefineResult refine;  ///< Valid in online mode when the grid state was used.
+  refine::RefineResult refine;    ///< Valid when the corridor ran this step.
+  refine::RolloutResult rollout;  ///< Valid when the rollouts ran this step.
+  bool rollout_ran;               ///< Which of the two ran (online / corridor / rollout modes).
 };
 
 class Tracker {
@@ -156,6 +173,8 @@ class Tracker {
   [[nodiscard]] Command ComputeActionCommand(int32_t action_steps) const;
   [[nodiscard]] int32_t TurnTowardTarget(const estimate::TargetEstimate& target,
                                          const OwnState& own) const;
+  /// Records this step's speed estimate; true when the rollouts should run (online mode).
+  [[nodiscard]] bool PushSpeedAndCheckSteady(int32_t speed_q16);
 
   bool initialised_ = false;
   table::TableView table_{};
@@ -163,6 +182,11 @@ class Tracker {
   estimate::CvKalmanFilter kalman_;
   estimate::FiniteDifferenceEstimator finite_difference_;
   refine::StaticRefiner<> refiner_;
+  refine::RolloutRefiner rollout_;
+  /// The last steady_window_steps + 1 speed estimates (ring), for the online mode's choice.
+  std::array<int32_t, kMaxSteadyWindow + 1> speed_history_q16_{};
+  int32_t speed_history_count_ = 0;
+  int32_t speed_history_next_ = 0;
   /// ComputeActionCommand of every action, index action + max steps, filled by Init(): the
   /// per-step path does no trigonometry. All zero (= the action-0 command) before Init().
   std::array<Command, model::kMaxActions> command_by_action_{};

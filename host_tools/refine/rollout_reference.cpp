@@ -1,0 +1,123 @@
+#include "refine/rollout_reference.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace mdptrack::refine::reference {
+namespace {
+
+constexpr int32_t Wrap(int32_t k, int32_t m) { return ((k % m) + m) % m; }
+
+}  // namespace
+
+RolloutReferenceInput FromFixed(const RolloutInput& input) {
+  const double turn =
+      static_cast<double>(static_cast<uint32_t>(input.theta.raw_bam32())) / 4294967296.0;
+  return RolloutReferenceInput{input.x_q16 / 65536.0, input.y_q16 / 65536.0,
+                               turn * 2.0 * std::numbers::pi, input.speed_q16 / 65536.0};
+}
+
+RolloutReferenceResult RolloutReference(const model::ModelParams& p, const RolloutConfig& config_in,
+                                        const RolloutReferenceInput& in,
+                                        const LookupCallback& lookup) {
+  RolloutReferenceResult r;
+  RolloutRefiner check;
+  r.status = check.Init(p, config_in);
+  if (r.status != RefineStatus::kOk) return r;
+  if (!lookup) {
+    r.status = RefineStatus::kNoLookup;
+    return r;
+  }
+  RolloutConfig config = config_in;
+  if (config.max_speed_q16 == 0) config.max_speed_q16 = DefaultRolloutConfig(p).max_speed_q16;
+  const int32_t m = p.heading_count;
+  const int32_t amax = model::MaxActionSteps(p);
+  const double step_rad = 2.0 * std::numbers::pi / m;
+  const double cell_m = p.cell_mm / 1000.0;
+  const double u_m = p.uav_speed_mm_s / 1000.0 * (p.step_ms / 1000.0);
+  const double gamma = p.discount_ppm / 1e6;
+  const double c_max_m = p.c_max_mm / 1000.0;
+  const double limit_m = kMaxPositionUm / 1e6;
+
+  double v = in.speed_m_s;
+  const double v_max = config.max_speed_q16 / 65536.0;
+  if (!(v >= 0.0 && v <= v_max)) v = v > v_max ? v_max : 0.0;
+  double best_gap = INFINITY;
+  for (int32_t i = 0; i < p.target_speed_count; ++i) {
+    const double gap = std::fabs(v - p.target_speed_mm_s[i] / 1000.0);
+    if (gap < best_gap) {
+      best_gap = gap;
+      r.speed_index = i;
+    }
+  }
+  // Nearest index, halves away from zero, and the margin to the rounding boundary.
+  const auto nearest = [&](double pos_m, int32_t n) {
+    const double q = pos_m / cell_m;
+    const double margin = std::fabs(std::fabs(q - std::trunc(q)) - 0.5) * cell_m;
+    r.min_boundary_margin_m = std::min(r.min_boundary_margin_m, margin);
+    return std::clamp(static_cast<int32_t>(std::round(q)) + (n - 1) / 2, 0, n - 1);
+  };
+  const auto look = [&](double x, double y, int32_t k) {
+    return std::clamp(lookup(r.speed_index, nearest(x, p.grid_vertices_x),
+                             nearest(y, p.grid_vertices_y), Wrap(k, m)),
+                      -amax, amax);
+  };
+  const double theta = std::remainder(in.theta_rad, 2.0 * std::numbers::pi);
+  const int32_t k0 = Wrap(static_cast<int32_t>(std::floor(theta / step_rad + 0.5)), m);
+  r.start_heading = k0;
+  const double delta = std::remainder(theta - k0 * step_rad, 2.0 * std::numbers::pi);
+  const double half_x = (p.grid_vertices_x - 1) / 2;
+  const double half_y = (p.grid_vertices_y - 1) / 2;
+  const double gx = std::round(in.x_m / cell_m) + half_x;
+  const double gy = std::round(in.y_m / cell_m) + half_y;
+  const bool outside = gx < 0 || gx >= p.grid_vertices_x || gy < 0 || gy >= p.grid_vertices_y;
+  r.lookup_action = look(in.x_m, in.y_m, k0);
+  r.action = r.lookup_action;
+  if (outside) {
+    r.status = RefineStatus::kOutsideGrid;
+    return r;
+  }
+  r.return_m.assign(static_cast<size_t>(2 * amax + 1), 0.0);
+  const uint64_t keep_threshold =
+      (uint64_t{static_cast<uint32_t>(p.heading_keep_ppm)} << 24) / 1'000'000U;
+  const uint64_t plus_threshold = keep_threshold + (((uint64_t{1} << 24) - keep_threshold) >> 1);
+  for (int32_t a = -amax; a <= amax; ++a) {
+    double total = 0.0;
+    uint32_t rng = config.seed;
+    for (int32_t s = 0; s < config.samples; ++s) {
+      double x = in.x_m;
+      double y = in.y_m;
+      int32_t k = Wrap(k0 + a, m);
+      double discount = 1.0;
+      for (int32_t t = 0; t < config.steps; ++t) {
+        const double heading = k * step_rad + delta;
+        x = std::clamp(x + u_m * std::cos(heading) - v * (p.step_ms / 1000.0), -limit_m, limit_m);
+        y = std::clamp(y + u_m * std::sin(heading), -limit_m, limit_m);
+        total += discount * (c_max_m - std::hypot(x, y));
+        discount *= gamma;
+        rng = rng * 1664525U + 1013904223U;
+        const uint32_t draw = rng >> 8;
+        if (draw >= keep_threshold) k += draw < plus_threshold ? 1 : -1;
+        k = Wrap(k + look(x, y, k), m);
+      }
+    }
+    r.return_m[static_cast<size_t>(a + amax)] = total;
+  }
+  int32_t best = r.lookup_action;
+  for (int32_t mag = 0; mag <= amax; ++mag) {
+    for (int32_t sign = 1; sign >= -1; sign -= 2) {
+      const int32_t a = sign * mag;
+      if (r.return_m[static_cast<size_t>(a + amax)] >
+          r.return_m[static_cast<size_t>(best + amax)]) {
+        best = a;
+      }
+      if (mag == 0) break;
+    }
+  }
+  r.action = best;
+  r.status = RefineStatus::kOk;
+  return r;
+}
+
+}  // namespace mdptrack::refine::reference

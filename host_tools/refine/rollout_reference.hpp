@@ -1,0 +1,46 @@
+#pragma once
+/// The double-precision reference of lib/refine's rollout refinement
+/// (mdptrack/refine/rollout.hpp): the same rollouts of the lookup policy, the same noise
+/// draws (the integer LCG and thresholds are part of the algorithm), in double: exact
+/// positions, cos/sin of the exact heading, exact distances and gamma^t.
+
+#include <cstdint>
+#include <vector>
+
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/rollout.hpp"
+#include "refine/refine_reference.hpp"
+
+namespace mdptrack::refine::reference {
+
+/// The continuous start state.
+struct RolloutReferenceInput {
+  double x_m = 0.0;        ///< UAV x in the target frame, metres.
+  double y_m = 0.0;        ///< UAV y, metres.
+  double theta_rad = 0.0;  ///< UAV heading relative to the target course, any value.
+  double speed_m_s = 0.0;  ///< Estimated continuous target speed, m/s (clamped).
+};
+
+/// The same input the fixed-point rollout sees, converted exactly.
+[[nodiscard]] RolloutReferenceInput FromFixed(const RolloutInput& input);
+
+struct RolloutReferenceResult {
+  int32_t action = 0;
+  int32_t lookup_action = 0;
+  RefineStatus status = RefineStatus::kNotInitialised;
+  int32_t speed_index = 0;
+  int32_t start_heading = 0;
+  std::vector<double> return_m;  ///< Summed return per first action, metres (kOk only).
+  /// Smallest distance, over every lookup of every rollout, of a rollout position to a
+  /// nearest-vertex rounding boundary (half a cell between vertices), metres: where it is
+  /// below the fixed-point position error the two can take different lookups and diverge.
+  double min_boundary_margin_m = 1e300;
+};
+
+/// One decision; kBadModel / kBadConfig when RolloutRefiner::Init() would refuse.
+[[nodiscard]] RolloutReferenceResult RolloutReference(const model::ModelParams& params,
+                                                      const RolloutConfig& config,
+                                                      const RolloutReferenceInput& input,
+                                                      const LookupCallback& lookup);
+
+}  // namespace mdptrack::refine::reference

@@ -1,0 +1,98 @@
+#pragma once
+/// Online refinement by Monte Carlo rollouts of the lookup policy: one policy-improvement
+/// step over the coarse lookup policy, evaluated at the *continuous* state (exact position,
+/// exact relative heading, estimated continuous target speed) in the paper's model with its
+/// heading noise p. See lib/refine/README.md ("Rollout refinement") for why and when the
+/// Tracker uses it instead of the corridor.
+///
+/// Per decision, for every first action a: `samples` rollouts of `steps` steps each, all
+/// actions on the same noise sequences (common random numbers, a 32-bit LCG from `seed`),
+/// each step: fly the intended heading for one step (the target moving +x at the continuous
+/// speed), collect r = C_max - |q| discounted by gamma^t, draw the heading noise
+/// (p: none, (1-p)/2: +1, (1-p)/2: -1 index), then take the lookup action at the nearest
+/// coarse vertex, heading index and table speed. The first action with the largest summed
+/// return wins (ties: the lookup action, then 0, +1, -1, +2, -2, ...).
+///
+/// Units and formats: positions in micrometres (int32; the rollout clamps them to
+/// +-kMaxPositionUm), displacements per heading precomputed once per decision from the exact
+/// heading sine table rotated by the sub-index heading offset (Q30), distances in 8 um units
+/// (floor square root), discounts gamma^t in Q30, returns int64 in 8 um * 2^-16 units.
+/// No heap, no float; the work is fixed: (2A+1) * samples * steps lookups.
+
+#include <array>
+#include <cstdint>
+
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/refiner.hpp"
+
+namespace mdptrack::refine {
+
+inline constexpr int32_t kMaxRolloutSamples = 64;
+inline constexpr int32_t kMaxRolloutSteps = 64;
+/// Rollout positions are clamped to +-1500 m from the target (far outside Table I's grid, so
+/// the lookup there is the edge vertex's either way); squares stay below 2^62 in 8 um units.
+inline constexpr int32_t kMaxPositionUm = 1'500'000'000;
+
+/// Run-time settings; DefaultRolloutConfig() gives the documented defaults.
+struct RolloutConfig {
+  int32_t samples = 16;    ///< Rollouts per first action, 1..kMaxRolloutSamples.
+  int32_t steps = 40;      ///< Steps per rollout, 1..kMaxRolloutSteps.
+  uint32_t seed = 12345U;  ///< LCG seed, the same every decision (deterministic).
+  /// Speeds above this (m/s Q16) are clamped (flagged); DefaultRolloutConfig: 2 u.
+  int32_t max_speed_q16 = 0;
+};
+
+/// 16 samples of 40 steps (1 - gamma^40 = 87% of the discounted horizon for gamma 0.95),
+/// speed clamp 2 u. Chosen with host_tools/refine/refine_study (lib/refine/README.md).
+[[nodiscard]] RolloutConfig DefaultRolloutConfig(const model::ModelParams& params);
+
+/// One decision's input: the continuous target-frame state.
+struct RolloutInput {
+  int32_t x_q16 = 0;      ///< UAV x in the target frame (target at origin, moving +x), m.
+  int32_t y_q16 = 0;      ///< UAV y, m.
+  fixed::Angle theta{};   ///< UAV heading relative to the target course (exact).
+  int32_t speed_q16 = 0;  ///< Estimated continuous target speed, m/s (clamped).
+};
+
+/// One decision's output. status is kOk, kNotInitialised, kNoLookup or kOutsideGrid (start
+/// outside the coarse grid: the lookup action at the clamped vertex, no rollouts).
+struct RolloutResult {
+  int32_t action = 0;         ///< Chosen heading change, in [-(A-1)/2, (A-1)/2].
+  int32_t lookup_action = 0;  ///< The coarse lookup action at the start state.
+  RefineStatus status = RefineStatus::kNotInitialised;
+  uint8_t flags = kFlagNone;
+  int32_t speed_index = 0;    ///< Nearest table speed used for the lookups.
+  int32_t start_heading = 0;  ///< Nearest heading index of theta, [0, heading_count).
+  /// Return per first action summed over the samples, index a + (A-1)/2, in units of
+  /// 8 um * 2^-16 (kReturnUnitsPerMetre per metre); valid when status == kOk.
+  std::array<int64_t, kMaxActionsRefine> return_sum{};
+};
+
+/// Units of RolloutResult::return_sum per metre of summed discounted reward.
+inline constexpr int64_t kReturnUnitsPerMetre = int64_t{125'000} * 65536;
+
+/// The rollout engine: model and config, no per-decision state kept between calls.
+class RolloutRefiner {
+ public:
+  /// kBadModel if model::Validate fails or the headings do not divide 256; kBadConfig for a
+  /// config outside the documented ranges.
+  [[nodiscard]] RefineStatus Init(const model::ModelParams& params, const RolloutConfig& config);
+
+  /// One decision; always a defined action (see RolloutResult). At most
+  /// 1 + (2A+1) * samples * steps lookups.
+  [[nodiscard]] RolloutResult Decide(const RolloutInput& input, const CoarseLookup& lookup) const;
+
+ private:
+  bool initialised_ = false;
+  model::ModelParams params_{};
+  RolloutConfig config_{};
+  int32_t u_step_um_ = 0;        ///< UAV travel per step, micrometres.
+  int32_t cell_um_ = 0;          ///< Coarse cell, micrometres.
+  int64_t c_max_8um_ = 0;        ///< C_max in 8 um units.
+  uint32_t keep_threshold_ = 0;  ///< p * 2^24: a 24-bit draw below it keeps the heading.
+  uint32_t plus_threshold_ = 0;  ///< p + (1-p)/2, * 2^24: below it (and >= keep) +1, else -1.
+  std::array<int32_t, kMaxRolloutSteps> discount_q30_{};  ///< gamma^t, t = 0..steps-1.
+};
+
+}  // namespace mdptrack::refine

@@ -1,6 +1,8 @@
 # refine_test.cpp is portable (also a firmware test: tests/firmware/unit); refine_host_test.cpp
-# (host_tools/refine double reference, solved coarse model) is host-only.
-mdptrack_add_host_test(refine SOURCES refine_test.cpp refine_host_test.cpp LIBS mdptrack_tools)
+# and rollout_host_test.cpp (host_tools/refine double references, solved coarse model) are
+# host-only.
+mdptrack_add_host_test(refine SOURCES refine_test.cpp refine_host_test.cpp rollout_host_test.cpp
+  LIBS mdptrack_tools)
 # The committed f405 benchmark cases must match what lib/refine computes on the host now.
 if(TARGET mdptrack_table1)
   target_link_libraries(refine_test PRIVATE mdptrack_table1)

@@ -1,8 +1,10 @@
 // Portable tests of lib/refine (host under CppUTest, firmware under tests/firmware/unit):
 // adversarial inputs, the budget cap, determinism, bad setups, and the committed f405
-// benchmark cases. They run on the coarse policy TestCoarse() provides (refine_test_coarse.hpp:
+// benchmark cases; for the rollout refinement (rollout.hpp) determinism, bad setups, clamps and
+// extreme positions. They run on the coarse policy TestCoarse() provides (refine_test_coarse.hpp:
 // a solved reduced model on the host, the committed Table I on firmware). Host-only (the
-// host_tools/refine double reference, 128-bit and long double checks): refine_host_test.cpp.
+// host_tools/refine double references, 128-bit and long double checks): refine_host_test.cpp
+// and rollout_host_test.cpp.
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -10,9 +12,11 @@
 #include <limits>
 #include <random>
 
+#include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/refine_math.hpp"
 #include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/rollout.hpp"
 #include "refine_test_coarse.hpp"
 
 // CppUTest last: its leak-detection macros must not see the standard headers.
@@ -135,6 +139,289 @@ TEST(Refine, BadSetupAndLookupAreReported) {
   const RefineResult clamped = small.Decide({}, CoarseLookup{&BadLookup, nullptr});
   CHECK((clamped.flags & kFlagLookupClamped) != 0);
   LONGS_EQUAL(2, clamped.lookup_action);
+}
+
+namespace {
+
+using mdptrack::fixed::Angle;
+
+// A random state inside the coarse grid with any exact heading (the rollouts take theta).
+RolloutInput RandomRolloutInput(std::mt19937& rng, const ModelParams& p, double speed_max_m_s) {
+  const RefineInput base = RandomInput(rng, p, speed_max_m_s);
+  return RolloutInput{base.x_q16, base.y_q16, Angle::FromBam32(static_cast<int32_t>(rng())),
+                      base.speed_q16};
+}
+
+// Results compared field by field (no padding bytes compared).
+void CheckSameResult(const RolloutResult& a, const RolloutResult& b) {
+  LONGS_EQUAL(a.action, b.action);
+  LONGS_EQUAL(a.lookup_action, b.lookup_action);
+  CHECK(a.status == b.status);
+  LONGS_EQUAL(a.flags, b.flags);
+  LONGS_EQUAL(a.speed_index, b.speed_index);
+  LONGS_EQUAL(a.start_heading, b.start_heading);
+  MEMCMP_EQUAL(a.return_sum.data(), b.return_sum.data(), sizeof(a.return_sum));
+}
+
+// A lookup that forwards to the coarse one and records its calls.
+struct RecordingLookup {
+  CoarseLookup inner;
+  mutable int32_t calls = 0;
+  mutable std::array<int32_t, 4> first_args{};  // speed index, ix, iy, heading of call 1
+};
+int32_t Recording(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                  int32_t heading) {
+  const auto* r = static_cast<const RecordingLookup*>(context);
+  if (r->calls == 0) r->first_args = {speed_index, ix, iy, heading};
+  ++r->calls;
+  return r->inner.fn(r->inner.context, speed_index, ix, iy, heading);
+}
+
+// A lookup returning out-of-range actions, cycling through these.
+struct WildLookup {
+  mutable uint32_t calls = 0;
+};
+int32_t Wild(const void* context, int32_t, int32_t, int32_t, int32_t) {
+  constexpr std::array<int32_t, 5> kValues{7, -9, std::numeric_limits<int32_t>::max(),
+                                           std::numeric_limits<int32_t>::min(), 3};
+  const auto* w = static_cast<const WildLookup*>(context);
+  return kValues[w->calls++ % kValues.size()];
+}
+
+// Keeps the heading (the extreme-position test flies straight into the position clamp).
+int32_t KeepHeading(const void*, int32_t, int32_t, int32_t, int32_t) { return 0; }
+
+}  // namespace
+
+TEST_GROUP(Rollout) {
+  const mdptrack::test::RefineTestCoarse& coarse = mdptrack::test::TestCoarse();
+  RolloutConfig config = DefaultRolloutConfig(coarse.params);
+  RolloutRefiner rollout;
+  int32_t amax = mdptrack::model::MaxActionSteps(coarse.params);
+  void setup() override { CHECK(rollout.Init(coarse.params, config) == RefineStatus::kOk); }
+  // |x| beyond which (and at which: rounding halves away) a start is outside the grid.
+  int32_t EdgeQ16() const {
+    return static_cast<int32_t>(int64_t{coarse.params.grid_vertices_x} * coarse.params.cell_mm / 2 *
+                                65536 / 1000);
+  }
+};
+
+TEST(Rollout, DeterministicAcrossCallsAndInstances) {
+  std::mt19937 rng(21);
+  RolloutRefiner second;
+  CHECK(second.Init(coarse.params, config) == RefineStatus::kOk);
+  for (int i = 0; i < 12; ++i) {
+    const RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
+    const RolloutResult a = rollout.Decide(in, coarse.lookup);
+    CHECK(a.status == RefineStatus::kOk);
+    (void)rollout.Decide(RandomRolloutInput(rng, coarse.params, 14.0), coarse.lookup);
+    CheckSameResult(a, rollout.Decide(in, coarse.lookup));
+    CheckSameResult(a, second.Decide(in, coarse.lookup));
+  }
+  // A different seed draws other noise: some state must see other returns.
+  RolloutConfig reseeded = config;
+  reseeded.seed = config.seed + 1;
+  CHECK(second.Init(coarse.params, reseeded) == RefineStatus::kOk);
+  const RolloutInput in = RandomRolloutInput(rng, coarse.params, 6.0);
+  const RolloutResult a = rollout.Decide(in, coarse.lookup);
+  const RolloutResult b = second.Decide(in, coarse.lookup);
+  CHECK(a.return_sum[0] != b.return_sum[0] || a.return_sum[1] != b.return_sum[1]);
+}
+
+TEST(Rollout, InitRefusesBadModelsAndConfigs) {
+  RolloutRefiner r;
+  const RolloutResult before = r.Decide({}, coarse.lookup);
+  CHECK(before.status == RefineStatus::kNotInitialised);
+  LONGS_EQUAL(0, before.action);
+  ModelParams bad = coarse.params;
+  bad.discount_ppm = 1000000;  // model::Validate refuses gamma = 1.
+  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  bad = coarse.params;
+  bad.heading_count = 60;  // Valid model, but 60 does not divide the 256-entry sin table.
+  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  bad = coarse.params;
+  bad.uav_speed_mm_s = 100000;  // Valid model, but 1 km per step: beyond the um ranges.
+  bad.step_ms = 10000;
+  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  const std::array<std::array<int32_t, 3>, 6> bad_configs{{
+      {0, 40, 0},  // samples 0
+      {kMaxRolloutSamples + 1, 40, 0},
+      {16, 0, 0},  // steps 0
+      {16, kMaxRolloutSteps + 1, 0},
+      {16, 40, -1},               // negative max speed
+      {16, 40, (100 << 16) + 1},  // above 100 m/s
+  }};
+  for (const auto& c : bad_configs) {
+    RolloutConfig bc = config;
+    bc.samples = c[0];
+    bc.steps = c[1];
+    bc.max_speed_q16 = c[2];
+    CHECK(r.Init(coarse.params, bc) == RefineStatus::kBadConfig);
+  }
+  // The range ends are accepted.
+  RolloutConfig edge = config;
+  edge.samples = kMaxRolloutSamples;
+  edge.steps = 1;
+  edge.max_speed_q16 = 0;  // 0: the default clamp.
+  CHECK(r.Init(coarse.params, edge) == RefineStatus::kOk);
+  edge.samples = 1;
+  edge.steps = kMaxRolloutSteps;
+  CHECK(r.Init(coarse.params, edge) == RefineStatus::kOk);
+  CHECK(r.Decide({}, coarse.lookup).status == RefineStatus::kOk);
+  // A refused Init leaves the engine uninitialised, even after a good one.
+  bad = coarse.params;
+  bad.heading_count = 60;
+  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  const RolloutResult after = r.Decide({}, coarse.lookup);
+  CHECK(after.status == RefineStatus::kNotInitialised);
+  LONGS_EQUAL(0, after.action);
+}
+
+TEST(Rollout, NullLookupIsReported) {
+  const RolloutResult r = rollout.Decide({}, CoarseLookup{});
+  CHECK(r.status == RefineStatus::kNoLookup);
+  LONGS_EQUAL(0, r.action);
+}
+
+TEST(Rollout, OutsideGridUsesTheLookupAtTheClampedVertex) {
+  const ModelParams& p = coarse.params;
+  const int32_t edge_q16 = EdgeQ16();
+  const int32_t nx = p.grid_vertices_x;
+  const int32_t ny = p.grid_vertices_y;
+  // x just outside (and exactly at the rounding edge) on both sides, y on the middle vertex.
+  struct Case {
+    int32_t x_q16, y_q16, ix, iy;
+  };
+  const std::array<Case, 6> cases{{{edge_q16, 0, nx - 1, (ny - 1) / 2},
+                                   {-edge_q16, 0, 0, (ny - 1) / 2},
+                                   {edge_q16 + 1, edge_q16 + 1, nx - 1, ny - 1},
+                                   {0, -edge_q16 - 1, (nx - 1) / 2, 0},
+                                   {std::numeric_limits<int32_t>::max(), 0, nx - 1, (ny - 1) / 2},
+                                   {0, std::numeric_limits<int32_t>::min(), (nx - 1) / 2, 0}}};
+  for (const Case& c : cases) {
+    RecordingLookup rec{coarse.lookup};
+    const CoarseLookup l{&Recording, &rec};
+    // Heading 3 of m exactly, 12 m/s (the last coarse table speed on host and firmware).
+    const RolloutInput in{c.x_q16, c.y_q16, Angle::FromHeadingIndex(3, p.heading_count), 12 << 16};
+    const RolloutResult r = rollout.Decide(in, l);
+    CHECK(r.status == RefineStatus::kOutsideGrid);
+    LONGS_EQUAL(1, rec.calls);  // The start lookup only: no rollouts.
+    LONGS_EQUAL(c.ix, rec.first_args[1]);
+    LONGS_EQUAL(c.iy, rec.first_args[2]);
+    LONGS_EQUAL(3, rec.first_args[3]);
+    LONGS_EQUAL(r.speed_index, rec.first_args[0]);
+    CHECK(p.target_speed_mm_s[r.speed_index] == 12000);
+    LONGS_EQUAL(coarse.lookup.fn(coarse.lookup.context, r.speed_index, c.ix, c.iy, 3),
+                r.lookup_action);
+    LONGS_EQUAL(r.lookup_action, r.action);
+  }
+  // Just inside the edge the rollouts run.
+  const RolloutResult inside =
+      rollout.Decide({edge_q16 - 1, -edge_q16 + 1, Angle(), 0}, coarse.lookup);
+  CHECK(inside.status == RefineStatus::kOk);
+}
+
+TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
+  std::mt19937 rng(5);
+  const int32_t max_q16 = config.max_speed_q16;
+  LONGS_EQUAL(2 * coarse.params.uav_speed_mm_s * 65536 / 1000, max_q16);  // Default 2 u.
+  for (int i = 0; i < 4; ++i) {
+    RolloutInput in = RandomRolloutInput(rng, coarse.params, 1.0);
+    // Above the clamp: exactly the result at the clamp speed, flagged.
+    in.speed_q16 = max_q16;
+    const RolloutResult at_max = rollout.Decide(in, coarse.lookup);
+    CHECK(at_max.status == RefineStatus::kOk);
+    LONGS_EQUAL(0, at_max.flags);
+    for (const int32_t v : {max_q16 + 1, std::numeric_limits<int32_t>::max()}) {
+      in.speed_q16 = v;
+      RolloutResult r = rollout.Decide(in, coarse.lookup);
+      CHECK((r.flags & kFlagSpeedClamped) != 0);
+      CHECK(r.action >= -amax && r.action <= amax);
+      LONGS_EQUAL(coarse.params.target_speed_count - 1, r.speed_index);
+      r.flags = 0;
+      CheckSameResult(at_max, r);
+    }
+    // Negative speeds: the result at speed 0, flagged.
+    in.speed_q16 = 0;
+    const RolloutResult at_zero = rollout.Decide(in, coarse.lookup);
+    for (const int32_t v : {-1, std::numeric_limits<int32_t>::min()}) {
+      in.speed_q16 = v;
+      RolloutResult r = rollout.Decide(in, coarse.lookup);
+      CHECK((r.flags & kFlagSpeedClamped) != 0);
+      LONGS_EQUAL(0, r.speed_index);
+      r.flags = 0;
+      CheckSameResult(at_zero, r);
+    }
+  }
+}
+
+TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {
+  std::mt19937 rng(8);
+  for (int i = 0; i < 5; ++i) {
+    WildLookup wild;
+    const RolloutResult r =
+        rollout.Decide(RandomRolloutInput(rng, coarse.params, 12.0), CoarseLookup{&Wild, &wild});
+    CHECK(r.status == RefineStatus::kOk);
+    CHECK((r.flags & kFlagLookupClamped) != 0);
+    LONGS_EQUAL(amax, r.lookup_action);  // The first value, 7, clamped to +amax.
+    CHECK(r.action >= -amax && r.action <= amax);
+    // Every rollout lookup was made: 1 + (2 amax + 1) * samples * steps.
+    LONGS_EQUAL(1 + (2 * amax + 1) * config.samples * config.steps, wild.calls);
+  }
+  // An in-range lookup does not flag.
+  const RolloutResult plain = rollout.Decide({}, coarse.lookup);
+  LONGS_EQUAL(0, plain.flags & kFlagLookupClamped);
+}
+
+// Positions run into the +-kMaxPositionUm clamp on a model whose grid reaches it: 100 m cells,
+// 29 vertices (inside while |x| < 1450 m). Starting just inside the grid edge and flying away
+// at u + v = 36 m/step, 40 steps would reach ~2.9 km unclamped; the clamp keeps every distance
+// within 1500 sqrt2 m, which bounds every step's reward from below.
+TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
+  ModelParams big = coarse.params;
+  big.cell_mm = 100000;
+  big.grid_vertices_x = 29;
+  big.grid_vertices_y = 29;
+  RolloutRefiner r;
+  CHECK(r.Init(big, config) == RefineStatus::kOk);
+  const int32_t near_q16 = 1449 << 16;
+  const int32_t max_q16 = config.max_speed_q16;
+  struct Case {
+    int32_t x_q16, y_q16;
+    Angle theta;
+  };
+  const std::array<Case, 4> cases{{{-near_q16, 0, Angle::HalfTurn()},
+                                   {near_q16, near_q16, Angle()},
+                                   {0, near_q16, Angle::QuarterTurn()},
+                                   {-near_q16, -near_q16, -Angle::QuarterTurn()}}};
+  double gamma_sum = 0.0;  // sum of gamma^t over the steps (double: test-side only)
+  double g = 1.0;
+  for (int32_t t = 0; t < config.steps; ++t, g *= big.discount_ppm / 1e6) gamma_sum += g;
+  const double c_max_m = big.c_max_mm / 1000.0;
+  const double far_m = 1500.0 * std::sqrt(2.0);
+  for (const Case& c : cases) {
+    const RolloutResult res =
+        r.Decide({c.x_q16, c.y_q16, c.theta, max_q16}, CoarseLookup{&KeepHeading, nullptr});
+    CHECK(res.status == RefineStatus::kOk);
+    CHECK(res.action >= -amax && res.action <= amax);
+    for (int32_t a = -amax; a <= amax; ++a) {
+      const double ret_m = static_cast<double>(res.return_sum[static_cast<size_t>(a + amax)]) /
+                           static_cast<double>(kReturnUnitsPerMetre);
+      // Rewards lie in [C_max - 1500 sqrt2 m, C_max]; 1% slack covers the Q30 discounts and
+      // the 8 um distance floor (both far below 1% of these returns).
+      CHECK(ret_m <= config.samples * gamma_sum * c_max_m * 1.01);
+      CHECK(ret_m >= config.samples * gamma_sum * (c_max_m - far_m) * 1.01);
+    }
+  }
+  // Q16 extremes on the coarse model: clamped to the position limit, outside its grid.
+  for (const int32_t x :
+       {std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min()}) {
+    for (const int32_t v : {0, std::numeric_limits<int32_t>::max()}) {
+      const RolloutResult res = rollout.Decide({x, x, Angle::HalfTurn(), v}, coarse.lookup);
+      CHECK(res.status == RefineStatus::kOutsideGrid);
+      CHECK(res.action >= -amax && res.action <= amax);
+    }
+  }
 }
 
 #if defined(MDPTRACK_REFINE_HAVE_TABLE1)

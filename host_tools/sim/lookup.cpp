@@ -1,6 +1,8 @@
 #include "sim/lookup.hpp"
 
+#include "mdptrack/tracker/tracker.hpp"
 #include "refine/refine_reference.hpp"
+#include "refine/rollout_reference.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -54,6 +56,7 @@ void LookupController::Reset(const ControllerSetup& setup) {
   estimate::EstimatorConfig config = estimate::DefaultConfig();
   config.step_ms = policy_->params.step_ms;
   est_ = LibTwinKalman(config);
+  speed_history_m_s_.clear();
 }
 
 double LookupController::Decide(const StepInput& in) {
@@ -61,6 +64,14 @@ double LookupController::Decide(const StepInput& in) {
   if (!e.valid) return 0.0;
   const double speed = e.speed_m_s;
   const model::ModelParams& p = policy_->params;
+  // The Tracker's online rule (tracker::TrackerConfig defaults): steady when the speed
+  // estimate changed by at most 1.5 m/s over the last 10 steps, or with less history.
+  speed_history_m_s_.push_back(speed);
+  const tracker::TrackerConfig defaults = tracker::DefaultConfig(p);
+  const auto window = static_cast<size_t>(defaults.steady_window_steps);
+  const size_t n = speed_history_m_s_.size();
+  const bool steady = n <= window || std::abs(speed - speed_history_m_s_[n - 1 - window]) <=
+                                         defaults.steady_speed_change_q16 / 65536.0;
   const GridState s = NearestState(p, policy_->speeds, in.uav_position_m, in.uav_heading_rad,
                                    e.position_m, e.course_rad, speed);
   const double step = 2.0 * std::numbers::pi / p.heading_count;
@@ -78,6 +89,13 @@ double LookupController::Decide(const StepInput& in) {
     return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
                        .action[model::StateIndex(policy.params, ix, iy, heading)]};
   };
+  if (steady) {
+    const refine::reference::RolloutReferenceInput input{s.position_m.x, s.position_m.y,
+                                                         in.uav_heading_rad - e.course_rad, speed};
+    return step *
+           refine::reference::RolloutReference(p, refine::DefaultRolloutConfig(p), input, lookup)
+               .action;
+  }
   const refine::reference::ReferenceInput input{s.position_m.x, s.position_m.y, s.heading, speed};
   return step * refine::reference::RefineFirstAction(p, refine::DefaultConfig(p),
                                                      refine::kDefaultShape, input, lookup);

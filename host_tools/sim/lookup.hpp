@@ -7,6 +7,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "sim/controller.hpp"
 #include "sim/estimator.hpp"
@@ -37,7 +38,9 @@ struct GridState {
 /// toward the target (nearest action), the defined safe behaviour.
 class LookupController final : public Controller {
  public:
-  /// refine: run the double reference refinement (lib/refine's defaults) on the lookup.
+  /// refine: run the double references of the lib/ Tracker's online mode on the lookup
+  /// (lib/refine's defaults): rollouts while the speed estimate is steady (the Tracker's
+  /// steady rule and window), the fine-grid corridor otherwise.
   explicit LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name = "lookup",
                             bool refine = false);
   [[nodiscard]] std::string Name() const override { return name_; }
@@ -50,6 +53,7 @@ class LookupController final : public Controller {
   bool refine_;
   ControllerSetup setup_;
   LibTwinKalman est_;
+  std::vector<double> speed_history_m_s_;  ///< Every step's speed estimate (refine only).
 };
 
 }  // namespace mdptrack::sim

@@ -36,6 +36,7 @@ struct SimOptions {
   std::string out;
   int32_t jobs = 2;
   bool paper = false;
+  bool seeds_given = false;  ///< --seeds was on the command line (else --paper uses 20).
   bool oracle_check = false;
 };
 
@@ -142,6 +143,9 @@ int RunSim(const SimOptions& opt_in) {
       o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
   ctx.oracle = {o.horizon, o.beam, o.merge_cell_m, o.tail};
   if (o.paper) {
+    // 20 seeds: with 5 the seed-to-seed spread (std 4-20 m on the three paths) exceeds the
+    // online-vs-lookup differences (1-7 m); lib/refine/README.md has the study.
+    if (!o.seeds_given) o.seeds = 20;
     o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
     if (o.out.empty()) o.out = "mdptrack_paper";
   }
@@ -238,11 +242,12 @@ void RegisterSimCommand(CLI::App& app) {
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
   sub->add_flag("--paper", opt->paper,
-                "the paper's set: Figs. 6-10 scenarios, every controller, plots (default --out "
-                "mdptrack_paper), oracle convergence check");
+                "the paper's set: Figs. 6-10 scenarios, every controller, 20 seeds unless --seeds, "
+                "plots (default --out mdptrack_paper), oracle convergence check");
   sub->add_flag("--oracle-check", opt->oracle_check,
                 "print oracle RMSE change for a 1.5x horizon and a 2x beam");
-  sub->callback([opt] {
+  sub->callback([opt, sub] {
+    opt->seeds_given = sub->count("--seeds") > 0;
     const int rc = RunSim(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

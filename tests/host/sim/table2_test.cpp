@@ -18,9 +18,10 @@ using namespace mdptrack::sim;
 
 namespace {
 
-// `online` is not listed yet: with the current corridor terminal value it loses to the
-// heuristic on part of the short paths (issue 6 is open); add it once refinement beats them.
-const std::vector<std::string> kMustBeatEveryBaseline = {"lookup", "lookup-fx"};
+// Every MDP controller must beat every baseline here; online < lookup is checked at full
+// length over 20 seeds (table2_full_test.cpp): 3 seeds of 150 s are too few for that margin.
+const std::vector<std::string> kMustBeatEveryBaseline = {"lookup", "lookup-fx", "online",
+                                                         "online-ref"};
 
 BatchResult ShortPaperRuns() {
   BatchOptions b;

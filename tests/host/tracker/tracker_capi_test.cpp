@@ -2,9 +2,11 @@
 // under tests/firmware/unit), on the table Shared() provides (tracker_test_table.hpp). A file
 // of its own so that on f405 (128 KB of RAM) it is an image of its own: its 48 KB blob copy
 // and 40 KB trackers do not fit next to tracker_test.cpp's.
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "mdptrack/mdptrack.h"
@@ -99,4 +101,48 @@ TEST(CApi, FloatBoundaryRejectsNanAndInf) {
   CHECK(cmd.status_flags & MDPTRACK_FLAG_OBSERVATION_INVALID);
   LONGS_EQUAL(MDPTRACK_ERR_NULL,
               mdptrack_tracker_update_f(&storage, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, nullptr));
+}
+
+// Controllers 2 (corridor) and 3 (rollout) are accepted and run the C++ Tracker's kCorridor and
+// kRollout modes, as 0 runs kOnline; values past the enum are refused.
+TEST(CApi, RefinementControllersMatchTheCppModes) {
+  const auto& blob = Shared().blob;
+  for (const int32_t bad : {MDPTRACK_CONTROLLER_ROLLOUT + 1, -1}) {
+    LONGS_EQUAL(MDPTRACK_ERR_BAD_CONTROLLER,
+                mdptrack_tracker_init(&storage, blob.data(), blob.size(), bad));
+  }
+  LONGS_EQUAL(2, MDPTRACK_CONTROLLER_CORRIDOR);  // The ABI values are part of the contract.
+  LONGS_EQUAL(3, MDPTRACK_CONTROLLER_ROLLOUT);
+  const std::unique_ptr<tracker::Tracker> reference_owner = std::make_unique<tracker::Tracker>();
+  tracker::Tracker& reference = *reference_owner;
+  const std::array<std::pair<int32_t, tracker::ControllerMode>, 3> modes{{
+      {MDPTRACK_CONTROLLER_ONLINE, tracker::ControllerMode::kOnline},
+      {MDPTRACK_CONTROLLER_CORRIDOR, tracker::ControllerMode::kCorridor},
+      {MDPTRACK_CONTROLLER_ROLLOUT, tracker::ControllerMode::kRollout},
+  }};
+  for (const auto& [controller, mode] : modes) {
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(), controller));
+    auto config = tracker::DefaultConfig(Shared().params);
+    config.mode = mode;
+    CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
+    int rollout_steps = 0;
+    for (int32_t step = 0; step < 30; ++step) {
+      // Accelerating at 0.5 m/s^2 for 15 steps, then constant: online mode uses both engines.
+      const int32_t x_mm = step <= 15 ? 250 * step * step : 56250 + 7500 * (step - 15);
+      const mdptrack_observation obs{x_mm, 0};
+      const mdptrack_own_state own{x_mm - 50000, 60000, 0};
+      mdptrack_command cmd{};
+      LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, &obs, &own, &cmd));
+      const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm};
+      const auto expect = reference.Update(&cobs, {own.x_mm, own.y_mm, Angle()});
+      LONGS_EQUAL(expect.action_steps, cmd.action_steps);
+      LONGS_EQUAL(expect.status, cmd.status_flags);
+      LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);
+      if (reference.last_step().rollout_ran) ++rollout_steps;
+    }
+    // Each mode ran its engines: corridor never rolls out, rollout always, online both.
+    if (mode == tracker::ControllerMode::kCorridor) LONGS_EQUAL(0, rollout_steps);
+    if (mode == tracker::ControllerMode::kRollout) CHECK(rollout_steps >= 28);
+    if (mode == tracker::ControllerMode::kOnline) CHECK(rollout_steps > 0 && rollout_steps < 28);
+  }
 }

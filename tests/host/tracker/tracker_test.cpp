@@ -3,7 +3,10 @@
 // (tracker_test_table.hpp: a solved reduced model on the host, the committed Table I on
 // firmware). Host-only (the double pipeline with Eigen and the solver's policies):
 // tracker_host_test.cpp.
+#include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstdlib>
 #include <limits>
 
 #include "mdptrack/tracker/tracker.hpp"
@@ -144,4 +147,156 @@ TEST(TrackerBehaviour, OnlineModeRefinesInsideTheGrid) {
   }
   CHECK(c.source == tracker::CommandSource::kRefine);
   CHECK(c.action_steps >= -2 && c.action_steps <= 2);
+}
+
+// Online mode's choice of refinement (rollouts while the speed estimate is steady, the
+// corridor while it changes by more than steady_speed_change_q16 = 1.5 m/s over
+// steady_window_steps = 10 steps), the forced modes, and the window's configuration.
+namespace {
+
+// Target positions along world +x, mm: constant 4 m/s, or 0.5 m/s^2 from rest (x = a t^2 / 2).
+int32_t ConstantSpeedXmm(int32_t step) { return 4000 * step; }
+int32_t AcceleratingXmm(int32_t step) { return 250 * step * step; }
+
+}  // namespace
+
+TEST_GROUP(TrackerRefineChoice) {
+  tracker::Tracker* t = nullptr;
+  void setup() override { t = new tracker::Tracker(); }
+  void teardown() override { delete t; }
+  void Init(tracker::ControllerMode mode) {
+    auto config = tracker::DefaultConfig(Shared().params);
+    config.mode = mode;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  }
+  // One step: the target at (x_mm, 0), the UAV 50 m behind it and 60 m to its left, flying +x
+  // (inside the coarse grid at every speed here). Checks the command came from the engine
+  // StepInfo names; returns false when the step did not reach the refinement.
+  bool Step(int32_t x_mm) {
+    const mdptrack::estimate::Observation obs{x_mm, 0};
+    const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
+    const tracker::StepInfo& info = t->last_step();
+    if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return false;
+    if (info.rollout_ran ? info.rollout.status == mdptrack::refine::RefineStatus::kOk
+                         : info.refine.status == mdptrack::refine::RefineStatus::kOk) {
+      CHECK(c.source == tracker::CommandSource::kRefine);
+      LONGS_EQUAL(info.rollout_ran ? info.rollout.action : info.refine.action, c.action_steps);
+    } else {
+      CHECK(c.source == tracker::CommandSource::kLookup);  // Fallback (e.g. speed gated).
+      CHECK(c.status & tracker::kStatusRefineFallback);
+    }
+    return true;
+  }
+};
+
+TEST(TrackerRefineChoice, OnlineRunsRolloutsAtConstantSpeed) {
+  Init(tracker::ControllerMode::kOnline);
+  int refined = 0;
+  for (int32_t step = 0; step < 40; ++step) {
+    if (!Step(ConstantSpeedXmm(step))) continue;
+    ++refined;
+    const bool rollout = t->last_step().rollout_ran;
+    // Less history than the window (the first 10 estimates): steady by definition.
+    if (refined <= 10) CHECK(rollout);
+    // After the filter's warm-up the estimate stays at 4 m/s: the rollouts run every step.
+    if (step >= 25) CHECK(rollout);
+  }
+  CHECK(refined >= 35);
+}
+
+TEST(TrackerRefineChoice, OnlineRunsTheCorridorWhileTheSpeedChanges) {
+  Init(tracker::ControllerMode::kOnline);
+  int corridor = 0;
+  int rollouts_after = 0;
+  // 0.5 m/s^2 for 20 steps (5 m/s per 10 steps, above the 1.5 m/s threshold), then 10 m/s.
+  for (int32_t step = 0; step < 50; ++step) {
+    const int32_t x_mm =
+        step <= 20 ? AcceleratingXmm(step) : AcceleratingXmm(20) + 10000 * (step - 20);
+    if (!Step(x_mm)) continue;
+    const bool rollout = t->last_step().rollout_ran;
+    // The Kalman estimate follows the ramp within ~0.2 m/s (0.5 m/s per step) and settles on
+    // 10 m/s by step 26: from step 10 (window full, 3.6 m/s above step 0) to step 29 (1.8 m/s
+    // above step 19) it changed by more than 1.5 m/s in 10 steps: the corridor. Checked with a
+    // step of margin at the end.
+    if (step >= 10 && step <= 28) {
+      CHECK(!rollout);
+      ++corridor;
+    }
+    // From step 30 (1.3 m/s above step 20) steady again: rollouts; checked from step 32.
+    if (step >= 32) {
+      CHECK(rollout);
+      ++rollouts_after;
+    }
+  }
+  LONGS_EQUAL(19, corridor);
+  LONGS_EQUAL(18, rollouts_after);
+}
+
+TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
+  for (const auto mode : {tracker::ControllerMode::kCorridor, tracker::ControllerMode::kRollout}) {
+    Init(mode);
+    int steps = 0;
+    for (int32_t step = 0; step < 30; ++step) {
+      // Constant speed would pick rollouts and acceleration the corridor in online mode: give
+      // each forced mode the other, then both.
+      const bool accelerate = (mode == tracker::ControllerMode::kRollout) == (step < 20);
+      const int32_t x_mm = accelerate ? AcceleratingXmm(step) : ConstantSpeedXmm(step);
+      if (!Step(x_mm)) continue;
+      CHECK(t->last_step().rollout_ran == (mode == tracker::ControllerMode::kRollout));
+      ++steps;
+    }
+    CHECK(steps >= 25);
+  }
+}
+
+TEST(TrackerRefineChoice, BadSteadyWindowOrThresholdIsRefused) {
+  const auto base = tracker::DefaultConfig(Shared().params);
+  LONGS_EQUAL(3 << 15, base.steady_speed_change_q16);  // 1.5 m/s, the documented default.
+  LONGS_EQUAL(10, base.steady_window_steps);
+  for (const int32_t window : {0, -1, tracker::kMaxSteadyWindow + 1}) {
+    auto config = base;
+    config.steady_window_steps = window;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+    CHECK_FALSE(t->initialised());
+  }
+  auto config = base;
+  config.steady_speed_change_q16 = -1;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+  // A bad rollout config is refused by the modes that run the rollouts.
+  for (const auto mode : {tracker::ControllerMode::kOnline, tracker::ControllerMode::kRollout}) {
+    config = base;
+    config.mode = mode;
+    config.rollout_config.samples = 0;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+  }
+  // The range ends are accepted.
+  config = base;
+  config.steady_window_steps = tracker::kMaxSteadyWindow;
+  config.steady_speed_change_q16 = 0;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  config.steady_window_steps = 1;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+}
+
+TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
+  Init(tracker::ControllerMode::kOnline);
+  std::array<int32_t, 21> before_q16{};  // speed estimates of steps 0..20, m/s Q16
+  for (int32_t step = 0; step <= 20; ++step) {
+    (void)Step(AcceleratingXmm(step));
+    before_q16[static_cast<size_t>(step)] = t->estimate().speed_m_s.raw();
+  }
+  CHECK_FALSE(t->last_step().rollout_ran);  // Accelerating: the corridor.
+  t->ResetTarget();
+  // A new, stationary target: with the history cleared its first estimates are steady (fewer
+  // than 10 of them). Had the old history been kept, each would be compared with the estimate
+  // 10 entries earlier, an old one; the test checks that comparison would fail the threshold.
+  int refined = 0;
+  for (int32_t step = 0; step < 8; ++step) {
+    if (!Step(AcceleratingXmm(20))) continue;
+    CHECK(t->last_step().rollout_ran);
+    const int32_t old_q16 = before_q16[static_cast<size_t>(11 + step)];
+    CHECK(std::abs(int64_t{t->estimate().speed_m_s.raw()} - old_q16) > (3 << 15));
+    ++refined;
+  }
+  CHECK(refined >= 6);
 }

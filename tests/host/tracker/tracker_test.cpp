@@ -154,9 +154,13 @@ TEST(TrackerBehaviour, OnlineModeRefinesInsideTheGrid) {
 // steady_window_steps = 10 steps), the forced modes, and the window's configuration.
 namespace {
 
-// Target positions along world +x, mm: constant 4 m/s, or 0.5 m/s^2 from rest (x = a t^2 / 2).
+// Target positions along world +x, mm: constant 4 m/s, or 0.5 m/s^2 from rest (x = a t^2 / 2),
+// or that ramp up to step 20 (10 m/s) and 10 m/s after it.
 int32_t ConstantSpeedXmm(int32_t step) { return 4000 * step; }
 int32_t AcceleratingXmm(int32_t step) { return 250 * step * step; }
+int32_t RampThenCruiseXmm(int32_t step) {
+  return step <= 20 ? AcceleratingXmm(step) : AcceleratingXmm(20) + 10000 * (step - 20);
+}
 
 }  // namespace
 
@@ -170,13 +174,17 @@ TEST_GROUP(TrackerRefineChoice) {
     CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
   }
   // One step: the target at (x_mm, 0), the UAV 50 m behind it and 60 m to its left, flying +x
-  // (inside the coarse grid at every speed here). Checks the command came from the engine
-  // StepInfo names; returns false when the step did not reach the refinement.
-  bool Step(int32_t x_mm) {
+  // (inside the coarse grid at every speed here). Sets `reached` when the step reached the
+  // refinement, and then checks the command came from the engine StepInfo names. (void: the
+  // firmware shim's checks `return` on failure.)
+  bool reached = false;
+  void Step(int32_t x_mm) {
+    reached = false;
     const mdptrack::estimate::Observation obs{x_mm, 0};
     const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
     const tracker::StepInfo& info = t->last_step();
-    if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return false;
+    if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return;
+    reached = true;
     if (info.rollout_ran ? info.rollout.status == mdptrack::refine::RefineStatus::kOk
                          : info.refine.status == mdptrack::refine::RefineStatus::kOk) {
       CHECK(c.source == tracker::CommandSource::kRefine);
@@ -185,7 +193,6 @@ TEST_GROUP(TrackerRefineChoice) {
       CHECK(c.source == tracker::CommandSource::kLookup);  // Fallback (e.g. speed gated).
       CHECK(c.status & tracker::kStatusRefineFallback);
     }
-    return true;
   }
 };
 
@@ -193,7 +200,8 @@ TEST(TrackerRefineChoice, OnlineRunsRolloutsAtConstantSpeed) {
   Init(tracker::ControllerMode::kOnline);
   int refined = 0;
   for (int32_t step = 0; step < 40; ++step) {
-    if (!Step(ConstantSpeedXmm(step))) continue;
+    Step(ConstantSpeedXmm(step));
+    if (!reached) continue;
     ++refined;
     const bool rollout = t->last_step().rollout_ran;
     // Less history than the window (the first 10 estimates): steady by definition.
@@ -210,9 +218,8 @@ TEST(TrackerRefineChoice, OnlineRunsTheCorridorWhileTheSpeedChanges) {
   int rollouts_after = 0;
   // 0.5 m/s^2 for 20 steps (5 m/s per 10 steps, above the 1.5 m/s threshold), then 10 m/s.
   for (int32_t step = 0; step < 50; ++step) {
-    const int32_t x_mm =
-        step <= 20 ? AcceleratingXmm(step) : AcceleratingXmm(20) + 10000 * (step - 20);
-    if (!Step(x_mm)) continue;
+    Step(RampThenCruiseXmm(step));
+    if (!reached) continue;
     const bool rollout = t->last_step().rollout_ran;
     // The Kalman estimate follows the ramp within ~0.2 m/s (0.5 m/s per step) and settles on
     // 10 m/s by step 26: from step 10 (window full, 3.6 m/s above step 0) to step 29 (1.8 m/s
@@ -236,16 +243,16 @@ TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
   for (const auto mode : {tracker::ControllerMode::kCorridor, tracker::ControllerMode::kRollout}) {
     Init(mode);
     int steps = 0;
-    for (int32_t step = 0; step < 30; ++step) {
-      // Constant speed would pick rollouts and acceleration the corridor in online mode: give
-      // each forced mode the other, then both.
-      const bool accelerate = (mode == tracker::ControllerMode::kRollout) == (step < 20);
-      const int32_t x_mm = accelerate ? AcceleratingXmm(step) : ConstantSpeedXmm(step);
-      if (!Step(x_mm)) continue;
+    for (int32_t step = 0; step < 40; ++step) {
+      // Online mode would run the corridor on the ramp and rollouts at constant speed: the
+      // rollout mode gets the ramp (then cruise), the corridor mode constant speed.
+      Step(mode == tracker::ControllerMode::kRollout ? RampThenCruiseXmm(step)
+                                                     : ConstantSpeedXmm(step));
+      if (!reached) continue;
       CHECK(t->last_step().rollout_ran == (mode == tracker::ControllerMode::kRollout));
       ++steps;
     }
-    CHECK(steps >= 25);
+    CHECK(steps >= 35);
   }
 }
 
@@ -282,7 +289,7 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
   Init(tracker::ControllerMode::kOnline);
   std::array<int32_t, 21> before_q16{};  // speed estimates of steps 0..20, m/s Q16
   for (int32_t step = 0; step <= 20; ++step) {
-    (void)Step(AcceleratingXmm(step));
+    Step(AcceleratingXmm(step));
     before_q16[static_cast<size_t>(step)] = t->estimate().speed_m_s.raw();
   }
   CHECK_FALSE(t->last_step().rollout_ran);  // Accelerating: the corridor.
@@ -292,7 +299,8 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
   // 10 entries earlier, an old one; the test checks that comparison would fail the threshold.
   int refined = 0;
   for (int32_t step = 0; step < 8; ++step) {
-    if (!Step(AcceleratingXmm(20))) continue;
+    Step(AcceleratingXmm(20));
+    if (!reached) continue;
     CHECK(t->last_step().rollout_ran);
     const int32_t old_q16 = before_q16[static_cast<size_t>(11 + step)];
     CHECK(std::abs(int64_t{t->estimate().speed_m_s.raw()} - old_q16) > (3 << 15));

@@ -10,6 +10,9 @@
 //   stack_peak_bytes     deepest thread-stack use of one Tracker::Update, by painting the
 //                        free stack before every update (max over all updates)
 //   update_insn_mean, update_insn_max   instructions per Tracker::Update
+//   updates_rollout      updates in which the online mode ran the rollouts (speed estimate
+//                        steady; the others ran the corridor, or lookup only)
+//   update_insn_max_rollout, update_insn_max_other  update_insn_max split by that
 //   updates, runs        how many updates and runs were measured
 // Exits 1 if the image is over its flash or RAM budget, or the stack peak reaches the guard.
 #include <cstddef>
@@ -90,7 +93,10 @@ int main() {
   }
   std::uint64_t total = 0;
   std::uint64_t max = 0;
+  std::uint64_t max_rollout = 0;
+  std::uint64_t max_other = 0;
   std::uint32_t updates = 0;
+  std::uint32_t updates_rollout = 0;
   std::uint32_t runs = 1;
   std::uintptr_t peak = 0;
   bool have_t = false;
@@ -121,6 +127,12 @@ int main() {
     if (used > peak) peak = used;
     total += insn;
     if (insn > max) max = insn;
+    if (g_tracker.last_step().rollout_ran) {
+      ++updates_rollout;
+      if (insn > max_rollout) max_rollout = insn;
+    } else if (insn > max_other) {
+      max_other = insn;
+    }
     ++updates;
   }
   if (updates == 0) {
@@ -140,6 +152,9 @@ int main() {
   platform::WriteKeyValue("update_insn_max", static_cast<std::int64_t>(max));
   platform::WriteKeyValue("updates", updates);
   platform::WriteKeyValue("runs", runs);
+  platform::WriteKeyValue("updates_rollout", updates_rollout);
+  platform::WriteKeyValue("update_insn_max_rollout", static_cast<std::int64_t>(max_rollout));
+  platform::WriteKeyValue("update_insn_max_other", static_cast<std::int64_t>(max_other));
   bool ok = true;
   if (flash > MDPTRACK_GUIDE_FLASH_BUDGET_BYTES) {
     platform::WriteLine("guide_bench: OVER BUDGET image_flash_bytes");

@@ -1,5 +1,7 @@
 # f405 benchmark of lib/refine (see refine_bench.cpp). refine_bench_cases.hpp is generated on
-# the host by host_tools/refine/refine_bench_gen (its first line gives the command).
+# the host by host_tools/refine/refine_bench_gen, rollout_bench_cases.hpp (the rollout's) by
+# rollout_bench_gen (rollout_bench_gen.cpp here, built by the host preset in tests/host/e2e);
+# each file's first line gives the command.
 if(TARGET mdptrack_table1)
   mdptrack_add_firmware(refine_bench SOURCES refine_bench.cpp LIBS mdptrack_table1 mdptrack)
   target_include_directories(refine_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
@@ -9,5 +11,10 @@ if(TARGET mdptrack_table1)
     COMMAND ${CMAKE_COMMAND}
       -DSU=${CMAKE_BINARY_DIR}/lib/CMakeFiles/mdptrack.dir/refine/src/refiner.cpp.su
       -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_usage.cmake
+    DEPENDS mdptrack)
+  mdptrack_add_bench(rollout_stack_static
+    COMMAND ${CMAKE_COMMAND}
+      -DSU=${CMAKE_BINARY_DIR}/lib/CMakeFiles/mdptrack.dir/refine/src/rollout.cpp.su
+      -DKEY=rollout_stack_bytes_static -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_usage.cmake
     DEPENDS mdptrack)
 endif()

@@ -10,15 +10,31 @@
 //   refine_insn_max_spiral_lookup         max over the cases with a lookup that always turns
 //                                         +2 (corridor headings spread the most: the most
 //                                         per-heading stencils a real table could ask for)
-// Exits non-zero if the MCU result is not bit-identical to the host fixed-point result.
+// and the same for the Monte Carlo rollout refinement (lib/refine/rollout.hpp,
+// DefaultRolloutConfig) on the states of rollout_bench_cases.hpp (random continuous states
+// plus grid-edge, speed-limit and heading-wrap cases, made by rollout_bench_gen.cpp here):
+//   rollout_cases, rollout_cases_refined  cases; those that ran the rollouts (status kOk)
+//   rollout_insn_mean, rollout_insn_max   instructions per RolloutRefiner::Decide()
+//   rollout_stack_bytes                   deepest stack use below main's frame, by painting
+//   rollout_action_agreement_pct          MCU fixed point vs the host double reference
+//   rollout_host_bitexact_cases           cases whose action, returns etc. equal the host's
+//   refine_insn_max_any                   max of refine_insn_max, refine_insn_max_spiral_lookup
+//                                         and rollout_insn_max: the most one online decision
+//                                         of the Tracker's refinement cost here (issue 6:
+//                                         <= 2,000,000, stretch 1,000,000)
+// Exits non-zero if an MCU result is not bit-identical to the host fixed-point result.
 #include <cstdint>
 
+#include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine_bench_cases.hpp"
 #include "refine_bench_checksum.hpp"
+#include "rollout_bench_cases.hpp"
+#include "rollout_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace platform = mdptrack::platform;
@@ -33,6 +49,7 @@ namespace {
 constexpr std::uint32_t kPaint = 0xC0FFEE55U;
 
 refine::StaticRefiner<> g_refiner;  // The arena, in .bss.
+refine::RolloutRefiner g_rollout;
 table::TableView g_view;
 
 int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
@@ -67,6 +84,16 @@ std::uintptr_t LowestTouched(std::uintptr_t top) {
     if (*reinterpret_cast<const std::uint32_t*>(p) != kPaint) return p;
   }
   return top;
+}
+
+// "<key>n.nn\n": part / whole as a percentage with two decimals.
+void WritePercent(const char* key, std::uint32_t part, std::uint32_t whole) {
+  platform::Write(key);
+  const std::uint32_t pct_x100 = part * 10000U / whole;
+  platform::WriteUint(pct_x100 / 100U);
+  platform::Write(pct_x100 % 100U < 10U ? ".0" : ".");
+  platform::WriteUint(pct_x100 % 100U);
+  platform::Write("\n");
 }
 
 }  // namespace
@@ -119,19 +146,55 @@ int main() {
   }
   const std::uintptr_t lowest = LowestTouched(painted_top);
 
+  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::RefineStatus::kOk) {
+    platform::WriteLine("refine_bench: rollout init failed");
+    return 1;
+  }
+  const std::uintptr_t rollout_painted_top = PaintStack();
+  std::uint64_t rollout_total = 0;
+  std::uint64_t rollout_max = 0;
+  std::uint32_t rollout_agree = 0;
+  std::uint32_t rollout_bitexact = 0;
+  std::uint32_t rollout_count = 0;
+  std::uint32_t rollout_refined = 0;
+  for (const refine_bench::RolloutCase& c : refine_bench::kRolloutCases) {
+    const refine::RolloutInput in{c.x_q16, c.y_q16,
+                                  mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16};
+    platform::InsnCounterStart();
+    const refine::RolloutResult r = g_rollout.Decide(in, lookup);
+    const std::uint64_t insn = platform::InsnCounterElapsed();
+    rollout_total += insn;
+    if (insn > rollout_max) rollout_max = insn;
+    if (r.action == c.double_action) ++rollout_agree;
+    if (r.status == refine::RefineStatus::kOk) ++rollout_refined;
+    if (r.action == c.fixed_action && refine_bench::RolloutChecksum(r) == c.fixed_checksum) {
+      ++rollout_bitexact;
+    }
+    ++rollout_count;
+  }
+  const std::uintptr_t rollout_lowest = LowestTouched(rollout_painted_top);
+
   platform::WriteKeyValue("refine_cases", count);
   platform::WriteKeyValue("refine_cases_refined", refined);
   platform::WriteKeyValue("refine_insn_mean", static_cast<std::int64_t>(total / count));
   platform::WriteKeyValue("refine_insn_max", static_cast<std::int64_t>(max));
   platform::WriteKeyValue("refine_arena_bytes", static_cast<std::int64_t>(sizeof(g_refiner)));
   platform::WriteKeyValue("refine_stack_bytes", static_cast<std::int64_t>(sp_main - lowest));
-  platform::Write("refine_action_agreement_pct: ");
-  const std::uint32_t pct_x100 = agree * 10000U / count;
-  platform::WriteUint(pct_x100 / 100U);
-  platform::Write(pct_x100 % 100U < 10U ? ".0" : ".");
-  platform::WriteUint(pct_x100 % 100U);
-  platform::Write("\n");
+  WritePercent("refine_action_agreement_pct: ", agree, count);
   platform::WriteKeyValue("refine_host_bitexact_cases", bitexact);
   platform::WriteKeyValue("refine_insn_max_spiral_lookup", static_cast<std::int64_t>(spiral_max));
-  return bitexact == count ? 0 : 1;
+
+  platform::WriteKeyValue("rollout_cases", rollout_count);
+  platform::WriteKeyValue("rollout_cases_refined", rollout_refined);
+  platform::WriteKeyValue("rollout_insn_mean",
+                          static_cast<std::int64_t>(rollout_total / rollout_count));
+  platform::WriteKeyValue("rollout_insn_max", static_cast<std::int64_t>(rollout_max));
+  platform::WriteKeyValue("rollout_stack_bytes",
+                          static_cast<std::int64_t>(sp_main - rollout_lowest));
+  WritePercent("rollout_action_agreement_pct: ", rollout_agree, rollout_count);
+  platform::WriteKeyValue("rollout_host_bitexact_cases", rollout_bitexact);
+  std::uint64_t max_any = max > spiral_max ? max : spiral_max;
+  if (rollout_max > max_any) max_any = rollout_max;
+  platform::WriteKeyValue("refine_insn_max_any", static_cast<std::int64_t>(max_any));
+  return (bitexact == count && rollout_bitexact == rollout_count) ? 0 : 1;
 }

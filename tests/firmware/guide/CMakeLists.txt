@@ -6,7 +6,8 @@
 #   gate.guide.size        guide.elf flash <= 128 KiB and static RAM <= 64 KiB
 #   gate.guide.size_canary the same gate with a 1-byte budget must fail (the gate can fail)
 #   fw.guide_bench         the budget benchmark (fails over flash/RAM budget or stack guard)
-#   fw.e2e                 the host e2e test (build/host/bin/e2e_test, group E2eQemu) on this
+#   fw.e2e                 the host e2e test (MDPTRACK_HOST_E2E_BINARY, default
+#                          build/host/bin/e2e_test, group E2eQemu) on this
 #                          build's guide ELFs; SKIPPED when the host build is missing
 set(expect_script ${CMAKE_CURRENT_SOURCE_DIR}/guide_expect.cmake)
 function(mdptrack_guide_expect_test name elf input expect)
@@ -43,8 +44,11 @@ mdptrack_add_bench(guide_size
   DEPENDS guide)
 
 # The closed-loop e2e test lives in the host build (tests/host/e2e); run_all builds the host
-# preset first, so its binary is there. Exit 77 = SKIPPED.
-set(e2e_binary ${PROJECT_SOURCE_DIR}/build/host/bin/e2e_test)
+# preset first, so its binary is there. Exit 77 = SKIPPED. MDPTRACK_HOST_E2E_BINARY points a
+# firmware tree at another host tree's binary (a developer's own build directory).
+set(MDPTRACK_HOST_E2E_BINARY ${PROJECT_SOURCE_DIR}/build/host/bin/e2e_test CACHE FILEPATH
+  "Host e2e_test binary that fw.e2e runs on this build's guide ELFs")
+set(e2e_binary ${MDPTRACK_HOST_E2E_BINARY})
 add_test(NAME fw.e2e
   COMMAND sh -c "if [ -x \"$0\" ]; then exec \"$0\" -v -g E2eQemu; else echo \"SKIP: no host e2e binary $0 (build the host preset first)\"; exit 77; fi"
     ${e2e_binary})

@@ -12,6 +12,7 @@ LibTrackerController::LibTrackerController(tracker::ControllerMode mode) : mode_
 void LibTrackerController::Reset(const sim::ControllerSetup& setup) {
   static_cast<void>(setup);
   changes_q16_.clear();
+  lines_.clear();
   error_.clear();
   const model::ModelParams params = model::Table1Params();
   if (table::Load(tables::Table1Blob(), model::ModelHash(params), &view_) !=
@@ -27,6 +28,7 @@ void LibTrackerController::Reset(const sim::ControllerSetup& setup) {
 
 double LibTrackerController::Decide(const sim::StepInput& in) {
   const std::string line = sim::FormatStepLine(in);
+  lines_.push_back(line);
   const guide_fw::ParsedLine p = guide_fw::ParseLine(line.data(), line.size());
   if (p.error != guide_fw::LineError::kNone || !error_.empty() || !tracker_) {
     if (error_.empty()) error_ = std::string("refused line '") + line + "'";

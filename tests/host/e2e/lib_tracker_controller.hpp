@@ -24,6 +24,8 @@ class LibTrackerController final : public sim::Controller {
 
   /// The Tracker's heading change of each step of the current run, rad Q16 raw.
   [[nodiscard]] const std::vector<int32_t>& changes_q16() const { return changes_q16_; }
+  /// The protocol line of each step of the current run (what the firmware would receive).
+  [[nodiscard]] const std::vector<std::string>& lines() const { return lines_; }
   /// Empty while every step was accepted (a refused line or init failure says why).
   [[nodiscard]] const std::string& error() const { return error_; }
 
@@ -32,6 +34,7 @@ class LibTrackerController final : public sim::Controller {
   table::TableView view_{};
   std::unique_ptr<tracker::Tracker> tracker_;
   std::vector<int32_t> changes_q16_;
+  std::vector<std::string> lines_;
   std::string error_;
 };
 

@@ -1,0 +1,169 @@
+// Writes the rollout sample states of the f405 refinement benchmark
+// (firmware/apps/refine_bench) with the double reference's action and the host fixed-point
+// result for each, so the firmware can report rollout_action_agreement_pct (fixed on the MCU
+// vs double) and check that the MCU's fixed-point rollout is bit-identical to the host's.
+// The corridor's cases come from host_tools/refine/refine_bench_gen; this is its rollout
+// twin (lib/refine/rollout.hpp, DefaultRolloutConfig), built in the host preset by
+// tests/host/e2e/CMakeLists.txt.
+//
+//   rollout_bench_gen <out.hpp> [samples]
+//
+// The coarse policy is the committed Table I table (tables/generated), through lib/table.
+// Cases: random continuous states in the grid (exact BAM32 headings, speeds 0..12 m/s), then
+// one in ten adversarial: grid edge and just outside it, speeds at, between and beyond the
+// table (12, 14, 20 m/s, negative), headings at the wrap (-pi, just below +pi) and on the
+// half-index rounding boundaries.
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/rollout.hpp"
+#include "mdptrack/table/policy_table.hpp"
+#include "refine/rollout_reference.hpp"
+#include "rollout_bench_checksum.hpp"
+#include "table1.hpp"
+
+namespace refine = mdptrack::refine;
+namespace table = mdptrack::table;
+
+namespace {
+
+int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                    int32_t heading) {
+  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
+                       heading);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: rollout_bench_gen <out.hpp> [samples]\n");
+    return 2;
+  }
+  const int samples = argc > 2 ? std::atoi(argv[2]) : 400;
+  if (samples < 10 || samples > 100000) {
+    std::fprintf(stderr, "rollout_bench_gen: samples must be in [10, 100000]\n");
+    return 2;
+  }
+  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  table::TableView view;
+  if (table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params), &view) !=
+      table::TableStatus::kOk) {
+    std::fprintf(stderr, "rollout_bench_gen: table1 load failed\n");
+    return 1;
+  }
+  const refine::RolloutConfig config = refine::DefaultRolloutConfig(params);
+  refine::RolloutRefiner rollout;
+  if (rollout.Init(params, config) != refine::RefineStatus::kOk) {
+    std::fprintf(stderr, "rollout_bench_gen: rollout init failed\n");
+    return 1;
+  }
+  const refine::CoarseLookup lookup{&TableLookup, &view};
+  const auto ref_lookup = [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
+    return table::Action(view, s, ix, iy, k);
+  };
+
+  std::mt19937 rng(2027);
+  const double half_m = (params.grid_vertices_x - 1) / 2 * params.cell_mm / 1000.0;
+  std::uniform_real_distribution<double> pos(-half_m, half_m);
+  std::uniform_real_distribution<double> speed(0.0, 12.0);
+  std::uniform_int_distribution<int32_t> bam(std::numeric_limits<int32_t>::min(),
+                                             std::numeric_limits<int32_t>::max());
+  std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
+  const auto q16 = [](double v) { return static_cast<int32_t>(std::lround(v * 65536.0)); };
+  // BAM32 per heading index (heading_count divides 2^32: RolloutRefiner::Init checks it).
+  const int64_t bam_per_index = (int64_t{1} << 32) / params.heading_count;
+  const auto index_bam = [bam_per_index](int64_t k2) {  // k2 = twice the (half-)index.
+    return static_cast<int32_t>(
+        static_cast<uint32_t>(static_cast<uint64_t>(k2 * bam_per_index / 2)));
+  };
+  std::vector<refine::RolloutInput> inputs;
+  const int adversarial = samples / 10;
+  for (int i = 0; i < samples - adversarial; ++i) {
+    inputs.push_back({q16(pos(rng)), q16(pos(rng)), mdptrack::fixed::Angle::FromBam32(bam(rng)),
+                      q16(speed(rng))});
+  }
+  const int32_t edge_vertex = q16(half_m);
+  const int32_t outside = q16(half_m + params.cell_mm / 2000.0);
+  for (int i = 0; i < adversarial; ++i) {
+    const int32_t x = (i % 3 == 0) ? edge_vertex : (i % 3 == 1 ? -outside : q16(pos(rng)));
+    const int32_t y = (i % 2 == 0) ? -edge_vertex : q16(pos(rng));
+    int32_t theta = 0;
+    switch (i % 5) {
+      case 0:
+        theta = std::numeric_limits<int32_t>::min();
+        break;  // -pi.
+      case 1:
+        theta = std::numeric_limits<int32_t>::max();
+        break;  // Just below +pi.
+      case 2:
+        theta = index_bam(2 * heading(rng) + 1);
+        break;  // Half-index boundary.
+      case 3:
+        theta = index_bam(2 * heading(rng));
+        break;  // Exactly on an index.
+      default:
+        theta = bam(rng);
+        break;
+    }
+    int32_t v = q16(speed(rng));
+    switch (i % 7) {
+      case 0:
+        v = 12 << 16;
+        break;
+      case 1:
+        v = 14 << 16;
+        break;
+      case 2:
+        v = 20 << 16;
+        break;
+      case 3:
+        v = -(1 << 16);
+        break;
+      default:
+        break;
+    }
+    inputs.push_back({x, y, mdptrack::fixed::Angle::FromBam32(theta), v});
+  }
+
+  std::ofstream out(argv[1]);
+  out << "// GENERATED FILE, DO NOT EDIT. Made by (host build, firmware/apps/refine_bench):\n//   "
+      << "rollout_bench_gen " << argv[1] << " " << samples << "\n"
+      << "// from the committed Table I table (model hash 0x" << std::hex
+      << mdptrack::model::ModelHash(params) << std::dec << "),\n"
+      << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
+      << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
+      << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16;\n"
+      << "  // host_tools/refine rollout reference; lib/refine on the host; its checksum.\n"
+      << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
+      << "inline constexpr RolloutCase kRolloutCases[] = {\n";
+  int agree = 0;
+  int refined = 0;
+  for (const refine::RolloutInput& in : inputs) {
+    const refine::RolloutResult fx = rollout.Decide(in, lookup);
+    const auto db = refine::reference::RolloutReference(
+        params, config, refine::reference::FromFixed(in), ref_lookup);
+    if (db.action == fx.action) ++agree;
+    if (fx.status == refine::RefineStatus::kOk) ++refined;
+    out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.theta.raw_bam32() << ", "
+        << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "
+        << refine_bench::RolloutChecksum(fx) << "U},\n";
+  }
+  out << "};\n\n}  // namespace refine_bench\n";
+  if (!out) {
+    std::fprintf(stderr, "rollout_bench_gen: write to %s failed\n", argv[1]);
+    return 1;
+  }
+  std::printf(
+      "rollout_bench_gen: %zu cases (%d with rollouts), host fixed vs double agreement %d\n",
+      inputs.size(), refined, agree);
+  return 0;
+}

@@ -332,7 +332,8 @@ TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
     const RolloutResult at_max = rollout.Decide(in, coarse.lookup);
     CHECK(at_max.status == RefineStatus::kOk);
     LONGS_EQUAL(0, at_max.flags);
-    for (const int32_t v : {max_q16 + 1, std::numeric_limits<int32_t>::max()}) {
+    for (const int32_t v :
+         std::array<int32_t, 2>{max_q16 + 1, std::numeric_limits<int32_t>::max()}) {
       in.speed_q16 = v;
       RolloutResult r = rollout.Decide(in, coarse.lookup);
       CHECK((r.flags & kFlagSpeedClamped) != 0);
@@ -344,7 +345,7 @@ TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
     // Negative speeds: the result at speed 0, flagged.
     in.speed_q16 = 0;
     const RolloutResult at_zero = rollout.Decide(in, coarse.lookup);
-    for (const int32_t v : {-1, std::numeric_limits<int32_t>::min()}) {
+    for (const int32_t v : std::array<int32_t, 2>{-1, std::numeric_limits<int32_t>::min()}) {
       in.speed_q16 = v;
       RolloutResult r = rollout.Decide(in, coarse.lookup);
       CHECK((r.flags & kFlagSpeedClamped) != 0);
@@ -414,9 +415,9 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
     }
   }
   // Q16 extremes on the coarse model: clamped to the position limit, outside its grid.
-  for (const int32_t x :
-       {std::numeric_limits<int32_t>::max(), std::numeric_limits<int32_t>::min()}) {
-    for (const int32_t v : {0, std::numeric_limits<int32_t>::max()}) {
+  for (const int32_t x : std::array<int32_t, 2>{std::numeric_limits<int32_t>::max(),
+                                                std::numeric_limits<int32_t>::min()}) {
+    for (const int32_t v : std::array<int32_t, 2>{0, std::numeric_limits<int32_t>::max()}) {
       const RolloutResult res = rollout.Decide({x, x, Angle::HalfTurn(), v}, coarse.lookup);
       CHECK(res.status == RefineStatus::kOutsideGrid);
       CHECK(res.action >= -amax && res.action <= amax);

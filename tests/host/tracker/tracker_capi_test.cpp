@@ -107,7 +107,7 @@ TEST(CApi, FloatBoundaryRejectsNanAndInf) {
 // kRollout modes, as 0 runs kOnline; values past the enum are refused.
 TEST(CApi, RefinementControllersMatchTheCppModes) {
   const auto& blob = Shared().blob;
-  for (const int32_t bad : {MDPTRACK_CONTROLLER_ROLLOUT + 1, -1}) {
+  for (const int32_t bad : std::array<int32_t, 2>{MDPTRACK_CONTROLLER_ROLLOUT + 1, -1}) {
     LONGS_EQUAL(MDPTRACK_ERR_BAD_CONTROLLER,
                 mdptrack_tracker_init(&storage, blob.data(), blob.size(), bad));
   }

@@ -260,7 +260,7 @@ TEST(TrackerRefineChoice, BadSteadyWindowOrThresholdIsRefused) {
   const auto base = tracker::DefaultConfig(Shared().params);
   LONGS_EQUAL(3 << 15, base.steady_speed_change_q16);  // 1.5 m/s, the documented default.
   LONGS_EQUAL(10, base.steady_window_steps);
-  for (const int32_t window : {0, -1, tracker::kMaxSteadyWindow + 1}) {
+  for (const int32_t window : std::array<int32_t, 3>{0, -1, tracker::kMaxSteadyWindow + 1}) {
     auto config = base;
     config.steady_window_steps = window;
     CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);

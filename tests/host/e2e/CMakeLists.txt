@@ -9,7 +9,8 @@
 #                      no QEMU
 #   host.e2e_qemu      the paper's scenarios closed loop through the guide firmware in QEMU
 #                      vs the host-built lib/ Tracker; SKIPPED (exit 77) when the f405 guide
-#                      ELF is missing (MDPTRACK_GUIDE_ELF, default build/f405/bin/guide.elf).
+#                      ELF is missing (MDPTRACK_GUIDE_ELF, default build/f405/bin/guide.elf)
+#                      or, for the default, older than this build's lib/ (stale).
 #                      The f405 build runs the same binary on its own fresh ELF (fw.e2e).
 set(guide_fw_dir ${PROJECT_SOURCE_DIR}/firmware/apps/guide)
 add_executable(guide_golden_gen guide_golden_gen.cpp)
@@ -35,6 +36,7 @@ target_include_directories(e2e_test PRIVATE ${guide_fw_dir} ${CMAKE_CURRENT_SOUR
 find_program(MDPTRACK_QEMU_FOR_E2E qemu-system-arm)
 target_compile_definitions(e2e_test PRIVATE
   MDPTRACK_DEFAULT_GUIDE_ELF="${PROJECT_SOURCE_DIR}/build/f405/bin/guide.elf"
+  MDPTRACK_HOST_LIB="$<TARGET_FILE:mdptrack>"
   MDPTRACK_QEMU_PATH="${MDPTRACK_QEMU_FOR_E2E}"
   MDPTRACK_E2E_RECORD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

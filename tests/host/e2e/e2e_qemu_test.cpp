@@ -6,12 +6,14 @@
 // `online-ref` for online when the simulator registers it).
 //
 // The guide ELF: $MDPTRACK_GUIDE_ELF, else build/f405/bin/guide.elf (the lookup image is
-// guide_lookup.elf next to it). Missing: the test exits 77, which CTest reports as SKIPPED.
+// guide_lookup.elf next to it). Missing, or (the default only) older than this build's
+// lib/ archive: the test exits 77, which CTest reports as SKIPPED.
 // The request lines of the online runs are written to $MDPTRACK_E2E_RECORD_DIR.
 #include <sys/stat.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <cstdlib>
 #include <fstream>
@@ -42,13 +44,33 @@ bool Exists(const std::string& path) {
   return stat(path.c_str(), &st) == 0;
 }
 
+// Modification time in nanoseconds, or -1 if the file is missing.
+int64_t MtimeNs(const std::string& path) {
+  struct stat st {};
+  if (stat(path.c_str(), &st) != 0) return -1;
+  return static_cast<int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+}
+
 std::string GuideElf() {
   const char* env = std::getenv("MDPTRACK_GUIDE_ELF");
-  const std::string elf = (env != nullptr && *env != '\0') ? env : MDPTRACK_DEFAULT_GUIDE_ELF;
+  const bool explicit_elf = env != nullptr && *env != '\0';
+  const std::string elf = explicit_elf ? env : MDPTRACK_DEFAULT_GUIDE_ELF;
   if (!Exists(elf)) {
     std::printf(
         "SKIP: no guide firmware at %s (build the f405 preset, or set MDPTRACK_GUIDE_ELF)\n",
         elf.c_str());
+    std::fflush(stdout);
+    std::exit(77);
+  }
+  // The default ELF is another build tree's: older than this build's lib/ it may predate a
+  // change of the controller (tests/run_all builds the host preset before f405), and a
+  // bit-exact comparison with it would fail for no fault of either. The firmware presets'
+  // fw.e2e runs this test on their own fresh ELF (MDPTRACK_GUIDE_ELF).
+  if (!explicit_elf && MtimeNs(elf) < MtimeNs(MDPTRACK_HOST_LIB)) {
+    std::printf(
+        "SKIP: %s is older than this build's lib/ (%s): rebuild it, or set "
+        "MDPTRACK_GUIDE_ELF\n",
+        elf.c_str(), MDPTRACK_HOST_LIB);
     std::fflush(stdout);
     std::exit(77);
   }

@@ -5,6 +5,7 @@
 // a solved reduced model on the host, the committed Table I on firmware). Host-only (the
 // host_tools/refine double references, 128-bit and long double checks): refine_host_test.cpp
 // and rollout_host_test.cpp.
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -177,15 +178,18 @@ int32_t Recording(const void* context, int32_t speed_index, int32_t ix, int32_t 
   return r->inner.fn(r->inner.context, speed_index, ix, iy, heading);
 }
 
-// A lookup returning out-of-range actions, cycling through these.
+// A lookup returning out-of-range actions, cycling through kWildValues from `calls`; with
+// clamp_to > 0 the same values clamped to +-clamp_to (what the rollouts must use).
+constexpr std::array<int32_t, 5> kWildValues{7, -9, std::numeric_limits<int32_t>::max(),
+                                             std::numeric_limits<int32_t>::min(), 3};
 struct WildLookup {
   mutable uint32_t calls = 0;
+  int32_t clamp_to = 0;
 };
 int32_t Wild(const void* context, int32_t, int32_t, int32_t, int32_t) {
-  constexpr std::array<int32_t, 5> kValues{7, -9, std::numeric_limits<int32_t>::max(),
-                                           std::numeric_limits<int32_t>::min(), 3};
   const auto* w = static_cast<const WildLookup*>(context);
-  return kValues[w->calls++ % kValues.size()];
+  const int32_t v = kWildValues[w->calls++ % kWildValues.size()];
+  return w->clamp_to > 0 ? std::clamp(v, -w->clamp_to, w->clamp_to) : v;
 }
 
 // Keeps the heading (the extreme-position test flies straight into the position clamp).
@@ -358,16 +362,24 @@ TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
 
 TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {
   std::mt19937 rng(8);
-  for (int i = 0; i < 5; ++i) {
-    WildLookup wild;
-    const RolloutResult r =
-        rollout.Decide(RandomRolloutInput(rng, coarse.params, 12.0), CoarseLookup{&Wild, &wild});
+  for (uint32_t i = 0; i < 5; ++i) {
+    const RolloutInput in = RandomRolloutInput(rng, coarse.params, 12.0);
+    WildLookup wild{i, 0};
+    const RolloutResult r = rollout.Decide(in, CoarseLookup{&Wild, &wild});
     CHECK(r.status == RefineStatus::kOk);
     CHECK((r.flags & kFlagLookupClamped) != 0);
-    LONGS_EQUAL(amax, r.lookup_action);  // The first value, 7, clamped to +amax.
+    // The start lookup is value i of the cycle, clamped.
+    LONGS_EQUAL(std::clamp(kWildValues[i], -amax, amax), r.lookup_action);
     CHECK(r.action >= -amax && r.action <= amax);
     // Every rollout lookup was made: 1 + (2 amax + 1) * samples * steps.
-    LONGS_EQUAL(1 + (2 * amax + 1) * config.samples * config.steps, wild.calls);
+    LONGS_EQUAL(1 + (2 * amax + 1) * config.samples * config.steps, wild.calls - i);
+    // The rollouts used the clamped actions: the same result as a lookup that clamps itself.
+    WildLookup tame{i, amax};
+    const RolloutResult expect = rollout.Decide(in, CoarseLookup{&Wild, &tame});
+    LONGS_EQUAL(0, expect.flags);
+    RolloutResult unflagged = r;
+    unflagged.flags = 0;
+    CheckSameResult(expect, unflagged);
   }
   // An in-range lookup does not flag.
   const RolloutResult plain = rollout.Decide({}, coarse.lookup);

@@ -53,6 +53,9 @@ RefineStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutConf
   if (u_step_um <= 0 || u_step_um > 100'000'000 || cell_um <= 0 || cell_um > 100'000'000) {
     return RefineStatus::kBadModel;  // > 100 m per step or per cell: outside the um ranges.
   }
+  // A sensor range above 10 km could overflow reward * gamma^t (int64, 8 um * Q30); the
+  // rollout positions are clamped to +-1.5 km anyway.
+  if (p.c_max_mm > 10'000'000) return RefineStatus::kBadModel;
   if (config.samples < 1 || config.samples > kMaxRolloutSamples || config.steps < 1 ||
       config.steps > kMaxRolloutSteps || config.max_speed_q16 < 0 ||
       config.max_speed_q16 > (100 << 16)) {
@@ -123,17 +126,27 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const int64_t cos_d = sc_delta.cos.raw();
   const int64_t sin_d = sc_delta.sin.raw();
 
-  // Start position in um (Q16 m * 10^6 / 2^16 = * 15625 / 1024, rounded).
-  const auto to_um = [](int32_t q16) {
-    return static_cast<int32_t>(
-        std::clamp<int64_t>(RoundShift(int64_t{q16} * 15625, 10), -kMaxPositionUm, kMaxPositionUm));
+  // Start position in um (Q16 m * 10^6 / 2^16 = * 15625 / 1024, rounded). The grid test uses
+  // the exact value (|x| < 2^31 * 15625 / 1024 fits int64); the rollouts start clamped.
+  const int64_t x0_um = RoundShift(int64_t{in.x_q16} * 15625, 10);
+  const int64_t y0_um = RoundShift(int64_t{in.y_q16} * 15625, 10);
+  const auto clamp_um = [](int64_t um) {
+    return static_cast<int32_t>(std::clamp<int64_t>(um, -kMaxPositionUm, kMaxPositionUm));
   };
-  const int32_t x0 = to_um(in.x_q16);
-  const int32_t y0 = to_um(in.y_q16);
+  const int32_t x0 = clamp_um(x0_um);
+  const int32_t y0 = clamp_um(y0_um);
   const int32_t half_x = (p.grid_vertices_x - 1) / 2;
   const int32_t half_y = (p.grid_vertices_y - 1) / 2;
-  const int32_t ix0 = RoundDivAway(x0, cell_um_) + half_x;
-  const int32_t iy0 = RoundDivAway(y0, cell_um_) + half_y;
+  // Nearest start vertex from the unclamped position (halves away from zero), saturated far
+  // outside any grid so the index stays in int32.
+  const auto start_index = [&](int64_t um, int32_t half) {
+    const int64_t a = um < 0 ? -um : um;
+    const int64_t q = (a + cell_um_ / 2) / cell_um_;
+    const int64_t idx = (um < 0 ? -q : q) + half;
+    return static_cast<int32_t>(std::clamp<int64_t>(idx, -1, int64_t{1} << 30));
+  };
+  const int32_t ix0 = start_index(x0_um, half_x);
+  const int32_t iy0 = start_index(y0_um, half_y);
   const bool outside = ix0 < 0 || ix0 >= p.grid_vertices_x || iy0 < 0 || iy0 >= p.grid_vertices_y;
   r.lookup_action =
       look(Clamp(ix0, 0, p.grid_vertices_x - 1), Clamp(iy0, 0, p.grid_vertices_y - 1), k0);

@@ -182,6 +182,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     return MakeCommand(0, kStatusNotInitialised, CommandSource::kHoldHeading);
   }
   uint16_t status = kStatusNone;
+  last_.rollout_ran = false;  // Set again below only when the rollouts run this step.
   last_.estimate_status = StepEstimator(observation);
   switch (last_.estimate_status) {
     case estimate::EstimateStatus::kRejectedNotFinite:

@@ -244,6 +244,9 @@ TEST(Rollout, InitRefusesBadModelsAndConfigs) {
   bad.heading_count = 60;  // Valid model, but 60 does not divide the 256-entry sin table.
   CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
   bad = coarse.params;
+  bad.c_max_mm = 100000000;  // Valid model (100 km), but reward * gamma^t could overflow.
+  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  bad = coarse.params;
   bad.uav_speed_mm_s = 100000;  // Valid model, but 1 km per step: beyond the um ranges.
   bad.step_ms = 10000;
   CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
@@ -323,6 +326,24 @@ TEST(Rollout, OutsideGridUsesTheLookupAtTheClampedVertex) {
   const RolloutResult inside =
       rollout.Decide({edge_q16 - 1, -edge_q16 + 1, Angle(), 0}, coarse.lookup);
   CHECK(inside.status == RefineStatus::kOk);
+}
+
+// A grid wider than the rollouts' +-1500 m position clamp: a start outside the grid must be
+// reported as outside from its true position, not rolled out from the clamp.
+TEST(Rollout, OutsideGridIsJudgedBeforeThePositionClamp) {
+  ModelParams wide = coarse.params;
+  wide.cell_mm = 100000;  // 100 m cells on 59 x 59 vertices: half extent 2900 m > 1500 m.
+  wide.grid_vertices_x = 59;
+  wide.grid_vertices_y = 59;
+  RolloutRefiner r;
+  CHECK(r.Init(wide, config) == RefineStatus::kOk);
+  // The coarse test policy does not cover this grid: a lookup that flies straight.
+  const CoarseLookup straight{
+      [](const void*, int32_t, int32_t, int32_t, int32_t) -> int32_t { return 0; }, nullptr};
+  const RolloutInput in{3000 << 16, 0, Angle::FromHeadingIndex(0, wide.heading_count), 0};
+  CHECK(r.Decide(in, straight).status == RefineStatus::kOutsideGrid);  // 3000 m > 2900 m.
+  const RolloutInput inside{2000 << 16, 0, Angle::FromHeadingIndex(0, wide.heading_count), 0};
+  CHECK(r.Decide(inside, straight).status == RefineStatus::kOk);
 }
 
 TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {

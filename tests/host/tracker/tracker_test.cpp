@@ -212,6 +212,19 @@ TEST(TrackerRefineChoice, OnlineRunsRolloutsAtConstantSpeed) {
   CHECK(refined >= 35);
 }
 
+// StepInfo::rollout_ran describes this step only: a step that turns toward the target
+// (outside the grid) after rollout steps must not report the rollouts as run.
+TEST(TrackerRefineChoice, RolloutRanIsClearedOnStepsWithoutRefinement) {
+  Init(tracker::ControllerMode::kOnline);
+  for (int32_t step = 0; step < 12; ++step) Step(ConstantSpeedXmm(step));
+  CHECK(t->last_step().rollout_ran);
+  const mdptrack::estimate::Observation obs{ConstantSpeedXmm(12), 0};
+  // 5 km from the target: far outside the coarse grid.
+  const tracker::Command c = t->Update(&obs, {ConstantSpeedXmm(12) - 5000000, 0, Angle()});
+  CHECK(c.source == tracker::CommandSource::kTurnToTarget);
+  CHECK_FALSE(t->last_step().rollout_ran);
+}
+
 TEST(TrackerRefineChoice, OnlineRunsTheCorridorWhileTheSpeedChanges) {
   Init(tracker::ControllerMode::kOnline);
   int corridor = 0;

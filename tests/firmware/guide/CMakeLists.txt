@@ -53,4 +53,4 @@ add_test(NAME fw.e2e
   COMMAND sh -c "if [ -x \"$0\" ]; then exec \"$0\" -v -g E2eQemu; else echo \"SKIP: no host e2e binary $0 (build the host preset first)\"; exit 77; fi"
     ${e2e_binary})
 set_tests_properties(fw.e2e PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 LABELS "firmware;qemu;e2e"
-  ENVIRONMENT "MDPTRACK_GUIDE_ELF=$<TARGET_FILE:guide>")
+  ENVIRONMENT "MDPTRACK_GUIDE_ELF=$<TARGET_FILE:guide>;MDPTRACK_QEMU_MACHINE=${MDPTRACK_QEMU_MACHINE}")

@@ -1,7 +1,5 @@
 #include "sim/oracle.hpp"
 
-#include "sim/lookup.hpp"
-
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -38,9 +36,7 @@ constexpr double kHuge = 1e300;
 
 }  // namespace
 
-OracleController::OracleController(OracleOptions options,
-                                   std::shared_ptr<const DoublePolicy> policy)
-    : options_(options), policy_(std::move(policy)) {
+OracleController::OracleController(OracleOptions options) : options_(options) {
   options_.horizon_steps = std::max(1, options_.horizon_steps);
   options_.beam_width = std::max(1, options_.beam_width);
   options_.tail_steps = std::max(0, options_.tail_steps);
@@ -125,30 +121,6 @@ double OracleController::Decide(const StepInput& in) {
     }
     return c.cost;
   };
-  // The table policy's action at node c against the true target state at sample t (true
-  // position, course and speed); outside the grid, the action nearest the bearing.
-  std::vector<SpeedPolicy> speeds;  // NearestState's view of the table speeds (no actions).
-  if (policy_ != nullptr) {
-    speeds.reserve(policy_->speeds.size());
-    for (const SpeedPolicy& sp : policy_->speeds) speeds.push_back({sp.target_speed_mm_s, {}});
-  }
-  auto policy_action = [&](const Node& c, int64_t t) {
-    const TargetSample& now = truth[static_cast<size_t>(std::min(t, last))];
-    const double speed = std::hypot(now.velocity_m_s.x, now.velocity_m_s.y);
-    const double course = std::atan2(now.velocity_m_s.y, now.velocity_m_s.x);
-    const double uav_heading = in.uav_heading_rad + c.heading * a.heading_step_rad;
-    const GridState g = NearestState(policy_->params, speeds, {c.x, c.y}, uav_heading,
-                                     now.position_m, course, speed);
-    int32_t act = 0;
-    if (g.inside) {
-      act = policy_->speeds[g.speed_index]
-                .action[model::StateIndex(policy_->params, g.ix, g.iy, g.heading)];
-    } else {
-      const Vec2 to = now.position_m - Vec2{c.x, c.y};
-      act = NearestActionSteps(WrapPi(std::atan2(to.y, to.x) - uav_heading), a);
-    }
-    return std::clamp(act, -n, n);
-  };
   const size_t width = static_cast<size_t>(options_.beam_width);
   // layers[j] holds the states kept after j actions; parent/act link back to layer j - 1.
   std::vector<std::vector<Node>> layers(static_cast<size_t>(depth) + 1);
@@ -223,21 +195,6 @@ double OracleController::Decide(const StepInput& in) {
     if (total < plan_cost) {
       plan_cost = total;
       plan = std::move(warm);
-    }
-  }
-  // The table policy on the true target state: a feasible plan with perfect information.
-  if (policy_ != nullptr) {
-    std::vector<int32_t> candidate;
-    Node c{in.uav_position_m.x, in.uav_position_m.y, 0, 0, 0, 0.0, 0.0, 0};
-    for (int64_t j = 1; j <= depth; ++j) {
-      const int32_t act = policy_action(c, k + j - 1);
-      fly(c, act, j);
-      candidate.push_back(act);
-    }
-    const double total = c.cost + tail(c, depth);
-    if (total < plan_cost) {
-      plan_cost = total;
-      plan = std::move(candidate);
     }
   }
   plan_ = std::move(plan);

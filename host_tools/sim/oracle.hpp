@@ -10,19 +10,12 @@
 /// rollout after the last action is the terminal cost, which stops plans from ending
 /// wherever the horizon cuts them. The previous step's plan, shifted and extended greedily,
 /// competes with the beam's best (warm start), so the plan in force is never lost to pruning.
-/// With a policy (the solved lookup table), a third candidate competes too: the table
-/// policy flown on the true target state (true position, course and speed, no noise) for
-/// the horizon, then the same terminal cost; so the oracle is never worse over its horizon
-/// than the lookup with perfect information, which the beam alone missed on straight11.0.
 
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include <memory>
-
 #include "sim/controller.hpp"
-#include "sim/policy.hpp"
 
 namespace mdptrack::sim {
 
@@ -36,9 +29,7 @@ struct OracleOptions {
 
 class OracleController final : public Controller {
  public:
-  /// policy may be null (then only the beam and the warm start compete).
-  explicit OracleController(OracleOptions options = {},
-                            std::shared_ptr<const DoublePolicy> policy = nullptr);
+  explicit OracleController(OracleOptions options = {});
   [[nodiscard]] std::string Name() const override { return "oracle"; }
   void Reset(const ControllerSetup& setup) override;
   /// Without truth (setup.truth == nullptr) it flies straight.
@@ -46,7 +37,6 @@ class OracleController final : public Controller {
 
  private:
   OracleOptions options_;
-  std::shared_ptr<const DoublePolicy> policy_;
   ControllerSetup setup_;
   std::vector<int32_t> plan_;  ///< Best action sequence found at plan_step_.
   int64_t plan_step_ = -2;

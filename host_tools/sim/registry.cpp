@@ -32,7 +32,7 @@ void RegisterBuiltinControllers(ControllerRegistry& reg) {
            Simple<L1Controller>()});
   reg.Add({"oracle", ControllerRole::kOracle, "beam search on the true future (floor)",
            [](const ControllerContext& ctx, std::string*) -> std::unique_ptr<Controller> {
-             return std::make_unique<OracleController>(ctx.oracle, ctx.policy);
+             return std::make_unique<OracleController>(ctx.oracle);
            }});
 }
 

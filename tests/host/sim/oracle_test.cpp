@@ -72,8 +72,8 @@ TEST(OracleFloor, BeatsEveryControllerOnTheStraightTargets) {
     for (const auto& c : r.cells) {
       if (c.scenario != path || c.role == ControllerRole::kOracle) continue;
       // A known limit of the search, not of the physics: on straight11.0 the rollout-based
-      // online controllers come in below the beam search (full search: 28.3 vs 28.8 m RMSE,
-      // seeds 1-5, and a finer merge grid with a 4x beam reaches 28.26 m; this reduced
+      // online controllers come in below the beam search (full search: 28.46 vs 28.99 m RMSE,
+      // 20 seeds, and a finer merge grid with a 4x beam reaches 28.26 m; this reduced
       // search: 28.2 vs 29.3 m). They must still stay within 5% of it there; everywhere
       // else the oracle is strictly below, no tolerance.
       const bool rollout_online = c.controller == "online" || c.controller == "online-ref";

@@ -76,6 +76,7 @@ struct StudyOptions {
   // the last maneuver_steps steps (0: off)
   double maneuver_deg = 0.0;
   int32_t maneuver_steps = 3;
+  int32_t course_steps = 0;  // window of the course rule (0: maneuver_steps)
   // speed gate on acceleration: plain lookup while |v_k - v_(k-maneuver_steps)| exceeds this
   double accel_m_s = 0.0;
   // 1: while gated (maneuver / acceleration), use the corridor instead of the plain lookup
@@ -256,7 +257,8 @@ class StudyController : public sim::Controller {
     bool maneuvering = false;
     if (options_.maneuver_deg > 0.0) {
       const size_t n = courses_.size();
-      const auto back = static_cast<size_t>(options_.maneuver_steps);
+      const auto back = static_cast<size_t>(options_.course_steps > 0 ? options_.course_steps
+                                                                      : options_.maneuver_steps);
       if (n > back) {
         const double change = std::fabs(sim::WrapPi(courses_[n - 1] - courses_[n - 1 - back]));
         maneuvering = change > options_.maneuver_deg * std::numbers::pi / 180.0;
@@ -552,6 +554,8 @@ int main(int argc, char** argv) {
   app.add_option("--accel", o.accel_m_s, "lookup while the speed changed by more than this, m/s");
   app.add_option("--gated-corridor", o.gated_corridor, "1: corridor (not lookup) while gated");
   app.add_option("--rollout-snap-heading", o.rollout_snap_heading, "1: start at nearest heading");
+  app.add_option("--course-steps", o.course_steps,
+                 "window of the course rule (0: --maneuver-steps)");
   app.add_option("--maneuver-steps", o.maneuver_steps, "... over this many steps");
   app.add_option("--value-stride-xy", o.value_stride_xy, "keep every n-th vertex of V")
       ->check(CLI::Range(1, 8));

@@ -34,7 +34,6 @@
 #include "refine_bench_cases.hpp"
 #include "refine_bench_checksum.hpp"
 #include "rollout_bench_cases.hpp"
-#include "rollout_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace platform = mdptrack::platform;

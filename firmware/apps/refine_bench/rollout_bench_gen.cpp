@@ -27,7 +27,7 @@
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine/rollout_reference.hpp"
-#include "rollout_bench_checksum.hpp"
+#include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace refine = mdptrack::refine;

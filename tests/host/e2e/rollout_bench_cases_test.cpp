@@ -9,7 +9,7 @@
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "rollout_bench_cases.hpp"
-#include "rollout_bench_checksum.hpp"
+#include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
 // CppUTest last: its operator new macros must not reach the standard headers.

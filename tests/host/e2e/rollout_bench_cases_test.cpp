@@ -8,8 +8,8 @@
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "rollout_bench_cases.hpp"
 #include "refine_bench_checksum.hpp"
+#include "rollout_bench_cases.hpp"
 #include "table1.hpp"
 
 // CppUTest last: its operator new macros must not reach the standard headers.

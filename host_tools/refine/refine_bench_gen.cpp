@@ -24,16 +24,6 @@
 namespace refine = mdptrack::refine;
 namespace table = mdptrack::table;
 
-namespace {
-
-int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                    int32_t heading) {
-  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
-                       heading);
-}
-
-}  // namespace
-
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: refine_bench_gen <out.hpp> [samples]\n");
@@ -52,7 +42,7 @@ int main(int argc, char** argv) {
   refine::RefineConfig config = refine::DefaultConfig(params);
   config.refine_max_speed_q16 = 0;
   if (refiner.Init(params, config) != refine::RefineStatus::kOk) return 1;
-  const refine::CoarseLookup lookup{&TableLookup, &view};
+  const refine::CoarseLookup lookup{&table::ActionOf, &view};
   const auto ref_lookup = [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
     return table::Action(view, s, ix, iy, k);
   };

@@ -23,17 +23,11 @@ namespace table = mdptrack::table;
 
 namespace {
 
-int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                    int32_t heading) {
-  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
-                       heading);
-}
-
 // Mean range (m) over steps [transient, steps) and starts; goal < 0 means lookup only.
 template <typename Refiner>
 double MeanRange(const mdptrack::model::ModelParams& p, const table::TableView& view,
                  Refiner& refiner, double goal_m, double speed_m_s) {
-  const refine::CoarseLookup lookup{&TableLookup, &view};
+  const refine::CoarseLookup lookup{&table::ActionOf, &view};
   constexpr int kStarts = 8;
   constexpr int kSteps = 160;
   constexpr int kTransient = 40;

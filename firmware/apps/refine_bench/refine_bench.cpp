@@ -51,12 +51,6 @@ refine::StaticRefiner<> g_refiner;  // The arena, in .bss.
 refine::RolloutRefiner g_rollout;
 table::TableView g_view;
 
-int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                    int32_t heading) {
-  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
-                       heading);
-}
-
 int32_t SpiralLookup(const void*, int32_t, int32_t, int32_t, int32_t) { return 2; }
 
 std::uintptr_t StackPointer() {
@@ -111,7 +105,7 @@ int main() {
     platform::WriteLine("refine_bench: refiner init failed");
     return 1;
   }
-  const refine::CoarseLookup lookup{&TableLookup, &g_view};
+  const refine::CoarseLookup lookup{&table::ActionOf, &g_view};
   const std::uintptr_t sp_main = StackPointer();
   const std::uintptr_t painted_top = PaintStack();
 

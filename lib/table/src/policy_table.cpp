@@ -305,4 +305,10 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
   return static_cast<int8_t>(mirrored ? -action : action);
 }
 
+int32_t ActionOf(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                 int32_t heading) {
+  if (context == nullptr) return 0;
+  return Action(*static_cast<const TableView*>(context), speed_index, ix, iy, heading);
+}
+
 }  // namespace mdptrack::table

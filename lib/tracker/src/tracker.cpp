@@ -9,12 +9,6 @@ namespace {
 /// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
 constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
 
-int32_t LookupThunk(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                    int32_t heading) {
-  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
-                       heading);
-}
-
 constexpr int32_t Clamp(int32_t v, int32_t lo, int32_t hi) {
   return v < lo ? lo : (v > hi ? hi : v);
 }
@@ -234,7 +228,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     rollout_input.y_q16 = last_.frame_state.y_m.raw();
     rollout_input.theta = last_.frame_state.theta;
     rollout_input.speed_q16 = last_.frame_state.speed_m_s.raw();
-    last_.rollout = rollout_.Decide(rollout_input, refine::CoarseLookup{&LookupThunk, &table_});
+    last_.rollout = rollout_.Decide(rollout_input, refine::CoarseLookup{&table::ActionOf, &table_});
     if (last_.rollout.status != refine::RefineStatus::kOk) {
       return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
                          CommandSource::kLookup);
@@ -247,7 +241,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   input.y_q16 = last_.frame_state.y_m.raw();
   input.heading_index = grid.heading;
   input.speed_q16 = last_.frame_state.speed_m_s.raw();
-  last_.refine = refiner_.Decide(input, refine::CoarseLookup{&LookupThunk, &table_});
+  last_.refine = refiner_.Decide(input, refine::CoarseLookup{&table::ActionOf, &table_});
   if (last_.refine.status != refine::RefineStatus::kOk) {
     return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
                        CommandSource::kLookup);

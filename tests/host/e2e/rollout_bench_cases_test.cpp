@@ -18,16 +18,6 @@
 namespace refine = mdptrack::refine;
 namespace table = mdptrack::table;
 
-namespace {
-
-int32_t TableLookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                    int32_t heading) {
-  return table::Action(*static_cast<const table::TableView*>(context), speed_index, ix, iy,
-                       heading);
-}
-
-}  // namespace
-
 TEST_GROUP(RolloutBenchCases){};
 
 TEST(RolloutBenchCases, CommittedCasesMatchTheHostLib) {
@@ -37,7 +27,7 @@ TEST(RolloutBenchCases, CommittedCasesMatchTheHostLib) {
         table::TableStatus::kOk);
   refine::RolloutRefiner rollout;
   CHECK(rollout.Init(params, refine::DefaultRolloutConfig(params)) == refine::RefineStatus::kOk);
-  const refine::CoarseLookup lookup{&TableLookup, &view};
+  const refine::CoarseLookup lookup{&table::ActionOf, &view};
   int refined = 0;
   int clamped = 0;
   int changed = 0;

@@ -464,14 +464,6 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
 #include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
-namespace {
-int32_t Table1Lookup(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                     int32_t heading) {
-  return mdptrack::table::Action(*static_cast<const mdptrack::table::TableView*>(context),
-                                 speed_index, ix, iy, heading);
-}
-}  // namespace
-
 // The committed benchmark cases (firmware/apps/refine_bench) were made by this lib/refine: if
 // this fails, regenerate them with the command in their first line.
 TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
@@ -481,7 +473,7 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
                               &view) == mdptrack::table::TableStatus::kOk);
   static StaticRefiner<> table_refiner;
   CHECK(table_refiner.Init(params, UngatedConfig(params)) == RefineStatus::kOk);
-  const CoarseLookup table_lookup{&Table1Lookup, &view};
+  const CoarseLookup table_lookup{&mdptrack::table::ActionOf, &view};
   int checked = 0;
   for (const refine_bench::Case& c : refine_bench::kCases) {
     if (checked >= 300) break;  // A prefix keeps the sanitizer run short.

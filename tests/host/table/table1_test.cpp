@@ -58,6 +58,26 @@ TEST(Table1Committed, EveryActionIsInRangeAndMirrorSymmetric) {
   CHECK(turning > 0);  // a policy that never turns is not a solved Table I
 }
 
+// ActionOf is Action behind a type-erased context (the refinements' lookup callback), and a
+// null context holds heading instead of dereferencing it.
+TEST(Table1Committed, ActionOfIsActionBehindAContext) {
+  TableView view;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk),
+                  static_cast<int>(Load(tables::Table1Blob(), &view)));
+  int32_t turning = 0;
+  for (int32_t s = 0; s < view.speed_count; ++s) {
+    for (int32_t k = 0; k < view.heading_count; k += 7) {
+      for (int32_t i = 0; i < view.grid_x; ++i) {
+        const int32_t a = Action(view, s, i, (i * 5) % view.grid_y, k);
+        LONGS_EQUAL(a, ActionOf(&view, s, i, (i * 5) % view.grid_y, k));
+        if (a != 0) ++turning;
+      }
+    }
+  }
+  CHECK(turning > 0);  // the sample includes turning states, so equality means something
+  LONGS_EQUAL(0, ActionOf(nullptr, 0, 0, 0, 0));
+}
+
 TEST(Table1Committed, CorruptedAndTruncatedCopiesAreRefused) {
   const std::span<const uint8_t> blob = tables::Table1Blob();
   CHECK(blob.size() > kHeaderBytes + 2);

@@ -6,16 +6,6 @@
 #include "refine_test_coarse.hpp"
 #include "table1.hpp"
 
-namespace {
-
-std::int32_t Table1Action(const void* context, std::int32_t speed_index, std::int32_t ix,
-                          std::int32_t iy, std::int32_t heading) {
-  return mdptrack::table::Action(*static_cast<const mdptrack::table::TableView*>(context),
-                                 speed_index, ix, iy, heading);
-}
-
-}  // namespace
-
 const mdptrack::test::RefineTestCoarse& mdptrack::test::TestCoarse() {
   static table::TableView view{};
   static RefineTestCoarse coarse{};
@@ -28,7 +18,7 @@ const mdptrack::test::RefineTestCoarse& mdptrack::test::TestCoarse() {
       platform::WriteLine("fw.unit.refine: the committed Table I did not load");
       platform::Exit(2);
     }
-    coarse.lookup = refine::CoarseLookup{&Table1Action, &view};
+    coarse.lookup = refine::CoarseLookup{&mdptrack::table::ActionOf, &view};
     loaded = true;
   }
   return coarse;

@@ -80,4 +80,10 @@ struct TableView {
 [[nodiscard]] int8_t Action(const TableView& table, int32_t speed_index, int32_t ix, int32_t iy,
                             int32_t heading);
 
+/// Action() behind a type-erased context (`context` is a `const TableView*`; null gives 0):
+/// the signature of refine::CoarseLookupFn, so `refine::CoarseLookup{&table::ActionOf, &view}`
+/// feeds a table to the refinements without lib/table depending on lib/refine.
+[[nodiscard]] int32_t ActionOf(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
+                               int32_t heading);
+
 }  // namespace mdptrack::table

@@ -15,7 +15,8 @@ RolloutReferenceInput FromFixed(const RolloutInput& input) {
   const double turn =
       static_cast<double>(static_cast<uint32_t>(input.theta.raw_bam32())) / 4294967296.0;
   return RolloutReferenceInput{input.x_q16 / 65536.0, input.y_q16 / 65536.0,
-                               turn * 2.0 * std::numbers::pi, input.speed_q16 / 65536.0};
+                               turn * 2.0 * std::numbers::pi, input.speed_q16 / 65536.0,
+                               input.accel_q16 / 65536.0};
 }
 
 RolloutReferenceResult RolloutReference(const model::ModelParams& p, const RolloutConfig& config_in,
@@ -43,13 +44,29 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
   double v = in.speed_m_s;
   const double v_max = config.max_speed_q16 / 65536.0;
   if (!(v >= 0.0 && v <= v_max)) v = v > v_max ? v_max : 0.0;
-  double best_gap = INFINITY;
-  for (int32_t i = 0; i < p.target_speed_count; ++i) {
-    const double gap = std::fabs(v - p.target_speed_mm_s[i] / 1000.0);
-    if (gap < best_gap) {
-      best_gap = gap;
-      r.speed_index = i;
+  const auto nearest_speed = [&](double speed_m_s) {
+    double best_gap = INFINITY;
+    int32_t best = 0;
+    for (int32_t i = 0; i < p.target_speed_count; ++i) {
+      const double gap = std::fabs(speed_m_s - p.target_speed_mm_s[i] / 1000.0);
+      if (gap < best_gap) {
+        best_gap = gap;
+        best = i;
+      }
     }
+    return best;
+  };
+  r.speed_index = nearest_speed(v);
+  const double a_max = kMaxRolloutAccelQ16 / 65536.0;
+  const double accel = std::isnan(in.accel_m_s2) ? 0.0 : std::clamp(in.accel_m_s2, -a_max, a_max);
+  // Per step: the target speed v(t) = clamp(v + a min(t + 1, T), 0, v_max) and its table speed.
+  std::vector<double> step_speed(static_cast<size_t>(config.steps));
+  std::vector<int32_t> step_speed_index(static_cast<size_t>(config.steps));
+  for (int32_t t = 0; t < config.steps; ++t) {
+    const double ramp = std::min(t + 1, config.accel_horizon_steps);
+    const double vt = std::clamp(v + accel * ramp, 0.0, v_max);
+    step_speed[static_cast<size_t>(t)] = vt;
+    step_speed_index[static_cast<size_t>(t)] = accel == 0.0 ? r.speed_index : nearest_speed(vt);
   }
   // Nearest index, halves away from zero, and the margin to the rounding boundary.
   const auto nearest = [&](double pos_m, int32_t n) {
@@ -58,8 +75,8 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
     r.min_boundary_margin_m = std::min(r.min_boundary_margin_m, margin);
     return std::clamp(static_cast<int32_t>(std::round(q)) + (n - 1) / 2, 0, n - 1);
   };
-  const auto look = [&](double x, double y, int32_t k) {
-    return std::clamp(lookup(r.speed_index, nearest(x, p.grid_vertices_x),
+  const auto look = [&](int32_t speed_index, double x, double y, int32_t k) {
+    return std::clamp(lookup(speed_index, nearest(x, p.grid_vertices_x),
                              nearest(y, p.grid_vertices_y), Wrap(k, m)),
                       -amax, amax);
   };
@@ -72,7 +89,7 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
   const double gx = std::round(in.x_m / cell_m) + half_x;
   const double gy = std::round(in.y_m / cell_m) + half_y;
   const bool outside = gx < 0 || gx >= p.grid_vertices_x || gy < 0 || gy >= p.grid_vertices_y;
-  r.lookup_action = look(in.x_m, in.y_m, k0);
+  r.lookup_action = look(r.speed_index, in.x_m, in.y_m, k0);
   r.action = r.lookup_action;
   if (outside) {
     r.status = RefineStatus::kOutsideGrid;
@@ -92,14 +109,16 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
       double discount = 1.0;
       for (int32_t t = 0; t < config.steps; ++t) {
         const double heading = k * step_rad + delta;
-        x = std::clamp(x + u_m * std::cos(heading) - v * (p.step_ms / 1000.0), -limit_m, limit_m);
+        x = std::clamp(
+            x + u_m * std::cos(heading) - step_speed[static_cast<size_t>(t)] * (p.step_ms / 1000.0),
+            -limit_m, limit_m);
         y = std::clamp(y + u_m * std::sin(heading), -limit_m, limit_m);
         total += discount * (c_max_m - std::hypot(x, y));
         discount *= gamma;
         rng = rng * 1664525U + 1013904223U;
         const uint32_t draw = rng >> 8;
         if (draw >= keep_threshold) k += draw < plus_threshold ? 1 : -1;
-        k = Wrap(k + look(x, y, k), m);
+        k = Wrap(k + look(step_speed_index[static_cast<size_t>(t)], x, y, k), m);
       }
     }
     r.return_m[static_cast<size_t>(a + amax)] = total;

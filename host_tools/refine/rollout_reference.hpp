@@ -15,10 +15,11 @@ namespace mdptrack::refine::reference {
 
 /// The continuous start state.
 struct RolloutReferenceInput {
-  double x_m = 0.0;        ///< UAV x in the target frame, metres.
-  double y_m = 0.0;        ///< UAV y, metres.
-  double theta_rad = 0.0;  ///< UAV heading relative to the target course, any value.
-  double speed_m_s = 0.0;  ///< Estimated continuous target speed, m/s (clamped).
+  double x_m = 0.0;         ///< UAV x in the target frame, metres.
+  double y_m = 0.0;         ///< UAV y, metres.
+  double theta_rad = 0.0;   ///< UAV heading relative to the target course, any value.
+  double speed_m_s = 0.0;   ///< Estimated continuous target speed, m/s (clamped).
+  double accel_m_s2 = 0.0;  ///< Estimated acceleration, m/s^2 (clamped to +-10).
 };
 
 /// The same input the fixed-point rollout sees, converted exactly.

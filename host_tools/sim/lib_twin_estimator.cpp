@@ -22,6 +22,7 @@ void LibTwinKalman::Initialise(const Vec2& z) {
   v_m_s_ = {};
   p00_ = r_m2_;
   p01_ = p11_ = 0.0;
+  nis_mean_ = 1.0;
   held_ = true;
   course_rad_ = 0.0;
   quality_ = Quality::kPositionOnly;
@@ -29,11 +30,16 @@ void LibTwinKalman::Initialise(const Vec2& z) {
   rejections_ = 0;
 }
 
+bool LibTwinKalman::Maneuvering() const {
+  return config_.maneuver_nis_milli > 0 && nis_mean_ > config_.maneuver_nis_milli / 1000.0;
+}
+
 void LibTwinKalman::PredictState() {
+  const double scale = Maneuvering() ? config_.maneuver_q_scale : 1.0;
   p_m_ = p_m_ + dt_s_ * v_m_s_;
-  p00_ = p00_ + 2.0 * dt_s_ * p01_ + dt_s_ * dt_s_ * p11_ + q00_;
-  p01_ = p01_ + dt_s_ * p11_ + q01_;
-  p11_ += q11_;
+  p00_ = p00_ + 2.0 * dt_s_ * p01_ + dt_s_ * dt_s_ * p11_ + scale * q00_;
+  p01_ = p01_ + dt_s_ * p11_ + scale * q01_;
+  p11_ += scale * q11_;
 }
 
 void LibTwinKalman::CountMissed() {
@@ -80,6 +86,7 @@ LibTwinKalman::Output LibTwinKalman::Step(const std::optional<Vec2>& obs_m) {
       p00_ = r_m2_;
       p01_ = r_m2_ / elapsed_s;
       p11_ = 2.0 * r_m2_ / (elapsed_s * elapsed_s);
+      nis_mean_ = 1.0;
       quality_ = Quality::kTracking;
       missed_ = 0;
       rejections_ = 0;
@@ -100,6 +107,7 @@ LibTwinKalman::Output LibTwinKalman::Step(const std::optional<Vec2>& obs_m) {
     CountMissed();
     return Publish();
   }
+  nis_mean_ = 0.5 * (nis_mean_ + (nu.x * nu.x + nu.y * nu.y) / (2.0 * s));
   p_m_ = p_m_ + (p00_ / s) * nu;
   v_m_s_ = v_m_s_ + (p01_ / s) * nu;
   const double p01_sq_over_s = p01_ * p01_ / s;

@@ -33,12 +33,14 @@ class LibTwinKalman {
   void PredictState();
   void CountMissed();
   Output Publish();
+  [[nodiscard]] bool Maneuvering() const;
 
   estimate::EstimatorConfig config_;
   double dt_s_, r_m2_, q00_, q01_, q11_, gate2_;
   Quality quality_ = Quality::kNone;
   Vec2 p_m_{}, v_m_s_{};
   double p00_ = 0.0, p01_ = 0.0, p11_ = 0.0;
+  double nis_mean_ = 1.0;  ///< The manoeuvre detector's running mean NIS per axis.
   int missed_ = 0;
   int rejections_ = 0;
   bool held_ = true;

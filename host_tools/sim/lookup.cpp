@@ -64,14 +64,20 @@ double LookupController::Decide(const StepInput& in) {
   if (!e.valid) return 0.0;
   const double speed = e.speed_m_s;
   const model::ModelParams& p = policy_->params;
-  // The Tracker's online rule (tracker::TrackerConfig defaults): steady when the speed
-  // estimate changed by at most 1.5 m/s over the last 10 steps, or with less history.
+  // The Tracker's online rule (tracker::TrackerConfig defaults): the rollouts get the
+  // acceleration dv / W when the speed estimate changed by more than 1.5 m/s over the last
+  // W = 8 steps, else (or with less history) 0.
   speed_history_m_s_.push_back(speed);
   const tracker::TrackerConfig defaults = tracker::DefaultConfig(p);
   const auto window = static_cast<size_t>(defaults.steady_window_steps);
   const size_t n = speed_history_m_s_.size();
-  const bool steady = n <= window || std::abs(speed - speed_history_m_s_[n - 1 - window]) <=
-                                         defaults.steady_speed_change_q16 / 65536.0;
+  double accel_m_s2 = 0.0;
+  if (n > window) {
+    const double change = speed - speed_history_m_s_[n - 1 - window];
+    if (std::abs(change) > defaults.steady_speed_change_q16 / 65536.0) {
+      accel_m_s2 = change / static_cast<double>(window);
+    }
+  }
   const GridState s = NearestState(p, policy_->speeds, in.uav_position_m, in.uav_heading_rad,
                                    e.position_m, e.course_rad, speed);
   const double step = 2.0 * std::numbers::pi / p.heading_count;
@@ -89,16 +95,11 @@ double LookupController::Decide(const StepInput& in) {
     return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
                        .action[model::StateIndex(policy.params, ix, iy, heading)]};
   };
-  if (steady) {
-    const refine::reference::RolloutReferenceInput input{s.position_m.x, s.position_m.y,
-                                                         in.uav_heading_rad - e.course_rad, speed};
-    return step *
-           refine::reference::RolloutReference(p, refine::DefaultRolloutConfig(p), input, lookup)
-               .action;
-  }
-  const refine::reference::ReferenceInput input{s.position_m.x, s.position_m.y, s.heading, speed};
-  return step * refine::reference::RefineFirstAction(p, refine::DefaultConfig(p),
-                                                     refine::kDefaultShape, input, lookup);
+  const refine::reference::RolloutReferenceInput input{
+      s.position_m.x, s.position_m.y, in.uav_heading_rad - e.course_rad, speed, accel_m_s2};
+  return step *
+         refine::reference::RolloutReference(p, refine::DefaultRolloutConfig(p), input, lookup)
+             .action;
 }
 
 }  // namespace mdptrack::sim

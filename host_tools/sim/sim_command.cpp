@@ -143,9 +143,11 @@ int RunSim(const SimOptions& opt_in) {
       o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
   ctx.oracle = {o.horizon, o.beam, o.merge_cell_m, o.tail};
   if (o.paper) {
-    // 20 seeds: with 5 the seed-to-seed spread (std 4-20 m on the three paths) exceeds the
-    // online-vs-lookup differences (1-7 m); lib/refine/README.md has the study.
-    if (!o.seeds_given) o.seeds = 20;
+    // 100 seeds: the best baseline's RMSE alone moves by 5-25 m between 20-seed sets (rafi on
+    // the arrowhead: 137 m on seeds 1-20, 120 m on 1-100), which swings the gap-closed
+    // figures by 0.1; over 100 seeds a 200-seed set's figures agree within 0.04
+    // (lib/refine/README.md has the study).
+    if (!o.seeds_given) o.seeds = 100;
     o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
     if (o.out.empty()) o.out = "mdptrack_paper";
   }
@@ -241,9 +243,10 @@ void RegisterSimCommand(CLI::App& app) {
   sub->add_option("--jobs", opt->jobs, "worker threads")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
-  sub->add_flag("--paper", opt->paper,
-                "the paper's set: Figs. 6-10 scenarios, every controller, 20 seeds unless --seeds, "
-                "plots (default --out mdptrack_paper), oracle convergence check");
+  sub->add_flag(
+      "--paper", opt->paper,
+      "the paper's set: Figs. 6-10 scenarios, every controller, 100 seeds unless --seeds, "
+      "plots (default --out mdptrack_paper), oracle convergence check");
   sub->add_flag("--oracle-check", opt->oracle_check,
                 "print oracle RMSE change for a 1.5x horizon and a 2x beam");
   sub->callback([opt, sub] {

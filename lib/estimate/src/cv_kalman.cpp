@@ -38,6 +38,7 @@ CvKalmanFilter::CvKalmanFilter(const EstimatorConfig& config)
   q00_m2_ = Q16::FromRaw(
       fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt2_s2_).raw()}, 2)));
   gate2_ = Q16::FromRatio(int64_t{config_.gate_millisigma} * config_.gate_millisigma, 1000000);
+  maneuver_nis_ = Q16::FromRatio(config_.maneuver_nis_milli, 1000);
   Reset();
 }
 
@@ -45,6 +46,7 @@ void CvKalmanFilter::Reset() {
   origin_x_mm_ = origin_y_mm_ = 0;
   px_m_ = py_m_ = vx_m_s_ = vy_m_s_ = Q16();
   p00_ = p01_ = p11_ = Q16();
+  nis_mean_ = Q16::FromInt(1);
   hold_.Reset();
   const uint32_t rejected = estimate_.rejected_total;
   estimate_ = TargetEstimate{};
@@ -59,6 +61,7 @@ void CvKalmanFilter::Initialise(const Observation& obs) {
   px_m_ = py_m_ = vx_m_s_ = vy_m_s_ = Q16();
   p00_ = r_m2_;
   p01_ = p11_ = Q16();
+  nis_mean_ = Q16::FromInt(1);
   hold_.Reset();
   estimate_.quality = EstimateQuality::kPositionOnly;
   estimate_.missed_steps = 0;
@@ -82,6 +85,7 @@ void CvKalmanFilter::TwoPointInitialise(const Observation& obs) {
   p00_ = r_m2_;
   p01_ = r_m2_ / t_s;
   p11_ = (r_m2_.MulInt(2) / t_s) / t_s;
+  nis_mean_ = Q16::FromInt(1);
   estimate_.quality = EstimateQuality::kTracking;
   estimate_.missed_steps = 0;
   estimate_.consecutive_rejections = 0;
@@ -92,15 +96,20 @@ void CvKalmanFilter::TwoPointInitialise(const Observation& obs) {
 void CvKalmanFilter::PredictState() {
   px_m_ += vx_m_s_ * dt_s_;
   py_m_ += vy_m_s_ * dt_s_;
+  // Q, or maneuver_q_scale * Q while the detector is on (exact: Validate bounds the product).
+  const int32_t scale = Maneuvering() ? config_.maneuver_q_scale : 1;
+  const Q16 q00 = q00_m2_.MulInt(scale);
+  const Q16 q01 = q01_m2_s_.MulInt(scale);
+  const Q16 q11 = q11_m2_s2_.MulInt(scale);
   // F P F' + Q, summed exactly in Q32.32 and rounded once.
   fixed::Acc32 a00;
   a00.Add(p00_).AddProduct(dt_s_, p01_).AddProduct(dt_s_, p01_).AddProduct(dt2_s2_, p11_);
-  a00.Add(q00_m2_);
+  a00.Add(q00);
   fixed::Acc32 a01;
-  a01.Add(p01_).AddProduct(dt_s_, p11_).Add(q01_m2_s_);
+  a01.Add(p01_).AddProduct(dt_s_, p11_).Add(q01);
   p00_ = a00.ToQ<16>();
   p01_ = a01.ToQ<16>();
-  p11_ += q11_m2_s2_;
+  p11_ += q11;
   Recentre();
 }
 
@@ -129,6 +138,11 @@ void CvKalmanFilter::Publish() {
     estimate_.course = hold_.course();
   }
   estimate_.course_held = hold_.held();
+  estimate_.maneuver = Maneuvering();
+}
+
+bool CvKalmanFilter::Maneuvering() const {
+  return maneuver_nis_.raw() > 0 && nis_mean_ > maneuver_nis_;
 }
 
 EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
@@ -167,6 +181,10 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
     Publish();
     return EstimateStatus::kRejectedOutlier;
   }
+  // Per-axis NIS |nu|^2 / (2 S): Q32 over 2 * Q16 is Q16; an accepted fix has nu2 <= g^2 S,
+  // so the quotient is at most g^2 / 2 <= 200 (gate <= 20 sigma).
+  const int64_t nis_raw = fixed::RoundDiv(static_cast<int64_t>(nu2), int64_t{s.raw()} * 2);
+  nis_mean_ = Q16::FromRaw(fixed::SaturateToInt32((int64_t{nis_mean_.raw()} + nis_raw + 1) >> 1));
   px_m_ += MulDiv(p00_, nx, s);
   py_m_ += MulDiv(p00_, ny, s);
   vx_m_s_ += MulDiv(p01_, nx, s);

@@ -17,7 +17,8 @@ ConfigStatus Validate(const EstimatorConfig& c) {
   const fixed::Q16 dt2_s2 = dt_s * dt_s;
   const fixed::Q16 a2 =
       fixed::Q16::FromRatio(int64_t{c.accel_sigma_mm_s2} * c.accel_sigma_mm_s2, 1000000);
-  if (a2 * dt2_s2 * dt2_s2 > fixed::Q16::FromInt(4000)) return ConfigStatus::kBadAccelSigma;
+  const fixed::Q16 q_scale_1 = a2 * dt2_s2 * dt2_s2;
+  if (q_scale_1 > fixed::Q16::FromInt(4000)) return ConfigStatus::kBadAccelSigma;
   if (!InRange(c.gate_millisigma, 1000, 20000) || !InRange(c.gate_distance_mm, 1, 100000000)) {
     return ConfigStatus::kBadGate;
   }
@@ -27,6 +28,13 @@ ConfigStatus Validate(const EstimatorConfig& c) {
       !InRange(c.release_above_speed_mm_s, c.hold_below_speed_mm_s, 100000)) {
     return ConfigStatus::kBadHold;
   }
+  if (!InRange(c.maneuver_nis_milli, 0, 1000000) || !InRange(c.maneuver_q_scale, 1, 1000)) {
+    return ConfigStatus::kBadManeuver;
+  }
+  // Exact: q_scale_1 <= 4000 m^2 in Q16 times at most 1000 fits int64.
+  if (int64_t{q_scale_1.raw()} * c.maneuver_q_scale > (int64_t{4000} << 16)) {
+    return ConfigStatus::kBadManeuver;
+  }
   return ConfigStatus::kOk;
 }
 
@@ -35,12 +43,14 @@ EstimatorConfig DefaultConfig() {
   c.step_ms = 1000;
   c.obs_sigma_mm = 2236;
   c.accel_sigma_mm_s2 = 500;
-  c.gate_millisigma = 4000;
+  c.gate_millisigma = 8000;
   c.gate_distance_mm = 50000;
   c.reinit_after_rejections = 3;
   c.stale_after_missed = 10;
   c.hold_below_speed_mm_s = 1500;
   c.release_above_speed_mm_s = 2500;
+  c.maneuver_nis_milli = 3000;
+  c.maneuver_q_scale = 50;
   return c;
 }
 

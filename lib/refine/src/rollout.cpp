@@ -31,6 +31,21 @@ constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t n) {
 
 constexpr uint32_t NextRandom(uint32_t state) { return state * 1664525U + 1013904223U; }
 
+// Nearest table speed (ties to the lower), compared in mm/s * 2^16 / 1000 exactly.
+int32_t NearestSpeedIndex(const model::ModelParams& p, int64_t speed_q16) {
+  int64_t best_gap = INT64_MAX;
+  int32_t best = 0;
+  for (int32_t i = 0; i < p.target_speed_count; ++i) {
+    const int64_t gap = (speed_q16 * 1000) - (int64_t{p.target_speed_mm_s[i]} << 16);
+    const int64_t mag = gap < 0 ? -gap : gap;
+    if (mag < best_gap) {
+      best_gap = mag;
+      best = i;
+    }
+  }
+  return best;
+}
+
 }  // namespace
 
 RolloutConfig DefaultRolloutConfig(const model::ModelParams& params) {
@@ -40,6 +55,7 @@ RolloutConfig DefaultRolloutConfig(const model::ModelParams& params) {
   c.seed = 12345U;
   c.max_speed_q16 = static_cast<int32_t>(std::clamp<int64_t>(
       detail::RoundDivUp(int64_t{params.uav_speed_mm_s} << 17, 1000), 0, int64_t{100} << 16));
+  c.accel_horizon_steps = 20;
   return c;
 }
 
@@ -58,7 +74,8 @@ RefineStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutConf
   if (p.c_max_mm > 10'000'000) return RefineStatus::kBadModel;
   if (config.samples < 1 || config.samples > kMaxRolloutSamples || config.steps < 1 ||
       config.steps > kMaxRolloutSteps || config.max_speed_q16 < 0 ||
-      config.max_speed_q16 > (100 << 16)) {
+      config.max_speed_q16 > (100 << 16) || config.accel_horizon_steps < 0 ||
+      config.accel_horizon_steps > kMaxRolloutSteps) {
     return RefineStatus::kBadConfig;
   }
   params_ = p;
@@ -92,8 +109,8 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const model::ModelParams& p = params_;
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);
-  const auto look = [&](int32_t ix, int32_t iy, int32_t k) {
-    const int32_t a = lookup.fn(lookup.context, r.speed_index, ix, iy, Wrap(k, m));
+  const auto look = [&](int32_t speed_index, int32_t ix, int32_t iy, int32_t k) {
+    const int32_t a = lookup.fn(lookup.context, speed_index, ix, iy, Wrap(k, m));
     if (a < -amax || a > amax) r.flags |= kFlagLookupClamped;
     return Clamp(a, -amax, amax);
   };
@@ -103,15 +120,11 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
     speed_q16 = Clamp(speed_q16, 0, config_.max_speed_q16);
     r.flags |= kFlagSpeedClamped;
   }
-  // Nearest table speed (ties to the lower), compared in mm/s * 2^16 / 1000 exactly.
-  int64_t best_gap = INT64_MAX;
-  for (int32_t i = 0; i < p.target_speed_count; ++i) {
-    const int64_t gap = (int64_t{speed_q16} * 1000) - (int64_t{p.target_speed_mm_s[i]} << 16);
-    const int64_t mag = gap < 0 ? -gap : gap;
-    if (mag < best_gap) {
-      best_gap = mag;
-      r.speed_index = i;
-    }
+  r.speed_index = NearestSpeedIndex(p, speed_q16);
+  int32_t accel_q16 = in.accel_q16;
+  if (accel_q16 < -kMaxRolloutAccelQ16 || accel_q16 > kMaxRolloutAccelQ16) {
+    accel_q16 = Clamp(accel_q16, -kMaxRolloutAccelQ16, kMaxRolloutAccelQ16);
+    r.flags |= kFlagSpeedClamped;
   }
 
   // Heading: the nearest lattice index k0 and the exact sub-index offset delta.
@@ -148,8 +161,8 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const int32_t ix0 = start_index(x0_um, half_x);
   const int32_t iy0 = start_index(y0_um, half_y);
   const bool outside = ix0 < 0 || ix0 >= p.grid_vertices_x || iy0 < 0 || iy0 >= p.grid_vertices_y;
-  r.lookup_action =
-      look(Clamp(ix0, 0, p.grid_vertices_x - 1), Clamp(iy0, 0, p.grid_vertices_y - 1), k0);
+  r.lookup_action = look(r.speed_index, Clamp(ix0, 0, p.grid_vertices_x - 1),
+                         Clamp(iy0, 0, p.grid_vertices_y - 1), k0);
   r.action = r.lookup_action;
   if (outside) {
     r.status = RefineStatus::kOutsideGrid;
@@ -173,6 +186,19 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
 
   const int32_t samples = config_.samples;
   const int32_t steps = config_.steps;
+  // Per step t: the target's extra travel against the start speed (um, subtracted from x) and
+  // the table speed of the lookups, from v(t) = clamp(v + a min(t + 1, T), 0, max).
+  std::array<int32_t, kMaxRolloutSteps> extra_travel_um{};
+  std::array<int32_t, kMaxRolloutSteps> step_speed_index{};
+  for (int32_t t = 0; t < steps; ++t) {
+    const int64_t ramp_steps = std::min(t + 1, config_.accel_horizon_steps);
+    const int64_t v_q16 = std::clamp<int64_t>(int64_t{speed_q16} + int64_t{accel_q16} * ramp_steps,
+                                              0, config_.max_speed_q16);
+    extra_travel_um[static_cast<size_t>(t)] =
+        static_cast<int32_t>(RoundShift(v_q16 * p.step_ms * 1000, 16) - v_step_um);
+    step_speed_index[static_cast<size_t>(t)] =
+        accel_q16 == 0 ? r.speed_index : NearestSpeedIndex(p, v_q16);
+  }
   for (int32_t a = -amax; a <= amax; ++a) {
     int64_t total = 0;
     uint32_t rng = config_.seed;  // Common random numbers: every action sees the same draws.
@@ -181,8 +207,9 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
       int32_t y = y0;
       int32_t k = Wrap(k0 + a, m);
       for (int32_t t = 0; t < steps; ++t) {
-        x = static_cast<int32_t>(std::clamp<int64_t>(int64_t{x} + dx_um[static_cast<size_t>(k)],
-                                                     -kMaxPositionUm, kMaxPositionUm));
+        x = static_cast<int32_t>(std::clamp<int64_t>(
+            int64_t{x} + dx_um[static_cast<size_t>(k)] - extra_travel_um[static_cast<size_t>(t)],
+            -kMaxPositionUm, kMaxPositionUm));
         y = static_cast<int32_t>(std::clamp<int64_t>(int64_t{y} + dy_um[static_cast<size_t>(k)],
                                                      -kMaxPositionUm, kMaxPositionUm));
         const int64_t x8 = x / 8;
@@ -193,7 +220,8 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
         rng = NextRandom(rng);
         const uint32_t draw = rng >> 8;
         if (draw >= keep_threshold_) k += draw < plus_threshold_ ? 1 : -1;
-        k = Wrap(k + look(NearestIndex(x, cell_um_, p.grid_vertices_x),
+        k = Wrap(k + look(step_speed_index[static_cast<size_t>(t)],
+                          NearestIndex(x, cell_um_, p.grid_vertices_x),
                           NearestIndex(y, cell_um_, p.grid_vertices_y), k),
                  m);
       }

@@ -86,16 +86,17 @@ void Tracker::ResetTarget() {
   speed_history_next_ = 0;
 }
 
-bool Tracker::PushSpeedAndCheckSteady(int32_t speed_q16) {
+int32_t Tracker::PushSpeedAndEstimateAccel(int32_t speed_q16) {
   constexpr int32_t kSlots = kMaxSteadyWindow + 1;
   speed_history_q16_[static_cast<size_t>(speed_history_next_)] = speed_q16;
   speed_history_next_ = (speed_history_next_ + 1) % kSlots;
   if (speed_history_count_ < kSlots) ++speed_history_count_;
   const int32_t window = config_.steady_window_steps;
-  if (speed_history_count_ <= window) return true;  // Not enough history yet: steady.
+  if (speed_history_count_ <= window) return 0;  // Not enough history yet: steady.
   const int32_t past = (speed_history_next_ - 1 - window + 2 * kSlots) % kSlots;
   const int64_t change = int64_t{speed_q16} - speed_history_q16_[static_cast<size_t>(past)];
-  return (change < 0 ? -change : change) <= config_.steady_speed_change_q16;
+  if ((change < 0 ? -change : change) <= config_.steady_speed_change_q16) return 0;
+  return fixed::SaturateToInt32(fixed::RoundDiv(change, window));
 }
 
 const estimate::TargetEstimate& Tracker::estimate() const {
@@ -177,6 +178,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   }
   uint16_t status = kStatusNone;
   last_.rollout_ran = false;  // Set again below only when the rollouts run this step.
+  last_.accel_q16 = 0;
   last_.estimate_status = StepEstimator(observation);
   switch (last_.estimate_status) {
     case estimate::EstimateStatus::kRejectedNotFinite:
@@ -200,7 +202,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   if (target.course_held) status |= kStatusCourseHeld;
 
   // Every step with an estimate enters the speed history, whatever happens below.
-  const bool steady = PushSpeedAndCheckSteady(target.speed_m_s.raw());
+  const int32_t accel_q16 = PushSpeedAndEstimateAccel(target.speed_m_s.raw());
 
   const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
   const frame::TargetMotion motion{target.x_mm, target.y_mm, target.course, target.speed_m_s};
@@ -219,8 +221,8 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     return MakeCommand(last_.lookup_action, status, CommandSource::kLookup);
   }
 
-  const bool use_rollout = config_.mode == ControllerMode::kRollout ||
-                           (config_.mode == ControllerMode::kOnline && steady);
+  const bool use_rollout =
+      config_.mode == ControllerMode::kRollout || config_.mode == ControllerMode::kOnline;
   last_.rollout_ran = use_rollout;
   if (use_rollout) {
     refine::RolloutInput rollout_input;
@@ -228,6 +230,8 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     rollout_input.y_q16 = last_.frame_state.y_m.raw();
     rollout_input.theta = last_.frame_state.theta;
     rollout_input.speed_q16 = last_.frame_state.speed_m_s.raw();
+    rollout_input.accel_q16 = config_.mode == ControllerMode::kOnline ? accel_q16 : 0;
+    last_.accel_q16 = rollout_input.accel_q16;
     last_.rollout = rollout_.Decide(rollout_input, refine::CoarseLookup{&table::ActionOf, &table_});
     if (last_.rollout.status != refine::RefineStatus::kOk) {
       return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),

@@ -39,7 +39,8 @@ class RefKalman {
       : c_(c),
         dt_(c.step_ms / 1000.0),
         r_(std::pow(c.obs_sigma_mm / 1000.0, 2)),
-        g2_(std::pow(c.gate_millisigma / 1000.0, 2)) {
+        g2_(std::pow(c.gate_millisigma / 1000.0, 2)),
+        maneuver_nis_(c.maneuver_nis_milli / 1000.0) {
     const double a2 = std::pow(c.accel_sigma_mm_s2 / 1000.0, 2);
     q_ << a2 * std::pow(dt_, 4) / 4, a2 * std::pow(dt_, 3) / 2, a2 * std::pow(dt_, 3) / 2,
         a2 * dt_ * dt_;
@@ -56,6 +57,7 @@ class RefKalman {
       x_.row(1) = (z.transpose() - x_.row(0)) / t;
       x_.row(0) = z.transpose();
       p_ << r_, r_ / t, r_ / t, 2 * r_ / (t * t);
+      nis_mean_ = 1.0;
       quality_ = EstimateQuality::kTracking;
       missed_ = 0;
       rejections_ = 0;
@@ -73,6 +75,7 @@ class RefKalman {
       CountMissed();
       return EstimateStatus::kRejectedOutlier;
     }
+    nis_mean_ = 0.5 * (nis_mean_ + nu.squaredNorm() / (2.0 * s));
     const Eigen::Vector2d k = p_.col(0) / s;
     x_ += k * nu.transpose();
     const Eigen::RowVector2d h(1.0, 0.0);
@@ -92,26 +95,29 @@ class RefKalman {
   Eigen::Vector2d position_m() const { return x_.row(0).transpose(); }
   Eigen::Vector2d velocity_m_s() const { return x_.row(1).transpose(); }
   const Eigen::Matrix2d& p() const { return p_; }
+  bool maneuvering() const { return maneuver_nis_ > 0.0 && nis_mean_ > maneuver_nis_; }
 
  private:
   void Init(const Eigen::Vector2d& z) {
     x_.row(0) = z.transpose();
     x_.row(1).setZero();
     p_ << r_, 0, 0, 0;
+    nis_mean_ = 1.0;
     quality_ = EstimateQuality::kPositionOnly;
     missed_ = 0;
     rejections_ = 0;
   }
   void PredictState() {
     x_ = f_ * x_;
-    p_ = f_ * p_ * f_.transpose() + q_;
+    p_ = f_ * p_ * f_.transpose() + (maneuvering() ? c_.maneuver_q_scale : 1) * q_;
   }
   void CountMissed() {
     ++missed_;
     if (missed_ >= c_.stale_after_missed) quality_ = EstimateQuality::kStale;
   }
   EstimatorConfig c_;
-  double dt_, r_, g2_;
+  double dt_, r_, g2_, maneuver_nis_;
+  double nis_mean_ = 1.0;
   Eigen::Matrix2d q_, f_, p_ = Eigen::Matrix2d::Zero();
   Eigen::Matrix2d x_ = Eigen::Matrix2d::Zero();  // rows: position, velocity; cols: x, y
   EstimateQuality quality_ = EstimateQuality::kNone;
@@ -230,6 +236,7 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
   double max_p00_rel = 0.0;
   int steps = 0;
   int rejected = 0;
+  int maneuver_steps = 0;
   for (int trial = 0; trial < 40; ++trial) {
     CvKalmanFilter kf(c);
     RefKalman ref(c);
@@ -252,6 +259,9 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
       CHECK(st == st_ref);
       if (st == EstimateStatus::kRejectedOutlier) ++rejected;
       const TargetEstimate& e = kf.estimate();
+      // The same manoeuvre-detector decisions (the next prediction's process noise).
+      CHECK(e.maneuver == ref.maneuvering());
+      if (e.maneuver) ++maneuver_steps;
       const Eigen::Vector2d rp = ref.position_m() * 1000.0;
       max_pos_err_mm = std::max(max_pos_err_mm,
                                 std::max(std::fabs(e.x_mm - rp.x()), std::fabs(e.y_mm - rp.y())));
@@ -266,9 +276,9 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
     }
   }
   std::printf(
-      "\nkalman_vs_eigen over %d steps (%d rejected): max |dpos| %.3f mm, max |dvel| "
-      "%.6f m/s, max rel dP00 %.2e\n",
-      steps, rejected, max_pos_err_mm, max_vel_err_m_s, max_p00_rel);
+      "\nkalman_vs_eigen over %d steps (%d rejected, %d manoeuvring): max |dpos| %.3f mm, max "
+      "|dvel| %.6f m/s, max rel dP00 %.2e\n",
+      steps, rejected, maneuver_steps, max_pos_err_mm, max_vel_err_m_s, max_p00_rel);
   // Position: 0.5 mm output rounding plus accumulated Q16 rounding (1.5e-5 m per operation,
   // a few operations per step, contracted by the filter); measured 0.67 mm, bound 2 mm (3x).
   CHECK(max_pos_err_mm <= 2.0);
@@ -278,5 +288,6 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
   // Covariance: Q16 (1.5e-5) on P00 of ~10 m^2 with one rounding per term; measured 1.1e-5
   // relative, bound 1e-4 (~10x, the smallest P00 values carry the largest relative error).
   CHECK(max_p00_rel <= 1e-4);
-  CHECK(rejected > 0);  // the outliers were exercised
+  CHECK(rejected > 0);        // the outliers were exercised
+  CHECK(maneuver_steps > 0);  // ... and the manoeuvre detector (5 m noise on a 2.2 m model)
 }

@@ -103,7 +103,19 @@ TEST(Config, ValidationRefusesEachBadField) {
   CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadAccelSigma);
   c.accel_sigma_mm_s2 = 1000;  // 1 * 10^4 = 1e4 > 4000: still refused
   CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadAccelSigma);
-  c.accel_sigma_mm_s2 = 500;  // 0.25 * 10^4 = 2500: accepted
+  c.accel_sigma_mm_s2 = 500;  // 0.25 * 10^4 = 2500, but 50x while manoeuvring: refused
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  c.maneuver_q_scale = 1;  // 2500 m^2 without the boost: accepted
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kOk);
+  c = mdptrack::estimate::DefaultConfig();
+  c.maneuver_q_scale = 0;
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  c.maneuver_q_scale = 1001;
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  c = mdptrack::estimate::DefaultConfig();
+  c.maneuver_nis_milli = -1;
+  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  c.maneuver_nis_milli = 0;  // detector off
   CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kOk);
   c = mdptrack::estimate::DefaultConfig();
   c.obs_sigma_mm = -5;
@@ -180,43 +192,123 @@ TEST(Kalman, OutliersAreGatedCountedAndReinitialiseAfterN) {
   LONGS_EQUAL(900000, kf.estimate().y_mm);
 }
 
-TEST(Kalman, ParkedTargetHoldsCourse) {
-  std::mt19937_64 rng(34);
+namespace {
+struct TurnRun {
+  int straight_maneuver_steps = 0;  ///< Detector on during the last 40 s of the straight leg.
+  int steps_to_follow = -1;         ///< Steps after the turn until the course is within 10 deg.
+};
+// East at 10.5 m/s for 60 s, then a 90-degree left turn (the zigzag's legs), paper noise.
+TurnRun RunTurn(const EstimatorConfig& c, uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, std::sqrt(5.0));
+  auto draw = [&] { return noise(rng); };
+  CvKalmanFilter kf(c);
+  TurnRun run;
+  for (int k = 0; k < 60; ++k) {
+    (void)kf.Step(NoisyObservation(10.5 * k, 0.0, draw));
+    if (k >= 20 && kf.estimate().maneuver) ++run.straight_maneuver_steps;
+  }
+  const mdptrack::fixed::Angle north = mdptrack::fixed::Angle::FromHeadingIndex(1, 4);
+  for (int k = 1; k <= 60; ++k) {
+    (void)kf.Step(NoisyObservation(10.5 * 59, 10.5 * k, draw));
+    const int32_t error_bam = (kf.estimate().course - north).raw_bam32();
+    // 10 degrees = 2^32 / 36 BAM32.
+    if (run.steps_to_follow < 0 && std::abs(static_cast<int64_t>(error_bam)) < (1LL << 32) / 36) {
+      run.steps_to_follow = k;
+    }
+  }
+  return run;
+}
+
+struct ParkedRun {
+  bool moving_course_held = true;  ///< course_held after the 60 s drive (expected false)
+  int held = 0;
+  int course_changes_while_held = 0;
+  mdptrack::fixed::Angle held_course;
+};
+// Drives east at 8 m/s for 60 s, then parks for 300 s; counts the last 270 parked steps.
+ParkedRun RunParked(const EstimatorConfig& c, uint64_t seed) {
+  std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, std::sqrt(5.0));  // the paper: variance 5 m^2
-  const EstimatorConfig c = mdptrack::estimate::DefaultConfig();
   CvKalmanFilter kf(c);
   auto draw = [&] { return noise(rng); };
-  // Drive east at 8 m/s for 60 s, then park for 300 s.
   double x = 0.0;
   for (int k = 0; k < 60; ++k, x += 8.0) {
     (void)kf.Step(NoisyObservation(x, 0.0, draw));
   }
-  CHECK_FALSE(kf.estimate().course_held);
-  int held = 0;
-  int course_changes_while_held = 0;
+  ParkedRun run;
+  run.moving_course_held = kf.estimate().course_held;
   bool was_held = false;
-  mdptrack::fixed::Angle held_course;
   for (int k = 0; k < 300; ++k) {
     (void)kf.Step(NoisyObservation(x, 0.0, draw));
     const TargetEstimate& e = kf.estimate();
     if (k < 30) continue;  // the filter needs ~tens of steps to see the stop
     if (e.course_held) {
-      if (was_held && !(e.course == held_course)) ++course_changes_while_held;
-      held_course = e.course;
-      ++held;
+      if (was_held && !(e.course == run.held_course)) ++run.course_changes_while_held;
+      run.held_course = e.course;
+      ++run.held;
     }
     was_held = e.course_held;
   }
-  std::printf("\nparked: course held on %d of 270 steps at %ld BAM32\n", held,
-              static_cast<long>(held_course.raw_bam32()));
-  LONGS_EQUAL(0, course_changes_while_held);  // the hold never moves the course
-  // The held course is the driving course (east) to within the noise of the last estimates
-  // before the hold engaged: within 45 degrees (1/8 turn = 2^29 BAM32).
-  CHECK(std::abs(held_course.raw_bam32()) < (1 << 29));
+  return run;
+}
+}  // namespace
+
+TEST(Kalman, ManoeuvreDetectorFollowsATurnAndStaysOffOnAStraightRoad) {
+  EstimatorConfig off = mdptrack::estimate::DefaultConfig();
+  off.maneuver_nis_milli = 0;
+  int on_total = 0;
+  int off_total = 0;
+  int false_alarms = 0;
+  constexpr int kRuns = 20;
+  for (int seed = 0; seed < kRuns; ++seed) {
+    const TurnRun on =
+        RunTurn(mdptrack::estimate::DefaultConfig(), 500U + static_cast<uint64_t>(seed));
+    const TurnRun plain = RunTurn(off, 500U + static_cast<uint64_t>(seed));
+    CHECK(on.steps_to_follow > 0);
+    CHECK(plain.steps_to_follow > 0);
+    LONGS_EQUAL(0, plain.straight_maneuver_steps);  // off means off
+    on_total += on.steps_to_follow;
+    off_total += plain.steps_to_follow;
+    false_alarms += on.straight_maneuver_steps;
+  }
+  std::printf(
+      "\nturn: course within 10 deg after %.1f steps (detector) vs %.1f (off); %d "
+      "detector steps on %d straight steps\n",
+      on_total / static_cast<double>(kRuns), off_total / static_cast<double>(kRuns), false_alarms,
+      kRuns * 40);
+  // The detector must shorten the lag after the turn; measured 2.8 vs 5.1 steps: require at
+  // least a 25% shorter mean lag.
+  CHECK(on_total * 4 <= off_total * 3);
+  // A mean-NIS threshold of 3 on a straight road (NIS mean 1) fires rarely: measured 3 of 800
+  // steps; require under 10%.
+  CHECK(false_alarms * 10 < kRuns * 40);
+}
+
+TEST(Kalman, ParkedTargetHoldsCourse) {
+  // Default filter (manoeuvre detector on).
+  const ParkedRun run = RunParked(mdptrack::estimate::DefaultConfig(), 34);
+  std::printf("\nparked: course held on %d of 270 steps at %ld BAM32\n", run.held,
+              static_cast<long>(run.held_course.raw_bam32()));
+  CHECK_FALSE(run.moving_course_held);
+  LONGS_EQUAL(0, run.course_changes_while_held);  // the hold never moves the course
   // With sigma 2.24 m and accel sigma 0.5 m/s^2 the parked speed estimate has a per-axis
   // sigma below 1 m/s, mostly under the 2.5 m/s release threshold: require the hold on at least
   // 90% of the parked steps (measured: all of them).
-  CHECK(held >= 243);
+  CHECK(run.held >= 243);
+  // Detector off: the stop is followed slowly, so the velocity still points east when the speed
+  // falls under the hold threshold, and the held course is the driving course to within 45
+  // degrees (1/8 turn = 2^29 BAM32). With the detector on, the stop itself is a manoeuvre
+  // (boosted process noise), so the held course is wherever the decaying velocity pointed: only
+  // the hold itself is required there. For a parked target the orbit hardly depends on the
+  // course (see DefaultConfig).
+  EstimatorConfig off = mdptrack::estimate::DefaultConfig();
+  off.maneuver_nis_milli = 0;
+  const ParkedRun slow = RunParked(off, 34);
+  CHECK_FALSE(slow.moving_course_held);
+  LONGS_EQUAL(0, slow.course_changes_while_held);
+  CHECK(slow.held >= 243);
+  CHECK(std::abs(slow.held_course.raw_bam32()) < (1 << 29));
 }
 
 TEST(Kalman, BadInputLeavesTheEstimateUnchanged) {

@@ -265,12 +265,19 @@ TEST(Rollout, InitRefusesBadModelsAndConfigs) {
     bc.max_speed_q16 = c[2];
     CHECK(r.Init(coarse.params, bc) == RefineStatus::kBadConfig);
   }
+  for (const int32_t horizon : std::array<int32_t, 2>{-1, kMaxRolloutSteps + 1}) {
+    RolloutConfig bc = config;
+    bc.accel_horizon_steps = horizon;
+    CHECK(r.Init(coarse.params, bc) == RefineStatus::kBadConfig);
+  }
   // The range ends are accepted.
   RolloutConfig edge = config;
   edge.samples = kMaxRolloutSamples;
   edge.steps = 1;
   edge.max_speed_q16 = 0;  // 0: the default clamp.
+  edge.accel_horizon_steps = 0;
   CHECK(r.Init(coarse.params, edge) == RefineStatus::kOk);
+  edge.accel_horizon_steps = kMaxRolloutSteps;
   edge.samples = 1;
   edge.steps = kMaxRolloutSteps;
   CHECK(r.Init(coarse.params, edge) == RefineStatus::kOk);
@@ -379,6 +386,57 @@ TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
       CheckSameResult(at_zero, r);
     }
   }
+}
+
+// The acceleration input: clamped to +-kMaxRolloutAccelQ16 (flagged), inert with a zero
+// horizon, and it changes the returns (the target's speed really ramps in the rollouts).
+TEST(Rollout, AccelerationIsClampedFlaggedAndChangesTheReturns) {
+  std::mt19937 rng(8);
+  RolloutConfig flat = config;
+  flat.accel_horizon_steps = 0;
+  RolloutRefiner flat_rollout;
+  CHECK(flat_rollout.Init(coarse.params, flat) == RefineStatus::kOk);
+  int returns_changed = 0;
+  for (int i = 0; i < 8; ++i) {
+    RolloutInput in = RandomRolloutInput(rng, coarse.params, 8.0);
+    const RolloutResult constant = rollout.Decide(in, coarse.lookup);
+    for (const int32_t a : std::array<int32_t, 2>{1 << 15, -(1 << 15)}) {  // +-0.5 m/s^2
+      in.accel_q16 = a;
+      const RolloutResult ramp = rollout.Decide(in, coarse.lookup);
+      CHECK(ramp.status == RefineStatus::kOk);
+      LONGS_EQUAL(0, ramp.flags);
+      LONGS_EQUAL(constant.speed_index, ramp.speed_index);  // the start speed's index
+      if (ramp.return_sum != constant.return_sum) ++returns_changed;
+      // Zero horizon: exactly the constant-speed rollouts, whatever the acceleration.
+      CheckSameResult(constant, flat_rollout.Decide(in, coarse.lookup));
+    }
+    // Beyond the clamp: exactly the result at the clamp, flagged.
+    in.accel_q16 = kMaxRolloutAccelQ16;
+    const RolloutResult at_max = rollout.Decide(in, coarse.lookup);
+    LONGS_EQUAL(0, at_max.flags);
+    in.accel_q16 = -kMaxRolloutAccelQ16;
+    const RolloutResult at_min = rollout.Decide(in, coarse.lookup);
+    for (const int32_t a :
+         std::array<int32_t, 2>{kMaxRolloutAccelQ16 + 1, std::numeric_limits<int32_t>::max()}) {
+      in.accel_q16 = a;
+      RolloutResult r = rollout.Decide(in, coarse.lookup);
+      CHECK((r.flags & kFlagSpeedClamped) != 0);
+      r.flags = 0;
+      CheckSameResult(at_max, r);
+      in.accel_q16 = -a;
+      r = rollout.Decide(in, coarse.lookup);
+      CHECK((r.flags & kFlagSpeedClamped) != 0);
+      r.flags = 0;
+      CheckSameResult(at_min, r);
+    }
+    in.accel_q16 = std::numeric_limits<int32_t>::min();
+    RolloutResult r = rollout.Decide(in, coarse.lookup);
+    CHECK((r.flags & kFlagSpeedClamped) != 0);
+    r.flags = 0;
+    CheckSameResult(at_min, r);
+  }
+  // The rollouts must notice a ramping target on most states (16 decisions).
+  CHECK(returns_changed >= 12);
 }
 
 TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {

@@ -118,7 +118,11 @@ TEST(RolloutHost, FixedAgreesWithDoubleOnRandomStates) {
   int refined_differs = 0;
   double worst_err_m = 0.0;
   for (int i = 0; i < kStates; ++i) {
-    const RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
+    RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
+    // Every other state ramps its speed, by up to +-1 m/s^2 (3x the arrowhead's).
+    if (i % 2 == 1) {
+      in.accel_q16 = std::uniform_int_distribution<int32_t>(-65536, 65536)(rng);
+    }
     const RolloutResult fx = rollout.Decide(in, coarse.lookup);
     const ref::RolloutReferenceResult db =
         ref::RolloutReference(coarse.params, config, ref::FromFixed(in), reference_lookup);

@@ -126,8 +126,10 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
     config.mode = mode;
     CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
     int rollout_steps = 0;
+    int accel_steps = 0;
     for (int32_t step = 0; step < 30; ++step) {
-      // Accelerating at 0.5 m/s^2 for 15 steps, then constant: online mode uses both engines.
+      // Accelerating at 0.5 m/s^2 for 15 steps, then constant: online mode's rollouts get the
+      // acceleration on the ramp.
       const int32_t x_mm = step <= 15 ? 250 * step * step : 56250 + 7500 * (step - 15);
       const mdptrack_observation obs{x_mm, 0};
       const mdptrack_own_state own{x_mm - 50000, 60000, 0};
@@ -139,10 +141,18 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
       LONGS_EQUAL(expect.status, cmd.status_flags);
       LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);
       if (reference.last_step().rollout_ran) ++rollout_steps;
+      if (reference.last_step().accel_q16 != 0) ++accel_steps;
     }
-    // Each mode ran its engines: corridor never rolls out, rollout always, online both.
+    // Each mode ran its engine: corridor never rolls out; rollout always, at constant speed;
+    // online always, with the acceleration on part of the ramp.
     if (mode == tracker::ControllerMode::kCorridor) LONGS_EQUAL(0, rollout_steps);
-    if (mode == tracker::ControllerMode::kRollout) CHECK(rollout_steps >= 28);
-    if (mode == tracker::ControllerMode::kOnline) CHECK(rollout_steps > 0 && rollout_steps < 28);
+    if (mode == tracker::ControllerMode::kRollout) {
+      CHECK(rollout_steps >= 28);
+      LONGS_EQUAL(0, accel_steps);
+    }
+    if (mode == tracker::ControllerMode::kOnline) {
+      CHECK(rollout_steps >= 28);
+      CHECK(accel_steps > 0 && accel_steps < rollout_steps);
+    }
   }
 }

@@ -3,9 +3,12 @@
 // (tracker_test_table.hpp: a solved reduced model on the host, the committed Table I on
 // firmware). Host-only (the double pipeline with Eigen and the solver's policies):
 // tracker_host_test.cpp.
+#include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstdlib>
 #include <limits>
 
@@ -149,9 +152,9 @@ TEST(TrackerBehaviour, OnlineModeRefinesInsideTheGrid) {
   CHECK(c.action_steps >= -2 && c.action_steps <= 2);
 }
 
-// Online mode's choice of refinement (rollouts while the speed estimate is steady, the
-// corridor while it changes by more than steady_speed_change_q16 = 1.5 m/s over
-// steady_window_steps = 10 steps), the forced modes, and the window's configuration.
+// Online mode's refinement (rollouts every step, given the acceleration dv / 8 while the speed
+// estimate changes by more than steady_speed_change_q16 = 1.5 m/s over steady_window_steps =
+// 8 steps, else 0), the forced modes, and the window's configuration.
 namespace {
 
 // Target positions along world +x, mm: constant 4 m/s, or 0.5 m/s^2 from rest (x = a t^2 / 2),
@@ -203,11 +206,11 @@ TEST(TrackerRefineChoice, OnlineRunsRolloutsAtConstantSpeed) {
     Step(ConstantSpeedXmm(step));
     if (!reached) continue;
     ++refined;
-    const bool rollout = t->last_step().rollout_ran;
-    // Less history than the window (the first 10 estimates): steady by definition.
-    if (refined <= 10) CHECK(rollout);
-    // After the filter's warm-up the estimate stays at 4 m/s: the rollouts run every step.
-    if (step >= 25) CHECK(rollout);
+    CHECK(t->last_step().rollout_ran);  // Online mode: the rollouts, every step.
+    // Less history than the window (the first 8 estimates): steady by definition.
+    if (refined <= 8) LONGS_EQUAL(0, t->last_step().accel_q16);
+    // After the filter's warm-up the estimate stays at 4 m/s: no acceleration.
+    if (step >= 25) LONGS_EQUAL(0, t->last_step().accel_q16);
   }
   CHECK(refined >= 35);
 }
@@ -225,31 +228,37 @@ TEST(TrackerRefineChoice, RolloutRanIsClearedOnStepsWithoutRefinement) {
   CHECK_FALSE(t->last_step().rollout_ran);
 }
 
-TEST(TrackerRefineChoice, OnlineRunsTheCorridorWhileTheSpeedChanges) {
+TEST(TrackerRefineChoice, OnlineGivesTheRolloutsTheAccelerationWhileTheSpeedChanges) {
   Init(tracker::ControllerMode::kOnline);
-  int corridor = 0;
-  int rollouts_after = 0;
-  // 0.5 m/s^2 for 20 steps (5 m/s per 10 steps, above the 1.5 m/s threshold), then 10 m/s.
+  int ramping = 0;
+  int steady_after = 0;
+  int32_t min_q16 = INT32_MAX;
+  int32_t max_q16 = INT32_MIN;
+  // 0.5 m/s^2 for 20 steps (4 m/s per 8 steps, above the 1.5 m/s threshold), then 10 m/s.
   for (int32_t step = 0; step < 50; ++step) {
     Step(RampThenCruiseXmm(step));
     if (!reached) continue;
-    const bool rollout = t->last_step().rollout_ran;
-    // The Kalman estimate follows the ramp within ~0.2 m/s (0.5 m/s per step) and settles on
-    // 10 m/s by step 26: from step 10 (window full, 3.6 m/s above step 0) to step 29 (1.8 m/s
-    // above step 19) it changed by more than 1.5 m/s in 10 steps: the corridor. Checked with a
-    // step of margin at the end.
-    if (step >= 10 && step <= 28) {
-      CHECK(!rollout);
-      ++corridor;
+    CHECK(t->last_step().rollout_ran);
+    const int32_t accel_q16 = t->last_step().accel_q16;
+    // Mid-ramp (window full from step 9, the filter on the ramp by then) the acceleration is
+    // the ramp's 0.5 m/s^2; the Kalman estimate's lag and noise-free rounding keep it within
+    // 0.35..0.65 m/s^2 (measured 0.455..0.518).
+    if (step >= 12 && step <= 20) {
+      CHECK(accel_q16 >= 22938 && accel_q16 <= 42598);
+      min_q16 = std::min(min_q16, accel_q16);
+      max_q16 = std::max(max_q16, accel_q16);
+      ++ramping;
     }
-    // From step 30 (1.3 m/s above step 20) steady again: rollouts; checked from step 32.
-    if (step >= 32) {
-      CHECK(rollout);
-      ++rollouts_after;
+    // Once the estimate has settled on 10 m/s (step 26) and the window has passed it: 0.
+    if (step >= 36) {
+      LONGS_EQUAL(0, accel_q16);
+      ++steady_after;
     }
   }
-  LONGS_EQUAL(19, corridor);
-  LONGS_EQUAL(18, rollouts_after);
+  std::printf("\nramp: rollout acceleration %.3f..%.3f m/s^2 on steps 12..20\n", min_q16 / 65536.0,
+              max_q16 / 65536.0);
+  LONGS_EQUAL(9, ramping);
+  LONGS_EQUAL(14, steady_after);
 }
 
 TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
@@ -257,12 +266,13 @@ TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
     Init(mode);
     int steps = 0;
     for (int32_t step = 0; step < 40; ++step) {
-      // Online mode would run the corridor on the ramp and rollouts at constant speed: the
-      // rollout mode gets the ramp (then cruise), the corridor mode constant speed.
+      // The rollout mode gets the ramp (then cruise): constant-speed rollouts, acceleration 0;
+      // the corridor mode constant speed.
       Step(mode == tracker::ControllerMode::kRollout ? RampThenCruiseXmm(step)
                                                      : ConstantSpeedXmm(step));
       if (!reached) continue;
       CHECK(t->last_step().rollout_ran == (mode == tracker::ControllerMode::kRollout));
+      LONGS_EQUAL(0, t->last_step().accel_q16);
       ++steps;
     }
     CHECK(steps >= 35);
@@ -272,7 +282,7 @@ TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
 TEST(TrackerRefineChoice, BadSteadyWindowOrThresholdIsRefused) {
   const auto base = tracker::DefaultConfig(Shared().params);
   LONGS_EQUAL(3 << 15, base.steady_speed_change_q16);  // 1.5 m/s, the documented default.
-  LONGS_EQUAL(10, base.steady_window_steps);
+  LONGS_EQUAL(8, base.steady_window_steps);
   for (const int32_t window : std::array<int32_t, 3>{0, -1, tracker::kMaxSteadyWindow + 1}) {
     auto config = base;
     config.steady_window_steps = window;
@@ -305,17 +315,18 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
     Step(AcceleratingXmm(step));
     before_q16[static_cast<size_t>(step)] = t->estimate().speed_m_s.raw();
   }
-  CHECK_FALSE(t->last_step().rollout_ran);  // Accelerating: the corridor.
+  CHECK(t->last_step().accel_q16 > 0);  // Accelerating.
   t->ResetTarget();
   // A new, stationary target: with the history cleared its first estimates are steady (fewer
-  // than 10 of them). Had the old history been kept, each would be compared with the estimate
-  // 10 entries earlier, an old one; the test checks that comparison would fail the threshold.
+  // than 8 of them). Had the old history been kept, each would be compared with the estimate
+  // 8 entries earlier, an old one; the test checks that comparison would pass the threshold.
   int refined = 0;
   for (int32_t step = 0; step < 8; ++step) {
     Step(AcceleratingXmm(20));
     if (!reached) continue;
     CHECK(t->last_step().rollout_ran);
-    const int32_t old_q16 = before_q16[static_cast<size_t>(11 + step)];
+    LONGS_EQUAL(0, t->last_step().accel_q16);
+    const int32_t old_q16 = before_q16[static_cast<size_t>(13 + step)];
     CHECK(std::abs(int64_t{t->estimate().speed_m_s.raw()} - old_q16) > (3 << 15));
     ++refined;
   }

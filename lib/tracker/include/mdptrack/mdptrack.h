@@ -39,10 +39,10 @@ typedef enum mdptrack_status {
 } mdptrack_status;
 
 typedef enum mdptrack_controller {
-  MDPTRACK_CONTROLLER_ONLINE = 0,   /* lookup refined online (default): rollouts or corridor */
+  MDPTRACK_CONTROLLER_ONLINE = 0,   /* lookup refined online (default): accel-aware rollouts */
   MDPTRACK_CONTROLLER_LOOKUP = 1,   /* table lookup only */
   MDPTRACK_CONTROLLER_CORRIDOR = 2, /* always the fine-grid corridor (paper Sec. III-B) */
-  MDPTRACK_CONTROLLER_ROLLOUT = 3   /* always the rollout refinement */
+  MDPTRACK_CONTROLLER_ROLLOUT = 3   /* rollouts at constant target speed (paper's model) */
 } mdptrack_controller;
 
 typedef struct mdptrack_observation {

@@ -15,6 +15,11 @@
 /// difference over the elapsed time T and P = [[R, R/T], [R/T, 2R/T^2]].
 /// Update: S = P00 + R; gate (nu_x^2 + nu_y^2) <= g^2 S; K = [P00, P01] / S;
 ///   P00 <- P00 R / S, P01 <- P01 R / S, P11 <- P11 - P01^2 / S (the same as (I - K H) P).
+/// Manoeuvre detector: after each accepted update, m <- (m + |nu|^2 / (2 S)) / 2 (the running
+/// mean of the per-axis normalised innovation squared, expected 1 on a straight track; Q16,
+/// the halving rounds half up). While m > maneuver_nis_milli / 1000 the prediction adds
+/// maneuver_q_scale * Q. m restarts at 1 on every (re-)initialisation; rejected fixes leave
+/// it unchanged.
 ///
 /// Formats: position as a Q16 metre offset from an integer-mm origin that is re-centred by
 /// whole metres (exact) whenever the offset exceeds 1024 m, so the world range is the full
@@ -63,6 +68,7 @@ class CvKalmanFilter {
   void PredictState();
   void Recentre();
   void Publish();
+  [[nodiscard]] bool Maneuvering() const;
 
   EstimatorConfig config_;
   ConfigStatus config_status_;
@@ -72,12 +78,14 @@ class CvKalmanFilter {
   fixed::Q16 q00_m2_;
   fixed::Q16 q01_m2_s_;
   fixed::Q16 q11_m2_s2_;
-  fixed::Q16 gate2_;  // (gate sigma)^2
+  fixed::Q16 gate2_;         // (gate sigma)^2
+  fixed::Q16 maneuver_nis_;  // detector threshold; 0: off
 
   int32_t origin_x_mm_ = 0;
   int32_t origin_y_mm_ = 0;
   fixed::Q16 px_m_, py_m_, vx_m_s_, vy_m_s_;
   fixed::Q16 p00_, p01_, p11_;
+  fixed::Q16 nis_mean_;  // running mean NIS per axis (see the class comment)
   CourseHold hold_;
   TargetEstimate estimate_{};
 };

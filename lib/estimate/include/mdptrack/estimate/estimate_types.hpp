@@ -26,6 +26,11 @@ struct EstimatorConfig {
   int32_t stale_after_missed;       ///< Missed steps after which the estimate is stale, [1, 60].
   int32_t hold_below_speed_mm_s;    ///< Heading hold engages below this speed, [0, 100000].
   int32_t release_above_speed_mm_s;  ///< ... and releases at or above this, >= hold_below.
+  /// Manoeuvre detector (Kalman): when the running mean of the per-axis normalised innovation
+  /// squared exceeds maneuver_nis_milli / 1000, the next prediction adds maneuver_q_scale * Q
+  /// instead of Q. [0, 1000000]; 0 turns the detector off.
+  int32_t maneuver_nis_milli;
+  int32_t maneuver_q_scale;  ///< Process-noise multiplier while manoeuvring, [1, 1000].
 };
 
 enum class ConfigStatus : uint8_t {
@@ -37,19 +42,31 @@ enum class ConfigStatus : uint8_t {
   kBadReinit,
   kBadStale,
   kBadHold,
+  kBadManeuver,
 };
 
 /// Checks every field against the ranges above (which keep every fixed-point product in range),
-/// and that accel_sigma^2 * dT^4 <= 4000 m^2 (so Q00 <= 1000 m^2 stays well inside Q16).
+/// and that accel_sigma^2 * dT^4 * maneuver_q_scale <= 4000 m^2 (so the largest Q00, 1000 m^2,
+/// stays well inside Q16; a violation with maneuver_q_scale 1 is kBadAccelSigma, otherwise
+/// kBadManeuver).
 [[nodiscard]] ConfigStatus Validate(const EstimatorConfig& config);
 
 /// 1 s steps, observation sigma 2.236 m (the paper's noise: variance 5 m^2 per axis; a 5 m
 /// sigma made the filter lag the arrowhead's turns by 8-12% RMSE), acceleration sigma 0.5 m/s^2 (a
-/// ground vehicle), 4-sigma / 50 m gates, re-initialise after 3 rejections in a row, stale
-/// after 10 missed steps, hold below 1.5 m/s and release at 2.5 m/s. The hold thresholds sit
-/// above the parked-target speed noise of this filter (per-axis velocity sigma < 1 m/s), and
-/// holding costs little there: for slow targets the optimal path is a near-circular orbit,
-/// nearly insensitive to the rotation of the target frame (paper Sec. IV, Fig. 6a).
+/// ground vehicle on a straight road), 8-sigma / 50 m gates, re-initialise after 3 rejections in
+/// a row, stale after 10 missed steps, hold below 1.5 m/s and release at 2.5 m/s, manoeuvre
+/// detector at a mean NIS of 3 with a 50x process noise (sigma 3.5 m/s^2).
+/// Why 8 sigma and the detector: a 90-degree turn at 10.5 m/s (the zigzag) puts the next fix
+/// 15 m off the straight-line prediction. A 4-sigma gate (10 m) rejected it, the filter coasted
+/// on the old course for two steps and then re-initialised from one-step differences (velocity
+/// sigma 3.2 m/s); an 8-sigma gate with a manoeuvre boost follows the turn in a few steps and
+/// keeps 0.5 m/s^2 on straight roads. Measured in closed loop (lib/refine/README.md):
+/// the zigzag's online RMSE is about 70 m with a 4-sigma gate and 61 m with this configuration,
+/// and the straight lines do not change. The hold
+/// thresholds sit above the parked-target speed noise of this filter (per-axis velocity sigma
+/// < 1 m/s), and holding costs little there: for slow targets the optimal path is a
+/// near-circular orbit, nearly insensitive to the rotation of the target frame (paper Sec. IV,
+/// Fig. 6a).
 [[nodiscard]] EstimatorConfig DefaultConfig();
 
 /// How much the estimate can be trusted.
@@ -92,6 +109,7 @@ struct TargetEstimate {
   int32_t missed_steps;            ///< Steps since the last accepted observation.
   int32_t consecutive_rejections;  ///< Gate rejections in a row.
   uint32_t rejected_total;         ///< All gate rejections since construction (saturating).
+  bool maneuver;  ///< Kalman: the manoeuvre detector is on (the next prediction is boosted).
 };
 
 /// One step without an accepted observation, shared by both estimators: missed_steps + 1

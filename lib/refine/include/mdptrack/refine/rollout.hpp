@@ -8,10 +8,11 @@
 /// Per decision, for every first action a: `samples` rollouts of `steps` steps each, all
 /// actions on the same noise sequences (common random numbers, a 32-bit LCG from `seed`),
 /// each step: fly the intended heading for one step (the target moving +x at the continuous
-/// speed), collect r = C_max - |q| discounted by gamma^t, draw the heading noise
+/// speed extrapolated by the estimated acceleration, see RolloutInput::accel_q16), collect
+/// r = C_max - |q| discounted by gamma^t, draw the heading noise
 /// (p: none, (1-p)/2: +1, (1-p)/2: -1 index), then take the lookup action at the nearest
-/// coarse vertex, heading index and table speed. The first action with the largest summed
-/// return wins (ties: the lookup action, then 0, +1, -1, +2, -2, ...).
+/// coarse vertex, heading index and the table speed nearest that step's speed. The first action
+/// with the largest summed return wins (ties: the lookup action, then 0, +1, -1, +2, -2, ...).
 ///
 /// Units and formats: positions in micrometres (int32; the rollout clamps them to
 /// +-kMaxPositionUm), displacements per heading precomputed once per decision from the exact
@@ -33,6 +34,8 @@ inline constexpr int32_t kMaxRolloutSteps = 64;
 /// Rollout positions are clamped to +-1500 m from the target (far outside Table I's grid, so
 /// the lookup there is the edge vertex's either way); squares stay below 2^62 in 8 um units.
 inline constexpr int32_t kMaxPositionUm = 1'500'000'000;
+/// Accelerations beyond +-10 m/s^2 (1 g; no ground vehicle) are clamped.
+inline constexpr int32_t kMaxRolloutAccelQ16 = 10 << 16;
 
 /// Run-time settings; DefaultRolloutConfig() gives the documented defaults.
 struct RolloutConfig {
@@ -41,10 +44,14 @@ struct RolloutConfig {
   uint32_t seed = 12345U;  ///< LCG seed, the same every decision (deterministic).
   /// Speeds above this (m/s Q16) are clamped (flagged); DefaultRolloutConfig: 2 u.
   int32_t max_speed_q16 = 0;
+  /// The rollouts extrapolate the speed by the input acceleration for this many steps, then
+  /// hold it, 0..kMaxRolloutSteps (0: constant speed, the paper's model).
+  int32_t accel_horizon_steps = 20;
 };
 
 /// 16 samples of 40 steps (1 - gamma^40 = 87% of the discounted horizon for gamma 0.95),
-/// speed clamp 2 u. Chosen with host_tools/refine/refine_study (lib/refine/README.md).
+/// speed clamp 2 u, acceleration extrapolated for 20 steps. Chosen with
+/// host_tools/refine/refine_study and `mdptrack sim` (lib/refine/README.md).
 [[nodiscard]] RolloutConfig DefaultRolloutConfig(const model::ModelParams& params);
 
 /// One decision's input: the continuous target-frame state.
@@ -53,6 +60,10 @@ struct RolloutInput {
   int32_t y_q16 = 0;      ///< UAV y, m.
   fixed::Angle theta{};   ///< UAV heading relative to the target course (exact).
   int32_t speed_q16 = 0;  ///< Estimated continuous target speed, m/s (clamped).
+  /// Estimated along-track acceleration, m/s^2 Q16, clamped to +-kMaxRolloutAccelQ16 (flagged).
+  /// Step t (0-based) of a rollout moves the target at v(t) = clamp(v + a * min(t + 1, T), 0,
+  /// max_speed) with T = accel_horizon_steps, and looks up the table speed nearest v(t).
+  int32_t accel_q16 = 0;
 };
 
 /// One decision's output. status is kOk, kNotInitialised, kNoLookup or kOutsideGrid (start

@@ -6,9 +6,9 @@
 ///      observation, or predicts through a dropout or a rejected observation;
 ///   2. lib/frame moves the UAV into the target frame and quantises it to the grid state;
 ///   3. lib/table looks the action up at the nearest table speed;
-///   4. in online mode (the default) lib/refine refines it: by Monte Carlo rollouts of the
-///      lookup policy while the target's estimated speed is steady, on the fine-grid corridor
-///      while it is changing (lib/refine/README.md, "Which refinement when");
+///   4. in online mode (the default) lib/refine refines it by Monte Carlo rollouts of the
+///      lookup policy, with the target's speed extrapolated by its estimated acceleration
+///      while the speed is changing (lib/refine/README.md, "Which refinement when");
 ///   5. the action becomes a Command: heading change, turn rate and bank angle.
 ///
 /// Defined safe behaviour instead of failure:
@@ -39,12 +39,12 @@ namespace mdptrack::tracker {
 
 /// Which controller picks the action.
 enum class ControllerMode : uint8_t {
-  /// Table lookup refined online (default): rollouts when the speed estimate is steady,
-  /// otherwise the fine-grid corridor of paper Sec. III-B.
+  /// Table lookup refined online (default): rollouts of the lookup policy, the target speed
+  /// extrapolated by the estimated acceleration (see TrackerConfig).
   kOnline = 0,
   kLookup = 1,    ///< Table lookup only.
-  kCorridor = 2,  ///< Always the fine-grid corridor (paper Sec. III-B, Fig. 5).
-  kRollout = 3,   ///< Always the rollout refinement.
+  kCorridor = 2,  ///< The fine-grid corridor policy iteration (paper Sec. III-B, Fig. 5).
+  kRollout = 3,   ///< Rollouts at the constant estimated speed (the paper's target model).
 };
 
 /// Which target estimator feeds the frame transform.
@@ -59,11 +59,13 @@ struct TrackerConfig {
   estimate::EstimatorConfig estimator_config{};
   refine::RefineConfig refine_config{};
   refine::RolloutConfig rollout_config{};
-  /// Online mode: the speed estimate is "steady" (rollouts) when it changed by at most
-  /// steady_speed_change_q16 (m/s Q16) over the last steady_window_steps steps, or when there
-  /// is not yet that much history; otherwise the corridor runs. Window 1..kMaxSteadyWindow.
+  /// Online mode: the acceleration given to the rollouts is dv / W, where dv is the change of
+  /// the speed estimate over the last W = steady_window_steps steps (rounded to nearest), when
+  /// |dv| exceeds steady_speed_change_q16 (m/s Q16); otherwise, or with less than W steps of
+  /// history, the speed counts as steady and the acceleration is 0 (so speed noise is not
+  /// extrapolated). Window 1..kMaxSteadyWindow.
   int32_t steady_speed_change_q16 = 3 << 15;  ///< 1.5 m/s.
-  int32_t steady_window_steps = 10;
+  int32_t steady_window_steps = 8;
 };
 
 inline constexpr int32_t kMaxSteadyWindow = 32;
@@ -139,6 +141,7 @@ struct StepInfo {
   refine::RefineResult refine;    ///< Valid when the corridor ran this step.
   refine::RolloutResult rollout;  ///< Valid when the rollouts ran this step.
   bool rollout_ran;               ///< Which of the two ran (online / corridor / rollout modes).
+  int32_t accel_q16;              ///< Acceleration given to the rollouts, m/s^2 Q16.
 };
 
 class Tracker {
@@ -173,8 +176,8 @@ class Tracker {
   [[nodiscard]] Command ComputeActionCommand(int32_t action_steps) const;
   [[nodiscard]] int32_t TurnTowardTarget(const estimate::TargetEstimate& target,
                                          const OwnState& own) const;
-  /// Records this step's speed estimate; true when the rollouts should run (online mode).
-  [[nodiscard]] bool PushSpeedAndCheckSteady(int32_t speed_q16);
+  /// Records this step's speed estimate; returns the acceleration for the rollouts (online mode).
+  [[nodiscard]] int32_t PushSpeedAndEstimateAccel(int32_t speed_q16);
 
   bool initialised_ = false;
   table::TableView table_{};

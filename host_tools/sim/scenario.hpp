@@ -40,10 +40,10 @@ struct Scenario {
                                        double max_speed_m_s = 11.0);
 
 /// Arrowhead (Fig. 8): from the origin along +x, legs with headings 0, 150, 270, 30, 45 deg and
-/// lengths 1000, 450, 450, 350, 650 m: three sharp turns (150, 120, 120 deg) and one slight
-/// turn (15 deg). The speed ramps at 0.17 m/s^2 from 1.1 m/s at the start and at each sharp
-/// turn, capped at 13 m/s (reached mid first leg and on the last legs); the slight turn is
-/// taken at speed. The UAV starts 150 m south of the
+/// lengths 1200, 550, 550, 450, 700 m: three sharp turns (150, 120, 120 deg) and one slight
+/// turn (15 deg). The speed ramps at 0.35 m/s^2 from 1.1 m/s at the start and at each sharp
+/// turn (and down to it before each), capped at 13 m/s (reached mid first leg and on the last
+/// legs); the slight turn is taken at speed. The UAV starts 150 m south of the
 /// target heading +x. Returns as many 1 Hz samples as the path takes.
 [[nodiscard]] Scenario ArrowheadScenario();
 

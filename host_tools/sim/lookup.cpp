@@ -1,7 +1,6 @@
 #include "sim/lookup.hpp"
 
 #include "mdptrack/tracker/tracker.hpp"
-#include "refine/refine_reference.hpp"
 #include "refine/rollout_reference.hpp"
 
 #include <cmath>

@@ -5,6 +5,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "mdptrack/refine/refine_math.hpp"
+
 namespace mdptrack::refine::reference {
 namespace {
 
@@ -340,15 +342,7 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
                      w[2] * blur[plane + w1 + c0] + w[3] * blur[plane + w1 + c1];
     result.q_m[Idx(a + amax)] = r0 + gamma * s;
   }
-  int32_t best = a0;
-  for (int32_t mag = 0; mag <= amax; ++mag) {
-    for (int32_t sign = 1; sign >= -1; sign -= 2) {
-      const int32_t a = sign * mag;
-      if (result.q_m[Idx(a + amax)] > result.q_m[Idx(best + amax)]) best = a;
-      if (mag == 0) break;
-    }
-  }
-  result.action = best;
+  result.action = detail::ArgmaxActionTiesToLookup(result.q_m, amax, a0);
   result.status = RefineStatus::kOk;
   return result;
 }

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "mdptrack/refine/refine_math.hpp"
+
 namespace mdptrack::refine::reference {
 namespace {
 
@@ -123,18 +125,7 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
     }
     r.return_m[static_cast<size_t>(a + amax)] = total;
   }
-  int32_t best = r.lookup_action;
-  for (int32_t mag = 0; mag <= amax; ++mag) {
-    for (int32_t sign = 1; sign >= -1; sign -= 2) {
-      const int32_t a = sign * mag;
-      if (r.return_m[static_cast<size_t>(a + amax)] >
-          r.return_m[static_cast<size_t>(best + amax)]) {
-        best = a;
-      }
-      if (mag == 0) break;
-    }
-  }
-  r.action = best;
+  r.action = detail::ArgmaxActionTiesToLookup(r.return_m, amax, r.lookup_action);
   r.status = RefineStatus::kOk;
   return r;
 }

@@ -343,16 +343,8 @@ RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& looku
     result.flags |= kFlagSpeedClamped;
   }
   // Nearest table speed (ties to the slower one), compared in mm/s Q16.
-  int32_t speed_index = 0;
-  int64_t best_gap = INT64_MAX;
-  for (int32_t i = 0; i < p.target_speed_count; ++i) {
-    const int64_t gap = int64_t{v_q16} * 1000 - (int64_t{p.target_speed_mm_s[i]} << 16);
-    const int64_t mag = gap < 0 ? -gap : gap;
-    if (mag < best_gap) {
-      best_gap = mag;
-      speed_index = i;
-    }
-  }
+  const int32_t speed_index =
+      detail::NearestSpeedIndex(p.target_speed_mm_s, p.target_speed_count, v_q16);
   result.speed_index = speed_index;
   v_step_um_q16_ = int64_t{v_q16} * p.step_ms * 1000;
   for (int32_t k = 0; k < m; ++k) arena_.stencil_valid[Idx(k)] = 0U;
@@ -466,15 +458,7 @@ RefineResult Refiner::Decide(const RefineInput& input, const CoarseLookup& looku
         detail::SaturateInt32(r0_q16 + RoundShift(discount_q30_ * spread, kQ30Shift));
   }
   // Argmax; ties keep the lookup action, then prefer smaller |a|, then a > 0.
-  int32_t best = a0;
-  for (int32_t mag = 0; mag <= amax; ++mag) {
-    for (int32_t sign = 1; sign >= -1; sign -= 2) {
-      const int32_t a = sign * mag;
-      if (result.q_q16[Idx(a + amax)] > result.q_q16[Idx(best + amax)]) best = a;
-      if (mag == 0) break;
-    }
-  }
-  result.action = best;
+  result.action = detail::ArgmaxActionTiesToLookup(result.q_q16, amax, a0);
   result.status = RefineStatus::kOk;
   return result;
 }

@@ -31,19 +31,9 @@ constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t n) {
 
 constexpr uint32_t NextRandom(uint32_t state) { return state * 1664525U + 1013904223U; }
 
-// Nearest table speed (ties to the lower), compared in mm/s * 2^16 / 1000 exactly.
+// The table speed nearest speed_q16 (see detail::NearestSpeedIndex).
 int32_t NearestSpeedIndex(const model::ModelParams& p, int64_t speed_q16) {
-  int64_t best_gap = INT64_MAX;
-  int32_t best = 0;
-  for (int32_t i = 0; i < p.target_speed_count; ++i) {
-    const int64_t gap = (speed_q16 * 1000) - (int64_t{p.target_speed_mm_s[i]} << 16);
-    const int64_t mag = gap < 0 ? -gap : gap;
-    if (mag < best_gap) {
-      best_gap = mag;
-      best = i;
-    }
-  }
-  return best;
+  return detail::NearestSpeedIndex(p.target_speed_mm_s, p.target_speed_count, speed_q16);
 }
 
 }  // namespace
@@ -230,18 +220,7 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   }
 
   // Largest return; ties keep the lookup action, then 0, +1, -1, +2, -2, ...
-  int32_t best = r.lookup_action;
-  for (int32_t mag = 0; mag <= amax; ++mag) {
-    for (int32_t sign = 1; sign >= -1; sign -= 2) {
-      const int32_t a = sign * mag;
-      if (r.return_sum[static_cast<size_t>(a + amax)] >
-          r.return_sum[static_cast<size_t>(best + amax)]) {
-        best = a;
-      }
-      if (mag == 0) break;
-    }
-  }
-  r.action = best;
+  r.action = detail::ArgmaxActionTiesToLookup(r.return_sum, amax, r.lookup_action);
   r.status = RefineStatus::kOk;
   return r;
 }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <bit>
+#include <cstddef>
 #include <cstdint>
 
 #include "mdptrack/refine/sin_table_q30.hpp"
@@ -154,6 +155,41 @@ inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
   return kSin256Q30[static_cast<uint32_t>(idx) & 255U];
 }
 
+/// Index of the table speed nearest speed_q16 (m/s Q16), compared exactly in mm/s * 2^16 / 1000;
+/// ties go to the lower index (the slower speed when the table is ascending). count >= 1.
+[[nodiscard]] constexpr int32_t NearestSpeedIndex(const int32_t* speeds_mm_s, int32_t count,
+                                                  int64_t speed_q16) {
+  int64_t best_gap = INT64_MAX;
+  int32_t best = 0;
+  for (int32_t i = 0; i < count; ++i) {
+    const int64_t gap = speed_q16 * 1000 - (int64_t{speeds_mm_s[i]} << 16);
+    const int64_t mag = gap < 0 ? -gap : gap;
+    if (mag < best_gap) {
+      best_gap = mag;
+      best = i;
+    }
+  }
+  return best;
+}
+
+/// The first action with the largest value, values[a + amax] for a in [-amax, amax]; ties keep
+/// lookup_action, then prefer 0, +1, -1, +2, -2, ... The rule of both refinements and of their
+/// double references (any indexable container of comparable values).
+template <typename Values>
+[[nodiscard]] constexpr int32_t ArgmaxActionTiesToLookup(const Values& values, int32_t amax,
+                                                         int32_t lookup_action) {
+  const auto at = [&](int32_t a) { return values[static_cast<size_t>(a + amax)]; };
+  int32_t best = lookup_action;
+  for (int32_t mag = 0; mag <= amax; ++mag) {
+    for (int32_t sign = 1; sign >= -1; sign -= 2) {
+      const int32_t a = sign * mag;
+      if (at(a) > at(best)) best = a;
+      if (mag == 0) break;
+    }
+  }
+  return best;
+}
+
 static_assert(Isqrt64(0) == 0 && Isqrt64(15) == 3 && Isqrt64(16) == 4);
 static_assert(Isqrt64(UINT64_MAX) == 0xffffffffULL);
 static_assert(SqrtQ17Bitwise(0) == 0 && SqrtQ17Bitwise((1U << 24) - 1) == 536870896U);
@@ -165,5 +201,8 @@ static_assert(FloorDiv(-1, 3) == -1 && FloorDiv(-3, 3) == -1 && FloorDiv(4, 3) =
 static_assert(RoundDivUp(5, 2) == 3 && RoundDivUp(-5, 2) == -2 && RoundDivUp(4, 3) == 1);
 static_assert(RoundShift(3, 1) == 2 && RoundShift(-3, 1) == -1);
 static_assert(CosQ30(0, 64) == (1 << 30) && SinQ30(16, 64) == (1 << 30));
+static_assert(ArgmaxActionTiesToLookup(std::array<int32_t, 5>{1, 3, 3, 3, 1}, 2, 1) == 1);
+static_assert(ArgmaxActionTiesToLookup(std::array<int32_t, 5>{1, 3, 3, 3, 1}, 2, 2) == 0);
+static_assert(ArgmaxActionTiesToLookup(std::array<int32_t, 5>{1, 3, 2, 3, 1}, 2, 0) == 1);
 
 }  // namespace mdptrack::refine::detail

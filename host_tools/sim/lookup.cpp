@@ -55,30 +55,46 @@ void LookupController::Reset(const ControllerSetup& setup) {
   estimate::EstimatorConfig config = estimate::DefaultConfig();
   config.step_ms = policy_->params.step_ms;
   est_ = LibTwinKalman(config);
-  speed_history_m_s_.clear();
+  history_.clear();
 }
 
 double LookupController::Decide(const StepInput& in) {
   const LibTwinKalman::Output e = est_.Step(in.obs_m);
   if (!e.valid) return 0.0;
-  const double speed = e.speed_m_s;
+  double speed = e.speed_m_s;
+  double course_rad = e.course_rad;
   const model::ModelParams& p = policy_->params;
-  // The Tracker's online rule (tracker::TrackerConfig defaults): the rollouts get the
-  // acceleration dv / W when the speed estimate changed by more than 1.5 m/s over the last
-  // W = 8 steps, else (or with less history) 0.
-  speed_history_m_s_.push_back(speed);
-  const tracker::TrackerConfig defaults = tracker::DefaultConfig(p);
-  const auto window = static_cast<size_t>(defaults.steady_window_steps);
-  const size_t n = speed_history_m_s_.size();
   double accel_m_s2 = 0.0;
-  if (n > window) {
-    const double change = speed - speed_history_m_s_[n - 1 - window];
-    if (std::abs(change) > defaults.steady_speed_change_q16 / 65536.0) {
-      accel_m_s2 = change / static_cast<double>(window);
+  if (refine_) {
+    // The Tracker's online rules (tracker::TrackerConfig defaults), over the last W steps:
+    // the rollouts get the acceleration dv / W when the speed changed by more than the band
+    // (else 0), and the frame takes the led velocity v + L dv / W when the velocity vector
+    // changed by more than the band and the course is not held (its course only at or above
+    // the hold speed).
+    history_.push_back({speed, e.velocity_m_s});
+    const tracker::TrackerConfig defaults = tracker::DefaultConfig(p);
+    const auto window = static_cast<size_t>(defaults.steady_window_steps);
+    const double band_m_s = defaults.steady_speed_change_q16 / 65536.0;
+    const size_t n = history_.size();
+    if (n > window) {
+      const Sample& past = history_[n - 1 - window];
+      const double change = speed - past.speed_m_s;
+      if (std::abs(change) > band_m_s) accel_m_s2 = change / static_cast<double>(window);
+      const Vec2 dv = e.velocity_m_s - past.velocity_m_s;
+      if (defaults.velocity_lead_steps != 0 && !e.course_held &&
+          std::hypot(dv.x, dv.y) > band_m_s) {
+        const double lead = defaults.velocity_lead_steps / static_cast<double>(window);
+        const Vec2 led = e.velocity_m_s + lead * dv;
+        speed = std::hypot(led.x, led.y);
+        const double hold_m_s = 1e-3 * defaults.estimator_config.hold_below_speed_mm_s;
+        if (speed > 0.0 && speed >= hold_m_s) {
+          course_rad = std::atan2(led.y, led.x);
+        }
+      }
     }
   }
   const GridState s = NearestState(p, policy_->speeds, in.uav_position_m, in.uav_heading_rad,
-                                   e.position_m, e.course_rad, speed);
+                                   e.position_m, course_rad, speed);
   const double step = 2.0 * std::numbers::pi / p.heading_count;
   if (!s.inside) {
     const Vec2 to = e.position_m - in.uav_position_m;
@@ -95,7 +111,7 @@ double LookupController::Decide(const StepInput& in) {
                        .action[model::StateIndex(policy.params, ix, iy, heading)]};
   };
   const refine::reference::RolloutReferenceInput input{
-      s.position_m.x, s.position_m.y, in.uav_heading_rad - e.course_rad, speed, accel_m_s2};
+      s.position_m.x, s.position_m.y, in.uav_heading_rad - course_rad, speed, accel_m_s2};
   return step *
          refine::reference::RolloutReference(p, refine::DefaultRolloutConfig(p), input, lookup)
              .action;

@@ -38,9 +38,8 @@ struct GridState {
 /// toward the target (nearest action), the defined safe behaviour.
 class LookupController final : public Controller {
  public:
-  /// refine: run the double references of the lib/ Tracker's online mode on the lookup
-  /// (lib/refine's defaults): rollouts while the speed estimate is steady (the Tracker's
-  /// steady rule and window), the fine-grid corridor otherwise.
+  /// refine: the double twin of the lib/ Tracker's online mode (lib/refine's defaults):
+  /// rollouts every step with the Tracker's acceleration and velocity-lead rules.
   explicit LookupController(std::shared_ptr<const DoublePolicy> policy, std::string name = "lookup",
                             bool refine = false);
   [[nodiscard]] std::string Name() const override { return name_; }
@@ -53,7 +52,11 @@ class LookupController final : public Controller {
   bool refine_;
   ControllerSetup setup_;
   LibTwinKalman est_;
-  std::vector<double> speed_history_m_s_;  ///< Every step's speed estimate (refine only).
+  struct Sample {
+    double speed_m_s;
+    Vec2 velocity_m_s;
+  };
+  std::vector<Sample> history_;  ///< Every step's estimate (refine only).
 };
 
 }  // namespace mdptrack::sim

@@ -1,6 +1,7 @@
 #include "mdptrack/tracker/tracker.hpp"
 
 #include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/sqrt.hpp"
 #include "mdptrack/fixed/trig.hpp"
 
 namespace mdptrack::tracker {
@@ -62,11 +63,12 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
     return InitStatus::kBadRefineConfig;
   }
   if (config.steady_window_steps < 1 || config.steady_window_steps > kMaxSteadyWindow ||
-      config.steady_speed_change_q16 < 0) {
+      config.steady_speed_change_q16 < 0 || config.velocity_lead_steps < 0 ||
+      config.velocity_lead_steps > kMaxSteadyWindow) {
     return InitStatus::kBadRefineConfig;
   }
-  speed_history_count_ = 0;
-  speed_history_next_ = 0;
+  history_count_ = 0;
+  history_next_ = 0;
   table_ = table;
   config_ = config;
   const int32_t max_steps = model::MaxActionSteps(table.params);
@@ -82,21 +84,55 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
 void Tracker::ResetTarget() {
   kalman_.Reset();
   finite_difference_.Reset();
-  speed_history_count_ = 0;
-  speed_history_next_ = 0;
+  history_count_ = 0;
+  history_next_ = 0;
 }
 
-int32_t Tracker::PushSpeedAndEstimateAccel(int32_t speed_q16) {
+Tracker::MotionTrend Tracker::PushEstimateAndReadTrend(const estimate::TargetEstimate& target) {
   constexpr int32_t kSlots = kMaxSteadyWindow + 1;
-  speed_history_q16_[static_cast<size_t>(speed_history_next_)] = speed_q16;
-  speed_history_next_ = (speed_history_next_ + 1) % kSlots;
-  if (speed_history_count_ < kSlots) ++speed_history_count_;
+  const MotionSample now{target.speed_m_s.raw(), target.vx_m_s.raw(), target.vy_m_s.raw()};
+  history_[static_cast<size_t>(history_next_)] = now;
+  history_next_ = (history_next_ + 1) % kSlots;
+  if (history_count_ < kSlots) ++history_count_;
+  MotionTrend trend{0, false, 0, 0};
   const int32_t window = config_.steady_window_steps;
-  if (speed_history_count_ <= window) return 0;  // Not enough history yet: steady.
-  const int32_t past = (speed_history_next_ - 1 - window + 2 * kSlots) % kSlots;
-  const int64_t change = int64_t{speed_q16} - speed_history_q16_[static_cast<size_t>(past)];
-  if ((change < 0 ? -change : change) <= config_.steady_speed_change_q16) return 0;
-  return fixed::SaturateToInt32(fixed::RoundDiv(change, window));
+  if (history_count_ <= window) return trend;  // Not enough history yet: steady.
+  const MotionSample& past =
+      history_[static_cast<size_t>((history_next_ - 1 - window + 2 * kSlots) % kSlots)];
+  const int64_t band = config_.steady_speed_change_q16;
+  const int64_t change = int64_t{now.speed_q16} - past.speed_q16;
+  if ((change < 0 ? -change : change) > band) {
+    trend.accel_q16 = fixed::SaturateToInt32(fixed::RoundDiv(change, window));
+  }
+  // dv saturated to int32 (32768 m/s, far above any target); |dv| rounded (0.5 LSB).
+  trend.dvx_q16 = fixed::SaturateToInt32(int64_t{now.vx_q16} - past.vx_q16);
+  trend.dvy_q16 = fixed::SaturateToInt32(int64_t{now.vy_q16} - past.vy_q16);
+  trend.velocity_changed = int64_t{fixed::Hypot(trend.dvx_q16, trend.dvy_q16)} > band;
+  return trend;
+}
+
+frame::TargetMotion Tracker::MotionForFrame(const estimate::TargetEstimate& target,
+                                            const MotionTrend& trend, bool* led) const {
+  frame::TargetMotion motion{target.x_mm, target.y_mm, target.course, target.speed_m_s};
+  *led = false;
+  const int32_t lead = config_.velocity_lead_steps;
+  // No lead while the estimator holds the course: the velocity's direction is not trusted then.
+  if (config_.mode != ControllerMode::kOnline || lead == 0 || !trend.velocity_changed ||
+      target.course_held) {
+    return motion;
+  }
+  const int32_t window = config_.steady_window_steps;
+  const int32_t vx = fixed::SaturateToInt32(int64_t{target.vx_m_s.raw()} +
+                                            fixed::RoundDiv(int64_t{trend.dvx_q16} * lead, window));
+  const int32_t vy = fixed::SaturateToInt32(int64_t{target.vy_m_s.raw()} +
+                                            fixed::RoundDiv(int64_t{trend.dvy_q16} * lead, window));
+  motion.speed_m_s = fixed::HypotQ(fixed::Q16::FromRaw(vx), fixed::Q16::FromRaw(vy));
+  *led = true;
+  const int64_t speed_mm_s = motion.speed_m_s.ToMilli();
+  if (speed_mm_s > 0 && speed_mm_s >= config_.estimator_config.hold_below_speed_mm_s) {
+    motion.course = fixed::Atan2(vy, vx);
+  }
+  return motion;
 }
 
 const estimate::TargetEstimate& Tracker::estimate() const {
@@ -179,6 +215,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   uint16_t status = kStatusNone;
   last_.rollout_ran = false;  // Set again below only when the rollouts run this step.
   last_.accel_q16 = 0;
+  last_.velocity_led = false;
   last_.estimate_status = StepEstimator(observation);
   switch (last_.estimate_status) {
     case estimate::EstimateStatus::kRejectedNotFinite:
@@ -201,11 +238,12 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   if (target.quality == estimate::EstimateQuality::kStale) status |= kStatusEstimateStale;
   if (target.course_held) status |= kStatusCourseHeld;
 
-  // Every step with an estimate enters the speed history, whatever happens below.
-  const int32_t accel_q16 = PushSpeedAndEstimateAccel(target.speed_m_s.raw());
+  // Every step with an estimate enters the history, whatever happens below.
+  const MotionTrend trend = PushEstimateAndReadTrend(target);
+  const int32_t accel_q16 = trend.accel_q16;
 
   const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
-  const frame::TargetMotion motion{target.x_mm, target.y_mm, target.course, target.speed_m_s};
+  const frame::TargetMotion motion = MotionForFrame(target, trend, &last_.velocity_led);
   last_.frame_state = frame::ToTargetFrame(pose, motion);
   last_.grid_state = frame::ToGridState(last_.frame_state, table_.params);
   const frame::GridState& grid = last_.grid_state;

@@ -332,3 +332,149 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
   }
   CHECK(refined >= 6);
 }
+
+// Online mode's velocity lead (TrackerConfig::velocity_lead_steps): the frame takes v + L dv / W
+// when the velocity vector changed by more than the band over the window.
+TEST(TrackerRefineChoice, DefaultLeadIsTheKalmanLagOnARamp) {
+  Init(tracker::ControllerMode::kOnline);
+  LONGS_EQUAL(3, t->config().velocity_lead_steps);  // The documented default.
+  // 0.5 m/s^2 from rest, noise-free: true speed 0.5 * step m/s. Once the filter has settled
+  // (step 20 on), its speed trails by lag * a; the default lead is that lag, rounded.
+  constexpr double kAccelM_s2 = 0.5;
+  double lag_sum_steps = 0.0;
+  int lag_count = 0;
+  for (int32_t step = 0; step < 30; ++step) {
+    Step(AcceleratingXmm(step));
+    if (step < 20) continue;
+    CHECK(reached);
+    const double truth_m_s = kAccelM_s2 * step;
+    const double estimate_m_s = t->estimate().speed_m_s.raw() / 65536.0;
+    const double frame_m_s = t->last_step().frame_state.speed_m_s.raw() / 65536.0;
+    const double lag_steps = (truth_m_s - estimate_m_s) / kAccelM_s2;
+    // A constant lag: 2..3 steps on every settled step (measured 2.53).
+    CHECK(lag_steps > 2.0 && lag_steps < 3.0);
+    lag_sum_steps += lag_steps;
+    ++lag_count;
+    // The led speed is within 0.55 a of the truth, where the estimate trails by 2.53 a: the
+    // lead's rounding (3 - 2.53 = 0.47 steps of a) plus up to 0.05 a while the window still
+    // holds the filter's settling (measured 0.52 a at step 20, 0.47 a from step 22).
+    CHECK(t->last_step().velocity_led);
+    CHECK(std::abs(frame_m_s - truth_m_s) <= 0.55 * kAccelM_s2);
+  }
+  const double mean_lag_steps = lag_sum_steps / lag_count;
+  std::printf("\nramp: Kalman speed lag %.3f steps, velocity_lead_steps %d\n", mean_lag_steps,
+              static_cast<int>(t->config().velocity_lead_steps));
+  LONGS_EQUAL(t->config().velocity_lead_steps, static_cast<int32_t>(std::lround(mean_lag_steps)));
+}
+
+TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
+  for (int variant = 0; variant < 3; ++variant) {
+    auto config = tracker::DefaultConfig(Shared().params);
+    config.mode =
+        variant == 1 ? tracker::ControllerMode::kLookup : tracker::ControllerMode::kOnline;
+    if (variant == 2) config.velocity_lead_steps = 0;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+    int led = 0;
+    for (int32_t step = 0; step < 30; ++step) {
+      // Variant 0 at constant speed; the others on the ramp, which variant 0 would lead.
+      const int32_t x_mm = variant == 0 ? ConstantSpeedXmm(step) : AcceleratingXmm(step);
+      const mdptrack::estimate::Observation obs{x_mm, 0};
+      const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
+      if (c.source == tracker::CommandSource::kHoldHeading) continue;
+      const tracker::StepInfo& info = t->last_step();
+      if (info.velocity_led) ++led;
+      // At constant speed, once the filter has settled (by step 12) and the window has passed
+      // its warm-up: no lead.
+      if (variant == 0 && step >= 20) CHECK_FALSE(info.velocity_led);
+      // Unled, the frame takes the estimate's speed and course as they are.
+      if (!info.velocity_led) {
+        LONGS_EQUAL(t->estimate().speed_m_s.raw(), info.frame_state.speed_m_s.raw());
+      }
+    }
+    // Ramps in lookup mode or with L = 0: never led.
+    if (variant != 0) LONGS_EQUAL(0, led);
+  }
+}
+
+TEST(TrackerRefineChoice, LeadTurnsTheCourseAheadOnACircle) {
+  Init(tracker::ControllerMode::kOnline);
+  // 8 m/s on a circle of radius 160 m (0.05 rad per step; 3.2 m/s of velocity change per
+  // 8 steps, above the band). The filter's course trails the true one; the led one less so.
+  constexpr double kRadiusM = 160.0;
+  constexpr double kRateRad = 0.05;
+  double est_error_sum = 0.0;
+  double led_error_sum = 0.0;
+  int counted = 0;
+  for (int32_t step = 0; step < 60; ++step) {
+    const double phi = kRateRad * step;
+    const mdptrack::estimate::Observation obs{
+        static_cast<int32_t>(std::lround(1000.0 * kRadiusM * std::sin(phi))),
+        static_cast<int32_t>(std::lround(1000.0 * kRadiusM * (1.0 - std::cos(phi))))};
+    // The UAV 40 m behind the target along its course, flying that course.
+    const double course = phi;
+    const tracker::OwnState own{
+        obs.x_mm - static_cast<int32_t>(std::lround(40000.0 * std::cos(course))),
+        obs.y_mm - static_cast<int32_t>(std::lround(40000.0 * std::sin(course))),
+        Angle::FromRadQ16(Q16::FromRaw(static_cast<int32_t>(std::lround(course * 65536.0))))};
+    static_cast<void>(t->Update(&obs, own));
+    if (step < 20) continue;
+    const tracker::StepInfo& info = t->last_step();
+    CHECK(info.velocity_led);
+    // frame_state.theta is the UAV heading minus the target course used; the UAV flies the
+    // true course, so theta is the course error.
+    const double led_error = std::abs(info.frame_state.theta.ToRadQ16().raw() / 65536.0);
+    const double est_course = t->estimate().course.ToRadQ16().raw() / 65536.0;
+    const double est_error = std::abs(std::remainder(course - est_course, 2.0 * kPi));
+    est_error_sum += est_error;
+    led_error_sum += led_error;
+    ++counted;
+  }
+  std::printf("\ncircle: mean course error %.4f rad estimate, %.4f rad led\n",
+              est_error_sum / counted, led_error_sum / counted);
+  LONGS_EQUAL(40, counted);
+  // The led course must remove at least half of the filter's course lag (measured: see print).
+  CHECK(led_error_sum < 0.5 * est_error_sum);
+}
+
+TEST(TrackerRefineChoice, NoLeadWhileTheCourseIsHeld) {
+  Init(tracker::ControllerMode::kOnline);
+  // From 8 m/s to rest at 0.5 m/s^2 (16 steps, 64 m), then parked: the speed estimate falls
+  // below the hold speed (1.5 m/s) while the velocity still changes by more than the band over
+  // the window. Those steps must not lead; the moving steps before them do.
+  const auto x_mm = [](int32_t step) {
+    return step <= 16 ? 8000 * step - 250 * step * step : 64000;
+  };
+  std::array<int64_t, 40> vx_q16{};
+  int held_and_changed = 0;
+  int led_moving = 0;
+  for (int32_t step = 0; step < 40; ++step) {
+    Step(x_mm(step));
+    const mdptrack::estimate::TargetEstimate& e = t->estimate();
+    vx_q16[static_cast<size_t>(step)] = e.vx_m_s.raw();  // vy stays 0 on this noise-free line.
+    if (!reached || step < 8) continue;
+    const tracker::StepInfo& info = t->last_step();
+    const int64_t dv = vx_q16[static_cast<size_t>(step)] - vx_q16[static_cast<size_t>(step - 8)];
+    const bool changed = (dv < 0 ? -dv : dv) > (3 << 15);
+    if (e.course_held && changed) {
+      ++held_and_changed;
+      CHECK_FALSE(info.velocity_led);
+      LONGS_EQUAL(e.speed_m_s.raw(), info.frame_state.speed_m_s.raw());
+    }
+    if (!e.course_held && changed && info.velocity_led) ++led_moving;
+  }
+  CHECK(held_and_changed >= 3);  // The case is exercised...
+  CHECK(led_moving >= 3);        // ... and leading is on while the course is trusted.
+}
+
+TEST(TrackerRefineChoice, BadVelocityLeadIsRefused) {
+  auto config = tracker::DefaultConfig(Shared().params);
+  for (const int32_t lead : std::array<int32_t, 2>{-1, tracker::kMaxSteadyWindow + 1}) {
+    config.velocity_lead_steps = lead;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+    CHECK_FALSE(t->initialised());
+  }
+  for (const int32_t lead : std::array<int32_t, 2>{0, tracker::kMaxSteadyWindow}) {
+    config.velocity_lead_steps = lead;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  }
+}

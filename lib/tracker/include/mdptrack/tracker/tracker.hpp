@@ -66,6 +66,18 @@ struct TrackerConfig {
   /// extrapolated). Window 1..kMaxSteadyWindow.
   int32_t steady_speed_change_q16 = 3 << 15;  ///< 1.5 m/s.
   int32_t steady_window_steps = 8;
+  /// Online mode: when the velocity estimate changed, as a vector, by more than
+  /// steady_speed_change_q16 over the last W = steady_window_steps steps, and the estimator
+  /// does not hold the course, the target is predicted with the led velocity v + L dv / W
+  /// (L = velocity_lead_steps, rounded to nearest, saturated) instead of v: its speed, and its
+  /// course unless the led speed is below the estimator's hold speed, set the target frame, the
+  /// lookup and the rollouts. Why: a constant-velocity filter trails a constant acceleration
+  /// a by a fixed lag; at estimate::DefaultConfig() the Kalman filter's speed trails by
+  /// 2.53 steps * a (tracker_test DefaultLeadIsTheKalmanLagOnARamp), so L = 3. No lead while
+  /// the course is held: its direction is not trusted then (near a cycloid's cusp the held
+  /// course points back the way the target came). 0 disables it; range 0..kMaxSteadyWindow.
+  /// The lookup mode never leads (it stays the table on the estimate).
+  int32_t velocity_lead_steps = 3;
 };
 
 inline constexpr int32_t kMaxSteadyWindow = 32;
@@ -142,6 +154,7 @@ struct StepInfo {
   refine::RolloutResult rollout;  ///< Valid when the rollouts ran this step.
   bool rollout_ran;               ///< Which of the two ran (online / corridor / rollout modes).
   int32_t accel_q16;              ///< Acceleration given to the rollouts, m/s^2 Q16.
+  bool velocity_led;  ///< Online mode: the frame used the led velocity (velocity_lead_steps).
 };
 
 class Tracker {
@@ -176,8 +189,19 @@ class Tracker {
   [[nodiscard]] Command ComputeActionCommand(int32_t action_steps) const;
   [[nodiscard]] int32_t TurnTowardTarget(const estimate::TargetEstimate& target,
                                          const OwnState& own) const;
-  /// Records this step's speed estimate; returns the acceleration for the rollouts (online mode).
-  [[nodiscard]] int32_t PushSpeedAndEstimateAccel(int32_t speed_q16);
+  /// What the online mode reads from the estimate history (see TrackerConfig).
+  struct MotionTrend {
+    int32_t accel_q16;      ///< Acceleration for the rollouts, m/s^2 Q16 (0 when steady).
+    bool velocity_changed;  ///< |v - v(W steps ago)| > steady_speed_change_q16.
+    int32_t dvx_q16;        ///< v - v(W steps ago), m/s Q16, saturated.
+    int32_t dvy_q16;
+  };
+  /// Records this step's estimate and reads the trend over the last steady_window_steps.
+  [[nodiscard]] MotionTrend PushEstimateAndReadTrend(const estimate::TargetEstimate& target);
+  /// The target's motion for the frame: the estimate, or its led velocity (online mode;
+  /// *led says which).
+  [[nodiscard]] frame::TargetMotion MotionForFrame(const estimate::TargetEstimate& target,
+                                                   const MotionTrend& trend, bool* led) const;
 
   bool initialised_ = false;
   table::TableView table_{};
@@ -186,10 +210,16 @@ class Tracker {
   estimate::FiniteDifferenceEstimator finite_difference_;
   refine::StaticRefiner<> refiner_;
   refine::RolloutRefiner rollout_;
-  /// The last steady_window_steps + 1 speed estimates (ring), for the online mode's choice.
-  std::array<int32_t, kMaxSteadyWindow + 1> speed_history_q16_{};
-  int32_t speed_history_count_ = 0;
-  int32_t speed_history_next_ = 0;
+  /// One step of estimate history, m/s Q16.
+  struct MotionSample {
+    int32_t speed_q16;
+    int32_t vx_q16;
+    int32_t vy_q16;
+  };
+  /// The last steady_window_steps + 1 estimates (ring), for the online mode's trend.
+  std::array<MotionSample, kMaxSteadyWindow + 1> history_{};
+  int32_t history_count_ = 0;
+  int32_t history_next_ = 0;
   /// ComputeActionCommand of every action, index action + max steps, filled by Init(): the
   /// per-step path does no trigonometry. All zero (= the action-0 command) before Init().
   std::array<Command, model::kMaxActions> command_by_action_{};

@@ -1,17 +1,17 @@
 // Budgets of the guide firmware (issue 8 item 3), under QEMU -icount, as `key: value` lines.
 // It runs the guide's code path (protocol parser, boot self-test, Tracker in online mode:
-// lookup + refinement + Kalman estimator) on the protocol lines given on stdin: by default
-// tests/firmware/guide/paper_requests.txt, the lines the simulator sent the guide firmware
+// Kalman estimator + velocity lead + lookup + rollouts) on the protocol lines given on stdin: by
+// default tests/firmware/guide/paper_requests.txt, the lines the simulator sent the guide firmware
 // in closed loop on the paper's cycloid, arrowhead and zigzag scenarios (recorded by the e2e
 // test). A line whose t does not increase starts a new run (fresh Tracker).
 //   image_flash_bytes    this image: code + rodata + tables + .data load image
-//   image_ram_bytes      static RAM: .data + .bss (the Tracker, its refinement arena, ...)
+//   image_ram_bytes      static RAM: .data + .bss (the Tracker and the app's buffers)
 //   image_stack_reserved_bytes  the thread + exception stack reservation (linker script)
 //   stack_peak_bytes     deepest thread-stack use of one Tracker::Update, by painting the
 //                        free stack before every update (max over all updates)
 //   update_insn_mean, update_insn_max   instructions per Tracker::Update
-//   updates_rollout      updates in which the online mode ran the rollouts (speed estimate
-//                        steady; the others ran the corridor, or lookup only)
+//   updates_rollout      updates in which the online mode ran the rollouts (all with a target
+//                        inside the grid; the others held heading or turned toward it)
 //   update_insn_max_rollout, update_insn_max_other  update_insn_max split by that
 //   updates, runs        how many updates and runs were measured
 // Exits 1 if the image is over its flash or RAM budget, or the stack peak reaches the guard.

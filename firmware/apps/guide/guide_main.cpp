@@ -38,7 +38,7 @@ namespace tracker = mdptrack::tracker;
 
 namespace {
 
-tracker::Tracker g_tracker;  // About 30 KB: static, never on the stack.
+tracker::Tracker g_tracker;  // About 2 KB (no corridor arena: online mode): static.
 mdptrack::table::TableView g_view;
 char g_line[guide_fw::kMaxLineBytes + 2];  // The line, its possible '\r', the NUL.
 

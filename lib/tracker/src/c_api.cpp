@@ -8,8 +8,15 @@ namespace {
 
 using mdptrack::tracker::Tracker;
 
-static_assert(sizeof(Tracker) <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER_BYTES");
-static_assert(alignof(Tracker) <= 8, "mdptrack_tracker storage is 8-byte aligned");
+// What the opaque storage holds: the Tracker and, for MDPTRACK_CONTROLLER_CORRIDOR, its
+// corridor arena (the C ABI keeps every controller available in one fixed size).
+struct Storage {
+  Tracker tracker;
+  mdptrack::tracker::CorridorArena corridor;
+};
+
+static_assert(sizeof(Storage) <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER_BYTES");
+static_assert(alignof(Storage) <= 8, "mdptrack_tracker storage is 8-byte aligned");
 static_assert(MDPTRACK_FLAG_OUTSIDE_GRID == mdptrack::tracker::kStatusOutsideGrid);
 static_assert(MDPTRACK_FLAG_REFINE_FALLBACK == mdptrack::tracker::kStatusRefineFallback);
 static_assert(MDPTRACK_CONTROLLER_ONLINE ==
@@ -24,12 +31,12 @@ static_assert(MDPTRACK_FLAG_NOT_INITIALISED == mdptrack::tracker::kStatusNotInit
 
 // A tracker is live once init has constructed it; the marker word sits after the object.
 constexpr uint64_t kLiveMarker = 0x4d44505454524b52ULL;  // "MDPTTRKR"
-constexpr size_t kMarkerIndex = (sizeof(Tracker) + 7U) / 8U;
+constexpr size_t kMarkerIndex = (sizeof(Storage) + 7U) / 8U;
 static_assert(kMarkerIndex < MDPTRACK_TRACKER_BYTES / 8, "no room for the live marker");
 
-Tracker* Live(mdptrack_tracker* t) {
+Storage* Live(mdptrack_tracker* t) {
   if (t == nullptr || t->opaque[kMarkerIndex] != kLiveMarker) return nullptr;
-  return std::launder(reinterpret_cast<Tracker*>(t->opaque));
+  return std::launder(reinterpret_cast<Storage*>(t->opaque));
 }
 
 void HoldHeading(mdptrack_command* command, uint32_t flags) {
@@ -56,8 +63,8 @@ mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* 
   if (controller < MDPTRACK_CONTROLLER_ONLINE || controller > MDPTRACK_CONTROLLER_ROLLOUT) {
     return MDPTRACK_ERR_BAD_CONTROLLER;
   }
-  Tracker* live = Live(tracker);
-  if (live != nullptr) live->~Tracker();
+  Storage* live = Live(tracker);
+  if (live != nullptr) live->~Storage();
   tracker->opaque[kMarkerIndex] = 0;
   mdptrack::table::TableView view;
   const mdptrack::table::TableStatus table_status =
@@ -65,12 +72,12 @@ mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* 
   if (table_status != mdptrack::table::TableStatus::kOk) {
     return static_cast<mdptrack_status>(MDPTRACK_ERR_TABLE + static_cast<int>(table_status));
   }
-  auto* object = new (tracker->opaque) Tracker();
+  auto* object = new (tracker->opaque) Storage();
   tracker->opaque[kMarkerIndex] = kLiveMarker;
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
   // The C values equal the ControllerMode values (static_asserts above).
   config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
-  if (object->Init(view, config) != mdptrack::tracker::InitStatus::kOk) {
+  if (object->tracker.Init(view, config, &object->corridor) != mdptrack::tracker::InitStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }
   return MDPTRACK_OK;
@@ -84,8 +91,8 @@ mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
     HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
     return MDPTRACK_ERR_NULL;
   }
-  Tracker* live = Live(tracker);
-  if (live == nullptr || !live->initialised()) {
+  Storage* live = Live(tracker);
+  if (live == nullptr || !live->tracker.initialised()) {
     HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
     return MDPTRACK_ERR_NOT_INITIALISED;
   }
@@ -98,7 +105,7 @@ mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
     obs = {observation->x_mm, observation->y_mm};
     obs_ptr = &obs;
   }
-  ToC(live->Update(obs_ptr, own_state), command);
+  ToC(live->tracker.Update(obs_ptr, own_state), command);
   return MDPTRACK_OK;
 }
 

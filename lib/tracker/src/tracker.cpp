@@ -37,6 +37,8 @@ const char* InitStatusName(InitStatus status) {
       return "step_mismatch";
     case InitStatus::kBadRefineConfig:
       return "bad_refine_config";
+    case InitStatus::kNoCorridorArena:
+      return "no_corridor_arena";
   }
   return "unknown";
 }
@@ -44,19 +46,22 @@ const char* InitStatusName(InitStatus status) {
 Tracker::Tracker()
     : kalman_(estimate::DefaultConfig()), finite_difference_(estimate::DefaultConfig()) {}
 
-InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& config) {
+InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& config,
+                         CorridorArena* corridor) {
   initialised_ = false;
+  corridor_ = nullptr;
   last_ = StepInfo{};
   if (table.speed_count <= 0 || table.heading_count <= 0) return InitStatus::kEmptyTable;
   if (estimate::Validate(config.estimator_config) != estimate::ConfigStatus::kOk) {
     return InitStatus::kBadEstimatorConfig;
   }
   if (config.estimator_config.step_ms != table.params.step_ms) return InitStatus::kStepMismatch;
-  const bool corridor =
-      config.mode == ControllerMode::kOnline || config.mode == ControllerMode::kCorridor;
+  const bool use_corridor = config.mode == ControllerMode::kCorridor;
   const bool rollout =
       config.mode == ControllerMode::kOnline || config.mode == ControllerMode::kRollout;
-  if (corridor && refiner_.Init(table.params, config.refine_config) != refine::RefineStatus::kOk) {
+  if (use_corridor && corridor == nullptr) return InitStatus::kNoCorridorArena;
+  if (use_corridor &&
+      corridor->Init(table.params, config.refine_config) != refine::RefineStatus::kOk) {
     return InitStatus::kBadRefineConfig;
   }
   if (rollout && rollout_.Init(table.params, config.rollout_config) != refine::RefineStatus::kOk) {
@@ -69,6 +74,7 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
   }
   history_count_ = 0;
   history_next_ = 0;
+  corridor_ = use_corridor ? corridor : nullptr;
   table_ = table;
   config_ = config;
   const int32_t max_steps = model::MaxActionSteps(table.params);
@@ -283,7 +289,12 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   input.y_q16 = last_.frame_state.y_m.raw();
   input.heading_index = grid.heading;
   input.speed_q16 = last_.frame_state.speed_m_s.raw();
-  last_.refine = refiner_.Decide(input, refine::CoarseLookup{&table::ActionOf, &table_});
+  // Only kCorridor gets here, and Init() refused it without an arena; defined anyway.
+  if (corridor_ == nullptr) {
+    return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
+                       CommandSource::kLookup);
+  }
+  last_.refine = corridor_->Decide(input, refine::CoarseLookup{&table::ActionOf, &table_});
   if (last_.refine.status != refine::RefineStatus::kOk) {
     return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
                        CommandSource::kLookup);

@@ -63,6 +63,9 @@ TEST(CApi, UpdateMatchesTheCppObject) {
                                                  MDPTRACK_CONTROLLER_LOOKUP));
   const std::unique_ptr<tracker::Tracker> reference_owner = std::make_unique<tracker::Tracker>();
   tracker::Tracker& reference = *reference_owner;
+  // The C++ corridor mode needs a caller-owned arena (the C storage holds its own).
+  const std::unique_ptr<tracker::CorridorArena> corridor_owner =
+      std::make_unique<tracker::CorridorArena>();
   auto config = tracker::DefaultConfig(Shared().params);
   config.mode = tracker::ControllerMode::kLookup;
   CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
@@ -115,6 +118,9 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
   LONGS_EQUAL(3, MDPTRACK_CONTROLLER_ROLLOUT);
   const std::unique_ptr<tracker::Tracker> reference_owner = std::make_unique<tracker::Tracker>();
   tracker::Tracker& reference = *reference_owner;
+  // The C++ corridor mode needs a caller-owned arena (the C storage holds its own).
+  const std::unique_ptr<tracker::CorridorArena> corridor_owner =
+      std::make_unique<tracker::CorridorArena>();
   const std::array<std::pair<int32_t, tracker::ControllerMode>, 3> modes{{
       {MDPTRACK_CONTROLLER_ONLINE, tracker::ControllerMode::kOnline},
       {MDPTRACK_CONTROLLER_CORRIDOR, tracker::ControllerMode::kCorridor},
@@ -124,7 +130,7 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
     LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(), controller));
     auto config = tracker::DefaultConfig(Shared().params);
     config.mode = mode;
-    CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
+    CHECK(reference.Init(Shared().view, config, corridor_owner.get()) == tracker::InitStatus::kOk);
     int rollout_steps = 0;
     int accel_steps = 0;
     for (int32_t step = 0; step < 30; ++step) {

@@ -28,6 +28,9 @@ using mdptrack::test::Shared;
 
 constexpr double kPi = 3.14159265358979323846;
 
+// The corridor mode's arena (30 KB): static, as Tracker::Init asks, shared by the tests in turn.
+tracker::CorridorArena g_corridor;
+
 }  // namespace
 
 TEST_GROUP(TrackerBehaviour) {
@@ -174,7 +177,7 @@ TEST_GROUP(TrackerRefineChoice) {
   void Init(tracker::ControllerMode mode) {
     auto config = tracker::DefaultConfig(Shared().params);
     config.mode = mode;
-    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+    CHECK(t->Init(Shared().view, config, &g_corridor) == tracker::InitStatus::kOk);
   }
   // One step: the target at (x_mm, 0), the UAV 50 m behind it and 60 m to its left, flying +x
   // (inside the coarse grid at every speed here). Sets `reached` when the step reached the
@@ -464,6 +467,22 @@ TEST(TrackerRefineChoice, NoLeadWhileTheCourseIsHeld) {
   }
   CHECK(held_and_changed >= 3);  // The case is exercised...
   CHECK(led_moving >= 3);        // ... and leading is on while the course is trusted.
+}
+
+TEST(TrackerRefineChoice, CorridorModeNeedsTheCallersArenaAndNoOtherModeDoes) {
+  auto config = tracker::DefaultConfig(Shared().params);
+  config.mode = tracker::ControllerMode::kCorridor;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kNoCorridorArena);
+  CHECK_FALSE(t->initialised());
+  STRCMP_EQUAL("no_corridor_arena", tracker::InitStatusName(tracker::InitStatus::kNoCorridorArena));
+  for (const auto mode : {tracker::ControllerMode::kOnline, tracker::ControllerMode::kLookup,
+                          tracker::ControllerMode::kRollout}) {
+    config.mode = mode;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  }
+  // The Tracker holds no arena of its own: a few KB, not the corridor's 30 KB.
+  CHECK(sizeof(tracker::Tracker) < 4096);
+  CHECK(sizeof(tracker::CorridorArena) > 16384);
 }
 
 TEST(TrackerRefineChoice, BadVelocityLeadIsRefused) {

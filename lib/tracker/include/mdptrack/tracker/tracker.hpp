@@ -43,7 +43,8 @@ enum class ControllerMode : uint8_t {
   /// extrapolated by the estimated acceleration (see TrackerConfig).
   kOnline = 0,
   kLookup = 1,    ///< Table lookup only.
-  kCorridor = 2,  ///< The fine-grid corridor policy iteration (paper Sec. III-B, Fig. 5).
+  kCorridor = 2,  ///< The fine-grid corridor policy iteration (paper Sec. III-B, Fig. 5);
+                  ///< needs a caller-owned CorridorArena (see Tracker::Init).
   kRollout = 3,   ///< Rollouts at the constant estimated speed (the paper's target model).
 };
 
@@ -93,7 +94,13 @@ enum class InitStatus : uint8_t {
   kBadEstimatorConfig,  ///< estimate::Validate failed.
   kStepMismatch,        ///< The estimator's step differs from the model's step.
   kBadRefineConfig,     ///< A refinement refused the model or its config, or a bad window.
+  kNoCorridorArena,     ///< kCorridor mode without a CorridorArena.
 };
+
+/// The corridor refinement's static arena (about 30 KB for the default shape). Only the
+/// kCorridor mode uses it, so the Tracker does not hold one: a caller that wants that mode
+/// gives Init() one in static storage, one per Tracker.
+using CorridorArena = refine::StaticRefiner<>;
 
 /// A short constant name for an InitStatus ("ok", "empty_table", ...).
 [[nodiscard]] const char* InitStatusName(InitStatus status);
@@ -164,9 +171,12 @@ class Tracker {
   Tracker& operator=(const Tracker&) = delete;
 
   /// Binds a validated table (the view is copied; the blob it points to must outlive the
-  /// Tracker) and resets all state. On failure the Tracker stays uninitialised and Update()
-  /// holds heading with kStatusNotInitialised.
-  [[nodiscard]] InitStatus Init(const table::TableView& table, const TrackerConfig& config);
+  /// Tracker) and resets all state. `corridor` is needed by, and only used by, the kCorridor
+  /// mode (kNoCorridorArena without it); like the blob it must outlive the Tracker, and no
+  /// other Tracker may use it. On failure the Tracker stays uninitialised and Update() holds
+  /// heading with kStatusNotInitialised.
+  [[nodiscard]] InitStatus Init(const table::TableView& table, const TrackerConfig& config,
+                                CorridorArena* corridor = nullptr);
 
   /// One decision step. `observation` is the target fix of this step, world frame, or
   /// nullptr when there is none (dropout). Always returns a defined command.
@@ -208,7 +218,7 @@ class Tracker {
   TrackerConfig config_{};
   estimate::CvKalmanFilter kalman_;
   estimate::FiniteDifferenceEstimator finite_difference_;
-  refine::StaticRefiner<> refiner_;
+  CorridorArena* corridor_ = nullptr;  ///< Caller-owned, kCorridor mode only.
   refine::RolloutRefiner rollout_;
   /// One step of estimate history, m/s Q16.
   struct MotionSample {

@@ -110,10 +110,14 @@ Tracker::MotionTrend Tracker::PushEstimateAndReadTrend(const estimate::TargetEst
   if ((change < 0 ? -change : change) > band) {
     trend.accel_q16 = fixed::SaturateToInt32(fixed::RoundDiv(change, window));
   }
-  // dv saturated to int32 (32768 m/s, far above any target); |dv| rounded (0.5 LSB).
+  // dv saturated to int32 (32768 m/s, far above any target), so each square is <= 2^62 and
+  // |dv|^2 > band^2 is exact in uint64 (no square root on the per-step path).
   trend.dvx_q16 = fixed::SaturateToInt32(int64_t{now.vx_q16} - past.vx_q16);
   trend.dvy_q16 = fixed::SaturateToInt32(int64_t{now.vy_q16} - past.vy_q16);
-  trend.velocity_changed = int64_t{fixed::Hypot(trend.dvx_q16, trend.dvy_q16)} > band;
+  const uint64_t dvx = fixed::Magnitude(trend.dvx_q16);
+  const uint64_t dvy = fixed::Magnitude(trend.dvy_q16);
+  trend.velocity_changed =
+      dvx * dvx + dvy * dvy > static_cast<uint64_t>(band) * static_cast<uint64_t>(band);
   return trend;
 }
 

@@ -127,8 +127,7 @@ frame::TargetMotion Tracker::MotionForFrame(const estimate::TargetEstimate& targ
   *led = false;
   const int32_t lead = config_.velocity_lead_steps;
   // No lead while the estimator holds the course: the velocity's direction is not trusted then.
-  if (config_.mode != ControllerMode::kOnline || lead == 0 || !trend.velocity_changed ||
-      target.course_held) {
+  if (lead == 0 || !trend.velocity_changed || target.course_held) {
     return motion;
   }
   const int32_t window = config_.steady_window_steps;
@@ -248,9 +247,11 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
   if (target.quality == estimate::EstimateQuality::kStale) status |= kStatusEstimateStale;
   if (target.course_held) status |= kStatusCourseHeld;
 
-  // Every step with an estimate enters the history, whatever happens below.
-  const MotionTrend trend = PushEstimateAndReadTrend(target);
-  const int32_t accel_q16 = trend.accel_q16;
+  // Only the online mode reads the estimate history (acceleration and lead): there every step
+  // with an estimate enters it, whatever happens below; the other modes see a steady trend.
+  const MotionTrend trend = config_.mode == ControllerMode::kOnline
+                                ? PushEstimateAndReadTrend(target)
+                                : MotionTrend{0, false, 0, 0};
 
   const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
   const frame::TargetMotion motion = MotionForFrame(target, trend, &last_.velocity_led);
@@ -278,7 +279,7 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     rollout_input.y_q16 = last_.frame_state.y_m.raw();
     rollout_input.theta = last_.frame_state.theta;
     rollout_input.speed_q16 = last_.frame_state.speed_m_s.raw();
-    rollout_input.accel_q16 = config_.mode == ControllerMode::kOnline ? accel_q16 : 0;
+    rollout_input.accel_q16 = trend.accel_q16;  // 0 outside the online mode (steady trend).
     last_.accel_q16 = rollout_input.accel_q16;
     last_.rollout = rollout_.Decide(rollout_input, refine::CoarseLookup{&table::ActionOf, &table_});
     if (last_.rollout.status != refine::RefineStatus::kOk) {

@@ -208,8 +208,8 @@ class Tracker {
   };
   /// Records this step's estimate and reads the trend over the last steady_window_steps.
   [[nodiscard]] MotionTrend PushEstimateAndReadTrend(const estimate::TargetEstimate& target);
-  /// The target's motion for the frame: the estimate, or its led velocity (online mode;
-  /// *led says which).
+  /// The target's motion for the frame: the estimate, or its led velocity (*led says which;
+  /// only the online mode's trend can ask for the lead).
   [[nodiscard]] frame::TargetMotion MotionForFrame(const estimate::TargetEstimate& target,
                                                    const MotionTrend& trend, bool* led) const;
 

@@ -39,8 +39,9 @@ namespace mdptrack::tracker {
 
 /// Which controller picks the action.
 enum class ControllerMode : uint8_t {
-  /// Table lookup refined online (default): rollouts of the lookup policy, the target speed
-  /// extrapolated by the estimated acceleration (see TrackerConfig).
+  /// Table lookup refined online (default): rollouts of the lookup policy, on the target's
+  /// led velocity while it changes, its speed extrapolated by the estimated acceleration
+  /// (see TrackerConfig).
   kOnline = 0,
   kLookup = 1,    ///< Table lookup only.
   kCorridor = 2,  ///< The fine-grid corridor policy iteration (paper Sec. III-B, Fig. 5);

@@ -100,14 +100,14 @@ Tracker::MotionTrend Tracker::PushEstimateAndReadTrend(const estimate::TargetEst
   history_[static_cast<size_t>(history_next_)] = now;
   history_next_ = (history_next_ + 1) % kSlots;
   if (history_count_ < kSlots) ++history_count_;
-  MotionTrend trend{0, false, 0, 0};
+  MotionTrend trend{};
   const int32_t window = config_.steady_window_steps;
   if (history_count_ <= window) return trend;  // Not enough history yet: steady.
   const MotionSample& past =
       history_[static_cast<size_t>((history_next_ - 1 - window + 2 * kSlots) % kSlots)];
   const int64_t band = config_.steady_speed_change_q16;
   const int64_t change = int64_t{now.speed_q16} - past.speed_q16;
-  if ((change < 0 ? -change : change) > band) {
+  if (fixed::Magnitude(change) > static_cast<uint64_t>(band)) {
     trend.accel_q16 = fixed::SaturateToInt32(fixed::RoundDiv(change, window));
   }
   // dv saturated to int32 (32768 m/s, far above any target), so each square is <= 2^62 and
@@ -249,9 +249,8 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
 
   // Only the online mode reads the estimate history (acceleration and lead): there every step
   // with an estimate enters it, whatever happens below; the other modes see a steady trend.
-  const MotionTrend trend = config_.mode == ControllerMode::kOnline
-                                ? PushEstimateAndReadTrend(target)
-                                : MotionTrend{0, false, 0, 0};
+  const MotionTrend trend =
+      config_.mode == ControllerMode::kOnline ? PushEstimateAndReadTrend(target) : MotionTrend{};
 
   const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
   const frame::TargetMotion motion = MotionForFrame(target, trend, &last_.velocity_led);

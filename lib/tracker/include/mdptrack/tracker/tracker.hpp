@@ -200,12 +200,12 @@ class Tracker {
   [[nodiscard]] Command ComputeActionCommand(int32_t action_steps) const;
   [[nodiscard]] int32_t TurnTowardTarget(const estimate::TargetEstimate& target,
                                          const OwnState& own) const;
-  /// What the online mode reads from the estimate history (see TrackerConfig).
+  /// What the online mode reads from the estimate history (see TrackerConfig); default: steady.
   struct MotionTrend {
-    int32_t accel_q16;      ///< Acceleration for the rollouts, m/s^2 Q16 (0 when steady).
-    bool velocity_changed;  ///< |v - v(W steps ago)| > steady_speed_change_q16.
-    int32_t dvx_q16;        ///< v - v(W steps ago), m/s Q16, saturated.
-    int32_t dvy_q16;
+    int32_t accel_q16 = 0;          ///< Acceleration for the rollouts, m/s^2 Q16 (0 when steady).
+    bool velocity_changed = false;  ///< |v - v(W steps ago)| > steady_speed_change_q16.
+    int32_t dvx_q16 = 0;            ///< v - v(W steps ago), m/s Q16, saturated.
+    int32_t dvy_q16 = 0;
   };
   /// Records this step's estimate and reads the trend over the last steady_window_steps.
   [[nodiscard]] MotionTrend PushEstimateAndReadTrend(const estimate::TargetEstimate& target);

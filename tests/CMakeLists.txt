@@ -5,3 +5,29 @@ else()
   add_subdirectory(host)
   add_subdirectory(fuzz)
 endif()
+
+# The docs' figures (tests/check_figures): every `<!--fig PRESET/BENCH KEY-->` marker of this
+# preset must equal what its benchmark prints now. MDPTRACK_PRESET is set by CMakePresets.json.
+find_package(Python3 COMPONENTS Interpreter REQUIRED)
+set(check_figures ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures)
+if(MDPTRACK_PRESET MATCHES "^(host|f405|m3|m7)$")
+  add_test(NAME docs.figures
+    COMMAND ${check_figures} --preset ${MDPTRACK_PRESET} --build-dir ${CMAKE_BINARY_DIR})
+  # The benches run under QEMU -icount or replay the paper's paths: minutes, not seconds.
+  set_tests_properties(docs.figures PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docs)
+endif()
+if(MDPTRACK_PRESET STREQUAL "host")
+  add_test(NAME docs.figures_lint COMMAND ${check_figures} --lint)
+  # The check can fail: a figure that disagrees with its bench, and one the bench does not
+  # print, must each fail; the same figure written right must pass.
+  set(canary ${CMAKE_CURRENT_SOURCE_DIR}/figures)
+  foreach(case right wrong missing)
+    add_test(NAME docs.figures_canary_${case}
+      COMMAND ${check_figures} --preset host --build-dir ${CMAKE_BINARY_DIR}
+        --docs ${canary}/canary_${case}.txt)
+  endforeach()
+  set_tests_properties(docs.figures_canary_wrong docs.figures_canary_missing PROPERTIES
+    WILL_FAIL TRUE)
+  set_tests_properties(docs.figures_lint docs.figures_canary_right docs.figures_canary_wrong
+    docs.figures_canary_missing PROPERTIES TIMEOUT 120 LABELS docs)
+endif()

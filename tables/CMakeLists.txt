@@ -7,17 +7,4 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/generated/table1.cpp)
   add_library(mdptrack_table1 STATIC generated/table1.cpp)
   target_include_directories(mdptrack_table1 PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/generated)
   target_link_libraries(mdptrack_table1 PUBLIC mdptrack PRIVATE mdptrack_embedded)
-
-  # f405 (and m3/m7) lookup benchmark: instructions per Action() under QEMU -icount. The
-  # firmware helpers (MdptrackQemu) are included by the top level after this folder, so the
-  # registration runs deferred, at the end of the top-level directory.
-  if(MDPTRACK_FIRMWARE)
-    function(mdptrack_table_add_lookup_bench)
-      mdptrack_add_firmware(table_lookup_bench
-        SOURCES ${PROJECT_SOURCE_DIR}/lib/table/bench/f405_lookup_bench.cpp
-        LIBS mdptrack_table1 mdptrack)
-      mdptrack_add_firmware_bench(table_lookup ELF table_lookup_bench)
-    endfunction()
-    cmake_language(DEFER DIRECTORY ${PROJECT_SOURCE_DIR} CALL mdptrack_table_add_lookup_bench)
-  endif()
 endif()

@@ -3,7 +3,8 @@ add_library(mdptrack_platform STATIC
   src/startup.cpp
   src/faults.cpp
   src/console.cpp
-  src/insn_counter.cpp)
+  src/insn_counter.cpp
+  src/stack_paint.cpp)
 target_include_directories(mdptrack_platform PUBLIC include)
 target_compile_features(mdptrack_platform PUBLIC cxx_std_20)
 target_compile_definitions(mdptrack_platform PRIVATE

@@ -16,7 +16,7 @@ function(mdptrack_add_host_test name)
   add_test(NAME host.${name} COMMAND ${name}_test -v)
 endfunction()
 
-foreach(unit fixed model table frame estimate refine tracker solve pack sim guide e2e install)
+foreach(unit fixed model table frame estimate refine tracker solve pack sim guide gen e2e install layers)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()

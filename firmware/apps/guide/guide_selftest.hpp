@@ -1,8 +1,8 @@
 #pragma once
 /// The guide firmware's boot self-test: the table is validated by table::Load (header, model
 /// hash, geometry and CRC-32) and a few golden decisions are replayed against it. The golden
-/// pairs (guide_golden.hpp) are generated on the host from the same committed table by the
-/// host-built lib (tests/host/e2e/guide_golden_gen.cpp), so a corrupt or foreign table in
+/// pairs (generated/guide_golden.hpp) are generated on the host from the same committed table by
+/// the host-built lib (host_tools/gen/guide_golden_gen.cpp), so a corrupt or foreign table in
 /// flash, or a lookup that decodes differently on the MCU, fails the self-test. Freestanding.
 
 #include <cstddef>

@@ -131,6 +131,15 @@ void WriteKeyValue(const char* key, std::int64_t value) {
   Write("\n", 1U);
 }
 
+void WriteKeyValueX100(const char* key, std::uint64_t value_x100) {
+  Write(key);
+  Write(": ", 2U);
+  WriteUint(value_x100 / 100U);
+  Write(value_x100 % 100U < 10U ? ".0" : ".");
+  WriteUint(value_x100 % 100U);
+  Write("\n", 1U);
+}
+
 ReadLineResult ReadLine(char* buffer, std::size_t capacity_bytes) {
   if (buffer == nullptr || capacity_bytes == 0U) {
     return {ReadLineStatus::kError, 0U};

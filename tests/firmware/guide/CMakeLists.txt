@@ -5,7 +5,8 @@
 #   fw.guide.lookup_runs   guide_lookup.elf answers the same input
 #   gate.guide.size        guide.elf flash <= 128 KiB and static RAM <= 64 KiB
 #   gate.guide.size_canary the same gate with a 1-byte budget must fail (the gate can fail)
-#   fw.guide_bench         the budget benchmark (fails over flash/RAM budget or stack guard)
+#   fw.guide_bench         the budget benchmark firmware/apps/bench/guide_bench.cpp (fails
+#                          over flash/RAM budget or stack guard)
 #   fw.e2e                 the host e2e test (MDPTRACK_HOST_E2E_BINARY, default
 #                          build/host/bin/e2e_test, group E2eQemu) on this
 #                          build's guide ELFs; SKIPPED when the host build is missing
@@ -37,7 +38,6 @@ set_tests_properties(gate.guide.size gate.guide.size_canary PROPERTIES TIMEOUT 3
 
 mdptrack_add_qemu_test(NAME fw.guide_bench ELF guide_bench ICOUNT TIMEOUT 300
   STDIN paper_requests.txt)
-mdptrack_add_firmware_bench(guide ELF guide_bench STDIN paper_requests.txt TIMEOUT 600)
 mdptrack_add_bench(guide_size
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:guide> -DFLASH_BUDGET=131072
     -DRAM_BUDGET=65536 -P ${size_script}

@@ -53,12 +53,12 @@ mdptrack_add_unit_firmware(tracker_capi
   SOURCES ${MDPTRACK_HOST_TESTS_DIR}/tracker/tracker_capi_test.cpp src/tracker_table1.cpp
   LIBS mdptrack_table1)
 # The refine tests run on the committed Table I too (src/refine_table1.cpp: TestCoarse()),
-# including the committed f405 benchmark cases of firmware/apps/refine_bench.
+# including the committed f405 benchmark cases of firmware/apps/bench/generated.
 mdptrack_add_unit_firmware(refine
   SOURCES ${MDPTRACK_HOST_TESTS_DIR}/refine/refine_test.cpp src/refine_table1.cpp
   LIBS mdptrack_table1)
 target_include_directories(fw_unit_refine PRIVATE ${MDPTRACK_HOST_TESTS_DIR}/refine
-  ${PROJECT_SOURCE_DIR}/firmware/apps/refine_bench)
+  ${PROJECT_SOURCE_DIR}/firmware/apps/bench/generated)
 target_compile_definitions(fw_unit_refine PRIVATE MDPTRACK_REFINE_HAVE_TABLE1=1)
 foreach(image fw_unit_tracker fw_unit_tracker_capi)
   target_include_directories(${image} PRIVATE ${MDPTRACK_HOST_TESTS_DIR}/tracker)

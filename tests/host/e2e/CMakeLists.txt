@@ -1,10 +1,8 @@
-# End-to-end tests of the guide firmware (issue 8) and the host side of its golden data.
-#   guide_golden_gen   prints firmware/apps/guide/guide_golden.hpp from the committed table
-#   rollout_bench_gen  writes firmware/apps/refine_bench/rollout_bench_cases.hpp (the f405
-#                      refine_bench's rollout cases; its first line gives the command)
+# End-to-end tests of the guide firmware and the host side of its golden data (the
+# generators are in host_tools/gen, the freshness of their files is tested in tests/host/gen).
 #   host.e2e           (groups not named E2e*) protocol parser (the firmware's, built for the
-#                      host), freshness of the committed golden header, of the rollout bench
-#                      cases and of tests/firmware/guide/paper_requests.txt (the guide
+#                      host), the committed golden decisions against the committed table,
+#                      freshness of tests/firmware/guide/paper_requests.txt (the guide
 #                      bench's input: the online closed loop's lines), process controller;
 #                      no QEMU
 #   host.e2e_qemu      the paper's scenarios closed loop through the guide firmware in QEMU
@@ -13,26 +11,16 @@
 #                      or, for the default, older than this build's lib/ (stale).
 #                      The f405 build runs the same binary on its own fresh ELF (fw.e2e).
 set(guide_fw_dir ${PROJECT_SOURCE_DIR}/firmware/apps/guide)
-add_executable(guide_golden_gen guide_golden_gen.cpp)
-target_link_libraries(guide_golden_gen PRIVATE mdptrack_table1 mdptrack mdptrack_warnings
-  mdptrack_host)
-
-set(refine_bench_dir ${PROJECT_SOURCE_DIR}/firmware/apps/refine_bench)
-add_executable(rollout_bench_gen ${refine_bench_dir}/rollout_bench_gen.cpp)
-target_include_directories(rollout_bench_gen PRIVATE ${refine_bench_dir})
-target_link_libraries(rollout_bench_gen PRIVATE mdptrack_tools mdptrack_table1 mdptrack
-  mdptrack_warnings mdptrack_host)
-
 # As mdptrack_add_host_test, but registered twice with CppUTest group filters.
 add_executable(e2e_test protocol_fw_test.cpp golden_test.cpp process_controller_test.cpp
-  e2e_qemu_test.cpp lib_tracker_controller.cpp rollout_bench_cases_test.cpp
+  e2e_qemu_test.cpp lib_tracker_controller.cpp
   paper_requests_test.cpp ${guide_fw_dir}/guide_protocol.cpp
   ${guide_fw_dir}/guide_selftest.cpp ${PROJECT_SOURCE_DIR}/host_tools/sim/process_controller.cpp)
 target_link_libraries(e2e_test PRIVATE mdptrack_test_main mdptrack mdptrack_warnings
   mdptrack_tools mdptrack_table1)
 add_test(NAME host.e2e COMMAND e2e_test -v -xg E2e)
-target_include_directories(e2e_test PRIVATE ${guide_fw_dir} ${CMAKE_CURRENT_SOURCE_DIR}
-  ${refine_bench_dir})
+target_include_directories(e2e_test PRIVATE ${guide_fw_dir} ${guide_fw_dir}/generated
+  ${CMAKE_CURRENT_SOURCE_DIR})
 find_program(MDPTRACK_QEMU_FOR_E2E qemu-system-arm)
 target_compile_definitions(e2e_test PRIVATE
   MDPTRACK_DEFAULT_GUIDE_ELF="${PROJECT_SOURCE_DIR}/build/f405/bin/guide.elf"

@@ -1,5 +1,5 @@
 // The guide firmware's boot self-test on the host: the committed golden decisions
-// (firmware/apps/guide/guide_golden.hpp) still match the committed table, and a corrupt
+// (firmware/apps/guide/generated/guide_golden.hpp) still match the committed table, and a corrupt
 // table or a wrong golden makes the self-test fail with the right status.
 #include <cstdint>
 #include <span>
@@ -26,7 +26,7 @@ TEST(GuideSelfTest, CommittedGoldensMatchTheCommittedTable) {
   table::TableView view;
   const fw::SelfTestResult r =
       fw::RunSelfTest(mdptrack::tables::Table1Blob(), Hash(), fw::kGoldenDecisions, &view);
-  // On failure: regenerate with `guide_golden_gen > firmware/apps/guide/guide_golden.hpp`.
+  // On failure: regenerate with the command in the first line of guide_golden.hpp.
   CHECK(r.status == fw::SelfTestStatus::kOk);
   CHECK(view.speed_count > 0);
   size_t nonzero = 0;

@@ -517,12 +517,12 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
 }
 
 #if defined(MDPTRACK_REFINE_HAVE_TABLE1)
+#include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine_bench_cases.hpp"
-#include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
-// The committed benchmark cases (firmware/apps/refine_bench) were made by this lib/refine: if
+// The committed benchmark cases (firmware/apps/bench/generated) were made by this lib/refine: if
 // this fails, regenerate them with the command in their first line.
 TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
   const ModelParams params = mdptrack::model::Table1Params();
@@ -538,7 +538,7 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
     const RefineResult r =
         table_refiner.Decide({c.x_q16, c.y_q16, c.heading_index, c.speed_q16}, table_lookup);
     LONGS_EQUAL(c.fixed_action, r.action);
-    CHECK(refine_bench::ResultChecksum(r) == c.fixed_checksum);
+    CHECK(mdptrack::refine::ResultChecksum(r) == c.fixed_checksum);
     ++checked;
   }
   CHECK(checked == 300);

@@ -1,8 +1,10 @@
-// The platform seam of mdptrack firmware: console, exit and instruction counter.
+// The platform seam of mdptrack firmware: console, exit, instruction counter, and the
+// measurements the benchmarks share (stack painting, the image's footprint).
 //
 // A handful of small functions that firmware/platform implements for Cortex-M under QEMU
-// (ARM semihosting for the console and exit, SysTick for the counter). The header has no
-// target-specific content, so a host build may provide the same functions.
+// (ARM semihosting for the console and exit, SysTick for the counter, the linker script's
+// symbols for the stacks and the image). The header has no target-specific content, so a host
+// build may provide the same functions.
 #pragma once
 
 #include <cstddef>
@@ -30,6 +32,9 @@ void WriteHex32(std::uint32_t value);
 
 /// Writes one benchmark line "`key`: `value`\n" (the project's `key: value` format).
 void WriteKeyValue(const char* key, std::int64_t value);
+
+/// Writes "`key`: i.dd\n", `value_x100` / 100 with two decimals (a percentage, a mean).
+void WriteKeyValueX100(const char* key, std::uint64_t value_x100);
 
 /// Outcome of ReadLine.
 enum class ReadLineStatus : std::uint8_t {
@@ -77,5 +82,38 @@ inline constexpr std::uint32_t kCalibrationLoopInsnPerIteration = 4;
 
 /// SysTick ticks per instruction under -icount, times 1000 (e.g. 21504 at 168 MHz, N = 7).
 [[nodiscard]] std::uint32_t InsnCounterTicksPerInsnMilli();
+
+/// The caller's stack pointer (a leaf call: sp as it was at the call).
+[[nodiscard]] std::uintptr_t StackPointer();
+
+/// A painted stretch of the free thread stack (see PaintStack).
+struct StackPaint {
+  std::uintptr_t base_sp = 0;      ///< Use is measured down from this stack pointer.
+  std::uintptr_t painted_top = 0;  ///< One past the highest painted word.
+};
+
+/// Stack painting: fills the free thread stack, from the top of the MPU guard up to just
+/// below this call's frame (a 64-byte margin), with a pattern, so that StackUsedBytes can
+/// find the deepest word the code run afterwards wrote. `base_sp`: pass StackPointer() of the
+/// frame the use is counted from. Bounded by the stack size / 4 words.
+[[nodiscard]] StackPaint PaintStack(std::uintptr_t base_sp);
+
+/// Bytes from paint.base_sp down to the lowest painted word that no longer holds the pattern
+/// (down to painted_top if none was touched). Bounded by the stack size / 4 words.
+[[nodiscard]] std::uint32_t StackUsedBytes(const StackPaint& paint);
+
+/// Bytes of thread stack between `sp` and the top of the MPU guard below it.
+[[nodiscard]] std::uint32_t StackRoomBytes(std::uintptr_t sp);
+
+/// The linked image's footprint, from the linker script's symbols.
+struct ImageFootprint {
+  std::uint32_t flash_bytes;           ///< Vector table to the end of flash use: code, rodata,
+                                       ///< tables and the .data load image.
+  std::uint32_t ram_bytes;             ///< Static RAM: .data + .bss.
+  std::uint32_t stack_reserved_bytes;  ///< Thread stack (with its guard) + exception stack.
+};
+
+/// This image's footprint.
+[[nodiscard]] ImageFootprint ImageFootprintBytes();
 
 }  // namespace mdptrack::platform

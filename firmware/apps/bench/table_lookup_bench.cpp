@@ -1,4 +1,4 @@
-// Firmware benchmark of the table decoder on the committed Table I set: instructions per
+// Firmware benchmark of lib/table's decoder on the committed Table I set: instructions per
 // Action() over a large pseudo-random sample of states (QEMU -icount), plus the one-time Load.
 // Prints `key: value` lines: lookup_insn_mean (two decimals), lookup_insn_max, ...
 #include <cstdint>
@@ -18,15 +18,6 @@ constexpr uint32_t kSamples = 50000;
 uint32_t NextRandom(uint32_t* state) {
   *state = *state * 1664525U + 1013904223U;
   return *state >> 8;
-}
-
-void WriteFixed2(const char* key, uint64_t value_x100) {
-  platform::Write(key);
-  platform::Write(": ");
-  platform::WriteUint(value_x100 / 100U);
-  platform::Write(value_x100 % 100U < 10U ? ".0" : ".");
-  platform::WriteUint(value_x100 % 100U);
-  platform::Write("\n");
 }
 
 }  // namespace
@@ -66,7 +57,7 @@ int main() {
   }
   platform::WriteKeyValue("table1_bytes", static_cast<int64_t>(view.total_bytes));
   platform::WriteKeyValue("lookup_samples", kSamples);
-  WriteFixed2("lookup_insn_mean", (total * 100U + kSamples / 2U) / kSamples);
+  platform::WriteKeyValueX100("lookup_insn_mean", (total * 100U + kSamples / 2U) / kSamples);
   platform::WriteKeyValue("lookup_insn_max", static_cast<int64_t>(max));
   platform::WriteKeyValue("lookup_counter_overhead_insn", static_cast<int64_t>(overhead));
   platform::WriteKeyValue("table_load_insn", static_cast<int64_t>(load_insn));

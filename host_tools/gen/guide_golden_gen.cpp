@@ -1,35 +1,33 @@
-// Generates firmware/apps/guide/guide_golden.hpp: golden decisions of the guide firmware's
-// boot self-test, taken from the committed Table I set with the host-built lib/table.
-// For each target speed, a fixed pseudo-random walk over grid states (64-bit LCG, seed 1)
-// keeps the first two states with a non-zero action and the first with action 0.
-// Usage: guide_golden_gen > firmware/apps/guide/guide_golden.hpp
+// Generates firmware/apps/guide/generated/guide_golden.hpp: golden decisions of the guide
+// firmware's boot self-test, taken from the committed Table I set with the host-built
+// lib/table. For each target speed, a fixed pseudo-random walk over grid states (64-bit LCG,
+// seed 1) keeps the first two states with a non-zero action and the first with action 0.
+// Usage: build/host/bin/guide_golden_gen > firmware/apps/guide/generated/guide_golden.hpp
 #include <cstdint>
 #include <cstdio>
+#include <optional>
+#include <sstream>
 
+#include "gen/gen_support.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "table1.hpp"
 
 namespace table = mdptrack::table;
 
 int main() {
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
-  table::TableView view;
-  const table::TableStatus status =
-      table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params), &view);
-  if (status != table::TableStatus::kOk) {
-    std::fprintf(stderr, "guide_golden_gen: table load failed: %s\n", table::StatusName(status));
-    return 1;
-  }
+  const std::optional<table::TableView> loaded = mdptrack::gen::LoadTable1("guide_golden_gen");
+  if (!loaded) return 1;
+  const table::TableView& view = *loaded;
+  std::ostringstream header;
+  mdptrack::gen::WriteGeneratedHeader(
+      header, "build/host/bin/guide_golden_gen > firmware/apps/guide/generated/guide_golden.hpp",
+      "host_tools/gen/guide_golden_gen.cpp", view);
+  std::fputs(header.str().c_str(), stdout);
   std::printf(
-      "// GENERATED FILE, DO NOT EDIT. Made by `build/<host>/bin/guide_golden_gen >\n"
-      "// firmware/apps/guide/guide_golden.hpp` (tests/host/e2e/guide_golden_gen.cpp) from the\n"
-      "// committed Table I set tables/generated/table1.bin, model hash 0x%016llx.\n"
       "#pragma once\n\n#include \"guide_selftest.hpp\"\n\n"
       "namespace mdptrack::guide_fw {\n\n"
       "/// Golden decisions of the boot self-test: {speed_index, ix, iy, heading, action}.\n"
-      "inline constexpr GoldenDecision kGoldenDecisions[] = {\n",
-      static_cast<unsigned long long>(view.model_hash));
+      "inline constexpr GoldenDecision kGoldenDecisions[] = {\n");
   std::uint64_t lcg = 1;
   int written = 0;
   for (int32_t s = 0; s < view.speed_count; ++s) {

@@ -1,26 +1,28 @@
-// Writes the sample states of the f405 refinement benchmark (firmware/apps/refine_bench) with
-// the double reference's action and the host fixed-point result for each, so the firmware can
-// report refine_action_agreement_pct (fixed on the MCU vs double) and check that the MCU's
-// fixed-point result is bit-identical to the host's.
+// Writes the corridor sample states of the f405 refinement benchmark
+// (firmware/apps/bench/refine_bench.cpp) with the double reference's action and the host
+// fixed-point result for each, so the firmware can report refine_action_agreement_pct (fixed
+// on the MCU vs double) and check that the MCU's fixed-point result is bit-identical to the
+// host's. The committed file is firmware/apps/bench/generated/refine_bench_cases.hpp:
 //
-//   refine_bench_gen <out.hpp> [samples]
+//   build/host/bin/refine_bench_gen firmware/apps/bench/generated/refine_bench_cases.hpp 2000
 //
 // The coarse policy is the committed Table I table (tables/generated), through lib/table.
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
+#include <optional>
 #include <random>
 #include <string>
 #include <vector>
 
+#include "gen/gen_support.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine/refine_reference.hpp"
-#include "refine_bench_checksum.hpp"
-#include "table1.hpp"
 
+namespace gen = mdptrack::gen;
 namespace refine = mdptrack::refine;
 namespace table = mdptrack::table;
 
@@ -29,33 +31,29 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: refine_bench_gen <out.hpp> [samples]\n");
     return 2;
   }
-  const int samples = argc > 2 ? std::atoi(argv[2]) : 400;
+  const std::optional<int> parsed = gen::ParseSamples(argc, argv, 2, 400, "refine_bench_gen");
+  const std::optional<table::TableView> loaded = gen::LoadTable1("refine_bench_gen");
+  if (!parsed || !loaded) return 2;
+  const int samples = *parsed;
+  const table::TableView& view = *loaded;
   const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
-  table::TableView view;
-  if (table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params), &view) !=
-      table::TableStatus::kOk) {
-    std::fprintf(stderr, "table1 load failed\n");
-    return 1;
-  }
   static refine::StaticRefiner<> refiner;
   // The speed gate off: every case runs the full refinement (the worst case is the same).
   refine::RefineConfig config = refine::DefaultConfig(params);
   config.refine_max_speed_q16 = 0;
   if (refiner.Init(params, config) != refine::RefineStatus::kOk) return 1;
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
-  const auto ref_lookup = [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
-    return table::Action(view, s, ix, iy, k);
-  };
+  const auto ref_lookup = gen::ReferenceLookup(view);
 
   // Random states inside the grid, then adversarial ones: grid edge, speeds at and beyond the
   // table, heading wrap.
   std::mt19937 rng(2026);
-  const double half_m = (params.grid_vertices_x - 1) / 2 * params.cell_mm / 1000.0;
+  const double half_m = gen::GridHalfWidthM(params);
   std::uniform_real_distribution<double> pos(-half_m, half_m);
   std::uniform_real_distribution<double> speed(0.0, 12.0);
   std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
   std::vector<refine::RefineInput> inputs;
-  const auto q16 = [](double v) { return static_cast<int32_t>(std::lround(v * 65536.0)); };
+  const auto q16 = gen::Q16;
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
     inputs.push_back({q16(pos(rng)), q16(pos(rng)), heading(rng), q16(speed(rng))});
@@ -70,11 +68,12 @@ int main(int argc, char** argv) {
   }
 
   std::ofstream out(argv[1]);
-  out << "// GENERATED FILE, DO NOT EDIT. Made by (host build, host_tools/refine):\n//   "
-      << "refine_bench_gen " << argv[1] << " " << samples << "\n"
-      << "// from the committed Table I table (model hash 0x" << std::hex
-      << mdptrack::model::ModelHash(params) << std::dec << "),\n"
-      << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.\n"
+  gen::WriteGeneratedHeader(out,
+                            "build/host/bin/refine_bench_gen "
+                            "firmware/apps/bench/generated/refine_bench_cases.hpp " +
+                                std::to_string(samples),
+                            "host_tools/gen/refine_bench_gen.cpp", view);
+  out << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct Case {\n  int32_t x_q16, y_q16, heading_index, speed_q16;\n"
       << "  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.\n"
@@ -88,7 +87,7 @@ int main(int argc, char** argv) {
     if (db.action == fx.action) ++agree;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.heading_index << ", "
         << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "
-        << refine_bench::ResultChecksum(fx) << "U},\n";
+        << refine::ResultChecksum(fx) << "U},\n";
   }
   out << "};\n\n}  // namespace refine_bench\n";
   std::printf("refine_bench_gen: %zu cases, host fixed vs double agreement %d\n", inputs.size(),

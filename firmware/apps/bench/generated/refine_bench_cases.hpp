@@ -1,6 +1,5 @@
-// GENERATED FILE, DO NOT EDIT. Made by (host build, host_tools/refine):
-//   refine_bench_gen firmware/apps/refine_bench/refine_bench_cases.hpp 2000
-// from the committed Table I table (model hash 0xd875e4a983cc4668),
+// GENERATED FILE, DO NOT EDIT. Made by `build/host/bin/refine_bench_gen firmware/apps/bench/generated/refine_bench_cases.hpp 2000` (host_tools/gen/refine_bench_gen.cpp)
+// from config tables/configs/table1.json and table tables/generated/table1.bin (48768 bytes, model hash 0xd875e4a983cc4668, CRC-32 0xa12d8988).
 // lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.
 #pragma once
 #include <cstdint>

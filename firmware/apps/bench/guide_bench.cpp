@@ -1,4 +1,5 @@
-// Budgets of the guide firmware (issue 8 item 3), under QEMU -icount, as `key: value` lines.
+// Budgets of the guide firmware (firmware/apps/guide), under QEMU -icount, as `key: value`
+// lines.
 // It runs the guide's code path (protocol parser, boot self-test, Tracker in online mode:
 // Kalman estimator + velocity lead + lookup + rollouts) on the protocol lines given on stdin: by
 // default tests/firmware/guide/paper_requests.txt, the lines the simulator sent the guide firmware
@@ -21,58 +22,22 @@
 #include "guide_golden.hpp"
 #include "guide_protocol.hpp"
 #include "guide_selftest.hpp"
+#include "insn_stats.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/tracker/tracker.hpp"
 #include "table1.hpp"
 
+namespace bench = mdptrack::bench;
 namespace platform = mdptrack::platform;
 namespace guide_fw = mdptrack::guide_fw;
 namespace tracker = mdptrack::tracker;
 
-extern "C" const std::uint8_t mdptrack_vector_table[];
-extern "C" const std::uint8_t mdptrack_flash_end[];
-extern "C" std::uint8_t mdptrack_data_start[];
-extern "C" std::uint8_t mdptrack_bss_end[];
-extern "C" std::uint32_t mdptrack_stack_bottom[];
-extern "C" std::uint8_t mdptrack_handler_stack_top[];
-extern "C" const std::uint8_t mdptrack_stack_guard_size[];
-
 namespace {
-
-constexpr std::uint32_t kPaint = 0xC0FFEE55U;
 
 tracker::Tracker g_tracker;
 mdptrack::table::TableView g_view;
 char g_line[guide_fw::kMaxLineBytes + 2];
-
-std::uintptr_t Address(const void* p) { return reinterpret_cast<std::uintptr_t>(p); }
-
-std::uintptr_t StackPointer() {
-  std::uintptr_t sp = 0;
-  asm volatile("mov %0, sp" : "=r"(sp));
-  return sp;
-}
-
-std::uintptr_t StackFloor() {
-  return Address(mdptrack_stack_bottom) + Address(mdptrack_stack_guard_size);
-}
-
-// Paints the free thread stack from the guard up to just below this frame; returns the top.
-[[gnu::noinline]] std::uintptr_t PaintStack() {
-  const std::uintptr_t top = (StackPointer() - 64U) & ~std::uintptr_t{3};
-  for (std::uintptr_t p = StackFloor(); p < top; p += 4U) {  // <= stack size / 4 words.
-    *reinterpret_cast<std::uint32_t*>(p) = kPaint;
-  }
-  return top;
-}
-
-std::uintptr_t LowestTouched(std::uintptr_t top) {
-  for (std::uintptr_t p = StackFloor(); p < top; p += 4U) {
-    if (*reinterpret_cast<const std::uint32_t*>(p) != kPaint) return p;
-  }
-  return top;
-}
 
 bool InitTracker() {
   tracker::TrackerConfig config = tracker::DefaultConfig(mdptrack::model::Table1Params());
@@ -91,14 +56,12 @@ int main() {
     platform::WriteLine("guide_bench: self-test or tracker init failed");
     return 1;
   }
-  std::uint64_t total = 0;
-  std::uint64_t max = 0;
+  bench::InsnStats update;
   std::uint64_t max_rollout = 0;
   std::uint64_t max_other = 0;
-  std::uint32_t updates = 0;
   std::uint32_t updates_rollout = 0;
   std::uint32_t runs = 1;
-  std::uintptr_t peak = 0;
+  std::uint32_t peak = 0;
   bool have_t = false;
   std::int64_t last_t_ns = 0;
   // One iteration per input line; the input is finite.
@@ -117,50 +80,42 @@ int main() {
     const tracker::OwnState own{
         p.uav_x_mm, p.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
-    const std::uintptr_t sp = StackPointer();
-    const std::uintptr_t painted_top = PaintStack();
-    platform::InsnCounterStart();
-    const tracker::Command command = g_tracker.Update(p.has_obs ? &obs : nullptr, own);
-    const std::uint64_t insn = platform::InsnCounterElapsed();
+    const platform::StackPaint paint = platform::PaintStack(platform::StackPointer());
+    const tracker::Command command =
+        update.Measure([&] { return g_tracker.Update(p.has_obs ? &obs : nullptr, own); });
     static_cast<void>(command);
-    const std::uintptr_t used = sp - LowestTouched(painted_top);
+    const std::uint32_t used = platform::StackUsedBytes(paint);
     if (used > peak) peak = used;
-    total += insn;
-    if (insn > max) max = insn;
+    const std::uint64_t insn = update.last();
     if (g_tracker.last_step().rollout_ran) {
       ++updates_rollout;
       if (insn > max_rollout) max_rollout = insn;
     } else if (insn > max_other) {
       max_other = insn;
     }
-    ++updates;
   }
-  if (updates == 0) {
+  if (update.count() == 0U) {
     platform::WriteLine("guide_bench: no input lines");
     return 1;
   }
-  const std::uintptr_t flash = Address(mdptrack_flash_end) - Address(mdptrack_vector_table);
-  const std::uintptr_t ram = Address(mdptrack_bss_end) - Address(mdptrack_data_start);
-  const std::uintptr_t stacks =
-      Address(mdptrack_handler_stack_top) - Address(mdptrack_stack_bottom);
-  const std::uintptr_t stack_room = StackPointer() - StackFloor();
-  platform::WriteKeyValue("image_flash_bytes", static_cast<std::int64_t>(flash));
-  platform::WriteKeyValue("image_ram_bytes", static_cast<std::int64_t>(ram));
-  platform::WriteKeyValue("image_stack_reserved_bytes", static_cast<std::int64_t>(stacks));
-  platform::WriteKeyValue("stack_peak_bytes", static_cast<std::int64_t>(peak));
-  platform::WriteKeyValue("update_insn_mean", static_cast<std::int64_t>(total / updates));
-  platform::WriteKeyValue("update_insn_max", static_cast<std::int64_t>(max));
-  platform::WriteKeyValue("updates", updates);
+  const platform::ImageFootprint image = platform::ImageFootprintBytes();
+  const std::uint32_t stack_room = platform::StackRoomBytes(platform::StackPointer());
+  platform::WriteKeyValue("image_flash_bytes", image.flash_bytes);
+  platform::WriteKeyValue("image_ram_bytes", image.ram_bytes);
+  platform::WriteKeyValue("image_stack_reserved_bytes", image.stack_reserved_bytes);
+  platform::WriteKeyValue("stack_peak_bytes", peak);
+  update.Write("update_insn_mean", "update_insn_max");
+  platform::WriteKeyValue("updates", update.count());
   platform::WriteKeyValue("runs", runs);
   platform::WriteKeyValue("updates_rollout", updates_rollout);
   platform::WriteKeyValue("update_insn_max_rollout", static_cast<std::int64_t>(max_rollout));
   platform::WriteKeyValue("update_insn_max_other", static_cast<std::int64_t>(max_other));
   bool ok = true;
-  if (flash > MDPTRACK_GUIDE_FLASH_BUDGET_BYTES) {
+  if (image.flash_bytes > MDPTRACK_GUIDE_FLASH_BUDGET_BYTES) {
     platform::WriteLine("guide_bench: OVER BUDGET image_flash_bytes");
     ok = false;
   }
-  if (ram > MDPTRACK_GUIDE_RAM_BUDGET_BYTES) {
+  if (image.ram_bytes > MDPTRACK_GUIDE_RAM_BUDGET_BYTES) {
     platform::WriteLine("guide_bench: OVER BUDGET image_ram_bytes");
     ok = false;
   }

@@ -1,35 +1,38 @@
 // Writes the rollout sample states of the f405 refinement benchmark
-// (firmware/apps/refine_bench) with the double reference's action and the host fixed-point
-// result for each, so the firmware can report rollout_action_agreement_pct (fixed on the MCU
-// vs double) and check that the MCU's fixed-point rollout is bit-identical to the host's.
-// The corridor's cases come from host_tools/refine/refine_bench_gen; this is its rollout
-// twin (lib/refine/rollout.hpp, DefaultRolloutConfig), built in the host preset by
-// tests/host/e2e/CMakeLists.txt.
+// (firmware/apps/bench/refine_bench.cpp) with the double reference's action and the host
+// fixed-point result for each, so the firmware can report rollout_action_agreement_pct (fixed
+// on the MCU vs double) and check that the MCU's fixed-point rollout is bit-identical to the
+// host's. The corridor's cases come from refine_bench_gen (next to this file). The committed
+// file is firmware/apps/bench/generated/rollout_bench_cases.hpp:
 //
-//   rollout_bench_gen <out.hpp> [samples]
+//   build/host/bin/rollout_bench_gen firmware/apps/bench/generated/rollout_bench_cases.hpp 2000
 //
 // The coarse policy is the committed Table I table (tables/generated), through lib/table.
-// Cases: random continuous states in the grid (exact BAM32 headings, speeds 0..12 m/s), then
-// one in ten adversarial: grid edge and just outside it, speeds at, between and beyond the
-// table (12, 14, 20 m/s, negative), headings at the wrap (-pi, just below +pi) and on the
-// half-index rounding boundaries.
-#include <cmath>
+// Cases: random continuous states in the grid (exact BAM32 headings, speeds 0..12 m/s, a
+// quarter of them steady, the rest accelerating at up to +-1 m/s^2, so that over the 20-step
+// acceleration horizon many reach 0 or the table's top speed), then one in ten adversarial:
+// grid edge and just outside it, speeds at, between and beyond the table (12, 14, 20 m/s,
+// negative), headings at the wrap (-pi, just below +pi) and on the half-index rounding
+// boundaries, accelerations beyond the clamp (+-12 m/s^2), ones that reach a speed limit
+// within a few steps (+-2 m/s^2), one LSB and none.
 #include <cstdint>
 #include <cstdio>
-#include <cstdlib>
 #include <fstream>
 #include <limits>
+#include <optional>
 #include <random>
+#include <string>
 #include <vector>
 
+#include "gen/gen_support.hpp"
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine/rollout_reference.hpp"
-#include "refine_bench_checksum.hpp"
-#include "table1.hpp"
 
+namespace gen = mdptrack::gen;
 namespace refine = mdptrack::refine;
 namespace table = mdptrack::table;
 
@@ -38,18 +41,12 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "usage: rollout_bench_gen <out.hpp> [samples]\n");
     return 2;
   }
-  const int samples = argc > 2 ? std::atoi(argv[2]) : 400;
-  if (samples < 10 || samples > 100000) {
-    std::fprintf(stderr, "rollout_bench_gen: samples must be in [10, 100000]\n");
-    return 2;
-  }
+  const std::optional<int> parsed = gen::ParseSamples(argc, argv, 2, 400, "rollout_bench_gen");
+  const std::optional<table::TableView> loaded = gen::LoadTable1("rollout_bench_gen");
+  if (!parsed || !loaded) return 2;
+  const int samples = *parsed;
+  const table::TableView& view = *loaded;
   const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
-  table::TableView view;
-  if (table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params), &view) !=
-      table::TableStatus::kOk) {
-    std::fprintf(stderr, "rollout_bench_gen: table1 load failed\n");
-    return 1;
-  }
   const refine::RolloutConfig config = refine::DefaultRolloutConfig(params);
   refine::RolloutRefiner rollout;
   if (rollout.Init(params, config) != refine::RefineStatus::kOk) {
@@ -57,29 +54,31 @@ int main(int argc, char** argv) {
     return 1;
   }
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
-  const auto ref_lookup = [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
-    return table::Action(view, s, ix, iy, k);
-  };
+  const auto ref_lookup = gen::ReferenceLookup(view);
 
   std::mt19937 rng(2027);
-  const double half_m = (params.grid_vertices_x - 1) / 2 * params.cell_mm / 1000.0;
+  const double half_m = gen::GridHalfWidthM(params);
   std::uniform_real_distribution<double> pos(-half_m, half_m);
   std::uniform_real_distribution<double> speed(0.0, 12.0);
   std::uniform_int_distribution<int32_t> bam(std::numeric_limits<int32_t>::min(),
                                              std::numeric_limits<int32_t>::max());
   std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
-  const auto q16 = [](double v) { return static_cast<int32_t>(std::lround(v * 65536.0)); };
+  const auto q16 = gen::Q16;
   // BAM32 per heading index (heading_count divides 2^32: RolloutRefiner::Init checks it).
   const int64_t bam_per_index = (int64_t{1} << 32) / params.heading_count;
   const auto index_bam = [bam_per_index](int64_t k2) {  // k2 = twice the (half-)index.
     return static_cast<int32_t>(
         static_cast<uint32_t>(static_cast<uint64_t>(k2 * bam_per_index / 2)));
   };
+  // Accelerations draw from their own stream, so the states stay those of the other fields.
+  std::mt19937 accel_rng(2028);
+  std::uniform_real_distribution<double> accel(-1.0, 1.0);
   std::vector<refine::RolloutInput> inputs;
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
+    const int32_t a = (i % 4 == 0) ? 0 : q16(accel(accel_rng));
     inputs.push_back({q16(pos(rng)), q16(pos(rng)), mdptrack::fixed::Angle::FromBam32(bam(rng)),
-                      q16(speed(rng))});
+                      q16(speed(rng)), a});
   }
   const int32_t edge_vertex = q16(half_m);
   const int32_t outside = q16(half_m + params.cell_mm / 2000.0);
@@ -121,17 +120,38 @@ int main(int argc, char** argv) {
       default:
         break;
     }
-    inputs.push_back({x, y, mdptrack::fixed::Angle::FromBam32(theta), v});
+    int32_t a = q16(accel(accel_rng));
+    switch (i % 6) {
+      case 0:
+        a = 12 << 16;  // Beyond +kMaxRolloutAccelQ16: clamped.
+        break;
+      case 1:
+        a = -(12 << 16);
+        break;
+      case 2:
+        a = 2 << 16;  // Reaches the table's top speed within a few steps.
+        break;
+      case 3:
+        a = -(2 << 16);  // Reaches 0 within a few steps.
+        break;
+      case 4:
+        a = (i % 12 == 4) ? 1 : 0;  // One LSB, or steady.
+        break;
+      default:
+        break;
+    }
+    inputs.push_back({x, y, mdptrack::fixed::Angle::FromBam32(theta), v, a});
   }
 
   std::ofstream out(argv[1]);
-  out << "// GENERATED FILE, DO NOT EDIT. Made by (host build, firmware/apps/refine_bench):\n//   "
-      << "rollout_bench_gen " << argv[1] << " " << samples << "\n"
-      << "// from the committed Table I table (model hash 0x" << std::hex
-      << mdptrack::model::ModelHash(params) << std::dec << "),\n"
-      << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
+  gen::WriteGeneratedHeader(out,
+                            "build/host/bin/rollout_bench_gen "
+                            "firmware/apps/bench/generated/rollout_bench_cases.hpp " +
+                                std::to_string(samples),
+                            "host_tools/gen/rollout_bench_gen.cpp", view);
+  out << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
-      << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16;\n"
+      << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16, accel_q16;\n"
       << "  // host_tools/refine rollout reference; lib/refine on the host; its checksum.\n"
       << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr RolloutCase kRolloutCases[] = {\n";
@@ -144,8 +164,8 @@ int main(int argc, char** argv) {
     if (db.action == fx.action) ++agree;
     if (fx.status == refine::RefineStatus::kOk) ++refined;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.theta.raw_bam32() << ", "
-        << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "
-        << refine_bench::RolloutChecksum(fx) << "U},\n";
+        << in.speed_q16 << ", " << in.accel_q16 << ", " << db.action << ", " << fx.action << ", "
+        << refine::RolloutChecksum(fx) << "U},\n";
   }
   out << "};\n\n}  // namespace refine_bench\n";
   if (!out) {

@@ -1,0 +1,58 @@
+#include "gen/gen_support.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <cstdio>
+#include <cstdlib>
+#include <span>
+
+#include "mdptrack/table/crc32.hpp"
+#include "table1.hpp"
+
+namespace mdptrack::gen {
+
+void WriteGeneratedHeader(std::ostream& out, const std::string& command,
+                          const char* generator_source, const table::TableView& view) {
+  const std::span<const uint8_t> blob = tables::Table1Blob();
+  char hashes[96];
+  std::snprintf(hashes, sizeof(hashes), "model hash 0x%016llx, CRC-32 0x%08x",
+                static_cast<unsigned long long>(view.model_hash),
+                static_cast<unsigned>(table::Crc32(blob)));
+  out << "// GENERATED FILE, DO NOT EDIT. Made by `" << command << "` (" << generator_source
+      << ")\n// from config " << kTable1ConfigPath << " and table " << kTable1TablePath << " ("
+      << blob.size() << " bytes, " << hashes << ").\n";
+}
+
+std::optional<table::TableView> LoadTable1(const char* tool) {
+  table::TableView view;
+  const table::TableStatus status =
+      table::Load(tables::Table1Blob(), model::ModelHash(model::Table1Params()), &view);
+  if (status != table::TableStatus::kOk) {
+    std::fprintf(stderr, "%s: table1 load failed: %s\n", tool, table::StatusName(status));
+    return std::nullopt;
+  }
+  return view;
+}
+
+refine::reference::LookupCallback ReferenceLookup(const table::TableView& view) {
+  return [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
+    return table::Action(view, s, ix, iy, k);
+  };
+}
+
+std::optional<int> ParseSamples(int argc, char** argv, int index, int fallback, const char* tool) {
+  const int samples = argc > index ? std::atoi(argv[index]) : fallback;
+  if (samples < 10 || samples > 100000) {
+    std::fprintf(stderr, "%s: samples must be in [10, 100000]\n", tool);
+    return std::nullopt;
+  }
+  return samples;
+}
+
+int32_t Q16(double value) { return static_cast<int32_t>(std::lround(value * 65536.0)); }
+
+double GridHalfWidthM(const model::ModelParams& params) {
+  return (params.grid_vertices_x - 1) / 2 * params.cell_mm / 1000.0;
+}
+
+}  // namespace mdptrack::gen

@@ -1,0 +1,45 @@
+#pragma once
+/// What the generators of host_tools/gen share: the first lines of every file they write
+/// (what made it, from what, and the hashes that pin the inputs, in the style of
+/// tables/generated/table1.cpp), and the committed Table I table they read.
+
+#include <cstdint>
+#include <optional>
+#include <ostream>
+#include <string>
+
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/table/policy_table.hpp"
+#include "refine/refine_reference.hpp"
+
+namespace mdptrack::gen {
+
+/// The committed Table I config and table the generators read (source-tree paths).
+inline constexpr const char* kTable1ConfigPath = "tables/configs/table1.json";
+inline constexpr const char* kTable1TablePath = "tables/generated/table1.bin";
+
+/// Writes "// GENERATED FILE, DO NOT EDIT. Made by `<command>` (<generator source>)" and a
+/// second line naming the config and table with the table's size, model hash and CRC-32.
+/// `command` is the source-tree-relative command line that rewrites the committed file.
+void WriteGeneratedHeader(std::ostream& out, const std::string& command,
+                          const char* generator_source, const table::TableView& view);
+
+/// The committed Table I table, validated against Table1Params()' model hash; nullopt (and a
+/// message on stderr naming `tool`) if it does not load.
+[[nodiscard]] std::optional<table::TableView> LoadTable1(const char* tool);
+
+/// The table's lookup as the double references take it (host_tools/refine).
+[[nodiscard]] refine::reference::LookupCallback ReferenceLookup(const table::TableView& view);
+
+/// argv[index] as a sample count in [10, 100000], `fallback` when absent; nullopt (and a
+/// message naming `tool`) when out of range.
+[[nodiscard]] std::optional<int> ParseSamples(int argc, char** argv, int index, int fallback,
+                                              const char* tool);
+
+/// `value` in Q16, rounded to nearest.
+[[nodiscard]] int32_t Q16(double value);
+
+/// Half the grid's width, metres: states in [-half, half]^2 are inside the coarse grid.
+[[nodiscard]] double GridHalfWidthM(const model::ModelParams& params);
+
+}  // namespace mdptrack::gen

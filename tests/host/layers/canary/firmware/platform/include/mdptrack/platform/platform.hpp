@@ -1,0 +1,2 @@
+// Stand-in for the firmware platform header (the canary tree's upper layer).
+#pragma once

@@ -1,5 +1,6 @@
-# Every MCU benchmark. `cmake --build --preset <firmware preset> --target bench` runs them all
-# (with the host-side and gate benches registered elsewhere); each prints `key: value` lines.
+# Every MCU benchmark, and the figures taken from the firmware images. `cmake --build --preset
+# <firmware preset> --target bench` runs them (with the other registered benches); each prints
+# `key: value` lines.
 #   platform_bench      the instruction counter's calibration
 #   table_lookup_bench  lib/table: instructions per Action() and per Load
 #   refine_bench        lib/refine: both engines on the committed cases of generated/, with
@@ -8,6 +9,7 @@
 #   guide_bench         the guide firmware's code path on tests/firmware/guide/
 #                       paper_requests.txt: flash, RAM, stack peak, instructions per update
 #   lib_footprint       lib/'s share of guide.elf, from its map file
+#   guide_size          guide.elf against the flash and RAM budgets (size_gate.cmake)
 # generated/ holds only generated files (host_tools/gen; each first line gives the command).
 mdptrack_add_firmware(platform_bench SOURCES platform_bench.cpp)
 mdptrack_add_firmware_bench(platform ELF platform_bench)
@@ -49,4 +51,11 @@ mdptrack_add_firmware_bench(guide ELF guide_bench
 # lib/'s share of the guide image (lib_flash_bytes, lib_ram_bytes, ...).
 mdptrack_add_bench(lib_footprint
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/lib_footprint.sh $<TARGET_FILE:guide>
+  DEPENDS guide)
+
+# guide.elf's flash and static RAM against the budgets, from nm (size_gate.cmake; the same
+# script is the gate gate.guide.size in tests/firmware/guide).
+mdptrack_add_bench(guide_size
+  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:guide> -DFLASH_BUDGET=131072
+    -DRAM_BUDGET=65536 -P ${CMAKE_CURRENT_SOURCE_DIR}/size_gate.cmake
   DEPENDS guide)

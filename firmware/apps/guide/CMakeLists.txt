@@ -18,5 +18,6 @@ foreach(fault 1 2)
   target_compile_definitions(guide_fault_${fault} PRIVATE MDPTRACK_GUIDE_INJECT_FAULT=${fault})
 endforeach()
 foreach(image guide guide_lookup guide_fault_1 guide_fault_2)
-  target_include_directories(${image} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+  target_include_directories(${image} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${CMAKE_CURRENT_SOURCE_DIR}/generated)
 endforeach()

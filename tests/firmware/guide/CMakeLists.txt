@@ -25,7 +25,7 @@ mdptrack_guide_expect_test(fw.guide.fault_table guide_fault_1 fault_input.txt
 mdptrack_guide_expect_test(fw.guide.fault_golden guide_fault_2 fault_input.txt
   fault_golden_expect.txt)
 
-set(size_script ${CMAKE_CURRENT_SOURCE_DIR}/size_gate.cmake)
+set(size_script ${PROJECT_SOURCE_DIR}/firmware/apps/bench/size_gate.cmake)
 add_test(NAME gate.guide.size
   COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:guide> -DFLASH_BUDGET=131072
     -DRAM_BUDGET=65536 -P ${size_script})
@@ -38,10 +38,6 @@ set_tests_properties(gate.guide.size gate.guide.size_canary PROPERTIES TIMEOUT 3
 
 mdptrack_add_qemu_test(NAME fw.guide_bench ELF guide_bench ICOUNT TIMEOUT 300
   STDIN paper_requests.txt)
-mdptrack_add_bench(guide_size
-  COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:guide> -DFLASH_BUDGET=131072
-    -DRAM_BUDGET=65536 -P ${size_script}
-  DEPENDS guide)
 
 # The closed-loop e2e test lives in the host build (tests/host/e2e); run_all builds the host
 # preset first, so its binary is there. Exit 77 = SKIPPED. MDPTRACK_HOST_E2E_BINARY points a

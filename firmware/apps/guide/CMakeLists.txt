@@ -1,4 +1,4 @@
-# The guide firmware (issue 8): the `mdptrack guide` protocol over the semihosting console,
+# The guide firmware: the `mdptrack guide` protocol over the semihosting console,
 # the whole tracker (lib/) and the committed Table I set in flash, with a boot self-test.
 #   guide.elf          online controller (the Tracker's default)
 #   guide_lookup.elf   lookup controller

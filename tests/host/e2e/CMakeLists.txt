@@ -30,7 +30,7 @@ target_compile_definitions(e2e_test PRIVATE
   MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME host.e2e_qemu COMMAND e2e_test -v -g E2eQemu)
 set_tests_properties(host.e2e_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
-# Issue 8's 1% RMSE criterion: lib/ lookup vs the simulator's double lookup, whose
+# The 1% RMSE criterion: lib/ lookup vs the simulator's double lookup, whose
 # estimator is the double twin of lib/estimate (host_tools/sim/lib_twin_estimator.hpp).
 add_test(NAME host.e2e_reference COMMAND e2e_test -v -g E2eReference)
 set_tests_properties(host.e2e_reference PROPERTIES TIMEOUT 300)

@@ -1,4 +1,4 @@
-// Issue 8, end to end: the paper's scenarios (cycloid, arrowhead, zigzag) flown closed loop
+// End to end: the paper's scenarios (cycloid, arrowhead, zigzag) flown closed loop
 // through the guide firmware in QEMU (host_tools/qemu-guide, one protocol line per step over
 // a pipe pair) and through the host-built lib/ Tracker fed the same lines. The two heading
 // change sequences must be identical bit for bit (Q16 raw), and each run's RMSE within 1%
@@ -213,7 +213,7 @@ TEST(E2eQemu, DropoutsBitExact) {
                             "cycloid-dropouts", obs, *made.scenario, setup, elf, nullptr));
 }
 
-// Issue 8's second criterion on the host alone (QEMU is bit-identical to it, above): the
+// The RMSE criterion on the host alone (QEMU is bit-identical to it, above): the
 // host-built lib/ Tracker's RMSE within 1% of the simulator's double pipeline for the same
 // controller. Registered as host.e2e_reference (disabled while the known gap stands).
 TEST_GROUP(E2eReference){};
@@ -239,7 +239,8 @@ TEST(E2eReference, LookupWithinOnePercentOfTheDoubleLookup) {
     const double rmse_ref =
         sim::RunClosedLoop(*made.scenario, obs, *reference, setup).metrics.rmse_m;
     std::printf("\n%s: lib lookup %.4f m, double lookup %.4f m\n", name, rmse_host, rmse_ref);
-    // Issue 8: within 1% of the double reference's RMSE.
+    // Within 1% of the double reference's RMSE: the fixed-point pipeline's rounding may move a
+    // decision now and then, which the closed loop must absorb without a measurable cost.
     DOUBLES_EQUAL(rmse_ref, rmse_host, 0.01 * rmse_ref);
   }
 }

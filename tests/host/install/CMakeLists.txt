@@ -1,5 +1,5 @@
 # cmake --install of this build into a scratch prefix, then a separate project that uses
-# find_package(mdptrack) and the C ABI (issue 5 item 6).
+# find_package(mdptrack) and the C ABI.
 # Packaging is checked in the plain host build only: a sanitizer build installs an
 # instrumented archive that an integrator would never link.
 if(MDPTRACK_SANITIZE)

@@ -1,7 +1,6 @@
-# host_tools/refine: the double-precision reference of lib/refine, and the generator of the
-# f405 benchmark's sample states (firmware/apps/refine_bench/refine_bench_cases.hpp).
-target_sources(mdptrack_tools PRIVATE refine_reference.cpp rollout_reference.cpp)
-
+# host_tools/refine: the generator of the f405 benchmark's corridor sample states
+# (firmware/apps/refine_bench/refine_bench_cases.hpp) and the refinement studies. The double
+# references of lib/refine live in host_tools/reference.
 if(TARGET mdptrack_table1)
   add_executable(refine_bench_gen refine_bench_gen.cpp)
   target_link_libraries(refine_bench_gen PRIVATE mdptrack_tools mdptrack_table1

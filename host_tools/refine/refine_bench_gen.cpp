@@ -15,13 +15,14 @@
 #include <vector>
 
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "refine/refine_reference.hpp"
+#include "reference/corridor_reference.hpp"
 #include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace refine = mdptrack::refine;
+namespace reference = mdptrack::reference;
 namespace table = mdptrack::table;
 
 int main(int argc, char** argv) {
@@ -37,11 +38,11 @@ int main(int argc, char** argv) {
     std::fprintf(stderr, "table1 load failed\n");
     return 1;
   }
-  static refine::StaticRefiner<> refiner;
+  static refine::StaticCorridorRefiner<> refiner;
   // The speed gate off: every case runs the full refinement (the worst case is the same).
-  refine::RefineConfig config = refine::DefaultConfig(params);
+  refine::CorridorConfig config = refine::DefaultCorridorConfig(params);
   config.refine_max_speed_q16 = 0;
-  if (refiner.Init(params, config) != refine::RefineStatus::kOk) return 1;
+  if (refiner.Init(params, config) != refine::CorridorStatus::kOk) return 1;
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
   const auto ref_lookup = [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
     return table::Action(view, s, ix, iy, k);
@@ -54,7 +55,7 @@ int main(int argc, char** argv) {
   std::uniform_real_distribution<double> pos(-half_m, half_m);
   std::uniform_real_distribution<double> speed(0.0, 12.0);
   std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
-  std::vector<refine::RefineInput> inputs;
+  std::vector<refine::CorridorInput> inputs;
   const auto q16 = [](double v) { return static_cast<int32_t>(std::lround(v * 65536.0)); };
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
@@ -74,17 +75,19 @@ int main(int argc, char** argv) {
       << "refine_bench_gen " << argv[1] << " " << samples << "\n"
       << "// from the committed Table I table (model hash 0x" << std::hex
       << mdptrack::model::ModelHash(params) << std::dec << "),\n"
-      << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.\n"
+      << "// lib/refine kDefaultCorridorShape, DefaultCorridorConfig(Table1Params()), speed gate "
+         "off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct Case {\n  int32_t x_q16, y_q16, heading_index, speed_q16;\n"
-      << "  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.\n"
+      << "  // host_tools/reference corridor reference; lib/refine on the host; FNV-1a of its "
+         "result.\n"
       << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr Case kCases[] = {\n";
   int agree = 0;
-  for (const refine::RefineInput& in : inputs) {
-    const refine::RefineResult fx = refiner.Decide(in, lookup);
-    const auto db = refine::reference::RefineReference(
-        params, config, refine::kDefaultShape, refine::reference::FromFixed(in), ref_lookup);
+  for (const refine::CorridorInput& in : inputs) {
+    const refine::CorridorResult fx = refiner.Decide(in, lookup);
+    const auto db = reference::CorridorReference(params, config, refine::kDefaultCorridorShape,
+                                                 reference::FromFixed(in), ref_lookup);
     if (db.action == fx.action) ++agree;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.heading_index << ", "
         << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "table1.hpp"
 
@@ -24,9 +24,9 @@ namespace table = mdptrack::table;
 namespace {
 
 // Mean range (m) over steps [transient, steps) and starts; goal < 0 means lookup only.
-template <typename Refiner>
+template <typename CorridorRefiner>
 double MeanRange(const mdptrack::model::ModelParams& p, const table::TableView& view,
-                 Refiner& refiner, double goal_m, double speed_m_s) {
+                 CorridorRefiner& refiner, double goal_m, double speed_m_s) {
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
   constexpr int kStarts = 8;
   constexpr int kSteps = 160;
@@ -43,10 +43,10 @@ double MeanRange(const mdptrack::model::ModelParams& p, const table::TableView& 
     double y = 120.0 - 30.0 * s;
     int32_t k = (s * 9) % m;
     for (int t = 0; t < kSteps; ++t) {
-      const refine::RefineInput in{static_cast<int32_t>(std::lround(x * 65536.0)),
-                                   static_cast<int32_t>(std::lround(y * 65536.0)), k,
-                                   static_cast<int32_t>(std::lround(speed_m_s * 65536.0))};
-      const refine::RefineResult r = refiner.Decide(in, lookup);
+      const refine::CorridorInput in{static_cast<int32_t>(std::lround(x * 65536.0)),
+                                     static_cast<int32_t>(std::lround(y * 65536.0)), k,
+                                     static_cast<int32_t>(std::lround(speed_m_s * 65536.0))};
+      const refine::CorridorResult r = refiner.Decide(in, lookup);
       const int32_t a = goal_m < 0.0 ? r.lookup_action : r.action;
       const double phi = 2.0 * std::numbers::pi * (k + a) / m;
       x += u * std::cos(phi) - speed_m_s;
@@ -63,12 +63,12 @@ double MeanRange(const mdptrack::model::ModelParams& p, const table::TableView& 
   return sum / n;
 }
 
-template <typename Refiner>
+template <typename CorridorRefiner>
 int Run(const mdptrack::model::ModelParams& p, const table::TableView& view,
         const std::vector<double>& goals) {
-  static Refiner refiner;
-  std::printf("shape H %d w %d b %d\nspeed_m_s", Refiner::kShape.horizon_steps,
-              Refiner::kShape.half_width_cells, Refiner::kShape.half_band_headings);
+  static CorridorRefiner refiner;
+  std::printf("shape H %d w %d b %d\nspeed_m_s", CorridorRefiner::kShape.horizon_steps,
+              CorridorRefiner::kShape.half_width_cells, CorridorRefiner::kShape.half_band_headings);
   for (const double g : goals) {
     if (g < 0.0) {
       std::printf("  lookup");
@@ -80,10 +80,10 @@ int Run(const mdptrack::model::ModelParams& p, const table::TableView& view,
   for (const double v : {0.0, 1.5, 3.0, 4.5, 6.5, 8.5, 10.5, 11.5}) {
     std::printf("%9.1f", v);
     for (const double g : goals) {
-      refine::RefineConfig config = refine::DefaultConfig(p);
+      refine::CorridorConfig config = refine::DefaultCorridorConfig(p);
       config.refine_max_speed_q16 = 0;  // Refine at every speed: this loop compares speeds.
       config.goal_reward_q16 = g < 0.0 ? 0 : static_cast<int32_t>(std::lround(g * 65536.0));
-      if (refiner.Init(p, config) != refine::RefineStatus::kOk) return 1;
+      if (refiner.Init(p, config) != refine::CorridorStatus::kOk) return 1;
       std::printf("  %7.2f", MeanRange(p, view, refiner, g, v));
     }
     std::printf("\n");
@@ -105,8 +105,8 @@ int main(int argc, char** argv) {
   std::vector<double> goals{-1.0};
   for (int i = 2; i < argc; ++i) goals.push_back(std::atof(argv[i]));
   if (argc < 3) goals = {-1.0, 10.0 * p.c_max_mm / 1000.0};
-  if (shape == "long") return Run<refine::StaticRefiner<12, 5, 4, 2>>(p, view, goals);
-  if (shape == "wide") return Run<refine::StaticRefiner<8, 7, 6, 2>>(p, view, goals);
-  if (shape == "short") return Run<refine::StaticRefiner<4, 5, 4, 2>>(p, view, goals);
-  return Run<refine::StaticRefiner<>>(p, view, goals);
+  if (shape == "long") return Run<refine::StaticCorridorRefiner<12, 5, 4, 2>>(p, view, goals);
+  if (shape == "wide") return Run<refine::StaticCorridorRefiner<8, 7, 6, 2>>(p, view, goals);
+  if (shape == "short") return Run<refine::StaticCorridorRefiner<4, 5, 4, 2>>(p, view, goals);
+  return Run<refine::StaticCorridorRefiner<>>(p, view, goals);
 }

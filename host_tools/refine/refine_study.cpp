@@ -33,7 +33,7 @@
 
 #include "config/default_paths.hpp"
 #include "mdptrack/estimate/estimate_types.hpp"
-#include "refine/refine_reference.hpp"
+#include "reference/corridor_reference.hpp"
 #include "sim/batch.hpp"
 #include "sim/lib_twin_estimator.hpp"
 #include "sim/lookup.hpp"
@@ -54,12 +54,12 @@ struct StudyOptions {
   uint64_t first_seed = 1;
   int32_t jobs = 2;
   // corridor
-  int32_t horizon_steps = refine::kDefaultShape.horizon_steps;
-  int32_t half_width_cells = refine::kDefaultShape.half_width_cells;
-  int32_t half_band_headings = refine::kDefaultShape.half_band_headings;
+  int32_t horizon_steps = refine::kDefaultCorridorShape.horizon_steps;
+  int32_t half_width_cells = refine::kDefaultCorridorShape.half_width_cells;
+  int32_t half_band_headings = refine::kDefaultCorridorShape.half_band_headings;
   int32_t fine_cell_mm = 3000;
-  double gate_m_s = -1.0;  // < 0: DefaultConfig's gate
-  double goal_m = -1.0;    // < 0: DefaultConfig's goal reward
+  double gate_m_s = -1.0;  // < 0: DefaultCorridorConfig's gate
+  double goal_m = -1.0;    // < 0: DefaultCorridorConfig's goal reward
   // expectimax / rollout
   int32_t depth = 2;
   int32_t rollout_steps = 30;
@@ -337,12 +337,11 @@ class StudyController : public sim::Controller {
   [[nodiscard]] int32_t Corridor(double x_m, double y_m, double heading_rad, double v_m_s) const {
     const model::ModelParams& p = value_->params();
     const solve::PolicySet& set = value_->set();
-    const refine::reference::LookupCallback lookup = [&set](int32_t si, int32_t ix, int32_t iy,
-                                                            int32_t h) {
+    const reference::LookupCallback lookup = [&set](int32_t si, int32_t ix, int32_t iy, int32_t h) {
       return int32_t{
           set.speeds[static_cast<size_t>(si)].action[model::StateIndex(set.params, ix, iy, h)]};
     };
-    refine::RefineConfig config = refine::DefaultConfig(p);
+    refine::CorridorConfig config = refine::DefaultCorridorConfig(p);
     config.fine_cell_mm = options_.fine_cell_mm;
     if (options_.gate_m_s >= 0.0) {
       config.refine_max_speed_q16 = static_cast<int32_t>(std::lround(options_.gate_m_s * 65536.0));
@@ -355,17 +354,17 @@ class StudyController : public sim::Controller {
     const int32_t m = p.heading_count;
     int32_t k = static_cast<int32_t>(std::lround(heading_rad / value_->heading_step_rad())) % m;
     if (k < 0) k += m;
-    const refine::reference::ReferenceInput input{x_m, y_m, k, v_m_s};
+    const reference::CorridorReferenceInput input{x_m, y_m, k, v_m_s};
     if (variant_ != Variant::kCorridorValue) {
-      return refine::reference::RefineReference(p, config, shape, input, lookup).action;
+      return reference::CorridorReference(p, config, shape, input, lookup).action;
     }
     if (options_.goal_m < 0.0) config.goal_reward_q16 = 0;
     const CoarseValue& value = *value_;
-    const refine::reference::TerminalValueFn terminal = [&value](double tx, double ty,
-                                                                 int32_t heading, double v) {
+    const reference::TerminalValueFn terminal = [&value](double tx, double ty, int32_t heading,
+                                                         double v) {
       return value.Value(tx, ty, heading * value.heading_step_rad(), v);
     };
-    return refine::reference::RefineReference(p, config, shape, input, lookup, &terminal).action;
+    return reference::CorridorReference(p, config, shape, input, lookup, &terminal).action;
   }
 
   // Q of action a at a continuous state: the paper's model (move along the intended heading,
@@ -538,8 +537,9 @@ int main(int argc, char** argv) {
   app.add_option("--half-band", o.half_band_headings, "corridor heading half band b")
       ->check(CLI::Range(1, 32));
   app.add_option("--fine-cell-mm", o.fine_cell_mm, "fine cell, mm")->check(CLI::Range(500, 12000));
-  app.add_option("--gate", o.gate_m_s, "speed gate, m/s (0: none; default: DefaultConfig)");
-  app.add_option("--goal", o.goal_m, "goal reward G, m (default: DefaultConfig; 0 for -value)");
+  app.add_option("--gate", o.gate_m_s, "speed gate, m/s (0: none; default: DefaultCorridorConfig)");
+  app.add_option("--goal", o.goal_m,
+                 "goal reward G, m (default: DefaultCorridorConfig; 0 for -value)");
   app.add_option("--depth", o.depth, "expectimax depth")->check(CLI::Range(1, 4));
   app.add_option("--rollout-steps", o.rollout_steps, "rollout length K")->check(CLI::Range(1, 200));
   app.add_option("--rollout-samples", o.rollout_samples, "rollout noise samples (1: none)")

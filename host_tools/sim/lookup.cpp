@@ -1,7 +1,7 @@
 #include "sim/lookup.hpp"
 
 #include "mdptrack/tracker/tracker.hpp"
-#include "refine/rollout_reference.hpp"
+#include "reference/rollout_reference.hpp"
 
 #include <cmath>
 #include <numbers>
@@ -105,16 +105,15 @@ double LookupController::Decide(const StepInput& in) {
       policy_->speeds[s.speed_index].action[model::StateIndex(p, s.ix, s.iy, s.heading)];
   if (!refine_) return act * step;
   const DoublePolicy& policy = *policy_;
-  const refine::reference::LookupCallback lookup = [&policy](int32_t speed_index, int32_t ix,
-                                                             int32_t iy, int32_t heading) {
+  const reference::LookupCallback lookup = [&policy](int32_t speed_index, int32_t ix, int32_t iy,
+                                                     int32_t heading) {
     return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
                        .action[model::StateIndex(policy.params, ix, iy, heading)]};
   };
-  const refine::reference::RolloutReferenceInput input{
-      s.position_m.x, s.position_m.y, in.uav_heading_rad - course_rad, speed, accel_m_s2};
+  const reference::RolloutReferenceInput input{s.position_m.x, s.position_m.y,
+                                               in.uav_heading_rad - course_rad, speed, accel_m_s2};
   return step *
-         refine::reference::RolloutReference(p, refine::DefaultRolloutConfig(p), input, lookup)
-             .action;
+         reference::RolloutReference(p, refine::DefaultRolloutConfig(p), input, lookup).action;
 }
 
 }  // namespace mdptrack::sim

@@ -9,7 +9,7 @@ if(TARGET mdptrack_table1)
   # Static stack figure: -fstack-usage on lib/refine's source (see lib/refine/CMakeLists.txt).
   mdptrack_add_bench(refine_stack_static
     COMMAND ${CMAKE_COMMAND}
-      -DSU=${CMAKE_BINARY_DIR}/lib/CMakeFiles/mdptrack.dir/refine/src/refiner.cpp.su
+      -DSU=${CMAKE_BINARY_DIR}/lib/CMakeFiles/mdptrack.dir/refine/src/corridor.cpp.su
       -P ${CMAKE_CURRENT_SOURCE_DIR}/stack_usage.cmake
     DEPENDS mdptrack)
   mdptrack_add_bench(rollout_stack_static

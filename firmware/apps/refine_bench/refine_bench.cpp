@@ -3,7 +3,7 @@
 // heading-wrap cases, made by host_tools/refine/refine_bench_gen) it runs one decision and
 // prints, as `key: value` lines:
 //   refine_insn_mean, refine_insn_max     instructions per Decide()
-//   refine_arena_bytes                    the StaticRefiner's arena (static RAM)
+//   refine_arena_bytes                    the StaticCorridorRefiner's arena (static RAM)
 //   refine_stack_bytes                    deepest stack use below main's frame, by painting
 //   refine_action_agreement_pct           MCU fixed point vs the host double reference (x100)
 //   refine_host_bitexact_cases            cases whose action and Q values equal the host's
@@ -28,7 +28,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "refine_bench_cases.hpp"
@@ -47,7 +47,7 @@ namespace {
 
 constexpr std::uint32_t kPaint = 0xC0FFEE55U;
 
-refine::StaticRefiner<> g_refiner;  // The arena, in .bss.
+refine::StaticCorridorRefiner<> g_refiner;  // The arena, in .bss.
 refine::RolloutRefiner g_rollout;
 table::TableView g_view;
 
@@ -99,9 +99,9 @@ int main() {
     return 1;
   }
   // The speed gate off: every case runs the full refinement (its worst case is the same).
-  refine::RefineConfig config = refine::DefaultConfig(params);
+  refine::CorridorConfig config = refine::DefaultCorridorConfig(params);
   config.refine_max_speed_q16 = 0;
-  if (g_refiner.Init(params, config) != refine::RefineStatus::kOk) {
+  if (g_refiner.Init(params, config) != refine::CorridorStatus::kOk) {
     platform::WriteLine("refine_bench: refiner init failed");
     return 1;
   }
@@ -116,14 +116,14 @@ int main() {
   std::uint32_t count = 0;
   std::uint32_t refined = 0;
   for (const refine_bench::Case& c : refine_bench::kCases) {
-    const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
+    const refine::CorridorInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
     platform::InsnCounterStart();
-    const refine::RefineResult r = g_refiner.Decide(in, lookup);
+    const refine::CorridorResult r = g_refiner.Decide(in, lookup);
     const std::uint64_t insn = platform::InsnCounterElapsed();
     total += insn;
     if (insn > max) max = insn;
     if (r.action == c.double_action) ++agree;
-    if (r.status == refine::RefineStatus::kOk) ++refined;
+    if (r.status == refine::CorridorStatus::kOk) ++refined;
     if (r.action == c.fixed_action && refine_bench::ResultChecksum(r) == c.fixed_checksum)
       ++bitexact;
     ++count;
@@ -131,7 +131,7 @@ int main() {
   std::uint64_t spiral_max = 0;
   const refine::CoarseLookup spiral{&SpiralLookup, nullptr};
   for (const refine_bench::Case& c : refine_bench::kCases) {
-    const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
+    const refine::CorridorInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
     platform::InsnCounterStart();
     (void)g_refiner.Decide(in, spiral);
     const std::uint64_t insn = platform::InsnCounterElapsed();
@@ -139,7 +139,7 @@ int main() {
   }
   const std::uintptr_t lowest = LowestTouched(painted_top);
 
-  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::RefineStatus::kOk) {
+  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::CorridorStatus::kOk) {
     platform::WriteLine("refine_bench: rollout init failed");
     return 1;
   }
@@ -151,15 +151,15 @@ int main() {
   std::uint32_t rollout_count = 0;
   std::uint32_t rollout_refined = 0;
   for (const refine_bench::RolloutCase& c : refine_bench::kRolloutCases) {
-    const refine::RolloutInput in{c.x_q16, c.y_q16,
-                                  mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16};
+    const refine::RolloutInput in = refine::RolloutInputFromTargetFrame(
+        c.x_q16, c.y_q16, mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16, 0, params);
     platform::InsnCounterStart();
     const refine::RolloutResult r = g_rollout.Decide(in, lookup);
     const std::uint64_t insn = platform::InsnCounterElapsed();
     rollout_total += insn;
     if (insn > rollout_max) rollout_max = insn;
     if (r.action == c.double_action) ++rollout_agree;
-    if (r.status == refine::RefineStatus::kOk) ++rollout_refined;
+    if (r.status == refine::CorridorStatus::kOk) ++rollout_refined;
     if (r.action == c.fixed_action && refine_bench::RolloutChecksum(r) == c.fixed_checksum) {
       ++rollout_bitexact;
     }

@@ -1,7 +1,7 @@
 // GENERATED FILE, DO NOT EDIT. Made by (host build, host_tools/refine):
 //   refine_bench_gen firmware/apps/refine_bench/refine_bench_cases.hpp 2000
 // from the committed Table I table (model hash 0xd875e4a983cc4668),
-// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.
+// lib/refine kDefaultCorridorShape, DefaultCorridorConfig(Table1Params()), speed gate off.
 #pragma once
 #include <cstdint>
 
@@ -9,7 +9,7 @@ namespace refine_bench {
 
 struct Case {
   int32_t x_q16, y_q16, heading_index, speed_q16;
-  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.
+  // host_tools/reference corridor reference; lib/refine on the host; FNV-1a of its result.
   int8_t double_action;
   int8_t fixed_action;
   uint32_t fixed_checksum;
@@ -1846,7 +1846,7 @@ inline constexpr Case kCases[] = {
     {23199744, -9261328, 48, 548150, -2, -2, 1983674955U},
     {-23199744, -23199744, -1, 738063, 2, 2, 297041861U},
     {13187373, 900054, 88, 708021, 2, 2, 3749034977U},
-    {23199744, -23199744, 16, 786432, 2, 2, 3670078593U},
+    {23199744, -23199744, 16, 786432, 2, 2, 2221615434U},
     {-23199744, 12201542, 59, 1310720, -2, -2, 1573911495U},
     {-16001332, -23199744, -1, 634856, 2, 2, 1373174834U},
     {23199744, -18060581, 71, 754728, 2, 2, 382696217U},

@@ -4,7 +4,7 @@
 #pragma once
 #include <cstdint>
 
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/rollout.hpp"
 
 namespace refine_bench {
@@ -31,7 +31,7 @@ class Fnv1a {
 };
 
 /// Corridor result: status, action and the Q words.
-[[nodiscard]] inline std::uint32_t ResultChecksum(const mdptrack::refine::RefineResult& r) {
+[[nodiscard]] inline std::uint32_t ResultChecksum(const mdptrack::refine::CorridorResult& r) {
   Fnv1a h;
   h.Mix(static_cast<std::uint32_t>(r.status));
   h.Mix(static_cast<std::uint32_t>(r.action));

@@ -9,7 +9,7 @@ namespace refine_bench {
 
 struct RolloutCase {
   int32_t x_q16, y_q16, theta_bam32, speed_q16;
-  // host_tools/refine rollout reference; lib/refine on the host; its checksum.
+  // host_tools/reference rollout reference; lib/refine on the host; its checksum.
   int8_t double_action;
   int8_t fixed_action;
   uint32_t fixed_checksum;

@@ -26,11 +26,12 @@
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "refine/rollout_reference.hpp"
+#include "reference/rollout_reference.hpp"
 #include "refine_bench_checksum.hpp"
 #include "table1.hpp"
 
 namespace refine = mdptrack::refine;
+namespace reference = mdptrack::reference;
 namespace table = mdptrack::table;
 
 int main(int argc, char** argv) {
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   }
   const refine::RolloutConfig config = refine::DefaultRolloutConfig(params);
   refine::RolloutRefiner rollout;
-  if (rollout.Init(params, config) != refine::RefineStatus::kOk) {
+  if (rollout.Init(params, config) != refine::RolloutStatus::kOk) {
     std::fprintf(stderr, "rollout_bench_gen: rollout init failed\n");
     return 1;
   }
@@ -78,8 +79,11 @@ int main(int argc, char** argv) {
   std::vector<refine::RolloutInput> inputs;
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
-    inputs.push_back({q16(pos(rng)), q16(pos(rng)), mdptrack::fixed::Angle::FromBam32(bam(rng)),
-                      q16(speed(rng))});
+    const int32_t x = q16(pos(rng));
+    const int32_t y = q16(pos(rng));
+    const int32_t theta = bam(rng);
+    inputs.push_back(refine::RolloutInputFromTargetFrame(
+        x, y, mdptrack::fixed::Angle::FromBam32(theta), q16(speed(rng)), 0, params));
   }
   const int32_t edge_vertex = q16(half_m);
   const int32_t outside = q16(half_m + params.cell_mm / 2000.0);
@@ -121,7 +125,8 @@ int main(int argc, char** argv) {
       default:
         break;
     }
-    inputs.push_back({x, y, mdptrack::fixed::Angle::FromBam32(theta), v});
+    inputs.push_back(refine::RolloutInputFromTargetFrame(
+        x, y, mdptrack::fixed::Angle::FromBam32(theta), v, 0, params));
   }
 
   std::ofstream out(argv[1]);
@@ -132,17 +137,17 @@ int main(int argc, char** argv) {
       << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16;\n"
-      << "  // host_tools/refine rollout reference; lib/refine on the host; its checksum.\n"
+      << "  // host_tools/reference rollout reference; lib/refine on the host; its checksum.\n"
       << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr RolloutCase kRolloutCases[] = {\n";
   int agree = 0;
   int refined = 0;
   for (const refine::RolloutInput& in : inputs) {
     const refine::RolloutResult fx = rollout.Decide(in, lookup);
-    const auto db = refine::reference::RolloutReference(
-        params, config, refine::reference::FromFixed(in), ref_lookup);
+    const auto db =
+        reference::RolloutReference(params, config, reference::FromFixed(in), ref_lookup);
     if (db.action == fx.action) ++agree;
-    if (fx.status == refine::RefineStatus::kOk) ++refined;
+    if (fx.status == refine::RolloutStatus::kOk) ++refined;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.theta.raw_bam32() << ", "
         << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "
         << refine_bench::RolloutChecksum(fx) << "U},\n";

@@ -3,7 +3,7 @@
 # rollout_stack_bytes_static: its functions are not recursive either, so the sum bounds
 # RolloutRefiner::Decide's own chain; the lookup callback's frames come on top.)
 # Prints refine_stack_bytes_static: the sum of every frame GCC's -fstack-usage reports for
-# lib/refine/src/refiner.cpp. The deepest call chain (Decide -> BackupLayer -> Stencil ->
+# lib/refine/src/corridor.cpp. The deepest call chain (Decide -> BackupLayer -> Stencil ->
 # StencilWeightsQ30 -> 64-bit division helper) uses at most all of them once, and none is
 # recursive, so the sum bounds the chain (the libgcc division helper adds < 64 bytes).
 if(NOT KEY)

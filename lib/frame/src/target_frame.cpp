@@ -58,26 +58,36 @@ TargetFrameState ToTargetFrame(const UavPose& uav, const TargetMotion& target) {
   return out;
 }
 
-SpeedIndex NearestSpeedIndex(int64_t speed_mm_s, const model::ModelParams& params) {
-  // Far beyond any int32 table speed, so differences below cannot overflow.
-  constexpr int64_t kSpeedLimitMmS = int64_t{1} << 40;
-  if (speed_mm_s > kSpeedLimitMmS) speed_mm_s = kSpeedLimitMmS;
-  if (speed_mm_s < -kSpeedLimitMmS) speed_mm_s = -kSpeedLimitMmS;
+TargetFrameState TargetFrameFromMetres(fixed::Q16 x_m, fixed::Q16 y_m, fixed::Angle theta,
+                                       fixed::Q16 speed_m_s) {
+  TargetFrameState out{};
+  out.x_mm = SaturateToInt32(x_m.ToMilli());
+  out.y_mm = SaturateToInt32(y_m.ToMilli());
+  out.x_m = x_m;
+  out.y_m = y_m;
+  out.q16_saturated = false;
+  out.theta = theta;
+  out.speed_m_s = speed_m_s.raw() < 0 ? fixed::Q16() : speed_m_s;
+  return out;
+}
+
+SpeedIndex NearestSpeedIndex(fixed::Q16 speed_m_s, const model::ModelParams& params) {
   int32_t count = params.target_speed_count;
   if (count > model::kMaxTargetSpeeds) count = model::kMaxTargetSpeeds;
   if (count <= 0) return {0, true};
+  // Compared exactly in mm/s * 2^16: |speed| * 1000 < 2^41 and |table speed| * 2^16 < 2^47.
+  const int64_t speed = int64_t{speed_m_s.raw()} * 1000;
+  const auto table = [&params](int32_t i) { return int64_t{params.target_speed_mm_s[i]} << 16; };
   int32_t best = 0;
-  uint64_t best_distance = fixed::Magnitude(speed_mm_s - params.target_speed_mm_s[0]);
+  uint64_t best_distance = fixed::Magnitude(speed - table(0));
   for (int32_t i = 1; i < count; ++i) {  // <= kMaxTargetSpeeds iterations
-    const uint64_t d = fixed::Magnitude(speed_mm_s - params.target_speed_mm_s[i]);
+    const uint64_t d = fixed::Magnitude(speed - table(i));
     if (d < best_distance) {
       best = i;
       best_distance = d;
     }
   }
-  const bool clamped =
-      speed_mm_s < params.target_speed_mm_s[0] || speed_mm_s > params.target_speed_mm_s[count - 1];
-  return {best, clamped};
+  return {best, speed < table(0) || speed > table(count - 1)};
 }
 
 GridState ToGridState(const TargetFrameState& state, const model::ModelParams& params) {
@@ -87,7 +97,7 @@ GridState ToGridState(const TargetFrameState& state, const model::ModelParams& p
   if (ny > model::kMaxGridVertices) ny = model::kMaxGridVertices;
   const Axis ax = NearestVertex(state.x_mm, params.cell_mm, nx);
   const Axis ay = NearestVertex(state.y_mm, params.cell_mm, ny);
-  const SpeedIndex speed = NearestSpeedIndex(state.speed_m_s.ToMilli(), params);
+  const SpeedIndex speed = NearestSpeedIndex(state.speed_m_s, params);
   GridState out{};
   out.ix = ax.index;
   out.iy = ay.index;

@@ -10,9 +10,7 @@ namespace {
 /// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
 constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
 
-constexpr int32_t Clamp(int32_t v, int32_t lo, int32_t hi) {
-  return v < lo ? lo : (v > hi ? hi : v);
-}
+using fixed::Clamp;
 
 }  // namespace
 
@@ -20,7 +18,7 @@ TrackerConfig DefaultConfig(const model::ModelParams& params) {
   TrackerConfig config;
   config.estimator_config = estimate::DefaultConfig();
   config.estimator_config.step_ms = params.step_ms;
-  config.refine_config = refine::DefaultConfig(params);
+  config.corridor_config = refine::DefaultCorridorConfig(params);
   config.rollout_config = refine::DefaultRolloutConfig(params);
   return config;
 }
@@ -61,10 +59,10 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
       config.mode == ControllerMode::kOnline || config.mode == ControllerMode::kRollout;
   if (use_corridor && corridor == nullptr) return InitStatus::kNoCorridorArena;
   if (use_corridor &&
-      corridor->Init(table.params, config.refine_config) != refine::RefineStatus::kOk) {
+      corridor->Init(table.params, config.corridor_config) != refine::CorridorStatus::kOk) {
     return InitStatus::kBadRefineConfig;
   }
-  if (rollout && rollout_.Init(table.params, config.rollout_config) != refine::RefineStatus::kOk) {
+  if (rollout && rollout_.Init(table.params, config.rollout_config) != refine::RolloutStatus::kOk) {
     return InitStatus::kBadRefineConfig;
   }
   if (config.steady_window_steps < 1 || config.steady_window_steps > kMaxSteadyWindow ||
@@ -279,16 +277,17 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     rollout_input.theta = last_.frame_state.theta;
     rollout_input.speed_q16 = last_.frame_state.speed_m_s.raw();
     rollout_input.accel_q16 = trend.accel_q16;  // 0 outside the online mode (steady trend).
+    rollout_input.grid = grid;  // The frame stage's grid state, not quantised again.
     last_.accel_q16 = rollout_input.accel_q16;
     last_.rollout = rollout_.Decide(rollout_input, refine::CoarseLookup{&table::ActionOf, &table_});
-    if (last_.rollout.status != refine::RefineStatus::kOk) {
+    if (last_.rollout.status != refine::RolloutStatus::kOk) {
       return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
                          CommandSource::kLookup);
     }
     return MakeCommand(last_.rollout.action, status, CommandSource::kRefine);
   }
 
-  refine::RefineInput input;
+  refine::CorridorInput input;
   input.x_q16 = last_.frame_state.x_m.raw();
   input.y_q16 = last_.frame_state.y_m.raw();
   input.heading_index = grid.heading;
@@ -298,12 +297,12 @@ Command Tracker::Update(const estimate::Observation* observation, const OwnState
     return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
                        CommandSource::kLookup);
   }
-  last_.refine = corridor_->Decide(input, refine::CoarseLookup{&table::ActionOf, &table_});
-  if (last_.refine.status != refine::RefineStatus::kOk) {
+  last_.corridor = corridor_->Decide(input, refine::CoarseLookup{&table::ActionOf, &table_});
+  if (last_.corridor.status != refine::CorridorStatus::kOk) {
     return MakeCommand(last_.lookup_action, static_cast<uint16_t>(status | kStatusRefineFallback),
                        CommandSource::kLookup);
   }
-  return MakeCommand(last_.refine.action, status, CommandSource::kRefine);
+  return MakeCommand(last_.corridor.action, status, CommandSource::kRefine);
 }
 
 }  // namespace mdptrack::tracker

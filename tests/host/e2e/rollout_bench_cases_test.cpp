@@ -26,22 +26,22 @@ TEST(RolloutBenchCases, CommittedCasesMatchTheHostLib) {
   CHECK(table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params), &view) ==
         table::TableStatus::kOk);
   refine::RolloutRefiner rollout;
-  CHECK(rollout.Init(params, refine::DefaultRolloutConfig(params)) == refine::RefineStatus::kOk);
+  CHECK(rollout.Init(params, refine::DefaultRolloutConfig(params)) == refine::RolloutStatus::kOk);
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
   int refined = 0;
   int clamped = 0;
   int changed = 0;
   for (const refine_bench::RolloutCase& c : refine_bench::kRolloutCases) {
-    const refine::RolloutInput in{c.x_q16, c.y_q16,
-                                  mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16};
+    const refine::RolloutInput in = refine::RolloutInputFromTargetFrame(
+        c.x_q16, c.y_q16, mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16, 0, params);
     const refine::RolloutResult r = rollout.Decide(in, lookup);
     // On failure: regenerate with `rollout_bench_gen
     // firmware/apps/refine_bench/rollout_bench_cases.hpp <n>` (its first line gives n).
     LONGS_EQUAL(c.fixed_action, r.action);
     UNSIGNED_LONGS_EQUAL(c.fixed_checksum, refine_bench::RolloutChecksum(r));
-    refined += r.status == refine::RefineStatus::kOk;
+    refined += r.status == refine::RolloutStatus::kOk;
     clamped += (r.flags & refine::kFlagSpeedClamped) != 0;
-    changed += r.status == refine::RefineStatus::kOk && r.action != r.lookup_action;
+    changed += r.status == refine::RolloutStatus::kOk && r.action != r.lookup_action;
   }
   // The cases must exercise what the benchmark claims to cover: rollouts that run, speeds
   // beyond the clamp, starts outside the grid, and rollouts that overrule the lookup.

@@ -12,6 +12,7 @@
 
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/fixed/q.hpp"
+#include "mdptrack/fixed/rounding.hpp"
 #include "mdptrack/fixed/sqrt.hpp"
 #include "mdptrack/fixed/trig.hpp"
 
@@ -157,6 +158,30 @@ TEST(FixedQ, AccumulatorSumsProductsExactlyAndRoundsOnce) {
   CHECK(big.ToQ<16>() == Q16::Max());
 }
 
+TEST(FixedQ, RoundingShiftsAndDivisionsRoundTiesAwayFromZero) {
+  std::mt19937_64 rng(13);
+  for (int i = 0; i < 200000; ++i) {
+    const auto v = static_cast<int64_t>(rng()) >> (rng() % 63);
+    const int shift = 1 + static_cast<int>(rng() % 62);
+    // Reference: the magnitude rounded half up, the sign applied (ties away from zero).
+    const unsigned __int128 mag = v < 0 ? static_cast<unsigned __int128>(-static_cast<__int128>(v))
+                                        : static_cast<unsigned __int128>(v);
+    const auto want_mag =
+        static_cast<__int128>((mag + (static_cast<unsigned __int128>(1) << (shift - 1))) >> shift);
+    const __int128 want = v < 0 ? -want_mag : want_mag;
+    if (mdptrack::fixed::RoundShiftRight(v, shift) != want) FAIL("RoundShiftRight");
+    const auto a = static_cast<int32_t>(rng());
+    const auto b = static_cast<int32_t>(1 + rng() % 100000);
+    if (mdptrack::fixed::RoundDivInt32(a, b) != mdptrack::fixed::RoundDiv(a, b)) {
+      FAIL("RoundDivInt32");
+    }
+  }
+  LONGS_EQUAL(-2, mdptrack::fixed::RoundShiftRight(-3, 1));  // -1.5 -> -2
+  LONGS_EQUAL(2, mdptrack::fixed::RoundShiftRight(3, 1));
+  LONGS_EQUAL(-2, mdptrack::fixed::FloorDiv(-4, 3));
+  LONGS_EQUAL(3, mdptrack::fixed::Clamp(7, -3, 3));
+}
+
 TEST_GROUP(FixedAngle){};
 
 TEST(FixedAngle, HeadingIndexRoundTripsForEveryValidHeadingCount) {
@@ -227,6 +252,23 @@ TEST(FixedTrig, HeadingTableIsCorrectlyRoundedForEveryCountDividing256) {
   LONGS_EQUAL(-65536, mdptrack::fixed::HeadingSinCosQ16(48, 64).sin.raw());
 }
 
+TEST(FixedTrig, HeadingSinCosQ30IsCorrectlyRoundedForEveryCountDividing256) {
+  for (int32_t m = 4; m <= 256; m *= 2) {
+    for (int32_t k = -m; k < 2 * m; ++k) {
+      const auto sc = mdptrack::fixed::HeadingSinCosQ30(k, m);
+      const double th = kTwoPi * k / m;
+      // Correct rounding: |table - exact| <= 0.5 LSB; 1e-6 LSB covers std::sin's own error.
+      CHECK(std::fabs(sc.sin.raw() - std::sin(th) * 1073741824.0) <= 0.5 + 1e-6);
+      CHECK(std::fabs(sc.cos.raw() - std::cos(th) * 1073741824.0) <= 0.5 + 1e-6);
+    }
+  }
+  LONGS_EQUAL(1 << 30, mdptrack::fixed::HeadingSinCosQ30(16, 64).sin.raw());
+  LONGS_EQUAL(-(1 << 30), mdptrack::fixed::HeadingSinCosQ30(32, 64).cos.raw());
+  // Other counts: SinCosQ30 of the heading, within its documented bound.
+  const auto sc = mdptrack::fixed::HeadingSinCosQ30(1, 12);
+  CHECK(std::fabs(sc.sin.raw() - 0.5 * 1073741824.0) <= mdptrack::fixed::kSinCosQ30MaxErrorLsb);
+}
+
 TEST(FixedTrig, HeadingSinCosForOtherCountsWithinDocumentedBound) {
   for (int32_t m = 12; m <= 252; m += 8) {  // 12, 20, 28, ...: none divides 256
     CHECK_FALSE(mdptrack::fixed::IsTableHeadingCount(m));
@@ -293,6 +335,34 @@ TEST(FixedTrig, Atan2MaxErrorOnRandomTinyHugeAndAxes) {
 }
 
 TEST_GROUP(FixedSqrt){};
+
+TEST(FixedSqrt, FloorAndFastRootsAreExact) {
+  std::mt19937_64 rng(7);
+  for (int i = 0; i < 20000; ++i) {
+    const uint64_t n = rng() >> (rng() % 64);
+    const uint64_t r = mdptrack::fixed::IsqrtFloor(n);
+    // floor(sqrt(n)): r^2 <= n < (r+1)^2, checked in wide arithmetic.
+    CHECK(static_cast<unsigned __int128>(r) * r <= n);
+    CHECK(static_cast<unsigned __int128>(r + 1) * (r + 1) > n);
+  }
+  // IsqrtRoundedQ17 is round(sqrt(n) * 2^17) = IsqrtRounded(n * 2^34) (checked exhaustively
+  // once; here every 61st n, plus the ends, to stay fast under the sanitizers).
+  for (uint32_t n = 0; n < (1U << 24); n += 61U) {
+    if (mdptrack::fixed::IsqrtRoundedQ17(n) != mdptrack::fixed::IsqrtRounded(uint64_t{n} << 34)) {
+      FAIL("IsqrtRoundedQ17 differs");
+    }
+  }
+  LONGS_EQUAL(mdptrack::fixed::IsqrtRounded(uint64_t{(1U << 24) - 1} << 34),
+              mdptrack::fixed::IsqrtRoundedQ17((1U << 24) - 1));
+  LONGS_EQUAL(mdptrack::fixed::IsqrtRoundedQ17((1U << 24) - 1),
+              mdptrack::fixed::IsqrtRoundedQ17(0xFFFFFFFFU));  // clamped
+  // IsqrtFloorBelow62 is IsqrtFloor below 2^62, on random magnitudes and around squares.
+  for (int i = 0; i < 20000; ++i) {
+    const uint64_t root = rng() >> 33;
+    const uint64_t n = (i % 2 == 0) ? (rng() >> 2) >> (rng() % 62) : root * root - (i % 4 == 1);
+    CHECK(mdptrack::fixed::IsqrtFloor(n) == mdptrack::fixed::IsqrtFloorBelow62(n));
+  }
+}
 
 TEST(FixedSqrt, HypotMaxErrorHalfUnitWithoutOverflow) {
   std::mt19937_64 rng(11);

@@ -128,25 +128,27 @@ TEST(GridState, SpeedsAtZeroBetweenAndBeyondTheTable) {
   const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();  // 0..12 m/s
   const int32_t last = p.target_speed_count - 1;
   struct Case {
-    int64_t speed_mm_s;
+    int32_t speed_q16;
     int32_t index;
     bool clamped;
   };
   const Case cases[] = {
       {0, 0, false},
       {-1, 0, true},
-      {499, 0, false},
-      {500, 0, false},  // tie: lower speed
-      {501, 1, false},
-      {6400, 6, false},
-      {12000, last, false},
-      {12001, last, true},
-      {40000, last, true},
-      {std::numeric_limits<int64_t>::max(), last, true},
-      {std::numeric_limits<int64_t>::min(), 0, true},
+      {32767, 0, false},  // 0.49998 m/s
+      {32768, 0, false},  // 0.5 m/s exactly: tie, lower speed
+      {32769, 1, false},
+      {32794, 1, false},  // 0.5004 m/s: nearer 1 m/s (compared exactly, not in whole mm/s)
+      {Q16::FromMilli(6400).raw(), 6, false},
+      {12 << 16, last, false},
+      {(12 << 16) + 1, last, true},
+      {40 << 16, last, true},
+      {Q16::Max().raw(), last, true},
+      {Q16::Min().raw(), 0, true},
   };
   for (const Case& c : cases) {
-    const mdptrack::frame::SpeedIndex s = mdptrack::frame::NearestSpeedIndex(c.speed_mm_s, p);
+    const mdptrack::frame::SpeedIndex s =
+        mdptrack::frame::NearestSpeedIndex(Q16::FromRaw(c.speed_q16), p);
     LONGS_EQUAL(c.index, s.index);
     CHECK_EQUAL(c.clamped, s.clamped);
   }

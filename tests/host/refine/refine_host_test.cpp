@@ -11,9 +11,8 @@
 #include <string>
 
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refine_math.hpp"
-#include "mdptrack/refine/refiner.hpp"
-#include "refine/refine_reference.hpp"
+#include "mdptrack/refine/corridor.hpp"
+#include "reference/corridor_reference.hpp"
 #include "refine_test_coarse.hpp"
 #include "solve/solver.hpp"
 
@@ -27,7 +26,7 @@ namespace {
 
 using mdptrack::model::ModelParams;
 using namespace mdptrack::refine;
-namespace ref = mdptrack::refine::reference;
+namespace ref = mdptrack::reference;
 
 // Fixed-point error bound on any fine-grid Q-value (lib/refine/README.md, "Error bound"):
 // <= 32 LSB of Q16 = 4.9e-4 m; we state 5e-4 m.
@@ -85,51 +84,19 @@ using mdptrack::test::UngatedConfig;
 
 TEST_GROUP(RefineHost) {
   const Coarse& coarse = SolvedCoarse();
-  RefineConfig config = UngatedConfig(coarse.params);
+  CorridorConfig config = UngatedConfig(coarse.params);
   CoarseLookup lookup{&PolicyLookup, &coarse.set};
-  StaticRefiner<>* refiner = nullptr;
+  StaticCorridorRefiner<>* refiner = nullptr;
   void setup() override {
-    static StaticRefiner<> storage;  // ~20 KB: keep it off the stack.
+    static StaticCorridorRefiner<> storage;  // ~20 KB: keep it off the stack.
     refiner = &storage;
-    CHECK(refiner->Init(coarse.params, config) == RefineStatus::kOk);
+    CHECK(refiner->Init(coarse.params, config) == CorridorStatus::kOk);
   }
-  ref::ReferenceResult Reference(const RefineInput& in) {
-    return ref::RefineReference(coarse.params, config, kDefaultShape, ref::FromFixed(in),
-                                ref::LookupFromPolicySet(coarse.set));
+  ref::CorridorReferenceResult Reference(const CorridorInput& in) {
+    return ref::CorridorReference(coarse.params, config, kDefaultCorridorShape, ref::FromFixed(in),
+                                  ref::LookupFromPolicySet(coarse.set));
   }
 };
-
-TEST(RefineHost, SqrtAndRoundingHelpersAreExact) {
-  std::mt19937_64 rng(7);
-  for (int i = 0; i < 20000; ++i) {
-    const uint64_t n = rng() >> (rng() % 64);
-    const uint64_t r = detail::Isqrt64(n);
-    // floor(sqrt(n)): r^2 <= n < (r+1)^2, checked in wide arithmetic.
-    CHECK(static_cast<unsigned __int128>(r) * r <= n);
-    CHECK(static_cast<unsigned __int128>(r + 1) * (r + 1) > n);
-  }
-  for (int i = 0; i < 20000; ++i) {
-    const auto n =
-        i < 4096 ? static_cast<uint32_t>(i) : static_cast<uint32_t>(rng() % (uint64_t{1} << 24));
-    // Round to nearest: within half a unit of sqrt(n) * 2^17 (long double has 64 bits).
-    const long double exact = std::sqrt(static_cast<long double>(n)) * 131072.0L;
-    CHECK(std::fabs(static_cast<long double>(detail::SqrtQ17Bitwise(n)) - exact) <= 0.5L + 1e-9L);
-  }
-  // The fast square root equals the bit-serial one (checked exhaustively once; here every
-  // 61st n, plus the ends, to stay fast under the sanitizers).
-  for (uint32_t n = 0; n < (1U << 24); n += 61U) {
-    if (detail::SqrtQ17(n) != detail::SqrtQ17Bitwise(n)) FAIL("SqrtQ17 differs");
-  }
-  LONGS_EQUAL(detail::SqrtQ17Bitwise((1U << 24) - 1), detail::SqrtQ17((1U << 24) - 1));
-  // The fast 62-bit floor sqrt equals the bit-serial one, on random magnitudes and squares.
-  for (int i = 0; i < 20000; ++i) {
-    const uint64_t root = rng() >> 33;
-    const uint64_t n = (i % 2 == 0) ? (rng() >> 2) >> (rng() % 62) : root * root - (i % 4 == 1);
-    CHECK(detail::Isqrt64(n) == detail::IsqrtBelow62(n));
-  }
-  LONGS_EQUAL(-2, detail::FloorDiv(-4, 3));
-  LONGS_EQUAL(-1, detail::RoundDivUp(-3, 2));
-}
 
 TEST(RefineHost, StencilWeightsMatchEquationOne) {
   std::mt19937 rng(3);
@@ -165,11 +132,11 @@ TEST(RefineHost, FixedAgreesWithDoubleOnRandomStates) {
   int refined_differs = 0;
   double worst_q_err = 0.0;
   for (int i = 0; i < kStates; ++i) {
-    const RefineInput in = RandomInput(rng, coarse.params, 12.5);
-    const RefineResult fx = refiner->Decide(in, lookup);
-    const ref::ReferenceResult db = Reference(in);
-    CHECK(fx.status == RefineStatus::kOk);
-    CHECK(db.status == RefineStatus::kOk);
+    const CorridorInput in = RandomInput(rng, coarse.params, 12.5);
+    const CorridorResult fx = refiner->Decide(in, lookup);
+    const ref::CorridorReferenceResult db = Reference(in);
+    CHECK(fx.status == CorridorStatus::kOk);
+    CHECK(db.status == CorridorStatus::kOk);
     LONGS_EQUAL(db.lookup_action, fx.lookup_action);
     const CorridorView cv = refiner->corridor();
     for (size_t t = 0; t < cv.center_x.size(); ++t) {
@@ -212,8 +179,8 @@ TEST(RefineHost, TerminalHookValuesTheExits) {
   std::array<int32_t, 2> hard_turns{};  // [0]: +2 under the left hook, [1]: -2 under the right
   int32_t without_hook = 0;             // hard turns of the matching sign without the hook
   for (int i = 0; i < kStates; ++i) {
-    const RefineInput in = RandomInput(rng, coarse.params, 5.0);
-    const ref::ReferenceInput input = ref::FromFixed(in);
+    const CorridorInput in = RandomInput(rng, coarse.params, 5.0);
+    const ref::CorridorReferenceInput input = ref::FromFixed(in);
     const int32_t plain = Reference(in).action;
     for (size_t side = 0; side < 2; ++side) {
       const double sign = side == 0 ? 1.0 : -1.0;
@@ -223,9 +190,10 @@ TEST(RefineHost, TerminalHookValuesTheExits) {
         const int32_t offset = ((heading - in.heading_index) % m + m + m / 2) % m - m / 2;
         return sign * 1e4 * offset;
       };
-      const ref::ReferenceResult with_hook = ref::RefineReference(
-          coarse.params, config, kDefaultShape, input, ref::LookupFromPolicySet(coarse.set), &hook);
-      CHECK(with_hook.status == RefineStatus::kOk);
+      const ref::CorridorReferenceResult with_hook =
+          ref::CorridorReference(coarse.params, config, kDefaultCorridorShape, input,
+                                 ref::LookupFromPolicySet(coarse.set), &hook);
+      CHECK(with_hook.status == CorridorStatus::kOk);
       const int32_t hard = side == 0 ? 2 : -2;
       if (with_hook.action == hard) ++hard_turns[side];
       if (plain == hard) ++without_hook;
@@ -242,10 +210,10 @@ TEST(RefineHost, TerminalHookValuesTheExits) {
 TEST(RefineHost, NeverWorseThanLookupByFineGridValue) {
   std::mt19937 rng(5);
   for (int i = 0; i < 300; ++i) {
-    const RefineInput in = RandomInput(rng, coarse.params, 14.0);
-    const RefineResult fx = refiner->Decide(in, lookup);
-    const ref::ReferenceResult db = Reference(in);
-    CHECK(db.status == RefineStatus::kOk);
+    const CorridorInput in = RandomInput(rng, coarse.params, 14.0);
+    const CorridorResult fx = refiner->Decide(in, lookup);
+    const ref::CorridorReferenceResult db = Reference(in);
+    CHECK(db.status == CorridorStatus::kOk);
     const auto li = static_cast<size_t>(db.lookup_action + 2);
     CHECK(db.q_m[static_cast<size_t>(db.action + 2)] >= db.q_m[li]);
     CHECK(fx.q_q16[static_cast<size_t>(fx.action + 2)] >= fx.q_q16[li]);
@@ -255,54 +223,55 @@ TEST(RefineHost, NeverWorseThanLookupByFineGridValue) {
 }
 
 TEST(RefineHost, SpeedGateReturnsTheLookupActionAboveHalfTheUavSpeed) {
-  RefineConfig gated = DefaultConfig(coarse.params);
-  // u / 2 in m/s Q16, rounded half up like DefaultConfig.
+  CorridorConfig gated = DefaultCorridorConfig(coarse.params);
+  // u / 2 in m/s Q16, rounded half up like DefaultCorridorConfig.
   const int32_t half_u_q16 =
       static_cast<int32_t>((int64_t{coarse.params.uav_speed_mm_s} * 32768 + 500) / 1000);
   CHECK_EQUAL(half_u_q16, gated.refine_max_speed_q16);
-  static StaticRefiner<> gated_refiner;
-  CHECK(gated_refiner.Init(coarse.params, gated) == RefineStatus::kOk);
+  static StaticCorridorRefiner<> gated_refiner;
+  CHECK(gated_refiner.Init(coarse.params, gated) == CorridorStatus::kOk);
   std::mt19937 rng(7);
   int gated_count = 0;
   int refined_count = 0;
   for (int i = 0; i < 200; ++i) {
-    const RefineInput in = RandomInput(rng, coarse.params, 14.0);
-    const RefineResult g = gated_refiner.Decide(in, lookup);
-    const RefineResult full = refiner->Decide(in, lookup);
-    const ref::ReferenceResult r =
-        ref::RefineReference(coarse.params, gated, kDefaultShape, ref::FromFixed(in),
-                             ref::LookupFromPolicySet(coarse.set));
+    const CorridorInput in = RandomInput(rng, coarse.params, 14.0);
+    const CorridorResult g = gated_refiner.Decide(in, lookup);
+    const CorridorResult full = refiner->Decide(in, lookup);
+    const ref::CorridorReferenceResult r =
+        ref::CorridorReference(coarse.params, gated, kDefaultCorridorShape, ref::FromFixed(in),
+                               ref::LookupFromPolicySet(coarse.set));
     CHECK(g.status == r.status);
     CHECK_EQUAL(r.action, g.action);
     if (in.speed_q16 > half_u_q16) {
-      CHECK(g.status == RefineStatus::kSpeedGated);
+      CHECK(g.status == CorridorStatus::kSpeedGated);
       CHECK_EQUAL(g.lookup_action, g.action);
       CHECK_EQUAL(full.lookup_action, g.lookup_action);
       ++gated_count;
     } else {
-      CHECK(g.status == RefineStatus::kOk);
+      CHECK(g.status == CorridorStatus::kOk);
       CHECK_EQUAL(full.action, g.action);  // Below the gate: the same refinement.
       ++refined_count;
     }
   }
   CHECK(gated_count > 20);
   CHECK(refined_count > 20);
-  RefineConfig bad = gated;
+  CorridorConfig bad = gated;
   bad.refine_max_speed_q16 = -1;
-  CHECK(gated_refiner.Init(coarse.params, bad) == RefineStatus::kBadConfig);
+  CHECK(gated_refiner.Init(coarse.params, bad) == CorridorStatus::kBadConfig);
   bad.refine_max_speed_q16 = (100 << 16) + 1;
-  CHECK(gated_refiner.Init(coarse.params, bad) == RefineStatus::kBadConfig);
+  CHECK(gated_refiner.Init(coarse.params, bad) == CorridorStatus::kBadConfig);
 }
 
 TEST(RefineHost, ReferenceRefusesTheBadSetupsLibRefineRefuses) {
   // The setups BadSetupAndLookupAreReported (refine_test.cpp) has lib/refine refuse.
   ModelParams bad = coarse.params;
   bad.action_count = 7;
-  RefineConfig bad_config = config;
+  CorridorConfig bad_config = config;
   bad_config.max_layer_backups = -1;
-  CHECK(ref::RefineReference(bad, config, kDefaultShape, {}, ref::LookupFromPolicySet(coarse.set))
-            .status == RefineStatus::kBadModel);
-  CHECK(ref::RefineReference(coarse.params, bad_config, kDefaultShape, {},
-                             ref::LookupFromPolicySet(coarse.set))
-            .status == RefineStatus::kBadConfig);
+  CHECK(ref::CorridorReference(bad, config, kDefaultCorridorShape, {},
+                               ref::LookupFromPolicySet(coarse.set))
+            .status == CorridorStatus::kBadModel);
+  CHECK(ref::CorridorReference(coarse.params, bad_config, kDefaultCorridorShape, {},
+                               ref::LookupFromPolicySet(coarse.set))
+            .status == CorridorStatus::kBadConfig);
 }

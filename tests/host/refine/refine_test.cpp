@@ -15,8 +15,7 @@
 
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refine_math.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "refine_test_coarse.hpp"
 
@@ -36,13 +35,13 @@ int32_t BadLookup(const void*, int32_t, int32_t, int32_t, int32_t) { return 7; }
 
 TEST_GROUP(Refine) {
   const mdptrack::test::RefineTestCoarse& coarse = mdptrack::test::TestCoarse();
-  RefineConfig config = UngatedConfig(coarse.params);
+  CorridorConfig config = UngatedConfig(coarse.params);
   CoarseLookup lookup = coarse.lookup;
-  StaticRefiner<>* refiner = nullptr;
+  StaticCorridorRefiner<>* refiner = nullptr;
   void setup() override {
-    static StaticRefiner<> storage;  // ~20 KB: keep it off the stack.
+    static StaticCorridorRefiner<> storage;  // ~20 KB: keep it off the stack.
     refiner = &storage;
-    CHECK(refiner->Init(coarse.params, config) == RefineStatus::kOk);
+    CHECK(refiner->Init(coarse.params, config) == CorridorStatus::kOk);
   }
 };
 
@@ -66,19 +65,19 @@ TEST(Refine, AdversarialInputsStayBoundedAndDefined) {
     for (const int32_t y : std::array<int32_t, 3>{0, edge_q16, -edge_q16 - 1}) {
       for (const int32_t v : speeds) {
         for (const int32_t k : headings) {
-          const RefineInput in{x, y, k, v};
-          const RefineResult r = refiner->Decide(in, lookup);
+          const CorridorInput in{x, y, k, v};
+          const CorridorResult r = refiner->Decide(in, lookup);
           CHECK(r.action >= -2 && r.action <= 2);
-          CHECK(r.layers_done <= kDefaultShape.horizon_steps - 1);
+          CHECK(r.layers_done <= kDefaultCorridorShape.horizon_steps - 1);
           const bool outside = std::abs(int64_t{x}) > edge_q16 || std::abs(int64_t{y}) > edge_q16;
-          CHECK((r.status == RefineStatus::kOutsideGrid) == outside);
+          CHECK((r.status == CorridorStatus::kOutsideGrid) == outside);
           if (outside) LONGS_EQUAL(r.lookup_action, r.action);
           if (v < 0 || v > config.max_speed_q16) CHECK((r.flags & kFlagSpeedClamped) != 0);
           // Wrapped headings refine exactly like their canonical index.
           if (!outside) {
-            RefineInput canon = in;
+            CorridorInput canon = in;
             canon.heading_index = ((k % 64) + 64) % 64;
-            const RefineResult rc = refiner->Decide(canon, lookup);
+            const CorridorResult rc = refiner->Decide(canon, lookup);
             LONGS_EQUAL(rc.action, r.action);
             MEMCMP_EQUAL(rc.q_q16.data(), r.q_q16.data(), sizeof(r.q_q16));
           }
@@ -91,13 +90,13 @@ TEST(Refine, AdversarialInputsStayBoundedAndDefined) {
 }
 
 TEST(Refine, BudgetCapFallsBackToLookup) {
-  RefineConfig capped = config;
+  CorridorConfig capped = config;
   capped.max_layer_backups = 3;
-  CHECK(refiner->Init(coarse.params, capped) == RefineStatus::kOk);
+  CHECK(refiner->Init(coarse.params, capped) == CorridorStatus::kOk);
   std::mt19937 rng(9);
   for (int i = 0; i < 50; ++i) {
-    const RefineResult r = refiner->Decide(RandomInput(rng, coarse.params, 12.0), lookup);
-    CHECK(r.status == RefineStatus::kBudgetExhausted);
+    const CorridorResult r = refiner->Decide(RandomInput(rng, coarse.params, 12.0), lookup);
+    CHECK(r.status == CorridorStatus::kBudgetExhausted);
     LONGS_EQUAL(3, r.layers_done);
     LONGS_EQUAL(r.lookup_action, r.action);
   }
@@ -106,38 +105,38 @@ TEST(Refine, BudgetCapFallsBackToLookup) {
 TEST(Refine, DeterministicAcrossCalls) {
   std::mt19937 rng(13);
   for (int i = 0; i < 50; ++i) {
-    const RefineInput in = RandomInput(rng, coarse.params, 12.0);
-    const RefineResult a = refiner->Decide(in, lookup);
+    const CorridorInput in = RandomInput(rng, coarse.params, 12.0);
+    const CorridorResult a = refiner->Decide(in, lookup);
     (void)refiner->Decide(RandomInput(rng, coarse.params, 12.0), lookup);  // Disturb state.
-    const RefineResult b = refiner->Decide(in, lookup);
+    const CorridorResult b = refiner->Decide(in, lookup);
     LONGS_EQUAL(a.action, b.action);
     MEMCMP_EQUAL(a.q_q16.data(), b.q_q16.data(), sizeof(a.q_q16));
   }
 }
 
 TEST(Refine, BadSetupAndLookupAreReported) {
-  StaticRefiner<2, 2, 2, 2> small;
-  CHECK(small.Decide({}, lookup).status == RefineStatus::kNotInitialised);
+  StaticCorridorRefiner<2, 2, 2, 2> small;
+  CHECK(small.Decide({}, lookup).status == CorridorStatus::kNotInitialised);
   ModelParams bad = coarse.params;
   bad.heading_count = 60;  // Valid model, but 60 does not divide the 256-entry sin table.
-  CHECK(small.Init(bad, config) == RefineStatus::kBadModel);
+  CHECK(small.Init(bad, config) == CorridorStatus::kBadModel);
   bad = coarse.params;
   bad.discount_ppm = 999000;  // Values up to ~(C_max + reach) * 1000: beyond Q16.
-  CHECK(small.Init(bad, DefaultConfig(bad)) == RefineStatus::kBadModel);
+  CHECK(small.Init(bad, DefaultCorridorConfig(bad)) == CorridorStatus::kBadModel);
   bad = coarse.params;
   bad.action_count = 7;  // Needs 3 action steps; the arena was sized for 2.
-  CHECK(small.Init(bad, config) == RefineStatus::kBadModel);
-  RefineConfig bad_config = config;
+  CHECK(small.Init(bad, config) == CorridorStatus::kBadModel);
+  CorridorConfig bad_config = config;
   bad_config.fine_cell_mm = 100;
-  CHECK(small.Init(coarse.params, bad_config) == RefineStatus::kBadConfig);
+  CHECK(small.Init(coarse.params, bad_config) == CorridorStatus::kBadConfig);
   bad_config = config;
   bad_config.max_layer_backups = -1;
-  CHECK(small.Init(coarse.params, bad_config) == RefineStatus::kBadConfig);
-  CHECK(small.Init(coarse.params, config) == RefineStatus::kOk);
-  const RefineResult none = small.Decide({}, CoarseLookup{});
-  CHECK(none.status == RefineStatus::kNoLookup);
+  CHECK(small.Init(coarse.params, bad_config) == CorridorStatus::kBadConfig);
+  CHECK(small.Init(coarse.params, config) == CorridorStatus::kOk);
+  const CorridorResult none = small.Decide({}, CoarseLookup{});
+  CHECK(none.status == CorridorStatus::kNoLookup);
   LONGS_EQUAL(0, none.action);
-  const RefineResult clamped = small.Decide({}, CoarseLookup{&BadLookup, nullptr});
+  const CorridorResult clamped = small.Decide({}, CoarseLookup{&BadLookup, nullptr});
   CHECK((clamped.flags & kFlagLookupClamped) != 0);
   LONGS_EQUAL(2, clamped.lookup_action);
 }
@@ -148,9 +147,9 @@ using mdptrack::fixed::Angle;
 
 // A random state inside the coarse grid with any exact heading (the rollouts take theta).
 RolloutInput RandomRolloutInput(std::mt19937& rng, const ModelParams& p, double speed_max_m_s) {
-  const RefineInput base = RandomInput(rng, p, speed_max_m_s);
-  return RolloutInput{base.x_q16, base.y_q16, Angle::FromBam32(static_cast<int32_t>(rng())),
-                      base.speed_q16};
+  const CorridorInput base = RandomInput(rng, p, speed_max_m_s);
+  return RolloutInputFromTargetFrame(
+      base.x_q16, base.y_q16, Angle::FromBam32(static_cast<int32_t>(rng())), base.speed_q16, 0, p);
 }
 
 // Results compared field by field (no padding bytes compared).
@@ -202,7 +201,7 @@ TEST_GROUP(Rollout) {
   RolloutConfig config = DefaultRolloutConfig(coarse.params);
   RolloutRefiner rollout;
   int32_t amax = mdptrack::model::MaxActionSteps(coarse.params);
-  void setup() override { CHECK(rollout.Init(coarse.params, config) == RefineStatus::kOk); }
+  void setup() override { CHECK(rollout.Init(coarse.params, config) == RolloutStatus::kOk); }
   // |x| beyond which (and at which: rounding halves away) a start is outside the grid.
   int32_t EdgeQ16() const {
     return static_cast<int32_t>(int64_t{coarse.params.grid_vertices_x} * coarse.params.cell_mm / 2 *
@@ -213,11 +212,11 @@ TEST_GROUP(Rollout) {
 TEST(Rollout, DeterministicAcrossCallsAndInstances) {
   std::mt19937 rng(21);
   RolloutRefiner second;
-  CHECK(second.Init(coarse.params, config) == RefineStatus::kOk);
+  CHECK(second.Init(coarse.params, config) == RolloutStatus::kOk);
   for (int i = 0; i < 12; ++i) {
     const RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
     const RolloutResult a = rollout.Decide(in, coarse.lookup);
-    CHECK(a.status == RefineStatus::kOk);
+    CHECK(a.status == RolloutStatus::kOk);
     (void)rollout.Decide(RandomRolloutInput(rng, coarse.params, 14.0), coarse.lookup);
     CheckSameResult(a, rollout.Decide(in, coarse.lookup));
     CheckSameResult(a, second.Decide(in, coarse.lookup));
@@ -225,7 +224,7 @@ TEST(Rollout, DeterministicAcrossCallsAndInstances) {
   // A different seed draws other noise: some state must see other returns.
   RolloutConfig reseeded = config;
   reseeded.seed = config.seed + 1;
-  CHECK(second.Init(coarse.params, reseeded) == RefineStatus::kOk);
+  CHECK(second.Init(coarse.params, reseeded) == RolloutStatus::kOk);
   const RolloutInput in = RandomRolloutInput(rng, coarse.params, 6.0);
   const RolloutResult a = rollout.Decide(in, coarse.lookup);
   const RolloutResult b = second.Decide(in, coarse.lookup);
@@ -235,21 +234,21 @@ TEST(Rollout, DeterministicAcrossCallsAndInstances) {
 TEST(Rollout, InitRefusesBadModelsAndConfigs) {
   RolloutRefiner r;
   const RolloutResult before = r.Decide({}, coarse.lookup);
-  CHECK(before.status == RefineStatus::kNotInitialised);
+  CHECK(before.status == RolloutStatus::kNotInitialised);
   LONGS_EQUAL(0, before.action);
   ModelParams bad = coarse.params;
   bad.discount_ppm = 1000000;  // model::Validate refuses gamma = 1.
-  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  CHECK(r.Init(bad, config) == RolloutStatus::kBadModel);
   bad = coarse.params;
   bad.heading_count = 60;  // Valid model, but 60 does not divide the 256-entry sin table.
-  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  CHECK(r.Init(bad, config) == RolloutStatus::kBadModel);
   bad = coarse.params;
   bad.c_max_mm = 100000000;  // Valid model (100 km), but reward * gamma^t could overflow.
-  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  CHECK(r.Init(bad, config) == RolloutStatus::kBadModel);
   bad = coarse.params;
   bad.uav_speed_mm_s = 100000;  // Valid model, but 1 km per step: beyond the um ranges.
   bad.step_ms = 10000;
-  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  CHECK(r.Init(bad, config) == RolloutStatus::kBadModel);
   const std::array<std::array<int32_t, 3>, 6> bad_configs{{
       {0, 40, 0},  // samples 0
       {kMaxRolloutSamples + 1, 40, 0},
@@ -263,12 +262,12 @@ TEST(Rollout, InitRefusesBadModelsAndConfigs) {
     bc.samples = c[0];
     bc.steps = c[1];
     bc.max_speed_q16 = c[2];
-    CHECK(r.Init(coarse.params, bc) == RefineStatus::kBadConfig);
+    CHECK(r.Init(coarse.params, bc) == RolloutStatus::kBadConfig);
   }
   for (const int32_t horizon : std::array<int32_t, 2>{-1, kMaxRolloutSteps + 1}) {
     RolloutConfig bc = config;
     bc.accel_horizon_steps = horizon;
-    CHECK(r.Init(coarse.params, bc) == RefineStatus::kBadConfig);
+    CHECK(r.Init(coarse.params, bc) == RolloutStatus::kBadConfig);
   }
   // The range ends are accepted.
   RolloutConfig edge = config;
@@ -276,24 +275,25 @@ TEST(Rollout, InitRefusesBadModelsAndConfigs) {
   edge.steps = 1;
   edge.max_speed_q16 = 0;  // 0: the default clamp.
   edge.accel_horizon_steps = 0;
-  CHECK(r.Init(coarse.params, edge) == RefineStatus::kOk);
+  CHECK(r.Init(coarse.params, edge) == RolloutStatus::kOk);
   edge.accel_horizon_steps = kMaxRolloutSteps;
   edge.samples = 1;
   edge.steps = kMaxRolloutSteps;
-  CHECK(r.Init(coarse.params, edge) == RefineStatus::kOk);
-  CHECK(r.Decide({}, coarse.lookup).status == RefineStatus::kOk);
+  CHECK(r.Init(coarse.params, edge) == RolloutStatus::kOk);
+  CHECK(r.Decide(RolloutInputFromTargetFrame(0, 0, Angle(), 0, 0, coarse.params), coarse.lookup)
+            .status == RolloutStatus::kOk);
   // A refused Init leaves the engine uninitialised, even after a good one.
   bad = coarse.params;
   bad.heading_count = 60;
-  CHECK(r.Init(bad, config) == RefineStatus::kBadModel);
+  CHECK(r.Init(bad, config) == RolloutStatus::kBadModel);
   const RolloutResult after = r.Decide({}, coarse.lookup);
-  CHECK(after.status == RefineStatus::kNotInitialised);
+  CHECK(after.status == RolloutStatus::kNotInitialised);
   LONGS_EQUAL(0, after.action);
 }
 
 TEST(Rollout, NullLookupIsReported) {
   const RolloutResult r = rollout.Decide({}, CoarseLookup{});
-  CHECK(r.status == RefineStatus::kNoLookup);
+  CHECK(r.status == RolloutStatus::kNoLookup);
   LONGS_EQUAL(0, r.action);
 }
 
@@ -316,9 +316,10 @@ TEST(Rollout, OutsideGridUsesTheLookupAtTheClampedVertex) {
     RecordingLookup rec{coarse.lookup};
     const CoarseLookup l{&Recording, &rec};
     // Heading 3 of m exactly, 12 m/s (the last coarse table speed on host and firmware).
-    const RolloutInput in{c.x_q16, c.y_q16, Angle::FromHeadingIndex(3, p.heading_count), 12 << 16};
+    const RolloutInput in = RolloutInputFromTargetFrame(
+        c.x_q16, c.y_q16, Angle::FromHeadingIndex(3, p.heading_count), 12 << 16, 0, p);
     const RolloutResult r = rollout.Decide(in, l);
-    CHECK(r.status == RefineStatus::kOutsideGrid);
+    CHECK(r.status == RolloutStatus::kOutsideGrid);
     LONGS_EQUAL(1, rec.calls);  // The start lookup only: no rollouts.
     LONGS_EQUAL(c.ix, rec.first_args[1]);
     LONGS_EQUAL(c.iy, rec.first_args[2]);
@@ -329,10 +330,11 @@ TEST(Rollout, OutsideGridUsesTheLookupAtTheClampedVertex) {
                 r.lookup_action);
     LONGS_EQUAL(r.lookup_action, r.action);
   }
-  // Just inside the edge the rollouts run.
-  const RolloutResult inside =
-      rollout.Decide({edge_q16 - 1, -edge_q16 + 1, Angle(), 0}, coarse.lookup);
-  CHECK(inside.status == RefineStatus::kOk);
+  // Just inside the edge the rollouts run. The grid state is lib/frame's, judged on the
+  // position in whole millimetres: 1 mm (66 LSB of Q16) inside the rounding edge.
+  const RolloutResult inside = rollout.Decide(
+      RolloutInputFromTargetFrame(edge_q16 - 66, -edge_q16 + 66, Angle(), 0, 0, p), coarse.lookup);
+  CHECK(inside.status == RolloutStatus::kOk);
 }
 
 // A grid wider than the rollouts' +-1500 m position clamp: a start outside the grid must be
@@ -343,14 +345,16 @@ TEST(Rollout, OutsideGridIsJudgedBeforeThePositionClamp) {
   wide.grid_vertices_x = 59;
   wide.grid_vertices_y = 59;
   RolloutRefiner r;
-  CHECK(r.Init(wide, config) == RefineStatus::kOk);
+  CHECK(r.Init(wide, config) == RolloutStatus::kOk);
   // The coarse test policy does not cover this grid: a lookup that flies straight.
   const CoarseLookup straight{
       [](const void*, int32_t, int32_t, int32_t, int32_t) -> int32_t { return 0; }, nullptr};
-  const RolloutInput in{3000 << 16, 0, Angle::FromHeadingIndex(0, wide.heading_count), 0};
-  CHECK(r.Decide(in, straight).status == RefineStatus::kOutsideGrid);  // 3000 m > 2900 m.
-  const RolloutInput inside{2000 << 16, 0, Angle::FromHeadingIndex(0, wide.heading_count), 0};
-  CHECK(r.Decide(inside, straight).status == RefineStatus::kOk);
+  const RolloutInput in = RolloutInputFromTargetFrame(
+      3000 << 16, 0, Angle::FromHeadingIndex(0, wide.heading_count), 0, 0, wide);
+  CHECK(r.Decide(in, straight).status == RolloutStatus::kOutsideGrid);  // 3000 m > 2900 m.
+  const RolloutInput inside = RolloutInputFromTargetFrame(
+      2000 << 16, 0, Angle::FromHeadingIndex(0, wide.heading_count), 0, 0, wide);
+  CHECK(r.Decide(inside, straight).status == RolloutStatus::kOk);
 }
 
 TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
@@ -360,13 +364,14 @@ TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
   for (int i = 0; i < 4; ++i) {
     RolloutInput in = RandomRolloutInput(rng, coarse.params, 1.0);
     // Above the clamp: exactly the result at the clamp speed, flagged.
-    in.speed_q16 = max_q16;
+    in = RolloutInputFromTargetFrame(in.x_q16, in.y_q16, in.theta, max_q16, 0, coarse.params);
     const RolloutResult at_max = rollout.Decide(in, coarse.lookup);
-    CHECK(at_max.status == RefineStatus::kOk);
+    CHECK(at_max.status == RolloutStatus::kOk);
     LONGS_EQUAL(0, at_max.flags);
     for (const int32_t v :
          std::array<int32_t, 2>{max_q16 + 1, std::numeric_limits<int32_t>::max()}) {
-      in.speed_q16 = v;
+      // The grid state (and its table speed) of the same state at this speed.
+      in = RolloutInputFromTargetFrame(in.x_q16, in.y_q16, in.theta, v, 0, coarse.params);
       RolloutResult r = rollout.Decide(in, coarse.lookup);
       CHECK((r.flags & kFlagSpeedClamped) != 0);
       CHECK(r.action >= -amax && r.action <= amax);
@@ -375,10 +380,11 @@ TEST(Rollout, SpeedBeyondTheClampIsClampedAndFlagged) {
       CheckSameResult(at_max, r);
     }
     // Negative speeds: the result at speed 0, flagged.
-    in.speed_q16 = 0;
+    in = RolloutInputFromTargetFrame(in.x_q16, in.y_q16, in.theta, 0, 0, coarse.params);
     const RolloutResult at_zero = rollout.Decide(in, coarse.lookup);
     for (const int32_t v : std::array<int32_t, 2>{-1, std::numeric_limits<int32_t>::min()}) {
-      in.speed_q16 = v;
+      // The grid state (and its table speed) of the same state at this speed.
+      in = RolloutInputFromTargetFrame(in.x_q16, in.y_q16, in.theta, v, 0, coarse.params);
       RolloutResult r = rollout.Decide(in, coarse.lookup);
       CHECK((r.flags & kFlagSpeedClamped) != 0);
       LONGS_EQUAL(0, r.speed_index);
@@ -395,7 +401,7 @@ TEST(Rollout, AccelerationIsClampedFlaggedAndChangesTheReturns) {
   RolloutConfig flat = config;
   flat.accel_horizon_steps = 0;
   RolloutRefiner flat_rollout;
-  CHECK(flat_rollout.Init(coarse.params, flat) == RefineStatus::kOk);
+  CHECK(flat_rollout.Init(coarse.params, flat) == RolloutStatus::kOk);
   int returns_changed = 0;
   for (int i = 0; i < 8; ++i) {
     RolloutInput in = RandomRolloutInput(rng, coarse.params, 8.0);
@@ -403,7 +409,7 @@ TEST(Rollout, AccelerationIsClampedFlaggedAndChangesTheReturns) {
     for (const int32_t a : std::array<int32_t, 2>{1 << 15, -(1 << 15)}) {  // +-0.5 m/s^2
       in.accel_q16 = a;
       const RolloutResult ramp = rollout.Decide(in, coarse.lookup);
-      CHECK(ramp.status == RefineStatus::kOk);
+      CHECK(ramp.status == RolloutStatus::kOk);
       LONGS_EQUAL(0, ramp.flags);
       LONGS_EQUAL(constant.speed_index, ramp.speed_index);  // the start speed's index
       if (ramp.return_sum != constant.return_sum) ++returns_changed;
@@ -445,7 +451,7 @@ TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {
     const RolloutInput in = RandomRolloutInput(rng, coarse.params, 12.0);
     WildLookup wild{i, 0};
     const RolloutResult r = rollout.Decide(in, CoarseLookup{&Wild, &wild});
-    CHECK(r.status == RefineStatus::kOk);
+    CHECK(r.status == RolloutStatus::kOk);
     CHECK((r.flags & kFlagLookupClamped) != 0);
     // The start lookup is value i of the cycle, clamped.
     LONGS_EQUAL(std::clamp(kWildValues[i], -amax, amax), r.lookup_action);
@@ -465,9 +471,9 @@ TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {
   LONGS_EQUAL(0, plain.flags & kFlagLookupClamped);
 }
 
-// Positions run into the +-kMaxPositionUm clamp on a model whose grid reaches it: 100 m cells,
-// 29 vertices (inside while |x| < 1450 m). Starting just inside the grid edge and flying away
-// at u + v = 36 m/step, 40 steps would reach ~2.9 km unclamped; the clamp keeps every distance
+// Positions run into the +-kMaxRolloutPositionUm clamp on a model whose grid reaches it: 100 m
+// cells, 29 vertices (inside while |x| < 1450 m). Starting just inside the grid edge and flying
+// away at u + v = 36 m/step, 40 steps would reach ~2.9 km unclamped; the clamp keeps every distance
 // within 1500 sqrt2 m, which bounds every step's reward from below.
 TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
   ModelParams big = coarse.params;
@@ -475,7 +481,7 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
   big.grid_vertices_x = 29;
   big.grid_vertices_y = 29;
   RolloutRefiner r;
-  CHECK(r.Init(big, config) == RefineStatus::kOk);
+  CHECK(r.Init(big, config) == RolloutStatus::kOk);
   const int32_t near_q16 = 1449 << 16;
   const int32_t max_q16 = config.max_speed_q16;
   struct Case {
@@ -493,12 +499,13 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
   const double far_m = 1500.0 * std::sqrt(2.0);
   for (const Case& c : cases) {
     const RolloutResult res =
-        r.Decide({c.x_q16, c.y_q16, c.theta, max_q16}, CoarseLookup{&KeepHeading, nullptr});
-    CHECK(res.status == RefineStatus::kOk);
+        r.Decide(RolloutInputFromTargetFrame(c.x_q16, c.y_q16, c.theta, max_q16, 0, big),
+                 CoarseLookup{&KeepHeading, nullptr});
+    CHECK(res.status == RolloutStatus::kOk);
     CHECK(res.action >= -amax && res.action <= amax);
     for (int32_t a = -amax; a <= amax; ++a) {
       const double ret_m = static_cast<double>(res.return_sum[static_cast<size_t>(a + amax)]) /
-                           static_cast<double>(kReturnUnitsPerMetre);
+                           static_cast<double>(kRolloutReturnUnitsPerMetre);
       // Rewards lie in [C_max - 1500 sqrt2 m, C_max]; 1% slack covers the Q30 discounts and
       // the 8 um distance floor (both far below 1% of these returns).
       CHECK(ret_m <= config.samples * gamma_sum * c_max_m * 1.01);
@@ -510,7 +517,7 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
                                                 std::numeric_limits<int32_t>::min()}) {
     for (const int32_t v : std::array<int32_t, 2>{0, std::numeric_limits<int32_t>::max()}) {
       const RolloutResult res = rollout.Decide({x, x, Angle::HalfTurn(), v}, coarse.lookup);
-      CHECK(res.status == RefineStatus::kOutsideGrid);
+      CHECK(res.status == RolloutStatus::kOutsideGrid);
       CHECK(res.action >= -amax && res.action <= amax);
     }
   }
@@ -529,13 +536,13 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
   mdptrack::table::TableView view;
   CHECK(mdptrack::table::Load(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params),
                               &view) == mdptrack::table::TableStatus::kOk);
-  static StaticRefiner<> table_refiner;
-  CHECK(table_refiner.Init(params, UngatedConfig(params)) == RefineStatus::kOk);
+  static StaticCorridorRefiner<> table_refiner;
+  CHECK(table_refiner.Init(params, UngatedConfig(params)) == CorridorStatus::kOk);
   const CoarseLookup table_lookup{&mdptrack::table::ActionOf, &view};
   int checked = 0;
   for (const refine_bench::Case& c : refine_bench::kCases) {
     if (checked >= 300) break;  // A prefix keeps the sanitizer run short.
-    const RefineResult r =
+    const CorridorResult r =
         table_refiner.Decide({c.x_q16, c.y_q16, c.heading_index, c.speed_q16}, table_lookup);
     LONGS_EQUAL(c.fixed_action, r.action);
     CHECK(refine_bench::ResultChecksum(r) == c.fixed_checksum);

@@ -10,7 +10,7 @@
 #include <random>
 
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 
 namespace mdptrack::test {
 
@@ -24,20 +24,20 @@ struct RefineTestCoarse {
 const RefineTestCoarse& TestCoarse();
 
 /// The defaults without the speed gate: the tests exercise the refinement at every speed.
-inline refine::RefineConfig UngatedConfig(const model::ModelParams& p) {
-  refine::RefineConfig c = refine::DefaultConfig(p);
+inline refine::CorridorConfig UngatedConfig(const model::ModelParams& p) {
+  refine::CorridorConfig c = refine::DefaultCorridorConfig(p);
   c.refine_max_speed_q16 = 0;
   return c;
 }
 
 /// A uniformly random state inside the coarse grid, speed in [0, speed_max_m_s].
-inline refine::RefineInput RandomInput(std::mt19937& rng, const model::ModelParams& p,
-                                       double speed_max_m_s) {
+inline refine::CorridorInput RandomInput(std::mt19937& rng, const model::ModelParams& p,
+                                         double speed_max_m_s) {
   const double half_m = (p.grid_vertices_x - 1) / 2 * p.cell_mm / 1000.0;
   std::uniform_real_distribution<double> pos(-half_m, half_m);
   std::uniform_real_distribution<double> speed(0.0, speed_max_m_s);
   std::uniform_int_distribution<int32_t> heading(0, p.heading_count - 1);
-  refine::RefineInput in;
+  refine::CorridorInput in;
   in.x_q16 = static_cast<int32_t>(std::lround(pos(rng) * 65536.0));
   in.y_q16 = static_cast<int32_t>(std::lround(pos(rng) * 65536.0));
   in.heading_index = heading(rng);

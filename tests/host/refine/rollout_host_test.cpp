@@ -1,5 +1,5 @@
 // Host-only tests of lib/refine's rollout refinement (mdptrack/refine/rollout.hpp, fixed point)
-// against its double reference (host_tools/refine/rollout_reference.hpp) on the solved coarse
+// against its double reference (host_tools/reference/rollout_reference.hpp) on the solved coarse
 // model TestCoarse() provides on the host (refine_host_test.cpp). The portable rollout tests
 // (bad setups, clamps, determinism) are in refine_test.cpp.
 #include <algorithm>
@@ -11,7 +11,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/rollout.hpp"
-#include "refine/rollout_reference.hpp"
+#include "reference/rollout_reference.hpp"
 #include "refine_test_coarse.hpp"
 
 // CppUTest last: its leak-detection macros must not see the standard headers.
@@ -21,13 +21,13 @@ namespace {
 
 using mdptrack::model::ModelParams;
 using namespace mdptrack::refine;
-namespace ref = mdptrack::refine::reference;
+namespace ref = mdptrack::reference;
 
-// Error bound of the fixed-point summed return (RolloutResult::return_sum / kReturnUnitsPerMetre)
-// against the double reference on the same trajectories (same lookups), for the coarse model
-// (u = 12 m/step, 12 m cells, 31 x 31 vertices, C_max = 300 m, gamma = 0.95) and the default
-// config (16 samples of 40 steps), speeds <= 14 m/s, start inside the grid. Per sample, with
-// n = t + 1 moves made before the reward of step t:
+// Error bound of the fixed-point summed return (RolloutResult::return_sum /
+// kRolloutReturnUnitsPerMetre) against the double reference on the same trajectories (same
+// lookups), for the coarse model (u = 12 m/step, 12 m cells, 31 x 31 vertices, C_max = 300 m, gamma
+// = 0.95) and the default config (16 samples of 40 steps), speeds <= 14 m/s, start inside the grid.
+// Per sample, with n = t + 1 moves made before the reward of step t:
 // - position: the start is rounded to 1 um (0.5 um per axis); each step adds a displacement
 //   rounded to 1 um (0.5 um per axis), and in x also the target's v dt rounded to 1 um
 //   (0.5 um); the heading's cos/sin come from the exact Q30 table (0.5 LSB) rotated by
@@ -70,13 +70,10 @@ double DerivedReturnBoundM(const ModelParams& p, const RolloutConfig& c) {
 
 // A uniformly random state inside the coarse grid, any exact heading, speed in [0, max].
 RolloutInput RandomRolloutInput(std::mt19937& rng, const ModelParams& p, double speed_max_m_s) {
-  const RefineInput base = mdptrack::test::RandomInput(rng, p, speed_max_m_s);
-  RolloutInput in;
-  in.x_q16 = base.x_q16;
-  in.y_q16 = base.y_q16;
-  in.theta = mdptrack::fixed::Angle::FromBam32(static_cast<int32_t>(rng()));
-  in.speed_q16 = base.speed_q16;
-  return in;
+  const CorridorInput base = mdptrack::test::RandomInput(rng, p, speed_max_m_s);
+  return mdptrack::refine::RolloutInputFromTargetFrame(
+      base.x_q16, base.y_q16, mdptrack::fixed::Angle::FromBam32(static_cast<int32_t>(rng())),
+      base.speed_q16, 0, p);
 }
 
 }  // namespace
@@ -87,7 +84,7 @@ TEST_GROUP(RolloutHost) {
   RolloutRefiner rollout;
   ref::LookupCallback reference_lookup;
   void setup() override {
-    CHECK(rollout.Init(coarse.params, config) == RefineStatus::kOk);
+    CHECK(rollout.Init(coarse.params, config) == RolloutStatus::kOk);
     const CoarseLookup l = coarse.lookup;
     reference_lookup = [l](int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
       return l.fn(l.context, speed_index, ix, iy, heading);
@@ -126,8 +123,8 @@ TEST(RolloutHost, FixedAgreesWithDoubleOnRandomStates) {
     const RolloutResult fx = rollout.Decide(in, coarse.lookup);
     const ref::RolloutReferenceResult db =
         ref::RolloutReference(coarse.params, config, ref::FromFixed(in), reference_lookup);
-    CHECK(fx.status == RefineStatus::kOk);
-    CHECK(db.status == RefineStatus::kOk);
+    CHECK(fx.status == RolloutStatus::kOk);
+    CHECK(db.status == RolloutStatus::kOk);
     LONGS_EQUAL(db.speed_index, fx.speed_index);
     LONGS_EQUAL(db.start_heading, fx.start_heading);
     LONGS_EQUAL(db.lookup_action, fx.lookup_action);
@@ -139,7 +136,7 @@ TEST(RolloutHost, FixedAgreesWithDoubleOnRandomStates) {
       for (int32_t a = -amax; a <= amax; ++a) {
         const auto ai = static_cast<size_t>(a + amax);
         const double e = std::fabs(static_cast<double>(fx.return_sum[ai]) /
-                                       static_cast<double>(kReturnUnitsPerMetre) -
+                                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
                                    db.return_m[ai]);
         worst_err_m = std::max(worst_err_m, e);
         CHECK(e <= kReturnErrorBoundM);

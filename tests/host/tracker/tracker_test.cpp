@@ -191,10 +191,10 @@ TEST_GROUP(TrackerRefineChoice) {
     const tracker::StepInfo& info = t->last_step();
     if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return;
     reached = true;
-    if (info.rollout_ran ? info.rollout.status == mdptrack::refine::RefineStatus::kOk
-                         : info.refine.status == mdptrack::refine::RefineStatus::kOk) {
+    if (info.rollout_ran ? info.rollout.status == mdptrack::refine::RolloutStatus::kOk
+                         : info.corridor.status == mdptrack::refine::CorridorStatus::kOk) {
       CHECK(c.source == tracker::CommandSource::kRefine);
-      LONGS_EQUAL(info.rollout_ran ? info.rollout.action : info.refine.action, c.action_steps);
+      LONGS_EQUAL(info.rollout_ran ? info.rollout.action : info.corridor.action, c.action_steps);
     } else {
       CHECK(c.source == tracker::CommandSource::kLookup);  // Fallback (e.g. speed gated).
       CHECK(c.status & tracker::kStatusRefineFallback);

@@ -34,13 +34,18 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
 }
 
 /// value / 2^shift, rounded to nearest, ties away from zero. shift in [0, 62]; a shift
-/// outside that range is clamped into it. Exact for every int64 input (no overflow).
+/// outside that range is clamped into it.
+/// Scaling and overflow: exact for every int64 input; |result| <= 2^(63 - shift). Computed as
+/// floor((value + bias) / 2^shift) with bias = 2^(shift-1), one less for a negative value (so
+/// a tie rounds away from zero); within bias of INT64_MAX, as floor((value - 2^(shift-1)) /
+/// 2^shift) + 1, the same value without the overflow.
 [[nodiscard]] constexpr int64_t RoundShiftRight(int64_t value, int shift) {
   if (shift <= 0) return value;
   if (shift > 62) shift = 62;
-  const uint64_t half = uint64_t{1} << (shift - 1);
-  const uint64_t mag = (Magnitude(value) + half) >> shift;
-  return ApplySign(mag, value < 0);
+  const int64_t half = int64_t{1} << (shift - 1);
+  const int64_t bias = value < 0 ? half - 1 : half;
+  if (value > kInt64Max - bias) return ((value - half) >> shift) + 1;
+  return (value + bias) >> shift;
 }
 
 /// numerator / denominator rounded to nearest, ties away from zero. A zero denominator
@@ -60,6 +65,33 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
   return ApplySign(q, negative);
 }
 
+/// numerator / denominator rounded to nearest, ties away from zero (RoundDiv's rule) in int32
+/// arithmetic, for a hot loop on a 32-bit MCU (one hardware division, no 64-bit helper).
+/// Exact for every int32 numerator; a denominator <= 0 is invalid and gives 0.
+[[nodiscard]] constexpr int32_t RoundDivInt32(int32_t numerator, int32_t denominator) {
+  if (denominator <= 0) return 0;
+  const int32_t q = numerator / denominator;
+  const int32_t r = numerator % denominator;
+  const int32_t r_abs = r < 0 ? -r : r;  // |r| < denominator: no overflow
+  // |r| >= denominator - |r|  <=>  remainder at least half of the divisor.
+  if (r_abs >= denominator - r_abs) return numerator < 0 ? q - 1 : q + 1;
+  return q;
+}
+
+/// floor(numerator / denominator) for denominator > 0 (C++ division truncates toward zero).
+/// Exact for every int64 numerator; a denominator <= 0 is invalid and gives 0.
+[[nodiscard]] constexpr int64_t FloorDiv(int64_t numerator, int64_t denominator) {
+  if (denominator <= 0) return 0;
+  const int64_t q = numerator / denominator;
+  return (numerator % denominator != 0 && numerator < 0) ? q - 1 : q;
+}
+
+/// value clamped into [lo, hi] (lo <= hi), for any integer type. The one clamp of lib/.
+template <typename T>
+[[nodiscard]] constexpr T Clamp(T value, T lo, T hi) {
+  return value < lo ? lo : (value > hi ? hi : value);
+}
+
 /// a + b saturated to the int64 range.
 [[nodiscard]] constexpr int64_t SaturatingAdd64(int64_t a, int64_t b) {
   int64_t out = 0;
@@ -73,6 +105,19 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
   if (__builtin_mul_overflow(a, b, &out)) return ((a < 0) != (b < 0)) ? kInt64Min : kInt64Max;
   return out;
 }
+
+static_assert(RoundShiftRight(3, 1) == 2 && RoundShiftRight(-3, 1) == -2);  // ties away
+static_assert(RoundShiftRight(-5, 2) == -1 && RoundShiftRight(-7, 2) == -2);
+static_assert(RoundShiftRight(-1, 1) == -1 && RoundShiftRight(1, 1) == 1);
+static_assert(RoundShiftRight(kInt64Max, 1) == (int64_t{1} << 62));
+static_assert(RoundShiftRight(kInt64Max - 1, 1) == (int64_t{1} << 62) - 1);
+static_assert(RoundShiftRight(kInt64Min, 1) == -(int64_t{1} << 62));
+static_assert(RoundShiftRight(kInt64Min, 62) == -2 && RoundShiftRight(kInt64Max, 62) == 2);
+static_assert(RoundDiv(5, 2) == 3 && RoundDiv(-5, 2) == -3 && RoundDiv(4, 3) == 1);
+static_assert(RoundDivInt32(5, 2) == 3 && RoundDivInt32(-5, 2) == -3 && RoundDivInt32(-4, 3) == -1);
+static_assert(RoundDivInt32(kInt32Min, 1) == kInt32Min && RoundDivInt32(kInt32Max, 2) == (1 << 30));
+static_assert(FloorDiv(-1, 3) == -1 && FloorDiv(-3, 3) == -1 && FloorDiv(4, 3) == 1);
+static_assert(Clamp(5, 0, 3) == 3 && Clamp(-1, 0, 3) == 0 && Clamp<int64_t>(2, 0, 3) == 2);
 
 namespace detail {
 

@@ -1,6 +1,12 @@
 #pragma once
-/// Integer square roots and hypot. All exact (floor) or correctly rounded, for every input.
+/// Integer square roots and hypot. All exact (floor) or correctly rounded, for every input
+/// in their stated range. IsqrtFloor / IsqrtRounded are the digit-by-digit reference (32 fixed
+/// iterations); IsqrtRoundedQ17 and IsqrtFloorBelow62 give the same results for a smaller
+/// range in a sixth of the Cortex-M4 instructions (a Newton iteration plus an exact correction),
+/// for the refinement's inner loops.
 
+#include <array>
+#include <bit>
 #include <cstdint>
 
 #include "mdptrack/fixed/q.hpp"
@@ -30,6 +36,71 @@ namespace mdptrack::fixed {
   const uint64_t r = IsqrtFloor(n);
   // sqrt(n) >= r + 1/2  <=>  n >= r^2 + r + 1/4  <=>  n - r^2 > r (integers).
   return (n - r * r > r) ? r + 1 : r;
+}
+
+namespace detail {
+
+/// 1/sqrt(x) in Q30 at the midpoints of 48 buckets of x = (k + 16.5) / 64 in [0.25, 1)
+/// (generated: round(2^30 / sqrt((k + 16.5) / 64)), k = 0..47): the Newton start of the fast
+/// square roots below.
+inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
+    2114695713U, 2053387115U, 1997119227U, 1945237133U, 1897199172U, 1852552937U, 1810917218U,
+    1771968208U, 1735428857U, 1701060526U, 1668656406U, 1638036256U, 1609042172U, 1581535151U,
+    1555392273U, 1530504391U, 1506774204U, 1484114654U, 1462447584U, 1441702596U, 1421816090U,
+    1402730445U, 1384393311U, 1366757007U, 1349778000U, 1333416450U, 1317635818U, 1302402522U,
+    1287685637U, 1273456629U, 1259689126U, 1246358707U, 1233442724U, 1220920139U, 1208771378U,
+    1196978204U, 1185523604U, 1174391680U, 1163567563U, 1153037323U, 1142787899U, 1132807028U,
+    1123083182U, 1113605518U, 1104363818U, 1095348453U, 1086550331U, 1077960865U,
+};
+
+/// sqrt(m / 2^32) in Q30 for m in [2^30, 2^32): three multiply-only Newton steps for 1/sqrt
+/// from kInvSqrtQ30 (relative error 1% -> 1e-4 -> 2e-8 -> the Q30 rounding), then m / sqrt(m).
+/// Every product stays below 2^64. Error a few LSB of Q30; the callers correct it exactly.
+[[nodiscard]] constexpr uint64_t SqrtNormalisedQ30(uint32_t m) {
+  uint64_t y = kInvSqrtQ30[(m >> 26) - 16U];
+  for (int32_t i = 0; i < 3; ++i) {
+    const uint64_t y2 = (y * y) >> 30;
+    const uint64_t t = (uint64_t{m} * y2) >> 32;
+    y = (y * ((uint64_t{3} << 30) - t)) >> 31;
+  }
+  return (uint64_t{m} * y) >> 32;
+}
+
+}  // namespace detail
+
+/// round(sqrt(n) * 2^17), to nearest (no ties exist), for n < 2^24: the same result as
+/// IsqrtRounded(n << 34) in about 60 instead of about 430 Cortex-M4 instructions.
+/// Scaling and overflow: n is an integer, the result is sqrt(n) in Q17 (< 2^29), error <= 0.5
+/// LSB. n >= 2^24 is clamped to 2^24 - 1. n is normalised by an even shift to [2^30, 2^32),
+/// its Q30 root (detail::SqrtNormalisedQ30) is scaled back with rounding, and the result is
+/// corrected exactly (r^2 - r < n 2^34 <= r^2 + r, at most 4 steps each way, products < 2^60).
+[[nodiscard]] constexpr uint32_t IsqrtRoundedQ17(uint32_t n_in) {
+  const uint32_t n = n_in < (1U << 24) ? n_in : (1U << 24) - 1U;
+  if (n == 0) return 0;
+  const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 8
+  const uint64_t sqrt_x_q30 = detail::SqrtNormalisedQ30(n << even_shift);
+  const uint32_t shift = even_shift / 2U - 3U;  // >= 1
+  auto r = static_cast<uint32_t>((sqrt_x_q30 + (uint64_t{1} << (shift - 1))) >> shift);
+  const uint64_t big_n = uint64_t{n} << 34;
+  for (int32_t i = 0; i < 4 && big_n > uint64_t{r} * r + r; ++i) ++r;
+  for (int32_t i = 0; i < 4 && r > 0 && big_n <= uint64_t{r} * r - r; ++i) --r;
+  return r;
+}
+
+/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 70 instead of
+/// about 450 Cortex-M4 instructions.
+/// Scaling and overflow: integer in, integer out (< 2^31). n >= 2^62 is clamped to 2^62 - 1.
+/// The top 32 bits of the even-normalised n give a Q30 root (detail::SqrtNormalisedQ30),
+/// scaled back and corrected exactly (at most 8 steps each way; (r + 1)^2 < 2^63).
+[[nodiscard]] constexpr uint64_t IsqrtFloorBelow62(uint64_t n_in) {
+  const uint64_t n = n_in < (uint64_t{1} << 62) ? n_in : (uint64_t{1} << 62) - 1U;
+  if (n == 0) return 0;
+  const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 2
+  const auto top = static_cast<uint32_t>((n << even_shift) >> 32);           // in [2^30, 2^32)
+  uint64_t r = (detail::SqrtNormalisedQ30(top) << 2) >> (even_shift / 2U);
+  for (int32_t i = 0; i < 8 && (r + 1) * (r + 1) <= n; ++i) ++r;
+  for (int32_t i = 0; i < 8 && r * r > n; ++i) --r;
+  return r;
 }
 
 /// round(sqrt(x^2 + y^2)) for any int32 pair in the same unit: exact integer arithmetic, no
@@ -63,5 +134,10 @@ static_assert(IsqrtRounded(2) == 1 && IsqrtRounded(3) == 2 && IsqrtRounded(6) ==
 static_assert(Hypot(3, 4) == 5 && Hypot(kInt32Min, kInt32Min) == 3037000500U);
 static_assert(SqrtQ(Q16::FromInt(2)).raw() == 92682);  // sqrt(2) * 2^16 = 92681.9
 static_assert(HypotQ(Q16::Max(), Q16::Max()) == Q16::Max());
+static_assert(IsqrtRoundedQ17(0) == 0 && IsqrtRoundedQ17(1) == (1U << 17));
+static_assert(IsqrtRoundedQ17(4) == (2U << 17));
+static_assert(IsqrtRoundedQ17((1U << 24) - 1) == IsqrtRounded(uint64_t{(1U << 24) - 1} << 34));
+static_assert(IsqrtFloorBelow62(0) == 0 && IsqrtFloorBelow62(1) == 1 && IsqrtFloorBelow62(99) == 9);
+static_assert(IsqrtFloorBelow62((uint64_t{1} << 62) - 1) == (uint64_t{1} << 31) - 1);
 
 }  // namespace mdptrack::fixed

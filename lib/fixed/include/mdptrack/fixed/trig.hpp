@@ -5,9 +5,10 @@
 /// code), so there is no float anywhere, at compile time or run time.
 ///
 /// What is supported, and how exact it is (the host tests verify each bound against double):
-/// - HeadingSinCosQ16(k, m): exactly round(sin/cos(2 pi k / m) * 2^16) (nearest) for every m
-///   that divides 256 (4, 8, ..., 64, ..., 256), straight from a 65-entry quarter-wave table.
-///   For other m (e.g. 12, 36) it falls back to SinCosQ30, error <= 0.51 LSB of Q16.
+/// - HeadingSinCosQ16(k, m), HeadingSinCosQ30(k, m): exactly round(sin/cos(2 pi k / m) * 2^F)
+///   (nearest) for every m that divides 256 (4, 8, ..., 64, ..., 256), straight from a
+///   65-entry quarter-wave table. For other m (e.g. 12, 36) they fall back to SinCosQ30
+///   (error <= 0.51 LSB of Q16, kSinCosQ30MaxErrorLsb of Q30).
 /// - SinCosQ30(angle): any angle, |error| <= kSinCosQ30MaxErrorLsb LSB of Q30 (~2.8e-9), from
 ///   the quarter-wave Q30 table plus a second-order correction for the offset to the nearest
 ///   entry (|offset| <= pi/256).
@@ -134,6 +135,37 @@ struct SinCos {
   Q<F> cos;
 };
 
+namespace detail {
+
+/// (sin, cos) of (quadrant * pi/2 + x) from s = sin(x), c = cos(x); quadrant in [0, 4).
+template <int F>
+[[nodiscard]] constexpr SinCos<F> RotateByQuadrant(int32_t s, int32_t c, uint32_t quadrant) {
+  switch (quadrant & 3U) {
+    case 0:
+      return {Q<F>::FromRaw(s), Q<F>::FromRaw(c)};
+    case 1:
+      return {Q<F>::FromRaw(c), Q<F>::FromRaw(-s)};
+    case 2:
+      return {Q<F>::FromRaw(-s), Q<F>::FromRaw(-c)};
+    default:
+      return {Q<F>::FromRaw(-c), Q<F>::FromRaw(s)};
+  }
+}
+
+/// The quarter-wave table read of heading k of m (k taken modulo m) for a heading count m
+/// that divides 256: exact (nearest) table values of the given format.
+template <int F>
+[[nodiscard]] constexpr SinCos<F> TableHeadingSinCos(
+    int32_t k, int32_t m, const std::array<int32_t, kQuarterEntries + 1>& quarter) {
+  const int32_t k_mod = ((k % m) + m) % m;
+  const int32_t i = k_mod * (kTableHeadingsPerTurn / m);  // [0, 256)
+  const auto j = static_cast<size_t>(i % kQuarterEntries);
+  return RotateByQuadrant<F>(quarter[j], quarter[static_cast<size_t>(kQuarterEntries) - j],
+                             static_cast<uint32_t>(i / kQuarterEntries));
+}
+
+}  // namespace detail
+
 /// True when HeadingSinCosQ16 is an exact table read for m headings (m divides 256).
 [[nodiscard]] constexpr bool IsTableHeadingCount(int32_t m) {
   return m > 0 && m <= kTableHeadingsPerTurn && kTableHeadingsPerTurn % m == 0;
@@ -156,16 +188,7 @@ struct SinCos {
   const int64_t c0 = kQuarterSinQ30[static_cast<uint32_t>(kQuarterEntries) - idx];
   const auto s = static_cast<int32_t>(RoundShiftRight((s0 << 30) + s0 * cos_m1 + c0 * sin_d, 30));
   const auto c = static_cast<int32_t>(RoundShiftRight((c0 << 30) + c0 * cos_m1 - s0 * sin_d, 30));
-  switch (quadrant) {
-    case 0:
-      return {Q30::FromRaw(s), Q30::FromRaw(c)};
-    case 1:
-      return {Q30::FromRaw(c), Q30::FromRaw(-s)};
-    case 2:
-      return {Q30::FromRaw(-s), Q30::FromRaw(-c)};
-    default:
-      return {Q30::FromRaw(-c), Q30::FromRaw(s)};
-  }
+  return detail::RotateByQuadrant<30>(s, c, quadrant);
 }
 
 /// sin and cos of heading k of m (k taken modulo m) in Q16; exact (nearest) table values when
@@ -175,22 +198,15 @@ struct SinCos {
     const SinCos<30> sc = SinCosQ30(Angle::FromHeadingIndex(k, m));
     return {Convert<16>(sc.sin), Convert<16>(sc.cos)};
   }
-  const int32_t k_mod = ((k % m) + m) % m;
-  const int32_t i = k_mod * (kTableHeadingsPerTurn / m);  // [0, 256)
-  const int32_t quadrant = i / kQuarterEntries;
-  const auto j = static_cast<size_t>(i % kQuarterEntries);
-  const int32_t s = kQuarterSinQ16[j];
-  const int32_t c = kQuarterSinQ16[static_cast<size_t>(kQuarterEntries) - j];
-  switch (quadrant) {
-    case 0:
-      return {Q16::FromRaw(s), Q16::FromRaw(c)};
-    case 1:
-      return {Q16::FromRaw(c), Q16::FromRaw(-s)};
-    case 2:
-      return {Q16::FromRaw(-s), Q16::FromRaw(-c)};
-    default:
-      return {Q16::FromRaw(-c), Q16::FromRaw(s)};
-  }
+  return detail::TableHeadingSinCos<16>(k, m, kQuarterSinQ16);
+}
+
+/// sin and cos of heading k of m (k taken modulo m) in Q30: exactly round(sin/cos(2 pi k / m)
+/// * 2^30) when IsTableHeadingCount(m) (the table the refinement rotates its displacements
+/// by), otherwise SinCosQ30 (|error| <= kSinCosQ30MaxErrorLsb LSB).
+[[nodiscard]] constexpr SinCos<30> HeadingSinCosQ30(int32_t k, int32_t m) {
+  if (!IsTableHeadingCount(m)) return SinCosQ30(Angle::FromHeadingIndex(k, m));
+  return detail::TableHeadingSinCos<30>(k, m, kQuarterSinQ30);
 }
 
 /// The angle of the vector (x, y), both in the same (any) unit, in [-pi, pi); |error| <=

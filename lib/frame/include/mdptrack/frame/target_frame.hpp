@@ -56,6 +56,12 @@ struct TargetFrameState {
 /// Rotates and translates into the target frame. Total, no failure mode: any input is valid.
 [[nodiscard]] TargetFrameState ToTargetFrame(const UavPose& uav, const TargetMotion& target);
 
+/// A target-frame state given directly in target-frame metres (a sample state of a benchmark,
+/// a test or a study, where no world frame exists): x_mm, y_mm are x_m, y_m in millimetres,
+/// rounded to nearest (ties away from zero); q16_saturated is false; a negative speed is 0.
+[[nodiscard]] TargetFrameState TargetFrameFromMetres(fixed::Q16 x_m, fixed::Q16 y_m,
+                                                     fixed::Angle theta, fixed::Q16 speed_m_s);
+
 /// The nearest grid state of a continuous target-frame state.
 struct GridState {
   /// Nearest vertex, clamped into [0, grid_vertices_x/y): when in_grid is false these are the
@@ -80,11 +86,16 @@ struct GridState {
 [[nodiscard]] GridState ToGridState(const TargetFrameState& state,
                                     const model::ModelParams& params);
 
-/// Nearest speed index for a speed in mm/s (the speed part of ToGridState).
+/// The table speed of a speed (the speed part of ToGridState): the one nearest-speed rule of
+/// mdptrack, used by the grid state, both refinements and their double references.
 struct SpeedIndex {
-  int32_t index;
-  bool clamped;
+  int32_t index;  ///< In [0, target_speed_count); 0 for an empty table.
+  bool clamped;   ///< The speed lies outside [first, last] table speed (or the table is empty).
 };
-[[nodiscard]] SpeedIndex NearestSpeedIndex(int64_t speed_mm_s, const model::ModelParams& params);
+/// The index of the table speed nearest speed_m_s (m/s Q16, any value; a negative speed is
+/// nearest the slowest), compared exactly (speed * 1000 against table mm/s * 2^16, no rounding);
+/// a tie between two table speeds goes to the lower index (the slower speed).
+/// params.target_speed_count is clamped to [0, kMaxTargetSpeeds].
+[[nodiscard]] SpeedIndex NearestSpeedIndex(fixed::Q16 speed_m_s, const model::ModelParams& params);
 
 }  // namespace mdptrack::frame

@@ -13,9 +13,11 @@
 /// (p: none, (1-p)/2: +1, (1-p)/2: -1 index), then take the lookup action at the nearest
 /// coarse vertex, heading index and the table speed nearest that step's speed. The first action
 /// with the largest summed return wins (ties: the lookup action, then 0, +1, -1, +2, -2, ...).
+/// The start's grid state (nearest vertex, heading index, table speed, in-grid flag) is the
+/// frame stage's (frame::ToGridState), passed in, not quantised again here.
 ///
 /// Units and formats: positions in micrometres (int32; the rollout clamps them to
-/// +-kMaxPositionUm), displacements per heading precomputed once per decision from the exact
+/// +-kMaxRolloutPositionUm), displacements per heading precomputed once per decision from the exact
 /// heading sine table rotated by the sub-index heading offset (Q30), distances in 8 um units
 /// (floor square root), discounts gamma^t in Q30, returns int64 in 8 um * 2^-16 units.
 /// No heap, no float; the work is fixed: (2A+1) * samples * steps lookups.
@@ -24,8 +26,9 @@
 #include <cstdint>
 
 #include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/frame/target_frame.hpp"
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/coarse_lookup.hpp"
 
 namespace mdptrack::refine {
 
@@ -33,9 +36,20 @@ inline constexpr int32_t kMaxRolloutSamples = 64;
 inline constexpr int32_t kMaxRolloutSteps = 64;
 /// Rollout positions are clamped to +-1500 m from the target (far outside Table I's grid, so
 /// the lookup there is the edge vertex's either way); squares stay below 2^62 in 8 um units.
-inline constexpr int32_t kMaxPositionUm = 1'500'000'000;
+inline constexpr int32_t kMaxRolloutPositionUm = 1'500'000'000;
 /// Accelerations beyond +-10 m/s^2 (1 g; no ground vehicle) are clamped.
 inline constexpr int32_t kMaxRolloutAccelQ16 = 10 << 16;
+
+/// Why the rollouts did not run. On anything but kOk the result's action is the lookup action
+/// (the defined fallback), or 0 if even the lookup was impossible.
+enum class RolloutStatus : uint8_t {
+  kOk = 0,
+  kNotInitialised,  ///< Decide() before a successful Init().
+  kBadModel,        ///< ModelParams invalid or outside what the fixed-point ranges allow.
+  kBadConfig,       ///< RolloutConfig out of range.
+  kNoLookup,        ///< CoarseLookup without a function: action 0.
+  kOutsideGrid,     ///< Start outside the coarse grid: lookup action at the clamped vertex.
+};
 
 /// Run-time settings; DefaultRolloutConfig() gives the documented defaults.
 struct RolloutConfig {
@@ -64,31 +78,44 @@ struct RolloutInput {
   /// Step t (0-based) of a rollout moves the target at v(t) = clamp(v + a * min(t + 1, T), 0,
   /// max_speed) with T = accel_horizon_steps, and looks up the table speed nearest v(t).
   int32_t accel_q16 = 0;
+  /// The start's grid state, frame::ToGridState of the same target-frame state: the start
+  /// lookup's vertex (ix, iy), heading index and table speed, and in_grid (false: kOutsideGrid).
+  /// The value-initialised default is outside the grid.
+  frame::GridState grid{};
 };
+
+/// The input for a target-frame state given directly (benchmarks, tests, generators, studies:
+/// no frame stage upstream): the grid state is frame::ToGridState of
+/// frame::TargetFrameFromMetres(x, y, theta, speed), as the Tracker's frame stage would give.
+[[nodiscard]] RolloutInput RolloutInputFromTargetFrame(int32_t x_q16, int32_t y_q16,
+                                                       fixed::Angle theta, int32_t speed_q16,
+                                                       int32_t accel_q16,
+                                                       const model::ModelParams& params);
 
 /// One decision's output. status is kOk, kNotInitialised, kNoLookup or kOutsideGrid (start
 /// outside the coarse grid: the lookup action at the clamped vertex, no rollouts).
 struct RolloutResult {
   int32_t action = 0;         ///< Chosen heading change, in [-(A-1)/2, (A-1)/2].
   int32_t lookup_action = 0;  ///< The coarse lookup action at the start state.
-  RefineStatus status = RefineStatus::kNotInitialised;
+  RolloutStatus status = RolloutStatus::kNotInitialised;
   uint8_t flags = kFlagNone;
-  int32_t speed_index = 0;    ///< Nearest table speed used for the lookups.
-  int32_t start_heading = 0;  ///< Nearest heading index of theta, [0, heading_count).
+  int32_t speed_index =
+      0;  ///< The grid state's table speed (the start and constant-speed lookups).
+  int32_t start_heading = 0;  ///< The grid state's heading index, [0, heading_count).
   /// Return per first action summed over the samples, index a + (A-1)/2, in units of
-  /// 8 um * 2^-16 (kReturnUnitsPerMetre per metre); valid when status == kOk.
+  /// 8 um * 2^-16 (kRolloutReturnUnitsPerMetre per metre); valid when status == kOk.
   std::array<int64_t, kMaxActionsRefine> return_sum{};
 };
 
 /// Units of RolloutResult::return_sum per metre of summed discounted reward.
-inline constexpr int64_t kReturnUnitsPerMetre = int64_t{125'000} * 65536;
+inline constexpr int64_t kRolloutReturnUnitsPerMetre = int64_t{125'000} * 65536;
 
 /// The rollout engine: model and config, no per-decision state kept between calls.
 class RolloutRefiner {
  public:
   /// kBadModel if model::Validate fails or the headings do not divide 256; kBadConfig for a
   /// config outside the documented ranges.
-  [[nodiscard]] RefineStatus Init(const model::ModelParams& params, const RolloutConfig& config);
+  [[nodiscard]] RolloutStatus Init(const model::ModelParams& params, const RolloutConfig& config);
 
   /// One decision; always a defined action (see RolloutResult). At most
   /// 1 + (2A+1) * samples * steps lookups.

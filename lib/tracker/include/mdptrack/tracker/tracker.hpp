@@ -31,7 +31,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/fixed/q.hpp"
 #include "mdptrack/frame/target_frame.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
 
@@ -59,7 +59,7 @@ struct TrackerConfig {
   ControllerMode mode = ControllerMode::kOnline;
   EstimatorKind estimator = EstimatorKind::kKalman;
   estimate::EstimatorConfig estimator_config{};
-  refine::RefineConfig refine_config{};
+  refine::CorridorConfig corridor_config{};
   refine::RolloutConfig rollout_config{};
   /// Online mode: the acceleration given to the rollouts is dv / W, where dv is the change of
   /// the speed estimate over the last W = steady_window_steps steps (rounded to nearest), when
@@ -85,7 +85,7 @@ struct TrackerConfig {
 inline constexpr int32_t kMaxSteadyWindow = 32;
 
 /// Online mode, Kalman filter with estimate::DefaultConfig() at the model's step,
-/// refine::DefaultConfig(params) and refine::DefaultRolloutConfig(params).
+/// refine::DefaultCorridorConfig(params) and refine::DefaultRolloutConfig(params).
 [[nodiscard]] TrackerConfig DefaultConfig(const model::ModelParams& params);
 
 /// Why Init() refused.
@@ -101,7 +101,7 @@ enum class InitStatus : uint8_t {
 /// The corridor refinement's static arena (about 30 KB for the default shape). Only the
 /// kCorridor mode uses it, so the Tracker does not hold one: a caller that wants that mode
 /// gives Init() one in static storage, one per Tracker.
-using CorridorArena = refine::StaticRefiner<>;
+using CorridorArena = refine::StaticCorridorRefiner<>;
 
 /// A short constant name for an InitStatus ("ok", "empty_table", ...).
 [[nodiscard]] const char* InitStatusName(InitStatus status);
@@ -158,10 +158,10 @@ struct StepInfo {
   frame::TargetFrameState frame_state;
   frame::GridState grid_state;
   int32_t lookup_action;
-  refine::RefineResult refine;    ///< Valid when the corridor ran this step.
-  refine::RolloutResult rollout;  ///< Valid when the rollouts ran this step.
-  bool rollout_ran;               ///< Which of the two ran (online / corridor / rollout modes).
-  int32_t accel_q16;              ///< Acceleration given to the rollouts, m/s^2 Q16.
+  refine::CorridorResult corridor;  ///< Valid when the corridor ran this step.
+  refine::RolloutResult rollout;    ///< Valid when the rollouts ran this step.
+  bool rollout_ran;                 ///< Which of the two ran (online / corridor / rollout modes).
+  int32_t accel_q16;                ///< Acceleration given to the rollouts, m/s^2 Q16.
   bool velocity_led;  ///< Online mode: the frame used the led velocity (velocity_lead_steps).
 };
 

@@ -1,19 +1,16 @@
-#include "refine/rollout_reference.hpp"
+#include "reference/rollout_reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "mdptrack/refine/refine_math.hpp"
+#include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/refine/coarse_lookup.hpp"
 
-namespace mdptrack::refine::reference {
-namespace {
+namespace mdptrack::reference {
+using refine::WrapHeadingIndex;
 
-constexpr int32_t Wrap(int32_t k, int32_t m) { return ((k % m) + m) % m; }
-
-}  // namespace
-
-RolloutReferenceInput FromFixed(const RolloutInput& input) {
+RolloutReferenceInput FromFixed(const refine::RolloutInput& input) {
   const double turn =
       static_cast<double>(static_cast<uint32_t>(input.theta.raw_bam32())) / 4294967296.0;
   return RolloutReferenceInput{input.x_q16 / 65536.0, input.y_q16 / 65536.0,
@@ -21,19 +18,21 @@ RolloutReferenceInput FromFixed(const RolloutInput& input) {
                                input.accel_q16 / 65536.0};
 }
 
-RolloutReferenceResult RolloutReference(const model::ModelParams& p, const RolloutConfig& config_in,
+RolloutReferenceResult RolloutReference(const model::ModelParams& p,
+                                        const refine::RolloutConfig& config_in,
                                         const RolloutReferenceInput& in,
                                         const LookupCallback& lookup) {
   RolloutReferenceResult r;
-  RolloutRefiner check;
+  refine::RolloutRefiner check;
   r.status = check.Init(p, config_in);
-  if (r.status != RefineStatus::kOk) return r;
+  if (r.status != refine::RolloutStatus::kOk) return r;
   if (!lookup) {
-    r.status = RefineStatus::kNoLookup;
+    r.status = refine::RolloutStatus::kNoLookup;
     return r;
   }
-  RolloutConfig config = config_in;
-  if (config.max_speed_q16 == 0) config.max_speed_q16 = DefaultRolloutConfig(p).max_speed_q16;
+  refine::RolloutConfig config = config_in;
+  if (config.max_speed_q16 == 0)
+    config.max_speed_q16 = refine::DefaultRolloutConfig(p).max_speed_q16;
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);
   const double step_rad = 2.0 * std::numbers::pi / m;
@@ -41,25 +40,14 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
   const double u_m = p.uav_speed_mm_s / 1000.0 * (p.step_ms / 1000.0);
   const double gamma = p.discount_ppm / 1e6;
   const double c_max_m = p.c_max_mm / 1000.0;
-  const double limit_m = kMaxPositionUm / 1e6;
+  const double limit_m = refine::kMaxRolloutPositionUm / 1e6;
 
   double v = in.speed_m_s;
   const double v_max = config.max_speed_q16 / 65536.0;
   if (!(v >= 0.0 && v <= v_max)) v = v > v_max ? v_max : 0.0;
-  const auto nearest_speed = [&](double speed_m_s) {
-    double best_gap = INFINITY;
-    int32_t best = 0;
-    for (int32_t i = 0; i < p.target_speed_count; ++i) {
-      const double gap = std::fabs(speed_m_s - p.target_speed_mm_s[i] / 1000.0);
-      if (gap < best_gap) {
-        best_gap = gap;
-        best = i;
-      }
-    }
-    return best;
-  };
+  const auto nearest_speed = [&p](double speed_m_s) { return NearestSpeedIndex(speed_m_s, p); };
   r.speed_index = nearest_speed(v);
-  const double a_max = kMaxRolloutAccelQ16 / 65536.0;
+  const double a_max = refine::kMaxRolloutAccelQ16 / 65536.0;
   const double accel = std::isnan(in.accel_m_s2) ? 0.0 : std::clamp(in.accel_m_s2, -a_max, a_max);
   // Per step: the target speed v(t) = clamp(v + a min(t + 1, T), 0, v_max) and its table speed.
   std::vector<double> step_speed(static_cast<size_t>(config.steps));
@@ -79,11 +67,11 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
   };
   const auto look = [&](int32_t speed_index, double x, double y, int32_t k) {
     return std::clamp(lookup(speed_index, nearest(x, p.grid_vertices_x),
-                             nearest(y, p.grid_vertices_y), Wrap(k, m)),
+                             nearest(y, p.grid_vertices_y), WrapHeadingIndex(k, m)),
                       -amax, amax);
   };
   const double theta = std::remainder(in.theta_rad, 2.0 * std::numbers::pi);
-  const int32_t k0 = Wrap(static_cast<int32_t>(std::floor(theta / step_rad + 0.5)), m);
+  const int32_t k0 = WrapHeadingIndex(static_cast<int32_t>(std::floor(theta / step_rad + 0.5)), m);
   r.start_heading = k0;
   const double delta = std::remainder(theta - k0 * step_rad, 2.0 * std::numbers::pi);
   const double half_x = (p.grid_vertices_x - 1) / 2;
@@ -94,7 +82,7 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
   r.lookup_action = look(r.speed_index, in.x_m, in.y_m, k0);
   r.action = r.lookup_action;
   if (outside) {
-    r.status = RefineStatus::kOutsideGrid;
+    r.status = refine::RolloutStatus::kOutsideGrid;
     return r;
   }
   r.return_m.assign(static_cast<size_t>(2 * amax + 1), 0.0);
@@ -107,7 +95,7 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
     for (int32_t s = 0; s < config.samples; ++s) {
       double x = in.x_m;
       double y = in.y_m;
-      int32_t k = Wrap(k0 + a, m);
+      int32_t k = WrapHeadingIndex(k0 + a, m);
       double discount = 1.0;
       for (int32_t t = 0; t < config.steps; ++t) {
         const double heading = k * step_rad + delta;
@@ -120,14 +108,14 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p, const Rollo
         rng = rng * 1664525U + 1013904223U;
         const uint32_t draw = rng >> 8;
         if (draw >= keep_threshold) k += draw < plus_threshold ? 1 : -1;
-        k = Wrap(k + look(step_speed_index[static_cast<size_t>(t)], x, y, k), m);
+        k = WrapHeadingIndex(k + look(step_speed_index[static_cast<size_t>(t)], x, y, k), m);
       }
     }
     r.return_m[static_cast<size_t>(a + amax)] = total;
   }
-  r.action = detail::ArgmaxActionTiesToLookup(r.return_m, amax, r.lookup_action);
-  r.status = RefineStatus::kOk;
+  r.action = refine::ArgmaxActionTiesToLookup(r.return_m, amax, r.lookup_action);
+  r.status = refine::RolloutStatus::kOk;
   return r;
 }
 
-}  // namespace mdptrack::refine::reference
+}  // namespace mdptrack::reference

@@ -1,13 +1,13 @@
 #pragma once
-/// Online refinement (paper Sec. III-B, Fig. 5) in fixed point: a fine-grid MDP on a
+/// The corridor refinement (paper Sec. III-B, Fig. 5) in fixed point: a fine-grid MDP on a
 /// time-layered corridor around the path the coarse lookup policy predicts, solved by one
 /// exact backward sweep, returning the first action. See lib/refine/README.md for the
 /// algorithm, the arena layout and the error bound.
 ///
 /// Use:
-///   static mdptrack::refine::StaticRefiner<> refiner;            // arena in .bss
-///   refiner.Init(params, mdptrack::refine::DefaultConfig(params));
-///   RefineResult r = refiner.Decide(input, {&MyLookup, &my_table});
+///   static mdptrack::refine::StaticCorridorRefiner<> refiner;            // arena in .bss
+///   refiner.Init(params, mdptrack::refine::DefaultCorridorConfig(params));
+///   CorridorResult r = refiner.Decide(input, {&MyLookup, &my_table});
 ///
 /// Q formats: positions and values in metres Q16.16 (_q16), speeds in m/s Q16.16,
 /// probabilities and stencil weights in Q2.30 (_q30), positions inside the corridor in fine
@@ -19,46 +19,27 @@
 #include <span>
 
 #include "mdptrack/model/model_params.hpp"
+#include "mdptrack/refine/coarse_lookup.hpp"
 
 namespace mdptrack::refine {
 
-/// The coarse lookup the refinement starts from. Must return the table action in
-/// [-(A-1)/2, (A-1)/2] for table speed index speed_index in [0, target_speed_count), coarse
-/// vertex (ix, iy) in the grid and heading in [0, heading_count) (refine clamps and wraps the
-/// arguments before calling). Out-of-range returns are clamped and flagged.
-using CoarseLookupFn = int32_t (*)(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
-                                   int32_t heading);
-
-/// A lookup callback and its context (e.g. a lib/table view).
-struct CoarseLookup {
-  CoarseLookupFn fn = nullptr;
-  const void* context = nullptr;
-};
-
-/// Why refinement did not (fully) run. On anything but kOk the result's action is the lookup
+/// Why the corridor did not (fully) run. On anything but kOk the result's action is the lookup
 /// action (the defined fallback), or 0 if even the lookup was impossible.
-enum class RefineStatus : uint8_t {
+enum class CorridorStatus : uint8_t {
   kOk = 0,
   kNotInitialised,   ///< Decide() before a successful Init().
   kBadModel,         ///< ModelParams invalid or outside what the fixed-point ranges allow.
-  kBadConfig,        ///< RefineConfig out of range.
+  kBadConfig,        ///< CorridorConfig out of range.
   kNoLookup,         ///< CoarseLookup without a function: action 0.
   kOutsideGrid,      ///< Start outside the coarse grid: lookup action at the clamped vertex.
   kBudgetExhausted,  ///< max_layer_backups smaller than the corridor needs: lookup action.
-  /// The (clamped) target speed is above RefineConfig::refine_max_speed_q16: lookup action,
+  /// The (clamped) target speed is above CorridorConfig::refine_max_speed_q16: lookup action,
   /// by design (the corridor is too short for the relative motion there; see README.md).
   kSpeedGated,
 };
 
-/// Flags on a result; several may be set.
-enum RefineFlag : uint8_t {
-  kFlagNone = 0,
-  kFlagSpeedClamped = 1U << 0,   ///< Speed < 0 or > max_speed_q16: clamped.
-  kFlagLookupClamped = 1U << 1,  ///< The lookup returned an out-of-range action: clamped.
-};
-
-/// Run-time settings; DefaultConfig() gives the documented defaults.
-struct RefineConfig {
+/// Run-time settings; DefaultCorridorConfig() gives the documented defaults.
+struct CorridorConfig {
   int32_t fine_cell_mm = 3000;  ///< Fine cell width (Table I: 3 m); 500..cell_mm.
   /// Extra value of goal states (last layer, inside the corridor), metres Q16: the paper's
   /// "large reward". Every state's exit value (leaving the corridor, or reaching the goal
@@ -68,29 +49,28 @@ struct RefineConfig {
   /// Work cap, in corridor layers backed up (each costs a fixed, known amount). If the
   /// corridor needs more, Decide() returns the lookup action with kBudgetExhausted.
   int32_t max_layer_backups = 0;
-  /// Speeds above this (m/s Q16) are clamped; DefaultConfig: max(u, fastest table speed).
+  /// Speeds above this (m/s Q16) are clamped; DefaultCorridorConfig: max(u, fastest table speed).
   int32_t max_speed_q16 = 0;
   /// Speed gate, m/s Q16: above this (clamped) target speed Decide() returns the lookup
   /// action with kSpeedGated, without refining. 0 = no gate (refine at every speed).
-  /// DefaultConfig: u / 2 (6 m/s for Table I), the closed-loop optimum (README.md).
+  /// DefaultCorridorConfig: u / 2 (6 m/s for Table I), the closed-loop optimum (README.md).
   int32_t refine_max_speed_q16 = 0;
 };
 
-/// One decision's input: the continuous target-frame state.
-struct RefineInput {
+/// One decision's input: the continuous target-frame state. The table speed of the lookups is
+/// frame::NearestSpeedIndex of the (clamped) speed, lib/frame's one rule.
+struct CorridorInput {
   int32_t x_q16 = 0;          ///< UAV x in the target frame (target at origin, moving +x), m.
   int32_t y_q16 = 0;          ///< UAV y, m.
   int32_t heading_index = 0;  ///< Heading index; any value, wrapped mod heading_count.
   int32_t speed_q16 = 0;      ///< Estimated continuous target speed, m/s (clamped).
 };
 
-inline constexpr int32_t kMaxActionsRefine = model::kMaxActions;
-
 /// One decision's output.
-struct RefineResult {
+struct CorridorResult {
   int32_t action = 0;         ///< Chosen heading change, in [-(A-1)/2, (A-1)/2].
   int32_t lookup_action = 0;  ///< The coarse lookup action at the start state.
-  RefineStatus status = RefineStatus::kNotInitialised;
+  CorridorStatus status = CorridorStatus::kNotInitialised;
   uint8_t flags = kFlagNone;
   int32_t speed_index = 0;  ///< Nearest table speed used for the lookup.
   int32_t layers_done = 0;  ///< Corridor layers backed up.
@@ -125,8 +105,8 @@ struct HeadingStencil {
   std::array<int32_t, 4> w_q30{};  ///< Weights of (0,0), (1,0), (0,1), (1,1); sum 2^30.
 };
 
-/// The arena as spans; StaticRefiner owns the storage.
-struct ArenaView {
+/// The arena as spans; StaticCorridorRefiner owns the storage.
+struct CorridorArenaView {
   std::span<int32_t> value;     ///< V of one layer: band * cells.
   std::span<int32_t> blur;      ///< Heading-blurred next-layer V: (band + 2) * padded cells.
   std::span<int32_t> spread;    ///< Position-spread per intended heading: (band + 2A) * cells.
@@ -147,19 +127,20 @@ struct ArenaView {
 [[nodiscard]] std::array<int32_t, 4> StencilWeightsQ30(int64_t fx_q30, int64_t fy_q30,
                                                        int64_t eps_q30);
 
-/// The refinement engine over a caller-provided arena. Not thread-safe; one per Tracker.
-class Refiner {
+/// The corridor engine over a caller-provided arena. Not thread-safe; one per Tracker.
+class CorridorRefiner {
  public:
-  Refiner(const CorridorShape& shape, const ArenaView& arena) : shape_(shape), arena_(arena) {}
+  CorridorRefiner(const CorridorShape& shape, const CorridorArenaView& arena)
+      : shape_(shape), arena_(arena) {}
 
   /// Validates and stores the model and config. kBadModel if model::Validate fails, the
   /// headings do not divide 256, (A-1)/2 exceeds the shape, or values could overflow Q16
   /// (C_max + reach) / (1 - gamma) >= 30000 m; kBadConfig for a bad config.
-  [[nodiscard]] RefineStatus Init(const model::ModelParams& params, const RefineConfig& config);
+  [[nodiscard]] CorridorStatus Init(const model::ModelParams& params, const CorridorConfig& config);
 
-  /// One decision. Always returns a defined action (see RefineStatus). Bounded time: at most
+  /// One decision. Always returns a defined action (see CorridorStatus). Bounded time: at most
   /// H lookups, H - 1 layer backups of (2b+1)(2w+1)^2 states, 1 + 2A + H*(2b+2A+1) stencils.
-  [[nodiscard]] RefineResult Decide(const RefineInput& input, const CoarseLookup& lookup);
+  [[nodiscard]] CorridorResult Decide(const CorridorInput& input, const CoarseLookup& lookup);
 
   /// The corridor of the last Decide() (centres, headings, lookup actions).
   [[nodiscard]] CorridorView corridor() const;
@@ -174,10 +155,10 @@ class Refiner {
   void BackupLayer(int32_t t);
 
   CorridorShape shape_;
-  ArenaView arena_;
+  CorridorArenaView arena_;
   bool initialised_ = false;
   model::ModelParams params_{};
-  RefineConfig config_{};
+  CorridorConfig config_{};
   int64_t u_step_um_ = 0;                ///< UAV travel per step, micrometres.
   int64_t fine_um_ = 0;                  ///< Fine cell, micrometres.
   int64_t eps_q30_ = 0;                  ///< Epsilon in fine cells Q30.
@@ -190,8 +171,8 @@ class Refiner {
   int64_t v_step_um_q16_ = 0;  ///< This decision's target travel per step, um Q16.
 };
 
-/// Arena bytes for a shape (what StaticRefiner reserves).
-[[nodiscard]] constexpr size_t ArenaBytes(const CorridorShape& s) {
+/// Arena bytes for a shape (what StaticCorridorRefiner reserves).
+[[nodiscard]] constexpr size_t CorridorArenaBytes(const CorridorShape& s) {
   const auto width = static_cast<size_t>(2 * s.half_width_cells + 1);
   const auto band = static_cast<size_t>(2 * s.half_band_headings + 1);
   const size_t cells = width * width;
@@ -204,14 +185,14 @@ class Refiner {
 }
 
 /// Default corridor: H = 8 steps, 11 x 11 fine vertices (+-15 m), 9 headings (+-22.5 deg).
-inline constexpr CorridorShape kDefaultShape{8, 5, 4, 2};
+inline constexpr CorridorShape kDefaultCorridorShape{8, 5, 4, 2};
 
-/// A Refiner with its arena as members: put it in static storage.
-template <int32_t kHorizonSteps = kDefaultShape.horizon_steps,
-          int32_t kHalfWidthCells = kDefaultShape.half_width_cells,
-          int32_t kHalfBandHeadings = kDefaultShape.half_band_headings,
-          int32_t kMaxActionSteps = kDefaultShape.max_action_steps>
-class StaticRefiner {
+/// A CorridorRefiner with its arena as members: put it in static storage.
+template <int32_t kHorizonSteps = kDefaultCorridorShape.horizon_steps,
+          int32_t kHalfWidthCells = kDefaultCorridorShape.half_width_cells,
+          int32_t kHalfBandHeadings = kDefaultCorridorShape.half_band_headings,
+          int32_t kMaxActionSteps = kDefaultCorridorShape.max_action_steps>
+class StaticCorridorRefiner {
  public:
   static_assert(kHorizonSteps >= 1 && kHorizonSteps <= 64, "horizon 1..64 steps");
   static_assert(kHalfWidthCells >= 1 && kHalfWidthCells <= 32, "half width 1..32 cells");
@@ -223,18 +204,20 @@ class StaticRefiner {
       static_cast<size_t>(2 * kHalfWidthCells + 1) * static_cast<size_t>(2 * kHalfWidthCells + 1);
   static constexpr size_t kBand = static_cast<size_t>(2 * kHalfBandHeadings + 1);
   static constexpr size_t kLayers = static_cast<size_t>(kHorizonSteps + 1);
-  static constexpr size_t kArenaBytes = ArenaBytes(kShape);
+  static constexpr size_t kArenaBytes = CorridorArenaBytes(kShape);
 
-  StaticRefiner()
-      : refiner_(kShape, ArenaView{value_, blur_, spread_, reward_, tail_, center_x_, center_y_,
+  StaticCorridorRefiner()
+      : refiner_(kShape,
+                 CorridorArenaView{value_, blur_, spread_, reward_, tail_, center_x_, center_y_,
                                    heading_, action_, stencil_, stencil_valid_}) {}
-  StaticRefiner(const StaticRefiner&) = delete;
-  StaticRefiner& operator=(const StaticRefiner&) = delete;
+  StaticCorridorRefiner(const StaticCorridorRefiner&) = delete;
+  StaticCorridorRefiner& operator=(const StaticCorridorRefiner&) = delete;
 
-  [[nodiscard]] RefineStatus Init(const model::ModelParams& params, const RefineConfig& config) {
+  [[nodiscard]] CorridorStatus Init(const model::ModelParams& params,
+                                    const CorridorConfig& config) {
     return refiner_.Init(params, config);
   }
-  [[nodiscard]] RefineResult Decide(const RefineInput& input, const CoarseLookup& lookup) {
+  [[nodiscard]] CorridorResult Decide(const CorridorInput& input, const CoarseLookup& lookup) {
     return refiner_.Decide(input, lookup);
   }
   [[nodiscard]] CorridorView corridor() const { return refiner_.corridor(); }
@@ -253,12 +236,12 @@ class StaticRefiner {
   std::array<int32_t, kLayers> action_{};
   std::array<HeadingStencil, model::kMaxHeadings> stencil_{};
   std::array<uint8_t, model::kMaxHeadings> stencil_valid_{};
-  Refiner refiner_;
+  CorridorRefiner refiner_;
 };
 
 /// The documented defaults for a model: 3 m cells, goal reward 10 * C_max (3000 m for
 /// Table I; see README.md for why it must be large), no work cap beyond the corridor, speed
 /// clamp max(u, fastest table speed), speed gate u / 2.
-[[nodiscard]] RefineConfig DefaultConfig(const model::ModelParams& params);
+[[nodiscard]] CorridorConfig DefaultCorridorConfig(const model::ModelParams& params);
 
 }  // namespace mdptrack::refine

@@ -9,9 +9,9 @@
 
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/rollout.hpp"
-#include "refine/refine_reference.hpp"
+#include "reference/coarse_lookup.hpp"
 
-namespace mdptrack::refine::reference {
+namespace mdptrack::reference {
 
 /// The continuous start state.
 struct RolloutReferenceInput {
@@ -23,12 +23,12 @@ struct RolloutReferenceInput {
 };
 
 /// The same input the fixed-point rollout sees, converted exactly.
-[[nodiscard]] RolloutReferenceInput FromFixed(const RolloutInput& input);
+[[nodiscard]] RolloutReferenceInput FromFixed(const refine::RolloutInput& input);
 
 struct RolloutReferenceResult {
   int32_t action = 0;
   int32_t lookup_action = 0;
-  RefineStatus status = RefineStatus::kNotInitialised;
+  refine::RolloutStatus status = refine::RolloutStatus::kNotInitialised;
   int32_t speed_index = 0;
   int32_t start_heading = 0;
   std::vector<double> return_m;  ///< Summed return per first action, metres (kOk only).
@@ -38,10 +38,10 @@ struct RolloutReferenceResult {
   double min_boundary_margin_m = 1e300;
 };
 
-/// One decision; kBadModel / kBadConfig when RolloutRefiner::Init() would refuse.
+/// One decision; kBadModel / kBadConfig when refine::RolloutRefiner::Init() would refuse.
 [[nodiscard]] RolloutReferenceResult RolloutReference(const model::ModelParams& params,
-                                                      const RolloutConfig& config,
+                                                      const refine::RolloutConfig& config,
                                                       const RolloutReferenceInput& input,
                                                       const LookupCallback& lookup);
 
-}  // namespace mdptrack::refine::reference
+}  // namespace mdptrack::reference

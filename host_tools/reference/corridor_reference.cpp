@@ -1,19 +1,18 @@
-#include "refine/refine_reference.hpp"
+#include "reference/corridor_reference.hpp"
 
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <numbers>
 
-#include "mdptrack/refine/refine_math.hpp"
+#include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/refine/coarse_lookup.hpp"
 
-namespace mdptrack::refine::reference {
+namespace mdptrack::reference {
 namespace {
 
-constexpr int32_t Wrap(int32_t k, int32_t m) { return ((k % m) + m) % m; }
-constexpr int32_t Clamp(int32_t v, int32_t lo, int32_t hi) {
-  return v < lo ? lo : (v > hi ? hi : v);
-}
+using fixed::Clamp;
+using refine::WrapHeadingIndex;
 constexpr size_t Idx(int32_t i) { return static_cast<size_t>(i); }
 
 struct Stencil {
@@ -25,12 +24,12 @@ struct Stencil {
 };
 
 // Runs the fixed-point Init() checks on a throw-away arena, so both refuse the same inputs.
-RefineStatus Check(const model::ModelParams& params, const RefineConfig& config,
-                   const CorridorShape& s) {
+refine::CorridorStatus Check(const model::ModelParams& params, const refine::CorridorConfig& config,
+                             const refine::CorridorShape& s) {
   if (s.horizon_steps < 1 || s.horizon_steps > 64 || s.half_width_cells < 1 ||
       s.half_width_cells > 32 || s.half_band_headings < 1 || s.half_band_headings > 32 ||
       s.max_action_steps < 0 || 2 * s.max_action_steps + 1 > model::kMaxActions) {
-    return RefineStatus::kBadConfig;
+    return refine::CorridorStatus::kBadConfig;
   }
   const auto cells = Idx((2 * s.half_width_cells + 1) * (2 * s.half_width_cells + 1));
   const auto band = Idx(2 * s.half_band_headings + 1);
@@ -39,24 +38,18 @@ RefineStatus Check(const model::ModelParams& params, const RefineConfig& config,
   std::vector<int32_t> value(band * cells), blur((band + 2) * padded), tail(cells),
       spread((band + Idx(2 * s.max_action_steps)) * cells), reward(cells), cx(layers), cy(layers),
       hd(layers), ac(layers);
-  std::vector<HeadingStencil> st(Idx(model::kMaxHeadings));
+  std::vector<refine::HeadingStencil> st(Idx(model::kMaxHeadings));
   std::vector<uint8_t> valid(Idx(model::kMaxHeadings));
-  Refiner refiner(s, ArenaView{value, blur, spread, reward, tail, cx, cy, hd, ac, st, valid});
+  refine::CorridorRefiner refiner(
+      s, refine::CorridorArenaView{value, blur, spread, reward, tail, cx, cy, hd, ac, st, valid});
   return refiner.Init(params, config);
 }
 
 }  // namespace
 
-ReferenceInput FromFixed(const RefineInput& input) {
-  return ReferenceInput{input.x_q16 / 65536.0, input.y_q16 / 65536.0, input.heading_index,
-                        input.speed_q16 / 65536.0};
-}
-
-LookupCallback LookupFromPolicySet(const solve::PolicySet& set) {
-  return [&set](int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) -> int32_t {
-    const auto& sol = set.speeds.at(Idx(speed_index));
-    return sol.action.at(model::StateIndex(set.params, ix, iy, heading));
-  };
+CorridorReferenceInput FromFixed(const refine::CorridorInput& input) {
+  return CorridorReferenceInput{input.x_q16 / 65536.0, input.y_q16 / 65536.0, input.heading_index,
+                                input.speed_q16 / 65536.0};
 }
 
 std::array<double, 4> StencilWeights(double fx, double fy, double eps) {
@@ -72,21 +65,25 @@ std::array<double, 4> StencilWeights(double fx, double fy, double eps) {
   return w;
 }
 
-ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig& config_in,
-                                const CorridorShape& shape, const ReferenceInput& input,
-                                const LookupCallback& lookup, const TerminalValueFn* terminal) {
-  ReferenceResult result;
-  const RefineStatus init = Check(p, config_in, shape);
-  if (init != RefineStatus::kOk) {
+CorridorReferenceResult CorridorReference(const model::ModelParams& p,
+                                          const refine::CorridorConfig& config_in,
+                                          const refine::CorridorShape& shape,
+                                          const CorridorReferenceInput& input,
+                                          const LookupCallback& lookup,
+                                          const TerminalValueFn* terminal) {
+  CorridorReferenceResult result;
+  const refine::CorridorStatus init = Check(p, config_in, shape);
+  if (init != refine::CorridorStatus::kOk) {
     result.status = init;
     return result;
   }
   if (!lookup) {
-    result.status = RefineStatus::kNoLookup;
+    result.status = refine::CorridorStatus::kNoLookup;
     return result;
   }
-  RefineConfig config = config_in;
-  if (config.max_speed_q16 == 0) config.max_speed_q16 = DefaultConfig(p).max_speed_q16;
+  refine::CorridorConfig config = config_in;
+  if (config.max_speed_q16 == 0)
+    config.max_speed_q16 = refine::DefaultCorridorConfig(p).max_speed_q16;
 
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);
@@ -107,22 +104,14 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
   const double c_max_m = p.c_max_mm / 1000.0;
   const double goal_m = config.goal_reward_q16 / 65536.0;
 
-  const int32_t k0 = Wrap(input.heading_index, m);
+  const int32_t k0 = WrapHeadingIndex(input.heading_index, m);
   double v = input.speed_m_s;
   const double v_max = config.max_speed_q16 / 65536.0;
   if (!(v >= 0.0 && v <= v_max)) {  // NaN clamps to 0.
     v = (v > v_max) ? v_max : 0.0;
-    result.flags |= kFlagSpeedClamped;
+    result.flags |= refine::kFlagSpeedClamped;
   }
-  int32_t speed_index = 0;
-  double best_gap = INFINITY;
-  for (int32_t i = 0; i < p.target_speed_count; ++i) {
-    const double gap = std::fabs(v - p.target_speed_mm_s[i] / 1000.0);
-    if (gap < best_gap) {
-      best_gap = gap;
-      speed_index = i;
-    }
-  }
+  const int32_t speed_index = NearestSpeedIndex(v, p);
   result.speed_index = speed_index;
 
   std::vector<Stencil> stencils(Idx(m));
@@ -145,30 +134,32 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
     st.floor_y = static_cast<int32_t>(std::floor(st.dy));
     st.w = StencilWeights(st.dx - st.floor_x, st.dy - st.floor_y, eps_cells);
   }
-  const auto stencil = [&](int32_t k) -> const Stencil& { return stencils[Idx(Wrap(k, m))]; };
+  const auto stencil = [&](int32_t k) -> const Stencil& {
+    return stencils[Idx(WrapHeadingIndex(k, m))];
+  };
 
   const double x0 = input.x_m / fine_m;
   const double y0 = input.y_m / fine_m;
   const auto coarse_index = [&](double pos_cells, int32_t vertices) {
-    const double rel = std::floor(pos_cells * fine_m / cell_m + 0.5);
+    const double rel = std::round(pos_cells * fine_m / cell_m);  // ties away, as lib/frame
     const double half = (vertices - 1) / 2;
     return static_cast<int32_t>(std::clamp(rel + half, 0.0, vertices - 1.0));
   };
   const auto lookup_action = [&](double px, double py, int32_t heading) {
     const int32_t a = lookup(speed_index, coarse_index(px, p.grid_vertices_x),
-                             coarse_index(py, p.grid_vertices_y), Wrap(heading, m));
-    if (a < -amax || a > amax) result.flags |= kFlagLookupClamped;
+                             coarse_index(py, p.grid_vertices_y), WrapHeadingIndex(heading, m));
+    if (a < -amax || a > amax) result.flags |= refine::kFlagLookupClamped;
     return Clamp(a, -amax, amax);
   };
   if (std::fabs(input.x_m) > p.grid_vertices_x * cell_m / 2 ||
       std::fabs(input.y_m) > p.grid_vertices_y * cell_m / 2) {
-    result.status = RefineStatus::kOutsideGrid;
+    result.status = refine::CorridorStatus::kOutsideGrid;
     result.lookup_action = lookup_action(x0, y0, k0);
     result.action = result.lookup_action;
     return result;
   }
   if (config.refine_max_speed_q16 > 0 && v > config.refine_max_speed_q16 / 65536.0) {
-    result.status = RefineStatus::kSpeedGated;
+    result.status = refine::CorridorStatus::kSpeedGated;
     result.lookup_action = lookup_action(x0, y0, k0);
     result.action = result.lookup_action;
     return result;
@@ -182,15 +173,15 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
   double py = y0;
   int32_t k = k0;
   for (int32_t t = 0; t <= horizon; ++t) {
-    result.center_x[Idx(t)] = static_cast<int32_t>(std::floor(px + 0.5));
-    result.center_y[Idx(t)] = static_cast<int32_t>(std::floor(py + 0.5));
+    result.center_x[Idx(t)] = static_cast<int32_t>(std::round(px));  // ties away from zero
+    result.center_y[Idx(t)] = static_cast<int32_t>(std::round(py));
     result.heading[Idx(t)] = k;
     if (t == horizon) break;
     const int32_t a = lookup_action(px, py, k);
     result.path_action[Idx(t)] = a;
     px += stencil(k + a).dx;
     py += stencil(k + a).dy;
-    k = Wrap(k + a, m);
+    k = WrapHeadingIndex(k + a, m);
   }
   const int32_t a0 = result.path_action[0];
   result.lookup_action = a0;
@@ -277,7 +268,7 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
   const int32_t budget = config.max_layer_backups > 0 ? config.max_layer_backups : horizon;
   for (int32_t t = horizon - 1; t >= 1; --t) {
     if (result.layers_done >= budget) {
-      result.status = RefineStatus::kBudgetExhausted;
+      result.status = refine::CorridorStatus::kBudgetExhausted;
       return result;
     }
     blur_layer();
@@ -342,15 +333,15 @@ ReferenceResult RefineReference(const model::ModelParams& p, const RefineConfig&
                      w[2] * blur[plane + w1 + c0] + w[3] * blur[plane + w1 + c1];
     result.q_m[Idx(a + amax)] = r0 + gamma * s;
   }
-  result.action = detail::ArgmaxActionTiesToLookup(result.q_m, amax, a0);
-  result.status = RefineStatus::kOk;
+  result.action = refine::ArgmaxActionTiesToLookup(result.q_m, amax, a0);
+  result.status = refine::CorridorStatus::kOk;
   return result;
 }
 
-int32_t RefineFirstAction(const model::ModelParams& params, const RefineConfig& config,
-                          const CorridorShape& shape, const ReferenceInput& input,
-                          const LookupCallback& lookup) {
-  return RefineReference(params, config, shape, input, lookup).action;
+int32_t CorridorFirstAction(const model::ModelParams& params, const refine::CorridorConfig& config,
+                            const refine::CorridorShape& shape, const CorridorReferenceInput& input,
+                            const LookupCallback& lookup) {
+  return CorridorReference(params, config, shape, input, lookup).action;
 }
 
-}  // namespace mdptrack::refine::reference
+}  // namespace mdptrack::reference

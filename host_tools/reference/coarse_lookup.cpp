@@ -3,6 +3,8 @@
 #include <cmath>
 #include <cstddef>
 
+#include "mdptrack/refine/coarse_lookup.hpp"
+
 namespace mdptrack::reference {
 
 LookupCallback LookupFromPolicySet(const solve::PolicySet& set) {
@@ -23,6 +25,13 @@ int32_t NearestSpeedIndex(double speed_m_s, const model::ModelParams& params) {
     }
   }
   return best;
+}
+
+double ClampSpeed(double speed_m_s, int32_t max_speed_q16, uint8_t* flags) {
+  const double max_m_s = max_speed_q16 / 65536.0;
+  if (speed_m_s >= 0.0 && speed_m_s <= max_m_s) return speed_m_s;
+  *flags |= refine::kFlagSpeedClamped;
+  return speed_m_s > max_m_s ? max_m_s : 0.0;  // NaN clamps to 0.
 }
 
 }  // namespace mdptrack::reference

@@ -24,4 +24,8 @@ using LookupCallback =
 /// twin of frame::NearestSpeedIndex). 0 for an empty table.
 [[nodiscard]] int32_t NearestSpeedIndex(double speed_m_s, const model::ModelParams& params);
 
+/// speed_m_s clamped into [0, max_speed_q16 / 2^16] (NaN gives 0), as both engines clamp
+/// their speed input; sets refine::kFlagSpeedClamped in *flags when it had to clamp.
+[[nodiscard]] double ClampSpeed(double speed_m_s, int32_t max_speed_q16, uint8_t* flags);
+
 }  // namespace mdptrack::reference

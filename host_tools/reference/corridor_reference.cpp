@@ -105,12 +105,7 @@ CorridorReferenceResult CorridorReference(const model::ModelParams& p,
   const double goal_m = config.goal_reward_q16 / 65536.0;
 
   const int32_t k0 = WrapHeadingIndex(input.heading_index, m);
-  double v = input.speed_m_s;
-  const double v_max = config.max_speed_q16 / 65536.0;
-  if (!(v >= 0.0 && v <= v_max)) {  // NaN clamps to 0.
-    v = (v > v_max) ? v_max : 0.0;
-    result.flags |= refine::kFlagSpeedClamped;
-  }
+  const double v = ClampSpeed(input.speed_m_s, config.max_speed_q16, &result.flags);
   const int32_t speed_index = NearestSpeedIndex(v, p);
   result.speed_index = speed_index;
 

@@ -42,9 +42,9 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p,
   const double c_max_m = p.c_max_mm / 1000.0;
   const double limit_m = refine::kMaxRolloutPositionUm / 1e6;
 
-  double v = in.speed_m_s;
+  uint8_t flags = 0;  // The double reference reports no flags.
+  const double v = ClampSpeed(in.speed_m_s, config.max_speed_q16, &flags);
   const double v_max = config.max_speed_q16 / 65536.0;
-  if (!(v >= 0.0 && v <= v_max)) v = v > v_max ? v_max : 0.0;
   const auto nearest_speed = [&p](double speed_m_s) { return NearestSpeedIndex(speed_m_s, p); };
   r.speed_index = nearest_speed(v);
   const double a_max = refine::kMaxRolloutAccelQ16 / 65536.0;

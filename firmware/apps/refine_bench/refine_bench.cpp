@@ -139,7 +139,7 @@ int main() {
   }
   const std::uintptr_t lowest = LowestTouched(painted_top);
 
-  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::CorridorStatus::kOk) {
+  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::RolloutStatus::kOk) {
     platform::WriteLine("refine_bench: rollout init failed");
     return 1;
   }
@@ -159,7 +159,7 @@ int main() {
     rollout_total += insn;
     if (insn > rollout_max) rollout_max = insn;
     if (r.action == c.double_action) ++rollout_agree;
-    if (r.status == refine::CorridorStatus::kOk) ++rollout_refined;
+    if (r.status == refine::RolloutStatus::kOk) ++rollout_refined;
     if (r.action == c.fixed_action && refine_bench::RolloutChecksum(r) == c.fixed_checksum) {
       ++rollout_bitexact;
     }

@@ -1,4 +1,4 @@
-# cmake -DSU=<refiner.cpp.su> [-DKEY=<key>] -P stack_usage.cmake
+# cmake -DSU=<corridor.cpp.su> [-DKEY=<key>] -P stack_usage.cmake
 # (KEY defaults to refine_stack_bytes_static; lib/refine/src/rollout.cpp's is printed as
 # rollout_stack_bytes_static: its functions are not recursive either, so the sum bounds
 # RolloutRefiner::Decide's own chain; the lookup callback's frames come on top.)

@@ -14,7 +14,9 @@ namespace {
 
 using fixed::Clamp;
 using fixed::RoundDiv;
-using fixed::RoundShiftRight;
+// Every rounded sum below is bounded by Init() (values below 30000 m in Q16, weights summing
+// to 2^30), far below 2^62: the guard-free rounding shift of lib/fixed applies.
+using fixed::RoundShiftRightBelow62;
 using fixed::SaturateToInt32;
 
 constexpr int32_t kQ30Shift = 30;
@@ -177,7 +179,7 @@ void CorridorRefiner::RewardLayer(int32_t t) {
       // |g| in cells Q17 (n < 2^23 by Init), then metres Q16.
       const auto n = static_cast<uint32_t>(gx * gx + gy * gy);
       const auto dist_q17 = static_cast<int64_t>(fixed::IsqrtRoundedQ17(n));
-      const int64_t dist_q16 = RoundShiftRight(dist_q17 * fine_m_q16_, kQ17Shift);
+      const int64_t dist_q16 = RoundShiftRightBelow62(dist_q17 * fine_m_q16_, kQ17Shift);
       arena_.reward[Idx(iy * width + ix)] = SaturateToInt32(c_max_q16_ - dist_q16);
     }
   }
@@ -189,7 +191,7 @@ void CorridorRefiner::TailFromReward() {
   int32_t* tail = arena_.tail.data();
   for (size_t c = 0; c < cells; ++c) {
     const int64_t exit_q16 =
-        RoundShiftRight(int64_t{reward[c]} * inv_one_minus_gamma_q30_, kQ30Shift);
+        RoundShiftRightBelow62(int64_t{reward[c]} * inv_one_minus_gamma_q30_, kQ30Shift);
     tail[c] = static_cast<int32_t>(exit_q16);
   }
 }
@@ -241,7 +243,7 @@ void CorridorRefiner::BlurLayer() {
         const size_t c = row + Idx(ix);
         const int64_t acc =
             keep_q30_ * v_keep[c] + side_q30_ * (int64_t{v_minus[c]} + int64_t{v_plus[c]});
-        out_row[ix] = static_cast<int32_t>(RoundShiftRight(acc, kQ30Shift));
+        out_row[ix] = static_cast<int32_t>(RoundShiftRightBelow62(acc, kQ30Shift));
       }
     }
   }
@@ -288,7 +290,7 @@ void CorridorRefiner::BackupLayer(int32_t t) {
         const size_t x0 = Idx(xs0[Idx(ix)]);
         const size_t x1 = Idx(xs1[Idx(ix)]);
         const int64_t acc = w0 * row0[x0] + w1 * row0[x1] + w2 * row1[x0] + w3 * row1[x1];
-        out[Idx(iy * width + ix)] = static_cast<int32_t>(RoundShiftRight(acc, kQ30Shift));
+        out[Idx(iy * width + ix)] = static_cast<int32_t>(RoundShiftRightBelow62(acc, kQ30Shift));
       }
     }
   }
@@ -306,14 +308,16 @@ void CorridorRefiner::BackupLayer(int32_t t) {
       for (size_t c = 0; c < cells; ++c) {
         const int32_t best =
             std::max(std::max(std::max(s0[c], s1[c]), std::max(s2[c], s3[c])), s4[c]);
-        v[c] = static_cast<int32_t>(reward[c] + RoundShiftRight(discount_q30_ * best, kQ30Shift));
+        v[c] = static_cast<int32_t>(reward[c] +
+                                    RoundShiftRightBelow62(discount_q30_ * best, kQ30Shift));
       }
       continue;
     }
     for (size_t c = 0; c < cells; ++c) {
       int32_t best = s0[c];
       for (int32_t a = 1; a <= 2 * amax; ++a) best = std::max(best, s0[Idx(a) * cells + c]);
-      v[c] = static_cast<int32_t>(reward[c] + RoundShiftRight(discount_q30_ * best, kQ30Shift));
+      v[c] =
+          static_cast<int32_t>(reward[c] + RoundShiftRightBelow62(discount_q30_ * best, kQ30Shift));
     }
   }
 }
@@ -385,8 +389,8 @@ CorridorResult CorridorRefiner::Decide(const CorridorInput& input, const CoarseL
   int64_t py = y0_q30;
   int32_t k = k0;
   for (int32_t t = 0; t <= horizon; ++t) {
-    arena_.center_x[Idx(t)] = static_cast<int32_t>(RoundShiftRight(px, kQ30Shift));
-    arena_.center_y[Idx(t)] = static_cast<int32_t>(RoundShiftRight(py, kQ30Shift));
+    arena_.center_x[Idx(t)] = static_cast<int32_t>(RoundShiftRightBelow62(px, kQ30Shift));
+    arena_.center_y[Idx(t)] = static_cast<int32_t>(RoundShiftRightBelow62(py, kQ30Shift));
     arena_.heading[Idx(t)] = k;
     if (t == horizon) break;
     const int32_t a = lookup_action(px, py, k);
@@ -449,9 +453,9 @@ CorridorResult CorridorRefiner::Decide(const CorridorInput& input, const CoarseL
     const int32_t* blur = &arena_.blur[Idx(plane) * Idx((width + 2) * (width + 2))];
     const int64_t acc = int64_t{w[0]} * blur[y0 + x0] + int64_t{w[1]} * blur[y0 + x1] +
                         int64_t{w[2]} * blur[y1 + x0] + int64_t{w[3]} * blur[y1 + x1];
-    const int64_t spread = RoundShiftRight(acc, kQ30Shift);
+    const int64_t spread = RoundShiftRightBelow62(acc, kQ30Shift);
     result.q_q16[Idx(a + amax)] =
-        SaturateToInt32(r0_q16 + RoundShiftRight(discount_q30_ * spread, kQ30Shift));
+        SaturateToInt32(r0_q16 + RoundShiftRightBelow62(discount_q30_ * spread, kQ30Shift));
   }
   // Argmax; ties keep the lookup action, then prefer smaller |a|, then a > 0.
   result.action = ArgmaxActionTiesToLookup(result.q_q16, amax, a0);

@@ -164,12 +164,13 @@ TEST(FixedQ, RoundingShiftsAndDivisionsRoundTiesAwayFromZero) {
     const auto v = static_cast<int64_t>(rng()) >> (rng() % 63);
     const int shift = 1 + static_cast<int>(rng() % 62);
     // Reference: the magnitude rounded half up, the sign applied (ties away from zero).
-    const unsigned __int128 mag = v < 0 ? static_cast<unsigned __int128>(-static_cast<__int128>(v))
-                                        : static_cast<unsigned __int128>(v);
-    const auto want_mag =
-        static_cast<__int128>((mag + (static_cast<unsigned __int128>(1) << (shift - 1))) >> shift);
-    const __int128 want = v < 0 ? -want_mag : want_mag;
+    const uint64_t mag = mdptrack::fixed::Magnitude(v);
+    const auto want_mag = static_cast<int64_t>((mag >> shift) + ((mag >> (shift - 1)) & 1U));
+    const int64_t want = v < 0 ? -want_mag : want_mag;
     if (mdptrack::fixed::RoundShiftRight(v, shift) != want) FAIL("RoundShiftRight");
+    if (mag < (uint64_t{1} << 62) && mdptrack::fixed::RoundShiftRightBelow62(v, shift) != want) {
+      FAIL("RoundShiftRightBelow62");
+    }
     const auto a = static_cast<int32_t>(rng());
     const auto b = static_cast<int32_t>(1 + rng() % 100000);
     if (mdptrack::fixed::RoundDivInt32(a, b) != mdptrack::fixed::RoundDiv(a, b)) {
@@ -341,9 +342,9 @@ TEST(FixedSqrt, FloorAndFastRootsAreExact) {
   for (int i = 0; i < 20000; ++i) {
     const uint64_t n = rng() >> (rng() % 64);
     const uint64_t r = mdptrack::fixed::IsqrtFloor(n);
-    // floor(sqrt(n)): r^2 <= n < (r+1)^2, checked in wide arithmetic.
-    CHECK(static_cast<unsigned __int128>(r) * r <= n);
-    CHECK(static_cast<unsigned __int128>(r + 1) * (r + 1) > n);
+    // floor(sqrt(n)): r^2 <= n < (r+1)^2 = r^2 + 2r + 1 (r < 2^32: no overflow).
+    CHECK(r * r <= n);
+    CHECK(n - r * r <= 2 * r);
   }
   // IsqrtRoundedQ17 is round(sqrt(n) * 2^17) = IsqrtRounded(n * 2^34) (checked exhaustively
   // once; here every 61st n, plus the ends, to stay fast under the sanitizers).

@@ -1,5 +1,5 @@
 # refine_test.cpp is portable (also a firmware test: tests/firmware/unit); refine_host_test.cpp
-# and rollout_host_test.cpp (host_tools/refine double references, solved coarse model) are
+# and rollout_host_test.cpp (host_tools/reference double references, solved coarse model) are
 # host-only.
 mdptrack_add_host_test(refine SOURCES refine_test.cpp refine_host_test.cpp rollout_host_test.cpp
   LIBS mdptrack_tools)

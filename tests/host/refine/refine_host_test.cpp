@@ -1,6 +1,6 @@
-// Host-only tests of lib/refine (fixed point) against host_tools/refine (double reference),
-// the 128-bit and long double checks of its helpers, and the solved coarse model that
-// TestCoarse() provides to the portable tests (refine_test.cpp) on the host.
+// Host-only tests of lib/refine's corridor (fixed point) against host_tools/reference (double
+// reference), and the solved coarse model that TestCoarse() provides to the portable tests
+// (refine_test.cpp) on the host.
 #include <algorithm>
 #include <array>
 #include <cmath>

@@ -3,7 +3,7 @@
 // benchmark cases; for the rollout refinement (rollout.hpp) determinism, bad setups, clamps and
 // extreme positions. They run on the coarse policy TestCoarse() provides (refine_test_coarse.hpp:
 // a solved reduced model on the host, the committed Table I on firmware). Host-only (the
-// host_tools/refine double references, 128-bit and long double checks): refine_host_test.cpp
+// host_tools/reference double references): refine_host_test.cpp
 // and rollout_host_test.cpp.
 #include <algorithm>
 #include <array>

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <limits>
+#include <type_traits>
 
 namespace mdptrack::fixed {
 
@@ -33,19 +34,29 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
   return negative ? -m : m;
 }
 
+/// value / 2^shift for |value| < 2^62, rounded to nearest, ties away from zero: the result of
+/// RoundShiftRight without its overflow guard, for inner loops whose sums are bounded (the
+/// refinement's). shift in [1, 62].
+/// Scaling and overflow: floor((value + bias) / 2^shift) with bias = 2^(shift-1), one less for
+/// a negative value (so a tie rounds away from zero); value + bias cannot overflow for
+/// |value| < 2^62. Outside that range the result is undefined: use RoundShiftRight.
+[[nodiscard]] constexpr int64_t RoundShiftRightBelow62(int64_t value, int shift) {
+  const auto negative = static_cast<int64_t>(static_cast<uint64_t>(value) >> 63);  // 0 or 1
+  return (value + ((int64_t{1} << (shift - 1)) - negative)) >> shift;
+}
+
 /// value / 2^shift, rounded to nearest, ties away from zero. shift in [0, 62]; a shift
 /// outside that range is clamped into it.
-/// Scaling and overflow: exact for every int64 input; |result| <= 2^(63 - shift). Computed as
-/// floor((value + bias) / 2^shift) with bias = 2^(shift-1), one less for a negative value (so
-/// a tie rounds away from zero); within bias of INT64_MAX, as floor((value - 2^(shift-1)) /
-/// 2^shift) + 1, the same value without the overflow.
+/// Scaling and overflow: exact for every int64 input; |result| <= 2^(63 - shift). As
+/// RoundShiftRightBelow62, except within 2^(shift-1) of INT64_MAX, where the same value comes
+/// from floor((value - 2^(shift-1)) / 2^shift) + 1 without the overflow.
 [[nodiscard]] constexpr int64_t RoundShiftRight(int64_t value, int shift) {
   if (shift <= 0) return value;
   if (shift > 62) shift = 62;
   const int64_t half = int64_t{1} << (shift - 1);
-  const int64_t bias = value < 0 ? half - 1 : half;
-  if (value > kInt64Max - bias) return ((value - half) >> shift) + 1;
-  return (value + bias) >> shift;
+  if (value > kInt64Max - half) return ((value - half) >> shift) + 1;
+  const auto negative = static_cast<int64_t>(static_cast<uint64_t>(value) >> 63);  // 0 or 1
+  return (value + (half - negative)) >> shift;
 }
 
 /// numerator / denominator rounded to nearest, ties away from zero. A zero denominator
@@ -70,12 +81,12 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
 /// Exact for every int32 numerator; a denominator <= 0 is invalid and gives 0.
 [[nodiscard]] constexpr int32_t RoundDivInt32(int32_t numerator, int32_t denominator) {
   if (denominator <= 0) return 0;
-  const int32_t q = numerator / denominator;
-  const int32_t r = numerator % denominator;
-  const int32_t r_abs = r < 0 ? -r : r;  // |r| < denominator: no overflow
-  // |r| >= denominator - |r|  <=>  remainder at least half of the divisor.
-  if (r_abs >= denominator - r_abs) return numerator < 0 ? q - 1 : q + 1;
-  return q;
+  // The magnitude rounded half up, in uint32: |numerator| <= 2^31 and denominator / 2 < 2^30.
+  const auto d = static_cast<uint32_t>(denominator);
+  const uint32_t mag =
+      numerator < 0 ? 0U - static_cast<uint32_t>(numerator) : static_cast<uint32_t>(numerator);
+  const uint32_t q = (mag + d / 2U) / d;
+  return numerator < 0 ? static_cast<int32_t>(0U - q) : static_cast<int32_t>(q);
 }
 
 /// floor(numerator / denominator) for denominator > 0 (C++ division truncates toward zero).
@@ -86,9 +97,10 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
   return (numerator % denominator != 0 && numerator < 0) ? q - 1 : q;
 }
 
-/// value clamped into [lo, hi] (lo <= hi), for any integer type. The one clamp of lib/.
+/// value clamped into [lo, hi] (lo <= hi), for any integer type (the type of value; the bounds
+/// convert to it). The one clamp of lib/.
 template <typename T>
-[[nodiscard]] constexpr T Clamp(T value, T lo, T hi) {
+[[nodiscard]] constexpr T Clamp(T value, std::type_identity_t<T> lo, std::type_identity_t<T> hi) {
   return value < lo ? lo : (value > hi ? hi : value);
 }
 
@@ -107,6 +119,7 @@ template <typename T>
 }
 
 static_assert(RoundShiftRight(3, 1) == 2 && RoundShiftRight(-3, 1) == -2);  // ties away
+static_assert(RoundShiftRightBelow62(-3, 1) == -2 && RoundShiftRightBelow62(-5, 2) == -1);
 static_assert(RoundShiftRight(-5, 2) == -1 && RoundShiftRight(-7, 2) == -2);
 static_assert(RoundShiftRight(-1, 1) == -1 && RoundShiftRight(1, 1) == 1);
 static_assert(RoundShiftRight(kInt64Max, 1) == (int64_t{1} << 62));

@@ -23,9 +23,10 @@ struct Stencil {
   std::array<double, 4> w{};
 };
 
-// Runs the fixed-point Init() checks on a throw-away arena, so both refuse the same inputs.
+// Runs the fixed-point Init() checks on a throw-away arena, so both refuse the same inputs;
+// on success *effective is the config the fixed-point engine uses (its defaults filled in).
 refine::CorridorStatus Check(const model::ModelParams& params, const refine::CorridorConfig& config,
-                             const refine::CorridorShape& s) {
+                             const refine::CorridorShape& s, refine::CorridorConfig* effective) {
   if (s.horizon_steps < 1 || s.horizon_steps > 64 || s.half_width_cells < 1 ||
       s.half_width_cells > 32 || s.half_band_headings < 1 || s.half_band_headings > 32 ||
       s.max_action_steps < 0 || 2 * s.max_action_steps + 1 > model::kMaxActions) {
@@ -42,7 +43,9 @@ refine::CorridorStatus Check(const model::ModelParams& params, const refine::Cor
   std::vector<uint8_t> valid(Idx(model::kMaxHeadings));
   refine::CorridorRefiner refiner(
       s, refine::CorridorArenaView{value, blur, spread, reward, tail, cx, cy, hd, ac, st, valid});
-  return refiner.Init(params, config);
+  const refine::CorridorStatus status = refiner.Init(params, config);
+  *effective = refiner.config();
+  return status;
 }
 
 }  // namespace
@@ -72,7 +75,8 @@ CorridorReferenceResult CorridorReference(const model::ModelParams& p,
                                           const LookupCallback& lookup,
                                           const TerminalValueFn* terminal) {
   CorridorReferenceResult result;
-  const refine::CorridorStatus init = Check(p, config_in, shape);
+  refine::CorridorConfig config;
+  const refine::CorridorStatus init = Check(p, config_in, shape, &config);
   if (init != refine::CorridorStatus::kOk) {
     result.status = init;
     return result;
@@ -81,9 +85,6 @@ CorridorReferenceResult CorridorReference(const model::ModelParams& p,
     result.status = refine::CorridorStatus::kNoLookup;
     return result;
   }
-  refine::CorridorConfig config = config_in;
-  if (config.max_speed_q16 == 0)
-    config.max_speed_q16 = refine::DefaultCorridorConfig(p).max_speed_q16;
 
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);

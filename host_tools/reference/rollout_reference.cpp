@@ -30,9 +30,7 @@ RolloutReferenceResult RolloutReference(const model::ModelParams& p,
     r.status = refine::RolloutStatus::kNoLookup;
     return r;
   }
-  refine::RolloutConfig config = config_in;
-  if (config.max_speed_q16 == 0)
-    config.max_speed_q16 = refine::DefaultRolloutConfig(p).max_speed_q16;
+  const refine::RolloutConfig& config = check.config();  // Defaults filled in.
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);
   const double step_rad = 2.0 * std::numbers::pi / m;

@@ -324,14 +324,7 @@ void CorridorRefiner::BackupLayer(int32_t t) {
 
 CorridorResult CorridorRefiner::Decide(const CorridorInput& input, const CoarseLookup& lookup) {
   CorridorResult result{};
-  if (!initialised_) {
-    result.status = CorridorStatus::kNotInitialised;
-    return result;
-  }
-  if (lookup.fn == nullptr) {
-    result.status = CorridorStatus::kNoLookup;
-    return result;
-  }
+  if (!ReadyToDecide(initialised_, lookup, &result)) return result;
   const model::ModelParams& p = params_;
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);

@@ -97,11 +97,7 @@ RolloutStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutCon
 
 RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup& lookup) const {
   RolloutResult r;
-  if (!initialised_) return r;
-  if (lookup.fn == nullptr) {
-    r.status = RolloutStatus::kNoLookup;
-    return r;
-  }
+  if (!ReadyToDecide(initialised_, lookup, &r)) return r;
   const model::ModelParams& p = params_;
   const int32_t m = p.heading_count;
   const int32_t amax = model::MaxActionSteps(p);

@@ -58,6 +58,25 @@ inline constexpr int32_t kMaxActionsRefine = model::kMaxActions;
   return fixed::Clamp(value, lo, hi);
 }
 
+/// The common start of both engines' Decide(): sets result->status to kNotInitialised before
+/// a successful Init() or to kNoLookup without a lookup function (the action stays 0) and
+/// returns false; true when the decision can go on. Result has a `status` of an engine's
+/// status enum (CorridorStatus, RolloutStatus).
+template <typename Result>
+[[nodiscard]] constexpr bool ReadyToDecide(bool initialised, const CoarseLookup& lookup,
+                                           Result* result) {
+  using Status = decltype(result->status);
+  if (!initialised) {
+    result->status = Status::kNotInitialised;
+    return false;
+  }
+  if (lookup.fn == nullptr) {
+    result->status = Status::kNoLookup;
+    return false;
+  }
+  return true;
+}
+
 /// The first action with the largest value, values[a + amax] for a in [-amax, amax]; ties keep
 /// lookup_action, then prefer 0, +1, -1, +2, -2, ... The rule of both engines and of their
 /// double references (any indexable container of comparable values).

@@ -146,6 +146,8 @@ class CorridorRefiner {
   [[nodiscard]] CorridorView corridor() const;
 
   [[nodiscard]] const CorridorShape& shape() const { return shape_; }
+  /// The config in use after a successful Init() (max_speed_q16 0 replaced by its default).
+  [[nodiscard]] const CorridorConfig& config() const { return config_; }
 
  private:
   const HeadingStencil& Stencil(int32_t heading);

@@ -121,6 +121,9 @@ class RolloutRefiner {
   /// 1 + (2A+1) * samples * steps lookups.
   [[nodiscard]] RolloutResult Decide(const RolloutInput& input, const CoarseLookup& lookup) const;
 
+  /// The config in use after a successful Init() (max_speed_q16 0 replaced by its default).
+  [[nodiscard]] const RolloutConfig& config() const { return config_; }
+
  private:
   bool initialised_ = false;
   model::ModelParams params_{};

@@ -179,7 +179,6 @@ TEST(FixedQ, RoundingShiftsAndDivisionsRoundTiesAwayFromZero) {
   }
   LONGS_EQUAL(-2, mdptrack::fixed::RoundShiftRight(-3, 1));  // -1.5 -> -2
   LONGS_EQUAL(2, mdptrack::fixed::RoundShiftRight(3, 1));
-  LONGS_EQUAL(-2, mdptrack::fixed::FloorDiv(-4, 3));
   LONGS_EQUAL(3, mdptrack::fixed::Clamp(7, -3, 3));
 }
 

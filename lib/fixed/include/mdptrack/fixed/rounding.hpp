@@ -89,14 +89,6 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
   return numerator < 0 ? static_cast<int32_t>(0U - q) : static_cast<int32_t>(q);
 }
 
-/// floor(numerator / denominator) for denominator > 0 (C++ division truncates toward zero).
-/// Exact for every int64 numerator; a denominator <= 0 is invalid and gives 0.
-[[nodiscard]] constexpr int64_t FloorDiv(int64_t numerator, int64_t denominator) {
-  if (denominator <= 0) return 0;
-  const int64_t q = numerator / denominator;
-  return (numerator % denominator != 0 && numerator < 0) ? q - 1 : q;
-}
-
 /// value clamped into [lo, hi] (lo <= hi), for any integer type (the type of value; the bounds
 /// convert to it). The one clamp of lib/.
 template <typename T>
@@ -129,7 +121,6 @@ static_assert(RoundShiftRight(kInt64Min, 62) == -2 && RoundShiftRight(kInt64Max,
 static_assert(RoundDiv(5, 2) == 3 && RoundDiv(-5, 2) == -3 && RoundDiv(4, 3) == 1);
 static_assert(RoundDivInt32(5, 2) == 3 && RoundDivInt32(-5, 2) == -3 && RoundDivInt32(-4, 3) == -1);
 static_assert(RoundDivInt32(kInt32Min, 1) == kInt32Min && RoundDivInt32(kInt32Max, 2) == (1 << 30));
-static_assert(FloorDiv(-1, 3) == -1 && FloorDiv(-3, 3) == -1 && FloorDiv(4, 3) == 1);
 static_assert(Clamp(5, 0, 3) == 3 && Clamp(-1, 0, 3) == 0 && Clamp<int64_t>(2, 0, 3) == 2);
 
 namespace detail {

@@ -34,7 +34,7 @@ std::optional<table::TableView> LoadTable1(const char* tool) {
   return view;
 }
 
-refine::reference::LookupCallback ReferenceLookup(const table::TableView& view) {
+reference::LookupCallback ReferenceLookup(const table::TableView& view) {
   return [&view](int32_t s, int32_t ix, int32_t iy, int32_t k) -> int32_t {
     return table::Action(view, s, ix, iy, k);
   };

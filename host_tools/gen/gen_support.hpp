@@ -10,7 +10,7 @@
 
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "refine/refine_reference.hpp"
+#include "reference/corridor_reference.hpp"
 
 namespace mdptrack::gen {
 
@@ -28,8 +28,8 @@ void WriteGeneratedHeader(std::ostream& out, const std::string& command,
 /// message on stderr naming `tool`) if it does not load.
 [[nodiscard]] std::optional<table::TableView> LoadTable1(const char* tool);
 
-/// The table's lookup as the double references take it (host_tools/refine).
-[[nodiscard]] refine::reference::LookupCallback ReferenceLookup(const table::TableView& view);
+/// The table's lookup as the double references take it (host_tools/reference).
+[[nodiscard]] reference::LookupCallback ReferenceLookup(const table::TableView& view);
 
 /// argv[index] as a sample count in [10, 100000], `fallback` when absent; nullopt (and a
 /// message naming `tool`) when out of range.

@@ -17,13 +17,14 @@
 
 #include "gen/gen_support.hpp"
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "refine/refine_reference.hpp"
+#include "reference/corridor_reference.hpp"
 
 namespace gen = mdptrack::gen;
 namespace refine = mdptrack::refine;
+namespace reference = mdptrack::reference;
 namespace table = mdptrack::table;
 
 int main(int argc, char** argv) {
@@ -37,11 +38,11 @@ int main(int argc, char** argv) {
   const int samples = *parsed;
   const table::TableView& view = *loaded;
   const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
-  static refine::StaticRefiner<> refiner;
+  static refine::StaticCorridorRefiner<> refiner;
   // The speed gate off: every case runs the full refinement (the worst case is the same).
-  refine::RefineConfig config = refine::DefaultConfig(params);
+  refine::CorridorConfig config = refine::DefaultCorridorConfig(params);
   config.refine_max_speed_q16 = 0;
-  if (refiner.Init(params, config) != refine::RefineStatus::kOk) return 1;
+  if (refiner.Init(params, config) != refine::CorridorStatus::kOk) return 1;
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
   const auto ref_lookup = gen::ReferenceLookup(view);
 
@@ -52,7 +53,7 @@ int main(int argc, char** argv) {
   std::uniform_real_distribution<double> pos(-half_m, half_m);
   std::uniform_real_distribution<double> speed(0.0, 12.0);
   std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
-  std::vector<refine::RefineInput> inputs;
+  std::vector<refine::CorridorInput> inputs;
   const auto q16 = gen::Q16;
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
@@ -73,17 +74,18 @@ int main(int argc, char** argv) {
                             "firmware/apps/bench/generated/refine_bench_cases.hpp " +
                                 std::to_string(samples),
                             "host_tools/gen/refine_bench_gen.cpp", view);
-  out << "// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.\n"
+  out << "// lib/refine kDefaultCorridorShape, DefaultCorridorConfig(Table1Params()), speed gate "
+         "off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct Case {\n  int32_t x_q16, y_q16, heading_index, speed_q16;\n"
       << "  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.\n"
       << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr Case kCases[] = {\n";
   int agree = 0;
-  for (const refine::RefineInput& in : inputs) {
-    const refine::RefineResult fx = refiner.Decide(in, lookup);
-    const auto db = refine::reference::RefineReference(
-        params, config, refine::kDefaultShape, refine::reference::FromFixed(in), ref_lookup);
+  for (const refine::CorridorInput& in : inputs) {
+    const refine::CorridorResult fx = refiner.Decide(in, lookup);
+    const auto db = reference::CorridorReference(params, config, refine::kDefaultCorridorShape,
+                                                 reference::FromFixed(in), ref_lookup);
     if (db.action == fx.action) ++agree;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.heading_index << ", "
         << in.speed_q16 << ", " << db.action << ", " << fx.action << ", "

@@ -30,10 +30,11 @@
 #include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "refine/rollout_reference.hpp"
+#include "reference/rollout_reference.hpp"
 
 namespace gen = mdptrack::gen;
 namespace refine = mdptrack::refine;
+namespace reference = mdptrack::reference;
 namespace table = mdptrack::table;
 
 int main(int argc, char** argv) {
@@ -49,7 +50,7 @@ int main(int argc, char** argv) {
   const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
   const refine::RolloutConfig config = refine::DefaultRolloutConfig(params);
   refine::RolloutRefiner rollout;
-  if (rollout.Init(params, config) != refine::RefineStatus::kOk) {
+  if (rollout.Init(params, config) != refine::RolloutStatus::kOk) {
     std::fprintf(stderr, "rollout_bench_gen: rollout init failed\n");
     return 1;
   }
@@ -77,8 +78,13 @@ int main(int argc, char** argv) {
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
     const int32_t a = (i % 4 == 0) ? 0 : q16(accel(accel_rng));
-    inputs.push_back({q16(pos(rng)), q16(pos(rng)), mdptrack::fixed::Angle::FromBam32(bam(rng)),
-                      q16(speed(rng)), a});
+    // Each field is drawn in its own statement: the argument order of a call is unspecified.
+    const int32_t x = q16(pos(rng));
+    const int32_t y = q16(pos(rng));
+    const int32_t theta = bam(rng);
+    const int32_t v = q16(speed(rng));
+    inputs.push_back(refine::RolloutInputFromTargetFrame(
+        x, y, mdptrack::fixed::Angle::FromBam32(theta), v, a, params));
   }
   const int32_t edge_vertex = q16(half_m);
   const int32_t outside = q16(half_m + params.cell_mm / 2000.0);
@@ -140,7 +146,8 @@ int main(int argc, char** argv) {
       default:
         break;
     }
-    inputs.push_back({x, y, mdptrack::fixed::Angle::FromBam32(theta), v, a});
+    inputs.push_back(refine::RolloutInputFromTargetFrame(
+        x, y, mdptrack::fixed::Angle::FromBam32(theta), v, a, params));
   }
 
   std::ofstream out(argv[1]);
@@ -152,17 +159,17 @@ int main(int argc, char** argv) {
   out << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16, accel_q16;\n"
-      << "  // host_tools/refine rollout reference; lib/refine on the host; its checksum.\n"
+      << "  // host_tools/reference rollout reference; lib/refine on the host; its checksum.\n"
       << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr RolloutCase kRolloutCases[] = {\n";
   int agree = 0;
   int refined = 0;
   for (const refine::RolloutInput& in : inputs) {
     const refine::RolloutResult fx = rollout.Decide(in, lookup);
-    const auto db = refine::reference::RolloutReference(
-        params, config, refine::reference::FromFixed(in), ref_lookup);
+    const auto db =
+        reference::RolloutReference(params, config, reference::FromFixed(in), ref_lookup);
     if (db.action == fx.action) ++agree;
-    if (fx.status == refine::RefineStatus::kOk) ++refined;
+    if (fx.status == refine::RolloutStatus::kOk) ++refined;
     out << "    {" << in.x_q16 << ", " << in.y_q16 << ", " << in.theta.raw_bam32() << ", "
         << in.speed_q16 << ", " << in.accel_q16 << ", " << db.action << ", " << fx.action << ", "
         << refine::RolloutChecksum(fx) << "U},\n";

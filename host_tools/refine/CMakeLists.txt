@@ -1,6 +1,5 @@
-# host_tools/refine: the double-precision reference of lib/refine (the generators of the f405
-# benchmark's cases that use it are in host_tools/gen).
-target_sources(mdptrack_tools PRIVATE refine_reference.cpp rollout_reference.cpp)
+# host_tools/refine: the refinement studies. The double references of lib/refine live in
+# host_tools/reference, the generators of the f405 benchmark's cases in host_tools/gen.
 
 # refine_eval: target-frame closed loop used to choose the defaults (see refine_eval.cpp).
 if(TARGET mdptrack_table1)

@@ -3,7 +3,7 @@
 // and heading-wrap cases, made by host_tools/gen/refine_bench_gen) it runs one decision and prints,
 // as `key: value` lines:
 //   refine_insn_mean, refine_insn_max     instructions per Decide()
-//   refine_arena_bytes                    the StaticRefiner's arena (static RAM)
+//   refine_arena_bytes                    the StaticCorridorRefiner's arena (static RAM)
 //   refine_stack_bytes                    deepest stack use below main's frame, by painting
 //   refine_action_agreement_pct           MCU fixed point vs the host double reference (x100)
 //   refine_host_bitexact_cases            cases whose action and Q values equal the host's
@@ -30,7 +30,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
@@ -45,7 +45,7 @@ namespace table = mdptrack::table;
 
 namespace {
 
-refine::StaticRefiner<> g_refiner;  // The arena, in .bss.
+refine::StaticCorridorRefiner<> g_refiner;  // The arena, in .bss.
 refine::RolloutRefiner g_rollout;
 table::TableView g_view;
 
@@ -64,7 +64,7 @@ struct EngineRun {
   template <typename Result, typename Case>
   void Count(const Result& result, std::uint32_t checksum, const Case& c) {
     if (result.action == c.double_action) ++agree;
-    if (result.status == refine::RefineStatus::kOk) ++refined;
+    if (result.status == refine::CorridorStatus::kOk) ++refined;
     if (result.action == c.fixed_action && checksum == c.fixed_checksum) ++bitexact;
   }
 
@@ -81,9 +81,9 @@ int main() {
     return 1;
   }
   // The speed gate off: every case runs the full refinement (its worst case is the same).
-  refine::RefineConfig config = refine::DefaultConfig(params);
+  refine::CorridorConfig config = refine::DefaultCorridorConfig(params);
   config.refine_max_speed_q16 = 0;
-  if (g_refiner.Init(params, config) != refine::RefineStatus::kOk) {
+  if (g_refiner.Init(params, config) != refine::CorridorStatus::kOk) {
     platform::WriteLine("refine_bench: refiner init failed");
     return 1;
   }
@@ -94,28 +94,28 @@ int main() {
   bench::InsnStats spiral;
   const platform::StackPaint corridor_paint = platform::PaintStack(sp_main);
   for (const refine_bench::Case& c : refine_bench::kCases) {
-    const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
-    const refine::RefineResult r =
+    const refine::CorridorInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
+    const refine::CorridorResult r =
         corridor.insn.Measure([&] { return g_refiner.Decide(in, lookup); });
     corridor.Count(r, refine::ResultChecksum(r), c);
   }
   const refine::CoarseLookup spiral_lookup{&SpiralLookup, nullptr};
   for (const refine_bench::Case& c : refine_bench::kCases) {
-    const refine::RefineInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
+    const refine::CorridorInput in{c.x_q16, c.y_q16, c.heading_index, c.speed_q16};
     (void)spiral.Measure([&] { return g_refiner.Decide(in, spiral_lookup); });
   }
   corridor.stack_bytes = platform::StackUsedBytes(corridor_paint);
 
-  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::RefineStatus::kOk) {
+  if (g_rollout.Init(params, refine::DefaultRolloutConfig(params)) != refine::RolloutStatus::kOk) {
     platform::WriteLine("refine_bench: rollout init failed");
     return 1;
   }
   EngineRun rollout;
   const platform::StackPaint rollout_paint = platform::PaintStack(sp_main);
   for (const refine_bench::RolloutCase& c : refine_bench::kRolloutCases) {
-    const refine::RolloutInput in{c.x_q16, c.y_q16,
-                                  mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16,
-                                  c.accel_q16};
+    const refine::RolloutInput in = refine::RolloutInputFromTargetFrame(
+        c.x_q16, c.y_q16, mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16,
+        c.accel_q16, params);
     const refine::RolloutResult r =
         rollout.insn.Measure([&] { return g_rollout.Decide(in, lookup); });
     rollout.Count(r, refine::RolloutChecksum(r), c);

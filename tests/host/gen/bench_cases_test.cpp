@@ -11,11 +11,11 @@
 
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "refine/rollout_reference.hpp"
+#include "reference/rollout_reference.hpp"
 #include "refine_bench_cases.hpp"
 #include "rollout_bench_cases.hpp"
 #include "table1.hpp"
@@ -24,6 +24,7 @@
 #include <CppUTest/TestHarness.h>
 
 namespace refine = mdptrack::refine;
+namespace reference = mdptrack::reference;
 namespace table = mdptrack::table;
 
 namespace {
@@ -51,8 +52,9 @@ table::TableView Table1View() {
 }
 
 refine::RolloutInput InputOf(const refine_bench::RolloutCase& c) {
-  return {c.x_q16, c.y_q16, mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16,
-          c.accel_q16};
+  return refine::RolloutInputFromTargetFrame(
+      c.x_q16, c.y_q16, mdptrack::fixed::Angle::FromBam32(c.theta_bam32), c.speed_q16, c.accel_q16,
+      mdptrack::model::Table1Params());
 }
 
 }  // namespace
@@ -64,7 +66,7 @@ TEST(RolloutBenchCases, CommittedCasesMatchTheHostLib) {
   const table::TableView view = Table1View();
   const refine::RolloutConfig config = refine::DefaultRolloutConfig(params);
   refine::RolloutRefiner rollout;
-  CHECK(rollout.Init(params, config) == refine::RefineStatus::kOk);
+  CHECK(rollout.Init(params, config) == refine::RolloutStatus::kOk);
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
   int refined = 0;
   int clamped = 0;
@@ -79,13 +81,13 @@ TEST(RolloutBenchCases, CommittedCasesMatchTheHostLib) {
     // On failure: regenerate with the command in the first line of rollout_bench_cases.hpp.
     LONGS_EQUAL(c.fixed_action, r.action);
     UNSIGNED_LONGS_EQUAL(c.fixed_checksum, refine::RolloutChecksum(r));
-    refined += r.status == refine::RefineStatus::kOk;
+    refined += r.status == refine::RolloutStatus::kOk;
     clamped += (r.flags & refine::kFlagSpeedClamped) != 0;
-    changed += r.status == refine::RefineStatus::kOk && r.action != r.lookup_action;
+    changed += r.status == refine::RolloutStatus::kOk && r.action != r.lookup_action;
     accelerating += c.accel_q16 > 0;
     decelerating += c.accel_q16 < 0;
     const int64_t end_speed_q16 = int64_t{c.speed_q16} + int64_t{c.accel_q16} * horizon;
-    const bool runs = r.status == refine::RefineStatus::kOk;
+    const bool runs = r.status == refine::RolloutStatus::kOk;
     reach_top += runs && c.accel_q16 > 0 && end_speed_q16 > config.max_speed_q16;
     reach_zero += runs && c.accel_q16 < 0 && end_speed_q16 < 0;
   }
@@ -115,8 +117,8 @@ TEST(RolloutBenchCases, DoubleActionIsTheReferenceOnAPrefix) {
   int checked = 0;
   for (const refine_bench::RolloutCase& c : refine_bench::kRolloutCases) {
     if (checked >= 100) break;
-    const auto db = refine::reference::RolloutReference(
-        params, config, refine::reference::FromFixed(InputOf(c)), ref_lookup);
+    const auto db =
+        reference::RolloutReference(params, config, reference::FromFixed(InputOf(c)), ref_lookup);
     LONGS_EQUAL(c.double_action, db.action);
     ++checked;
   }

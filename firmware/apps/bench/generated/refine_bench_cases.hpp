@@ -1,6 +1,6 @@
 // GENERATED FILE, DO NOT EDIT. Made by `build/host/bin/refine_bench_gen firmware/apps/bench/generated/refine_bench_cases.hpp 2000` (host_tools/gen/refine_bench_gen.cpp)
 // from config tables/configs/table1.json and table tables/generated/table1.bin (48768 bytes, model hash 0xd875e4a983cc4668, CRC-32 0xa12d8988).
-// lib/refine kDefaultShape, DefaultConfig(Table1Params()), speed gate off.
+// lib/refine kDefaultCorridorShape, DefaultCorridorConfig(Table1Params()), speed gate off.
 #pragma once
 #include <cstdint>
 
@@ -1845,7 +1845,7 @@ inline constexpr Case kCases[] = {
     {23199744, -9261328, 48, 548150, -2, -2, 1983674955U},
     {-23199744, -23199744, -1, 738063, 2, 2, 297041861U},
     {13187373, 900054, 88, 708021, 2, 2, 3749034977U},
-    {23199744, -23199744, 16, 786432, 2, 2, 3670078593U},
+    {23199744, -23199744, 16, 786432, 2, 2, 2221615434U},
     {-23199744, 12201542, 59, 1310720, -2, -2, 1573911495U},
     {-16001332, -23199744, -1, 634856, 2, 2, 1373174834U},
     {23199744, -18060581, 71, 754728, 2, 2, 382696217U},

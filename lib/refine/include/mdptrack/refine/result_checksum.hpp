@@ -5,7 +5,7 @@
 #pragma once
 #include <cstdint>
 
-#include "mdptrack/refine/refiner.hpp"
+#include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/rollout.hpp"
 
 namespace mdptrack::refine {
@@ -33,7 +33,7 @@ class Fnv1a {
 };
 
 /// Corridor result: status, action and the Q words.
-[[nodiscard]] inline uint32_t ResultChecksum(const RefineResult& r) {
+[[nodiscard]] inline uint32_t ResultChecksum(const CorridorResult& r) {
   Fnv1a h;
   h.Mix(static_cast<uint32_t>(r.status));
   h.Mix(static_cast<uint32_t>(r.action));

@@ -13,7 +13,7 @@ target_link_libraries(mdptrack_tools
 target_compile_definitions(mdptrack_tools PUBLIC
   MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(part config solve pack sim guide refine)
+foreach(part config solve pack reference sim guide refine study)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

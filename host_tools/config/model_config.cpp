@@ -17,9 +17,10 @@ struct ConfigError : std::runtime_error {
 };
 
 // One JSON object being read, with its origin for messages.
-class Section {
+class JsonSection {
  public:
-  Section(const json& object, std::string origin) : object_(object), origin_(std::move(origin)) {
+  JsonSection(const json& object, std::string origin)
+      : object_(object), origin_(std::move(origin)) {
     if (!object_.is_object()) throw ConfigError(origin_ + ": expected a JSON object");
   }
 
@@ -93,7 +94,7 @@ struct SubConfig {
   std::string origin;
 };
 
-SubConfig LoadSub(const Section& top, const char* key, const std::filesystem::path& base_dir) {
+SubConfig LoadSub(const JsonSection& top, const char* key, const std::filesystem::path& base_dir) {
   const json& v = top.Get(key);
   if (v.is_string()) {
     const std::filesystem::path path = base_dir / v.get<std::string>();
@@ -103,7 +104,7 @@ SubConfig LoadSub(const Section& top, const char* key, const std::filesystem::pa
   throw ConfigError(top.Where(key) + ": expected a relative file path or an object");
 }
 
-int32_t RoundScaled(const Section& s, const char* key, double x, double scale) {
+int32_t RoundScaled(const JsonSection& s, const char* key, double x, double scale) {
   const double scaled = std::round(x * scale);
   if (!(scaled >= -2147483648.0 && scaled <= 2147483647.0)) {
     throw ConfigError(s.Where(key) + ": " + json(x).dump() + " too large");
@@ -111,7 +112,7 @@ int32_t RoundScaled(const Section& s, const char* key, double x, double scale) {
   return static_cast<int32_t>(scaled);
 }
 
-int32_t VertexCount(const Section& s, const char* key, double extent_m, double cell_m) {
+int32_t VertexCount(const JsonSection& s, const char* key, double extent_m, double cell_m) {
   // Tolerance so that an extent meant as an exact multiple is not lost to rounding.
   const double half_cells = std::floor(extent_m / (2.0 * cell_m) + 1e-9);
   const double n = 2.0 * half_cells + 1.0;
@@ -128,12 +129,12 @@ int32_t VertexCount(const Section& s, const char* key, double extent_m, double c
 
 model::ModelParams Parse(const json& config, const std::filesystem::path& base_dir,
                          const std::string& origin) {
-  const Section top(config, origin);
+  const JsonSection top(config, origin);
   top.AllowOnly({"airframe", "sensor", "grid", "mdp"});
   model::ModelParams p{};
 
   const SubConfig airframe_doc = LoadSub(top, "airframe", base_dir);
-  const Section airframe(airframe_doc.document, airframe_doc.origin);
+  const JsonSection airframe(airframe_doc.document, airframe_doc.origin);
   airframe.AllowOnly({"speed_m_s", "min_turn_radius_m", "max_bank_deg"});
   const double u_m_s = airframe.Number("speed_m_s", 1.0, 100.0, false, false);
   double radius_m = 0.0;
@@ -152,7 +153,7 @@ model::ModelParams Parse(const json& config, const std::filesystem::path& base_d
   p.min_turn_radius_mm = RoundScaled(airframe, "min_turn_radius_m", radius_m, 1e3);
 
   const SubConfig sensor_doc = LoadSub(top, "sensor", base_dir);
-  const Section sensor(sensor_doc.document, sensor_doc.origin);
+  const JsonSection sensor(sensor_doc.document, sensor_doc.origin);
   sensor.AllowOnly({"c_max_m", "fov_deg", "resolution_px", "target_size_m", "min_target_px"});
   double c_max_m = 0.0;
   if (sensor.Has("c_max_m")) {
@@ -175,7 +176,7 @@ model::ModelParams Parse(const json& config, const std::filesystem::path& base_d
   p.c_max_mm = RoundScaled(sensor, "c_max_m", c_max_m, 1e3);
 
   const SubConfig grid_doc = LoadSub(top, "grid", base_dir);
-  const Section grid(grid_doc.document, grid_doc.origin);
+  const JsonSection grid(grid_doc.document, grid_doc.origin);
   grid.AllowOnly({"cell_m", "extent_m", "extent_x_m", "extent_y_m"});
   const double cell_m = grid.Number("cell_m", 0.1, 1000.0, false, false);
   p.cell_mm = RoundScaled(grid, "cell_m", cell_m, 1e3);
@@ -194,7 +195,7 @@ model::ModelParams Parse(const json& config, const std::filesystem::path& base_d
         grid, "extent_y_m", grid.Number("extent_y_m", 0.0, 1e6, true, false), cell_rounded_m);
   }
 
-  const Section mdp(top.Get("mdp"), origin + ": mdp");
+  const JsonSection mdp(top.Get("mdp"), origin + ": mdp");
   mdp.AllowOnly({"step_s", "heading_count", "action_count", "discount", "heading_keep_p",
                  "distance_epsilon_m", "target_speeds_m_s"});
   p.step_ms = RoundScaled(mdp, "step_s", mdp.Number("step_s", 0.01, 10.0, false, false), 1e3);

@@ -9,14 +9,3 @@ if(TARGET mdptrack_table1)
   target_include_directories(refine_bench_gen PRIVATE
     ${PROJECT_SOURCE_DIR}/firmware/apps/refine_bench)
 endif()
-
-# refine_eval: target-frame closed loop used to choose the defaults (see refine_eval.cpp).
-if(TARGET mdptrack_table1)
-  add_executable(refine_eval refine_eval.cpp)
-  target_link_libraries(refine_eval PRIVATE mdptrack_tools mdptrack_table1 mdptrack_warnings)
-endif()
-
-# refine_study: closed-loop study of refinement variants (terminal values) in the simulator;
-# see the file header and lib/refine/README.md. A development tool, not installed.
-add_executable(refine_study refine_study.cpp)
-target_link_libraries(refine_study PRIVATE mdptrack_tools CLI11::CLI11 mdptrack_warnings)

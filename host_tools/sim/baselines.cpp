@@ -9,21 +9,21 @@ namespace mdptrack::sim {
 namespace {
 
 /// The estimate, or the UAV's own position if nothing has been observed yet (fly straight).
-TargetEstimate Estimate(TargetEstimator& est, const StepInput& in) {
+BaselineEstimate Estimate(BaselineEstimator& est, const StepInput& in) {
   return est.Update(in.t_s, in.obs_m);
 }
 
 }  // namespace
 
-RafiController::RafiController(EstimatorKind estimator) : est_(estimator, 5.0) {}
+RafiController::RafiController(BaselineEstimatorKind estimator) : est_(estimator, 5.0) {}
 
 void RafiController::Reset(const ControllerSetup& setup) {
   setup_ = setup;
-  est_ = TargetEstimator(est_.kind(), setup.noise_variance_m2);
+  est_ = BaselineEstimator(est_.kind(), setup.noise_variance_m2);
 }
 
 double RafiController::Decide(const StepInput& in) {
-  const TargetEstimate e = Estimate(est_, in);
+  const BaselineEstimate e = Estimate(est_, in);
   if (!e.valid) return 0.0;
   const Airframe& a = setup_.airframe;
   const Vec2 predicted = e.position_m + a.step_s * e.velocity_m_s;
@@ -37,15 +37,15 @@ double RafiController::Decide(const StepInput& in) {
   return QuantiseHeadingChange(std::abs(left) < std::abs(right) ? left : right, a);
 }
 
-HeuristicController::HeuristicController(EstimatorKind estimator) : est_(estimator, 5.0) {}
+HeuristicController::HeuristicController(BaselineEstimatorKind estimator) : est_(estimator, 5.0) {}
 
 void HeuristicController::Reset(const ControllerSetup& setup) {
   setup_ = setup;
-  est_ = TargetEstimator(est_.kind(), setup.noise_variance_m2);
+  est_ = BaselineEstimator(est_.kind(), setup.noise_variance_m2);
 }
 
 double HeuristicController::Decide(const StepInput& in) {
-  const TargetEstimate e = Estimate(est_, in);
+  const BaselineEstimate e = Estimate(est_, in);
   if (!e.valid) return 0.0;
   const Airframe& a = setup_.airframe;
   const Vec2 predicted = e.position_m + a.step_s * e.velocity_m_s;
@@ -65,15 +65,15 @@ double HeuristicController::Decide(const StepInput& in) {
   return best_change;
 }
 
-LgvfController::LgvfController(EstimatorKind estimator) : est_(estimator, 5.0) {}
+LgvfController::LgvfController(BaselineEstimatorKind estimator) : est_(estimator, 5.0) {}
 
 void LgvfController::Reset(const ControllerSetup& setup) {
   setup_ = setup;
-  est_ = TargetEstimator(est_.kind(), setup.noise_variance_m2);
+  est_ = BaselineEstimator(est_.kind(), setup.noise_variance_m2);
 }
 
 double LgvfController::Decide(const StepInput& in) {
-  const TargetEstimate e = Estimate(est_, in);
+  const BaselineEstimate e = Estimate(est_, in);
   if (!e.valid) return 0.0;
   const Airframe& a = setup_.airframe;
   // Evaluate the field half a step ahead: the heading is held for the whole step.
@@ -99,16 +99,16 @@ double LgvfController::Decide(const StepInput& in) {
   return QuantiseHeadingChange(WrapPi(desired - in.uav_heading_rad), a);
 }
 
-L1Controller::L1Controller(EstimatorKind estimator, double period_s, double damping)
+L1Controller::L1Controller(BaselineEstimatorKind estimator, double period_s, double damping)
     : est_(estimator, 5.0), period_s_(period_s), damping_(damping) {}
 
 void L1Controller::Reset(const ControllerSetup& setup) {
   setup_ = setup;
-  est_ = TargetEstimator(est_.kind(), setup.noise_variance_m2);
+  est_ = BaselineEstimator(est_.kind(), setup.noise_variance_m2);
 }
 
 double L1Controller::Decide(const StepInput& in) {
-  const TargetEstimate e = Estimate(est_, in);
+  const BaselineEstimate e = Estimate(est_, in);
   if (!e.valid) return 0.0;
   const Airframe& a = setup_.airframe;
   constexpr double kDirection = 1.0;  // counter-clockwise loiter

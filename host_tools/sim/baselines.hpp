@@ -1,7 +1,7 @@
 #pragma once
 /// The comparison guidance laws of the paper and of common autopilots, in double precision.
 /// Each answers with one of the airframe's actions. Each law's default estimator is the
-/// better of the two (EstimatorKind) on the three paper paths, 5 seeds, mean RMSE:
+/// better of the two (BaselineEstimatorKind) on the three paper paths, 5 seeds, mean RMSE:
 ///   rafi       finite difference 347 m vs Kalman 395 m (sum over the three paths);
 ///   heuristic  finite difference 349 m vs Kalman 363 m;
 ///   lgvf       Kalman 505 m vs finite difference 509 m;
@@ -9,8 +9,8 @@
 
 #include <string>
 
+#include "sim/baseline_estimator.hpp"
 #include "sim/controller.hpp"
-#include "sim/estimator.hpp"
 
 namespace mdptrack::sim {
 
@@ -18,28 +18,30 @@ namespace mdptrack::sim {
 /// step ahead (the tangent needing the smaller turn); fly straight while inside the circle.
 class RafiController final : public Controller {
  public:
-  explicit RafiController(EstimatorKind estimator = EstimatorKind::kFiniteDifference);
+  explicit RafiController(
+      BaselineEstimatorKind estimator = BaselineEstimatorKind::kFiniteDifference);
   [[nodiscard]] std::string Name() const override { return "rafi"; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;
 
  private:
   ControllerSetup setup_;
-  TargetEstimator est_;
+  BaselineEstimator est_;
 };
 
 /// The paper's heuristic: of the actions, take the one whose next UAV position is closest to
 /// R_min from the target predicted one step ahead, x_{k+1} = x_k + dT v_k.
 class HeuristicController final : public Controller {
  public:
-  explicit HeuristicController(EstimatorKind estimator = EstimatorKind::kFiniteDifference);
+  explicit HeuristicController(
+      BaselineEstimatorKind estimator = BaselineEstimatorKind::kFiniteDifference);
   [[nodiscard]] std::string Name() const override { return "heuristic"; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;
 
  private:
   ControllerSetup setup_;
-  TargetEstimator est_;
+  BaselineEstimator est_;
 };
 
 /// Lyapunov guidance vector field (Lawrence; Frew, Lawrence & Morris 2008): a counter-
@@ -48,14 +50,14 @@ class HeuristicController final : public Controller {
 /// field so the commanded ground speed equals the UAV's airspeed.
 class LgvfController final : public Controller {
  public:
-  explicit LgvfController(EstimatorKind estimator = EstimatorKind::kKalman);
+  explicit LgvfController(BaselineEstimatorKind estimator = BaselineEstimatorKind::kKalman);
   [[nodiscard]] std::string Name() const override { return "lgvf"; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;
 
  private:
   ControllerSetup setup_;
-  TargetEstimator est_;
+  BaselineEstimator est_;
 };
 
 /// L1-style loiter around the moving target (the capture / circle logic of ArduPilot's and
@@ -64,15 +66,15 @@ class LgvfController final : public Controller {
 class L1Controller final : public Controller {
  public:
   /// period_s and damping as the autopilots' L1 period and damping parameters.
-  explicit L1Controller(EstimatorKind estimator = EstimatorKind::kKalman, double period_s = 12.0,
-                        double damping = 0.75);
+  explicit L1Controller(BaselineEstimatorKind estimator = BaselineEstimatorKind::kKalman,
+                        double period_s = 12.0, double damping = 0.75);
   [[nodiscard]] std::string Name() const override { return "l1"; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;
 
  private:
   ControllerSetup setup_;
-  TargetEstimator est_;
+  BaselineEstimator est_;
   double period_s_;
   double damping_;
 };

@@ -2,7 +2,7 @@
 
 #include "sim/baselines.hpp"
 #include "sim/lib_tracker.hpp"
-#include "sim/lookup.hpp"
+#include "sim/reference_tracker.hpp"
 
 namespace mdptrack::sim {
 namespace {
@@ -20,7 +20,8 @@ void RegisterBuiltinControllers(ControllerRegistry& reg) {
                if (why) *why = "lookup needs a policy (--policy FILE from `mdptrack solve`)";
                return nullptr;
              }
-             return std::make_unique<LookupController>(ctx.policy);
+             return std::make_unique<ReferenceTrackerController>(
+                 ctx.policy, "lookup", reference::TrackerReferenceMode::kLookup);
            }});
   reg.Add({"rafi", ControllerRole::kBaseline, "Rafi et al.: tangent to the R_min orbit",
            Simple<RafiController>()});
@@ -61,13 +62,14 @@ ControllerFactory LibTracker(const char* name, tracker::ControllerMode mode) {
 /// Table II regression without further edits.
 void RegisterLibControllers(ControllerRegistry& reg) {
   reg.Add({"online-ref", ControllerRole::kMdp,
-           "double reference of online: lookup refined by host_tools/refine in double",
+           "double twin of online: the rollouts' double reference, with the trend and lead",
            [](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
              if (!ctx.policy) {
                if (why) *why = "online-ref needs a policy (--policy FILE or the committed table)";
                return nullptr;
              }
-             return std::make_unique<LookupController>(ctx.policy, "online-ref", true);
+             return std::make_unique<ReferenceTrackerController>(
+                 ctx.policy, "online-ref", reference::TrackerReferenceMode::kOnline);
            }});
   reg.Add({"lookup-fx", ControllerRole::kMdp, "lib/ Tracker, fixed point, table lookup only",
            LibTracker("lookup-fx", tracker::ControllerMode::kLookup)});

@@ -3,7 +3,7 @@
 ///
 /// REGISTRATION POINT for the lib/ controllers: RegisterLibControllers() in registry.cpp is
 /// where `lookup-fx` (lib/table + lib/frame + lib/estimate), `online` (lib/tracker with
-/// lib/refine) and `online-ref` (the double refinement) are added, each with one
+/// lib/refine) and `online-ref` (the Tracker's double twin) are added, each with one
 /// registry.Add(...) call; nothing else in sim/ or guide/ needs to change. The sim's
 /// Table II regression test picks every registered controller up by name.
 

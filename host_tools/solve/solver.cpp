@@ -72,7 +72,7 @@ class SpeedSolver {
     offsets_.resize(static_cast<size_t>(m_));
     weights_.resize(static_cast<size_t>(m_));
     for (int32_t j = 0; j < m_; ++j) {
-      const HeadingStencil& s = transition_.stencil(j);
+      const PositionStencil& s = transition_.stencil(j);
       for (size_t p = 0; p < kMaxStencilPoints; ++p) {
         offsets_[static_cast<size_t>(j)][p] =
             static_cast<ptrdiff_t>(s.points[p].dy_cells) * static_cast<ptrdiff_t>(stride_) +

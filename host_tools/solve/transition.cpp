@@ -51,7 +51,7 @@ std::array<double, 4> CellWeights(double fx, double fy, double cell_m, double ep
   return inv;
 }
 
-HeadingStencil BuildUpperStencil(double dx_m, double dy_m, double cell_m, double epsilon_m) {
+PositionStencil BuildUpperStencil(double dx_m, double dy_m, double cell_m, double epsilon_m) {
   const double gx = dx_m / cell_m;
   const double gy = dy_m / cell_m;
   const double ox = std::floor(gx);
@@ -61,7 +61,7 @@ HeadingStencil BuildUpperStencil(double dx_m, double dy_m, double cell_m, double
   const auto ix = static_cast<int32_t>(ox);
   const auto iy = static_cast<int32_t>(oy);
   const std::array<double, 4> w = CellWeights(fx, fy, cell_m, epsilon_m);
-  HeadingStencil s{};
+  PositionStencil s{};
   if (fy != 0.0) {
     s.point_count = 4;
     s.points[0] = {ix, iy, w[0]};
@@ -104,14 +104,14 @@ Transition::Transition(const model::ModelParams& params, int32_t target_speed_mm
         BuildUpperStencil(dt_s * (u_m_s * c - v_m_s), dt_s * u_m_s * s, cell_m, epsilon_m);
   }
   for (int32_t j = m / 2 + 1; j < m; ++j) {
-    HeadingStencil mirrored = stencils_[static_cast<size_t>(m - j)];
+    PositionStencil mirrored = stencils_[static_cast<size_t>(m - j)];
     for (int32_t p = 0; p < mirrored.point_count; ++p) {
       mirrored.points[static_cast<size_t>(p)].dy_cells =
           -mirrored.points[static_cast<size_t>(p)].dy_cells;
     }
     stencils_[static_cast<size_t>(j)] = mirrored;
   }
-  for (const HeadingStencil& s : stencils_) {
+  for (const PositionStencil& s : stencils_) {
     for (const StencilPoint& p : s.points) {
       reach_cells_ = std::max({reach_cells_, std::abs(p.dx_cells), std::abs(p.dy_cells)});
     }
@@ -146,7 +146,7 @@ void QValues(const Transition& transition, std::span<const double> value, int32_
     const int32_t j = WrapHeading(heading + action, m);
     const int32_t j_minus = WrapHeading(j - 1, m);
     const int32_t j_plus = WrapHeading(j + 1, m);
-    const HeadingStencil& s = transition.stencil(j);
+    const PositionStencil& s = transition.stencil(j);
     double acc = 0.0;
     for (const StencilPoint& point : s.points) {
       const int32_t vx = std::clamp(ix + point.dx_cells, 0, nx - 1);
@@ -173,7 +173,7 @@ std::vector<RowEntry> TransitionRow(const Transition& transition, int32_t ix, in
   const model::ModelParams& p = transition.params();
   const int32_t m = p.heading_count;
   const int32_t j = WrapHeading(heading + action, m);
-  const HeadingStencil& s = transition.stencil(j);
+  const PositionStencil& s = transition.stencil(j);
   const int32_t next_headings[3] = {j, WrapHeading(j - 1, m), WrapHeading(j + 1, m)};
   const double heading_prob[3] = {transition.heading_keep(), transition.heading_side(),
                                   transition.heading_side()};

@@ -51,7 +51,7 @@ struct StencilPoint {
 
 /// The position spread for one next-heading index j. Unused points have weight 0 and
 /// offset (0, 0) and sit after the used ones, so summing all kMaxStencilPoints is exact.
-struct HeadingStencil {
+struct PositionStencil {
   int32_t point_count;
   std::array<StencilPoint, kMaxStencilPoints> points;
 };
@@ -65,7 +65,7 @@ class Transition {
   [[nodiscard]] const model::ModelParams& params() const { return params_; }
   [[nodiscard]] int32_t target_speed_mm_s() const { return target_speed_mm_s_; }
   /// Stencil of next-heading index j in [0, heading_count).
-  [[nodiscard]] const HeadingStencil& stencil(int32_t heading_index) const {
+  [[nodiscard]] const PositionStencil& stencil(int32_t heading_index) const {
     return stencils_[static_cast<size_t>(heading_index)];
   }
   /// Largest |dx_cells| or |dy_cells| over all stencils: the padding the solver needs.
@@ -79,7 +79,7 @@ class Transition {
  private:
   model::ModelParams params_;
   int32_t target_speed_mm_s_;
-  std::vector<HeadingStencil> stencils_;
+  std::vector<PositionStencil> stencils_;
   int32_t reach_cells_ = 0;
   double discount_;
   double heading_keep_;

@@ -4,6 +4,10 @@ find_package(Eigen3 REQUIRED NO_MODULE)
 
 add_library(mdptrack_test_main STATIC support/test_main.cpp)
 target_link_libraries(mdptrack_test_main PUBLIC CppUTest::CppUTest mdptrack_host)
+# Shared fixtures: #include "support/<file>.hpp" (small_models.hpp is header-only; the sim
+# fixtures are compiled into the tests that use them: support/sim_fixtures.cpp).
+target_include_directories(mdptrack_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+set(MDPTRACK_SIM_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/support/sim_fixtures.cpp)
 target_compile_definitions(mdptrack_test_main PUBLIC MDPTRACK_PROJECT_VERSION="${PROJECT_VERSION}")
 
 # mdptrack_add_host_test(<name> SOURCES <files...> [LIBS <targets...>])
@@ -16,7 +20,8 @@ function(mdptrack_add_host_test name)
   add_test(NAME host.${name} COMMAND ${name}_test -v)
 endfunction()
 
-foreach(unit fixed model table frame estimate refine tracker solve pack sim guide e2e install)
+foreach(unit fixed model table frame estimate refine tracker solve pack reference sim guide e2e
+    install)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
     add_subdirectory(${unit})
   endif()

@@ -1,4 +1,4 @@
-# End-to-end tests of the guide firmware (issue 8) and the host side of its golden data.
+# End-to-end tests of the guide firmware and the host side of its golden data.
 #   guide_golden_gen   prints firmware/apps/guide/guide_golden.hpp from the committed table
 #   rollout_bench_gen  writes firmware/apps/refine_bench/rollout_bench_cases.hpp (the f405
 #                      refine_bench's rollout cases; its first line gives the command)
@@ -25,8 +25,8 @@ target_link_libraries(rollout_bench_gen PRIVATE mdptrack_tools mdptrack_table1 m
 
 # As mdptrack_add_host_test, but registered twice with CppUTest group filters.
 add_executable(e2e_test protocol_fw_test.cpp golden_test.cpp process_controller_test.cpp
-  e2e_qemu_test.cpp lib_tracker_controller.cpp rollout_bench_cases_test.cpp
-  paper_requests_test.cpp ${guide_fw_dir}/guide_protocol.cpp
+  e2e_qemu_test.cpp protocol_tracker_controller.cpp rollout_bench_cases_test.cpp
+  paper_requests_test.cpp ${MDPTRACK_SIM_FIXTURES} ${guide_fw_dir}/guide_protocol.cpp
   ${guide_fw_dir}/guide_selftest.cpp ${PROJECT_SOURCE_DIR}/host_tools/sim/process_controller.cpp)
 target_link_libraries(e2e_test PRIVATE mdptrack_test_main mdptrack mdptrack_warnings
   mdptrack_tools mdptrack_table1)
@@ -42,7 +42,7 @@ target_compile_definitions(e2e_test PRIVATE
   MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_test(NAME host.e2e_qemu COMMAND e2e_test -v -g E2eQemu)
 set_tests_properties(host.e2e_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
-# Issue 8's 1% RMSE criterion: lib/ lookup vs the simulator's double lookup, whose
-# estimator is the double twin of lib/estimate (host_tools/sim/lib_twin_estimator.hpp).
+# The 1% RMSE criterion: lib/ lookup vs the simulator's double lookup, the Tracker's double
+# twin (host_tools/reference/tracker_reference.hpp).
 add_test(NAME host.e2e_reference COMMAND e2e_test -v -g E2eReference)
 set_tests_properties(host.e2e_reference PROPERTIES TIMEOUT 300)

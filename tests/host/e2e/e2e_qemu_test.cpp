@@ -1,9 +1,9 @@
-// Issue 8, end to end: the paper's scenarios (cycloid, arrowhead, zigzag) flown closed loop
+// End to end: the paper's scenarios (cycloid, arrowhead, zigzag) flown closed loop
 // through the guide firmware in QEMU (host_tools/qemu-guide, one protocol line per step over
 // a pipe pair) and through the host-built lib/ Tracker fed the same lines. The two heading
 // change sequences must be identical bit for bit (Q16 raw), and each run's RMSE within 1%
-// of the double reference's RMSE for the same controller (sim `lookup` for lookup; sim
-// `online-ref` for online when the simulator registers it).
+// of the double twin's RMSE for the same controller (sim `lookup` for lookup, sim
+// `online-ref` for online).
 //
 // The guide ELF: $MDPTRACK_GUIDE_ELF, else build/f405/bin/guide.elf (the lookup image is
 // guide_lookup.elf next to it). Missing, or (the default only) older than this build's
@@ -23,13 +23,14 @@
 #include <vector>
 
 #include "guide_protocol.hpp"
-#include "lib_tracker_controller.hpp"
 #include "mdptrack/model/model_params.hpp"
+#include "protocol_tracker_controller.hpp"
 #include "sim/policy.hpp"
 #include "sim/process_controller.hpp"
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
+#include "support/sim_fixtures.hpp"
 
 // CppUTest last: its operator new macros must not reach the standard headers.
 #include <CppUTest/TestHarness.h>
@@ -95,7 +96,7 @@ Outcome RunBoth(const std::string& controller, mdptrack::tracker::ControllerMode
   sim::ProcessOptions options;
   options.argv = {QemuGuideScript(), "--controller", controller, "--elf", elf};
   sim::ProcessController qemu(options, "qemu-" + controller);
-  mdptrack::e2e::LibTrackerController host(mode);
+  mdptrack::e2e::ProtocolTrackerController host(mode);
   const sim::RunResult r_fw = sim::RunClosedLoop(scenario, obs, qemu, setup);
   const sim::RunResult r_host = sim::RunClosedLoop(scenario, obs, host, setup);
   const int exit_status = qemu.Finish();
@@ -141,17 +142,12 @@ void RunPaperScenarios(const std::string& controller, mdptrack::tracker::Control
   setup.airframe = sim::AirframeFromModel(params);
   setup.noise_variance_m2 = 5.0;
 
-  // The double reference of the same controller, when the simulator has one.
-  sim::ControllerContext ctx;
-  const sim::PolicyLoadResult policy = sim::LoadPolicy(sim::DefaultPolicyPath());
-  if (policy.policy) ctx.policy = std::make_shared<const sim::DoublePolicy>(*policy.policy);
+  // The double twin of the same controller.
+  const sim::ControllerContext ctx = mdptrack::test::CommittedTableContext();
   std::string why;
   std::unique_ptr<sim::Controller> reference =
       sim::DefaultRegistry().Make(reference_name, ctx, &why);
-  if (!reference) {
-    std::printf("NOTE: no double reference '%s' (%s): RMSE compared between QEMU and host only\n",
-                reference_name.c_str(), why.c_str());
-  }
+  CHECK_TRUE_TEXT(reference != nullptr, (reference_name + ": " + why).c_str());
   std::ofstream record;
   if (controller == "online") {
     record.open(std::string(MDPTRACK_E2E_RECORD_DIR) + "/e2e_online_requests.txt");
@@ -171,13 +167,11 @@ void RunPaperScenarios(const std::string& controller, mdptrack::tracker::Control
     std::printf("\ne2e_%s_%s_steps: %zu\nrmse_qemu_%s_%s_m: %.4f\nrmse_host_%s_%s_m: %.4f\n",
                 controller.c_str(), name, o.steps, controller.c_str(), name, o.rmse_fw_m,
                 controller.c_str(), name, o.rmse_host_m);
-    if (reference) {
-      const sim::RunResult ref = sim::RunClosedLoop(scenario, obs, *reference, setup);
-      const double rel = (o.rmse_fw_m - ref.metrics.rmse_m) / ref.metrics.rmse_m;
-      std::printf("rmse_%s_%s_%s_m: %.4f\nrmse_rel_diff_%s_%s: %+.5f\n", reference_name.c_str(),
-                  controller.c_str(), name, ref.metrics.rmse_m, controller.c_str(), name, rel);
-      worst_rel = std::max(worst_rel, std::fabs(rel));
-    }
+    const sim::RunResult ref = sim::RunClosedLoop(scenario, obs, *reference, setup);
+    const double rel = (o.rmse_fw_m - ref.metrics.rmse_m) / ref.metrics.rmse_m;
+    std::printf("rmse_%s_%s_%s_m: %.4f\nrmse_rel_diff_%s_%s: %+.5f\n", reference_name.c_str(),
+                controller.c_str(), name, ref.metrics.rmse_m, controller.c_str(), name, rel);
+    worst_rel = std::max(worst_rel, std::fabs(rel));
   }
   // The 1% criterion against the double reference is asserted by host.e2e_reference
   // (E2eReference below); here the figures are printed next to the bit-exact check.
@@ -213,7 +207,7 @@ TEST(E2eQemu, DropoutsBitExact) {
                             "cycloid-dropouts", obs, *made.scenario, setup, elf, nullptr));
 }
 
-// Issue 8's second criterion on the host alone (QEMU is bit-identical to it, above): the
+// The second criterion on the host alone (QEMU is bit-identical to it, above): the
 // host-built lib/ Tracker's RMSE within 1% of the simulator's double pipeline for the same
 // controller. Registered as host.e2e_reference (disabled while the known gap stands).
 TEST_GROUP(E2eReference){};
@@ -222,10 +216,7 @@ TEST(E2eReference, LookupWithinOnePercentOfTheDoubleLookup) {
   const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
   sim::ControllerSetup setup;
   setup.airframe = sim::AirframeFromModel(params);
-  sim::ControllerContext ctx;
-  const sim::PolicyLoadResult policy = sim::LoadPolicy(sim::DefaultPolicyPath());
-  CHECK_TRUE_TEXT(policy.policy.has_value(), policy.error.c_str());
-  ctx.policy = std::make_shared<const sim::DoublePolicy>(*policy.policy);
+  const sim::ControllerContext ctx = mdptrack::test::CommittedTableContext();
   std::string why;
   std::unique_ptr<sim::Controller> reference = sim::DefaultRegistry().Make("lookup", ctx, &why);
   CHECK_TRUE_TEXT(reference != nullptr, why.c_str());
@@ -234,12 +225,12 @@ TEST(E2eReference, LookupWithinOnePercentOfTheDoubleLookup) {
     CHECK(made.scenario.has_value());
     const std::vector<std::optional<sim::Vec2>> obs =
         sim::Observe(made.scenario->track, sim::ObservationModel{}, 1);
-    mdptrack::e2e::LibTrackerController host(mdptrack::tracker::ControllerMode::kLookup);
+    mdptrack::e2e::ProtocolTrackerController host(mdptrack::tracker::ControllerMode::kLookup);
     const double rmse_host = sim::RunClosedLoop(*made.scenario, obs, host, setup).metrics.rmse_m;
     const double rmse_ref =
         sim::RunClosedLoop(*made.scenario, obs, *reference, setup).metrics.rmse_m;
     std::printf("\n%s: lib lookup %.4f m, double lookup %.4f m\n", name, rmse_host, rmse_ref);
-    // Issue 8: within 1% of the double reference's RMSE.
+    // Within 1% of the double reference's RMSE.
     DOUBLES_EQUAL(rmse_ref, rmse_host, 0.01 * rmse_ref);
   }
 }

@@ -10,8 +10,8 @@
 #include <string>
 #include <vector>
 
-#include "lib_tracker_controller.hpp"
 #include "mdptrack/model/model_params.hpp"
+#include "protocol_tracker_controller.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
 
@@ -40,7 +40,7 @@ TEST(GuideBenchInput, PaperRequestsAreTheOnlineClosedLoopLines) {
     CHECK_TRUE_TEXT(scenario.scenario.has_value(), scenario.error.c_str());
     const std::vector<std::optional<sim::Vec2>> obs =
         sim::Observe(scenario.scenario->track, sim::ObservationModel{}, 1);
-    mdptrack::e2e::LibTrackerController host(mdptrack::tracker::ControllerMode::kOnline);
+    mdptrack::e2e::ProtocolTrackerController host(mdptrack::tracker::ControllerMode::kOnline);
     static_cast<void>(sim::RunClosedLoop(*scenario.scenario, obs, host, setup));
     STRCMP_EQUAL("", host.error().c_str());
     made.insert(made.end(), host.lines().begin(), host.lines().end());

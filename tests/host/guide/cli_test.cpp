@@ -107,7 +107,7 @@ TEST(GuideCli, EveryLineAnsweredLikeTheInProcessSession) {
 
 TEST(GuideCli, NoOptionsFromAnotherDirectory) {
   // Default controller and the committed Table I set, found from any working directory.
-  if (sim::DefaultPolicyPath().empty()) return;  // no committed table in this checkout
+  CHECK_TRUE_TEXT(!sim::DefaultPolicyPath().empty(), "the committed Table I set is missing");
   const auto path = std::filesystem::temp_directory_path() / "mdptrack_guide_cli_default.csv";
   const std::string input = MakeInput();
   std::ofstream(path) << input;

@@ -1,5 +1,5 @@
 mdptrack_add_host_test(sim SOURCES scenario_test.cpp metrics_test.cpp controller_test.cpp
-  table2_test.cpp oracle_test.cpp twin_test.cpp LIBS mdptrack_tools)
+  table2_test.cpp oracle_test.cpp twin_test.cpp ${MDPTRACK_SIM_FIXTURES} LIBS mdptrack_tools)
 # The full-length, 20-seed Table II regression (online vs lookup and baselines): unsanitized
 # host builds only (about 20 s there; minutes under ASan).
 if(NOT MDPTRACK_SANITIZE)

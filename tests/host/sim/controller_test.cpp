@@ -4,13 +4,14 @@
 #include <memory>
 #include <numbers>
 
+#include "sim/baseline_estimator.hpp"
 #include "sim/baselines.hpp"
-#include "sim/estimator.hpp"
-#include "sim/lookup.hpp"
 #include "sim/oracle.hpp"
+#include "sim/reference_tracker.hpp"
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
 #include "solve/policy_file.hpp"
+#include "support/small_models.hpp"
 
 // CppUTest last: its leak detector redefines operator new.
 #include <CppUTest/TestHarness.h>
@@ -34,24 +35,24 @@ bool IsAction(double change, const Airframe& a) {
 
 }  // namespace
 
-TEST_GROUP(Estimator){};
+TEST_GROUP(BaselineEstimator){};
 
-TEST(Estimator, FiniteDifferenceIsExactOnCleanData) {
-  FiniteDifference fd;
+TEST(BaselineEstimator, FiniteDifferenceIsExactOnCleanData) {
+  BaselineFiniteDifference fd;
   CHECK_FALSE(fd.Update(0.0, std::nullopt).valid);
   fd.Update(0.0, Vec2{0.0, 0.0});
-  TargetEstimate e = fd.Update(1.0, Vec2{3.0, 4.0});
+  BaselineEstimate e = fd.Update(1.0, Vec2{3.0, 4.0});
   DOUBLES_EQUAL(3.0, e.velocity_m_s.x, 1e-12);
   e = fd.Update(2.0, std::nullopt);  // dropout: dead reckoning
   DOUBLES_EQUAL(6.0, e.position_m.x, 1e-12);
   DOUBLES_EQUAL(8.0, e.position_m.y, 1e-12);
 }
 
-TEST(Estimator, KalmanConvergesOnANoisyStraightTarget) {
+TEST(BaselineEstimator, KalmanConvergesOnANoisyStraightTarget) {
   const Scenario s = StraightScenario(7.0, 200);
   const auto obs = Observe(s.track, {5.0, 0.1, 2}, 11);
-  KalmanCv kf(TargetEstimator::kAccelPsd, 5.0);
-  TargetEstimate e;
+  BaselineKalman kf(BaselineEstimator::kAccelPsd, 5.0);
+  BaselineEstimate e;
   for (size_t k = 0; k < s.track.size(); ++k) e = kf.Update(s.track[k].t_s, obs[k]);
   CHECK(e.valid);
   // Steady-state velocity error of a CV filter with q = 0.5, R = 5 is about 0.6 m/s (1 sigma);
@@ -69,7 +70,7 @@ TEST(Baselines, EveryAnswerIsAnActionAndNoObservationMeansStraight) {
   const auto obs = Observe(sc.track, {5.0, 0.1, 3}, 5);
   std::vector<std::unique_ptr<Controller>> all;
   all.push_back(std::make_unique<RafiController>());
-  all.push_back(std::make_unique<HeuristicController>(EstimatorKind::kFiniteDifference));
+  all.push_back(std::make_unique<HeuristicController>(BaselineEstimatorKind::kFiniteDifference));
   all.push_back(std::make_unique<HeuristicController>());
   all.push_back(std::make_unique<LgvfController>());
   all.push_back(std::make_unique<L1Controller>());
@@ -124,34 +125,11 @@ TEST(Baselines, HeuristicPicksTheActionClosestToTheOrbit) {
 
 TEST_GROUP(Lookup){};
 
-TEST(Lookup, NearestStateInTheTargetFrame) {
-  model::ModelParams p = model::Table1Params();
-  p.grid_vertices_x = 5;
-  p.grid_vertices_y = 5;
-  p.target_speed_count = 2;
-  for (int32_t i = 2; i < model::kMaxTargetSpeeds; ++i) p.target_speed_mm_s[i] = 0;
-  p.target_speed_mm_s[0] = 0;
-  p.target_speed_mm_s[1] = 5000;
+// The double twin of the Tracker's lookup mode (its stages: tests/host/reference).
+TEST(Lookup, FliesThePolicyActionAndTurnsTowardTheTargetOffTheGrid) {
+  const model::ModelParams p = mdptrack::test::Table1With(5, 5, {0, 5000});
   CHECK(model::Validate(p) == model::ModelStatus::kOk);
-  std::vector<SpeedPolicy> speeds = {{0, {}}, {5000, {}}};
-  // Target at (100, 100) moving north (+y), so the target frame's +x is world +y. The UAV
-  // at world offset (-12, 24) sits at R(-90 deg) (-12, 24) = (24, 12) in the target frame:
-  // 2 cells ahead, 1 cell to the left (vertex (4, 3) of the 5 x 5 grid).
-  const GridState s = NearestState(p, speeds, {88.0, 124.0}, std::numbers::pi / 2.0 + 0.01,
-                                   {100.0, 100.0}, std::numbers::pi / 2.0, 4.2);
-  CHECK(s.inside);
-  LONGS_EQUAL(2 + 2, s.ix);
-  LONGS_EQUAL(2 + 1, s.iy);
-  LONGS_EQUAL(0, s.heading);
-  LONGS_EQUAL(1, s.speed_index);
-  // Heading just below 0 wraps to the last index; far away is off the grid.
-  const GridState w = NearestState(p, speeds, {100.0, 100.0}, -0.099, {100.0, 100.0}, 0.0, 0.0);
-  LONGS_EQUAL(63, w.heading);
-  LONGS_EQUAL(0, w.speed_index);
-  const GridState off = NearestState(p, speeds, {131.0, 100.0}, 0.0, {100.0, 100.0}, 0.0, 0.0);
-  CHECK_FALSE(off.inside);
-
-  // The controller flies the stored action of that state.
+  // A policy whose action at state index i is (i mod 5) - 2, at both speeds.
   auto policy = std::make_shared<DoublePolicy>();
   policy->params = p;
   policy->model_hash = model::ModelHash(p);
@@ -162,7 +140,8 @@ TEST(Lookup, NearestStateInTheTargetFrame) {
     policy->speeds.push_back(sp);
   }
   STRCMP_EQUAL("", CheckPolicy(*policy).c_str());
-  LookupController lookup(policy);
+  ReferenceTrackerController lookup(policy, "lookup",
+                                    mdptrack::reference::TrackerReferenceMode::kLookup);
   ControllerSetup setup = Table1Setup();
   lookup.Reset(setup);
   // Parked target at the origin; the UAV 12 m east heading +x: state (3, 2, 0).
@@ -211,11 +190,7 @@ TEST(Oracle, OrbitsAParkedTargetNearTheMinimumRadius) {
 }
 
 TEST(Lookup, ReadsSolverFilesAndRefusesCorruptOnes) {
-  model::ModelParams p = model::Table1Params();
-  p.grid_vertices_x = 5;
-  p.grid_vertices_y = 3;
-  p.target_speed_count = 1;
-  for (int32_t i = 1; i < model::kMaxTargetSpeeds; ++i) p.target_speed_mm_s[i] = 0;
+  const model::ModelParams p = mdptrack::test::Table1With(5, 3, {0});
   mdptrack::solve::PolicySet set;
   set.params = p;
   set.model_hash = model::ModelHash(p);

@@ -4,11 +4,11 @@
 #include <string>
 #include <vector>
 
-#include "config/default_paths.hpp"
 #include "sim/batch.hpp"
 #include "sim/oracle.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
+#include "support/sim_fixtures.hpp"
 
 // CppUTest last: its leak detector redefines operator new.
 #include <CppUTest/TestHarness.h>
@@ -23,17 +23,6 @@ namespace {
 
 /// A reduced oracle: H 16, beam 32, 8 m merge cells, 24-step rollout.
 constexpr OracleOptions kSmall = {16, 32, 8.0, 24};
-
-ControllerContext AvailableContext() {
-  ControllerContext ctx;
-  ctx.oracle = kSmall;
-  if (!DefaultPolicyPath().empty()) {
-    PolicyLoadResult p = LoadPolicy(DefaultPolicyPath());
-    if (p.policy) ctx.policy = std::make_shared<const DoublePolicy>(std::move(*p.policy));
-  }
-  ctx.tables_path = mdptrack::config::DefaultTablePath();
-  return ctx;
-}
 
 double OracleRmse(const std::string& scenario, int32_t steps, OracleOptions options) {
   CsvTrackResult s = MakeScenario(scenario);
@@ -58,11 +47,9 @@ TEST(OracleFloor, BeatsEveryControllerOnTheStraightTargets) {
   b.seeds = 2;
   b.jobs = 2;
   b.keep_first_run = false;
-  b.context = AvailableContext();
-  for (const auto& e : DefaultRegistry().entries()) {
-    std::string why;
-    if (e.factory(b.context, &why)) b.controllers.push_back(e.name);
-  }
+  b.context = mdptrack::test::CommittedTableContext();
+  b.context.oracle = kSmall;
+  b.controllers = mdptrack::test::EveryRegisteredController(b.context);
   const BatchResult r = RunBatch(b);
   STRCMP_EQUAL("", r.error.c_str());
   int32_t exceptions = 0;
@@ -86,7 +73,8 @@ TEST(OracleFloor, BeatsEveryControllerOnTheStraightTargets) {
       CHECK_TEXT(oracle->rmse_m.mean < c.rmse_m.mean, (c.controller + " on " + path).c_str());
     }
   }
-  CHECK(exceptions <= 2);
+  // online and online-ref on straight11.0, both registered (EveryRegisteredController).
+  LONGS_EQUAL(2, exceptions);
 }
 
 TEST(OracleFloor, RolloutCostToComeLowersItsRmse) {

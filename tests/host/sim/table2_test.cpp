@@ -2,8 +2,8 @@
 #include <string>
 #include <vector>
 
-#include "config/default_paths.hpp"
 #include "sim/batch.hpp"
+#include "support/sim_fixtures.hpp"
 
 // CppUTest last: its leak detector redefines operator new.
 #include <CppUTest/TestHarness.h>
@@ -11,17 +11,15 @@
 using namespace mdptrack::sim;
 
 // The Table II regression on the three paper paths, shortened to their first 150 s to keep
-// the test fast under sanitizers, over several seeds, with every controller this build can
-// construct. MDP controllers (lookup, lookup-fx, online, online-ref) join automatically once
-// registered (and lookup once a policy is found); kMustBeatEveryBaseline lists the ones that
-// must also beat every baseline, checked whenever they are registered.
+// the test fast under sanitizers, over several seeds, with every registered controller on the
+// committed Table I set (a controller that cannot be built fails the test). Every MDP
+// controller must beat every baseline; kExpectedMdp are the ones that must be registered.
 
 namespace {
 
-// Every MDP controller must beat every baseline here; online < lookup is checked at full
-// length over 20 seeds (table2_full_test.cpp): 3 seeds of 150 s are too few for that margin.
-const std::vector<std::string> kMustBeatEveryBaseline = {"lookup", "lookup-fx", "online",
-                                                         "online-ref"};
+// online < lookup is checked at full length over 20 seeds (table2_full_test.cpp): 3 seeds of
+// 150 s are too few for that margin.
+const std::vector<std::string> kExpectedMdp = {"lookup", "lookup-fx", "online", "online-ref"};
 
 BatchResult ShortPaperRuns() {
   BatchOptions b;
@@ -30,19 +28,10 @@ BatchResult ShortPaperRuns() {
   b.seeds = 3;
   b.jobs = 2;
   b.keep_first_run = false;
+  b.context = mdptrack::test::CommittedTableContext();
   // A smaller search than the CLI default (H 32, beam 128) for speed; still the floor.
   b.context.oracle = {20, 96, 8.0};
-  // The committed Table I set, when present, brings the double reference lookup in.
-  if (!DefaultPolicyPath().empty()) {
-    PolicyLoadResult p = LoadPolicy(DefaultPolicyPath());
-    if (p.policy) b.context.policy = std::make_shared<const DoublePolicy>(std::move(*p.policy));
-  }
-  // The lib/ Tracker controllers (lookup-fx, online) read the committed packed table.
-  b.context.tables_path = mdptrack::config::DefaultTablePath();
-  for (const auto& e : DefaultRegistry().entries()) {
-    std::string why;
-    if (e.factory(b.context, &why)) b.controllers.push_back(e.name);
-  }
+  b.controllers = mdptrack::test::EveryRegisteredController(b.context);
   return RunBatch(b);
 }
 
@@ -56,27 +45,32 @@ void OracleBeatsEveryControllerOnEverySeed(const BatchResult& r) {
     for (const auto& c : r.cells) {
       if (c.scenario != path || c.role == ControllerRole::kOracle) continue;
       ++others;
-      // Over the seeds (issue 7: "over several seeds ... the oracle beats everything"): the
-      // reduced search used here (H 20, beam 96) is not a floor on every single seed.
+      // Over the seeds: the reduced search used here (H 20, beam 96) is not a floor on every
+      // single seed.
       CHECK_TEXT(oracle->rmse_m.mean < c.rmse_m.mean, (c.controller + " on " + path).c_str());
     }
-    CHECK(others >= BaselineNames().size());
-    // With the committed Table I set present, the reference lookup is part of the race.
-    if (!DefaultPolicyPath().empty()) CHECK(r.Find(path, "lookup") != nullptr);
+    LONGS_EQUAL(DefaultRegistry().entries().size() - 1, others);
   }
 }
 
-void MdpControllersBeatEveryBaselineOnceRegistered(const BatchResult& r) {
-  for (const auto& name : kMustBeatEveryBaseline) {
-    if (DefaultRegistry().Find(name) == nullptr) continue;
-    for (const char* path : {"cycloid", "arrowhead", "zigzag"}) {
-      const CellResult* mdp = r.Find(path, name);
-      CHECK_TEXT(mdp != nullptr, name.c_str());
-      for (const auto& b : BaselineNames()) {
-        CHECK_TEXT(mdp->rmse_m.mean < r.Find(path, b)->rmse_m.mean, (name + " vs " + b).c_str());
-      }
+void EveryMdpControllerBeatsEveryBaseline(const BatchResult& r) {
+  for (const auto& name : kExpectedMdp) {
+    const ControllerEntry* entry = DefaultRegistry().Find(name);
+    CHECK_TEXT(entry != nullptr, (name + " is not registered").c_str());
+    CHECK_TEXT(entry->role == ControllerRole::kMdp, name.c_str());
+  }
+  size_t mdp_cells = 0;
+  for (const CellResult& mdp : r.cells) {
+    if (mdp.role != ControllerRole::kMdp) continue;
+    ++mdp_cells;
+    for (const auto& b : BaselineNames()) {
+      const CellResult* baseline = r.Find(mdp.scenario, b);
+      CHECK_TEXT(baseline != nullptr, (b + " on " + mdp.scenario).c_str());
+      CHECK_TEXT(mdp.rmse_m.mean < baseline->rmse_m.mean,
+                 (mdp.controller + " vs " + b + " on " + mdp.scenario).c_str());
     }
   }
+  CHECK(mdp_cells >= 3 * kExpectedMdp.size());
 }
 
 void HeadlinesNameEveryControllerAndTheGap(const BatchResult& r) {
@@ -104,7 +98,7 @@ TEST_GROUP(TableII){};
 TEST(TableII, ShortPaperPaths) {
   const BatchResult r = ShortPaperRuns();
   OracleBeatsEveryControllerOnEverySeed(r);
-  MdpControllersBeatEveryBaselineOnceRegistered(r);
+  EveryMdpControllerBeatsEveryBaseline(r);
   HeadlinesNameEveryControllerAndTheGap(r);
 }
 

@@ -14,7 +14,7 @@
 using mdptrack::model::ModelParams;
 using mdptrack::model::StateIndex;
 using mdptrack::model::StatesPerSpeed;
-using mdptrack::solve::HeadingStencil;
+using mdptrack::solve::PositionStencil;
 using mdptrack::solve::QValues;
 using mdptrack::solve::RowEntry;
 using mdptrack::solve::Transition;
@@ -47,7 +47,7 @@ TEST(Transition, StencilsAndRowsAreDistributions) {
   for (int32_t speed_mm_s = 0; speed_mm_s <= 12000; speed_mm_s += 1000) {
     const Transition t(p, speed_mm_s);
     for (int32_t j = 0; j < p.heading_count; ++j) {
-      const HeadingStencil& s = t.stencil(j);
+      const PositionStencil& s = t.stencil(j);
       double sum = 0.0;
       for (const auto& point : s.points) {
         CHECK(point.weight >= 0.0 && point.weight <= 1.0);
@@ -83,7 +83,7 @@ TEST(Transition, WeightsMatchEquation1OffGridLine) {
   ModelParams p = mdptrack::model::Table1Params();
   p.cell_mm = 10000;
   const Transition t(p, 4000);
-  const HeadingStencil& s = t.stencil(16);
+  const PositionStencil& s = t.stencil(16);
   LONGS_EQUAL(4, s.point_count);
   const std::vector<double> w =
       InverseDistanceWeights({std::sqrt(40.0), std::sqrt(20.0), 10.0, std::sqrt(80.0)}, 1e-4);
@@ -102,7 +102,7 @@ TEST(Transition, WeightsOnGridLineAverageBothCells) {
   // get half of the upper-row weights each.
   const ModelParams p = mdptrack::model::Table1Params();
   const Transition t(p, 6000);
-  const HeadingStencil& s = t.stencil(0);
+  const PositionStencil& s = t.stencil(0);
   LONGS_EQUAL(6, s.point_count);
   const double diagonal_m = std::sqrt(36.0 + 144.0);
   const std::vector<double> w = InverseDistanceWeights({6.0, 6.0, diagonal_m, diagonal_m}, 1e-4);
@@ -127,8 +127,8 @@ TEST(Transition, StencilsAreExactMirrorImages) {
       const Transition t(p, speed_mm_s);
       const int32_t m = p.heading_count;
       for (int32_t j = 0; j < m; ++j) {
-        const HeadingStencil& a = t.stencil(j);
-        const HeadingStencil& b = t.stencil((m - j) % m);
+        const PositionStencil& a = t.stencil(j);
+        const PositionStencil& b = t.stencil((m - j) % m);
         LONGS_EQUAL(a.point_count, b.point_count);
         // As sets: point i of b mirrors some point of a with bit-identical weight.
         for (const auto& pb : b.points) {

@@ -11,6 +11,7 @@
 #include "mdptrack/tracker/tracker.hpp"
 #include "pack/encoder.hpp"
 #include "solve/solver.hpp"
+#include "support/small_models.hpp"
 #include "tracker_test_table.hpp"
 
 // CppUTest last: its leak-detector macros redefine new.
@@ -26,16 +27,7 @@ namespace table = mdptrack::table;
 // A reduced Table I model (same airframe, cell, headings, actions, discount; a 31 x 31 grid
 // and four speeds) so the solve in the fixture stays fast under the sanitizers.
 mdptrack::model::ModelParams TestParams() {
-  mdptrack::model::ModelParams p = mdptrack::model::Table1Params();
-  p.grid_vertices_x = 31;
-  p.grid_vertices_y = 31;
-  p.target_speed_count = 4;
-  for (int32_t& v : p.target_speed_mm_s) v = 0;
-  p.target_speed_mm_s[0] = 0;
-  p.target_speed_mm_s[1] = 4000;
-  p.target_speed_mm_s[2] = 8000;
-  p.target_speed_mm_s[3] = 12000;
-  return p;
+  return mdptrack::test::Table1With(31, 31, {0, 4000, 8000, 12000});
 }
 
 struct Fixture {

@@ -1,15 +1,15 @@
-#include "sim/estimator.hpp"
+#include "sim/baseline_estimator.hpp"
 
 #include <algorithm>
 
 namespace mdptrack::sim {
 
-KalmanCv::KalmanCv(double accel_psd_m2_s3, double noise_variance_m2)
+BaselineKalman::BaselineKalman(double accel_psd_m2_s3, double noise_variance_m2)
     : q_(accel_psd_m2_s3), r_(std::max(noise_variance_m2, 1e-6)) {}
 
-void KalmanCv::Reset() { init_ = false; }
+void BaselineKalman::Reset() { init_ = false; }
 
-TargetEstimate KalmanCv::Update(double t_s, const std::optional<Vec2>& obs_m) {
+BaselineEstimate BaselineKalman::Update(double t_s, const std::optional<Vec2>& obs_m) {
   if (!init_) {
     if (!obs_m) return {};
     init_ = true;
@@ -60,9 +60,9 @@ TargetEstimate KalmanCv::Update(double t_s, const std::optional<Vec2>& obs_m) {
   return {true, {x_[0], x_[1]}, {x_[2], x_[3]}};
 }
 
-void FiniteDifference::Reset() { have_ = false; }
+void BaselineFiniteDifference::Reset() { have_ = false; }
 
-TargetEstimate FiniteDifference::Update(double t_s, const std::optional<Vec2>& obs_m) {
+BaselineEstimate BaselineFiniteDifference::Update(double t_s, const std::optional<Vec2>& obs_m) {
   if (!have_) {
     if (!obs_m) return {};
     have_ = true;
@@ -82,16 +82,16 @@ TargetEstimate FiniteDifference::Update(double t_s, const std::optional<Vec2>& o
   return {true, pos_m_, vel_m_s_};
 }
 
-TargetEstimator::TargetEstimator(EstimatorKind kind, double noise_variance_m2)
+BaselineEstimator::BaselineEstimator(BaselineEstimatorKind kind, double noise_variance_m2)
     : kind_(kind), kf_(kAccelPsd, noise_variance_m2) {}
 
-void TargetEstimator::Reset() {
+void BaselineEstimator::Reset() {
   kf_.Reset();
   fd_.Reset();
 }
 
-TargetEstimate TargetEstimator::Update(double t_s, const std::optional<Vec2>& obs_m) {
-  return kind_ == EstimatorKind::kKalman ? kf_.Update(t_s, obs_m) : fd_.Update(t_s, obs_m);
+BaselineEstimate BaselineEstimator::Update(double t_s, const std::optional<Vec2>& obs_m) {
+  return kind_ == BaselineEstimatorKind::kKalman ? kf_.Update(t_s, obs_m) : fd_.Update(t_s, obs_m);
 }
 
 }  // namespace mdptrack::sim

@@ -1,11 +1,11 @@
-#include "sim/lib_twin_estimator.hpp"
+#include "reference/cv_kalman_reference.hpp"
 
 #include <algorithm>
 #include <cmath>
 
-namespace mdptrack::sim {
+namespace mdptrack::reference {
 
-LibTwinKalman::LibTwinKalman(const estimate::EstimatorConfig& config) : config_(config) {
+CvKalmanReference::CvKalmanReference(const estimate::EstimatorConfig& config) : config_(config) {
   dt_s_ = config.step_ms / 1000.0;
   const double sigma_m = config.obs_sigma_mm / 1000.0;
   const double accel_m_s2 = config.accel_sigma_mm_s2 / 1000.0;
@@ -17,7 +17,7 @@ LibTwinKalman::LibTwinKalman(const estimate::EstimatorConfig& config) : config_(
   gate2_ = gate * gate;
 }
 
-void LibTwinKalman::Initialise(const Vec2& z) {
+void CvKalmanReference::Initialise(const Vec2& z) {
   p_m_ = z;
   v_m_s_ = {};
   p00_ = r_m2_;
@@ -30,11 +30,11 @@ void LibTwinKalman::Initialise(const Vec2& z) {
   rejections_ = 0;
 }
 
-bool LibTwinKalman::Maneuvering() const {
+bool CvKalmanReference::Maneuvering() const {
   return config_.maneuver_nis_milli > 0 && nis_mean_ > config_.maneuver_nis_milli / 1000.0;
 }
 
-void LibTwinKalman::PredictState() {
+void CvKalmanReference::PredictState() {
   const double scale = Maneuvering() ? config_.maneuver_q_scale : 1.0;
   p_m_ = p_m_ + dt_s_ * v_m_s_;
   p00_ = p00_ + 2.0 * dt_s_ * p01_ + dt_s_ * dt_s_ * p11_ + scale * q00_;
@@ -42,13 +42,13 @@ void LibTwinKalman::PredictState() {
   p11_ += scale * q11_;
 }
 
-void LibTwinKalman::CountMissed() {
+void CvKalmanReference::CountMissed() {
   ++missed_;
   if (missed_ >= config_.stale_after_missed) quality_ = Quality::kStale;
 }
 
-LibTwinKalman::Output LibTwinKalman::Publish() {
-  Output out;
+TargetEstimateReference CvKalmanReference::Publish() {
+  TargetEstimateReference out;
   out.valid = quality_ != Quality::kNone;
   out.position_m = p_m_;
   out.velocity_m_s = v_m_s_;
@@ -67,7 +67,7 @@ LibTwinKalman::Output LibTwinKalman::Publish() {
   return out;
 }
 
-LibTwinKalman::Output LibTwinKalman::Step(const std::optional<Vec2>& obs_m) {
+TargetEstimateReference CvKalmanReference::Step(const std::optional<Vec2>& obs_m) {
   if (!obs_m) {
     if (quality_ == Quality::kTracking) PredictState();
     if (quality_ == Quality::kTracking || quality_ == Quality::kPositionOnly) CountMissed();
@@ -119,4 +119,4 @@ LibTwinKalman::Output LibTwinKalman::Step(const std::optional<Vec2>& obs_m) {
   return Publish();
 }
 
-}  // namespace mdptrack::sim
+}  // namespace mdptrack::reference

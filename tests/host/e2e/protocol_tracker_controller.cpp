@@ -1,4 +1,4 @@
-#include "lib_tracker_controller.hpp"
+#include "protocol_tracker_controller.hpp"
 
 #include "guide_protocol.hpp"
 #include "mdptrack/model/model_params.hpp"
@@ -7,9 +7,9 @@
 
 namespace mdptrack::e2e {
 
-LibTrackerController::LibTrackerController(tracker::ControllerMode mode) : mode_(mode) {}
+ProtocolTrackerController::ProtocolTrackerController(tracker::ControllerMode mode) : mode_(mode) {}
 
-void LibTrackerController::Reset(const sim::ControllerSetup& setup) {
+void ProtocolTrackerController::Reset(const sim::ControllerSetup& setup) {
   static_cast<void>(setup);
   changes_q16_.clear();
   lines_.clear();
@@ -26,7 +26,7 @@ void LibTrackerController::Reset(const sim::ControllerSetup& setup) {
   if (tracker_->Init(view_, config) != tracker::InitStatus::kOk) error_ = "tracker init failed";
 }
 
-double LibTrackerController::Decide(const sim::StepInput& in) {
+double ProtocolTrackerController::Decide(const sim::StepInput& in) {
   const std::string line = sim::FormatStepLine(in);
   lines_.push_back(line);
   const guide_fw::ParsedLine p = guide_fw::ParseLine(line.data(), line.size());

@@ -1,6 +1,6 @@
 // refine_study: closed-loop study of online-refinement variants against the lookup, in the
 // project's simulator (same scenarios, observation streams, estimator and metrics as
-// `mdptrack sim`). It exists to answer issue 6's question "which terminal value?" with
+// `mdptrack sim`). It exists to answer the question "which terminal value?" with
 // numbers; lib/refine/README.md ("Terminal values studied") records what it printed.
 //
 //   mdptrack solve --config tables/configs/table1.json --out build/host/table1.policy
@@ -33,11 +33,12 @@
 
 #include "config/default_paths.hpp"
 #include "mdptrack/estimate/estimate_types.hpp"
+#include "reference/cv_kalman_reference.hpp"
+#include "reference/motion_trend_reference.hpp"
 #include "refine/refine_reference.hpp"
 #include "sim/batch.hpp"
-#include "sim/lib_twin_estimator.hpp"
-#include "sim/lookup.hpp"
 #include "sim/policy.hpp"
+#include "sim/registry.hpp"
 #include "solve/policy_file.hpp"
 
 namespace {
@@ -220,6 +221,14 @@ enum class Variant {
   kCorridorRollout
 };
 
+/// The speed gate (--accel over --maneuver-steps) as the Tracker's trend computes it, no lead.
+reference::MotionTrendReferenceConfig SpeedGateConfig(const StudyOptions& options) {
+  reference::MotionTrendReferenceConfig config;
+  config.window_steps = options.maneuver_steps;
+  config.band_m_s = options.accel_m_s;
+  return config;
+}
+
 /// One study controller: estimate, target-frame state, then the variant's decision.
 class StudyController : public sim::Controller {
  public:
@@ -229,20 +238,21 @@ class StudyController : public sim::Controller {
         name_(std::move(name)),
         value_(std::move(value)),
         options_(options),
-        estimator_(estimate::DefaultConfig()) {}
+        estimator_(estimate::DefaultConfig()),
+        speed_trend_(SpeedGateConfig(options)) {}
 
   [[nodiscard]] std::string Name() const override { return name_; }
 
   void Reset(const sim::ControllerSetup&) override {
     estimate::EstimatorConfig config = estimate::DefaultConfig();
     config.step_ms = value_->params().step_ms;
-    estimator_ = sim::LibTwinKalman(config);
+    estimator_ = reference::CvKalmanReference(config);
     courses_.clear();
-    speeds_.clear();
+    speed_trend_.Reset();
   }
 
   [[nodiscard]] double Decide(const sim::StepInput& in) override {
-    const sim::LibTwinKalman::Output e = estimator_.Step(in.obs_m);
+    const reference::TargetEstimateReference e = estimator_.Step(in.obs_m);
     if (!e.valid) return 0.0;
     const model::ModelParams& p = value_->params();
     const double step_rad = value_->heading_step_rad();
@@ -253,7 +263,8 @@ class StudyController : public sim::Controller {
     const double y_m = -s * d.x + c * d.y;
     const double heading_rad = in.uav_heading_rad - e.course_rad;
     courses_.push_back(e.course_rad);
-    speeds_.push_back(e.speed_m_s);
+    // The Tracker's speed-change rule, over maneuver_steps with the band accel_m_s.
+    const bool speed_changed = speed_trend_.PushAndRead(e).speed_changed;
     bool maneuvering = false;
     if (options_.maneuver_deg > 0.0) {
       const size_t n = courses_.size();
@@ -264,13 +275,7 @@ class StudyController : public sim::Controller {
         maneuvering = change > options_.maneuver_deg * std::numbers::pi / 180.0;
       }
     }
-    if (options_.accel_m_s > 0.0) {
-      const size_t n = speeds_.size();
-      const auto back = static_cast<size_t>(options_.maneuver_steps);
-      if (n > back && std::fabs(speeds_[n - 1] - speeds_[n - 1 - back]) > options_.accel_m_s) {
-        maneuvering = true;
-      }
-    }
+    if (options_.accel_m_s > 0.0 && speed_changed) maneuvering = true;
     const double half_m = (p.grid_vertices_x - 1) / 2 * p.cell_mm / 1000.0;
     if (std::fabs(x_m) > half_m || std::fabs(y_m) > half_m) {
       const Vec2 to = e.position_m - in.uav_position_m;
@@ -448,9 +453,9 @@ class StudyController : public sim::Controller {
   std::string name_;
   std::shared_ptr<const CoarseValue> value_;
   StudyOptions options_;
-  sim::LibTwinKalman estimator_;
+  reference::CvKalmanReference estimator_;
+  reference::MotionTrendReference speed_trend_;  ///< Only its speed-change test is used.
   std::vector<double> courses_;
-  std::vector<double> speeds_;
 };
 
 int Run(const StudyOptions& o) {

@@ -15,9 +15,9 @@
 
 namespace mdptrack::e2e {
 
-class LibTrackerController final : public sim::Controller {
+class ProtocolTrackerController final : public sim::Controller {
  public:
-  explicit LibTrackerController(tracker::ControllerMode mode);
+  explicit ProtocolTrackerController(tracker::ControllerMode mode);
   [[nodiscard]] std::string Name() const override { return "lib-tracker"; }
   void Reset(const sim::ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const sim::StepInput& in) override;

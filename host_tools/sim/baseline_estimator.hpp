@@ -1,5 +1,7 @@
 #pragma once
-/// Double-precision target estimators for the reference controllers and the baselines.
+/// The baselines' target estimators, in double. They are not twins of lib/estimate (its
+/// twin is reference/cv_kalman_reference.hpp): a continuous-time constant-velocity Kalman
+/// filter tuned for the baselines, and the paper's finite difference without a gate.
 
 #include <array>
 #include <optional>
@@ -8,28 +10,28 @@
 
 namespace mdptrack::sim {
 
-/// A target estimate at the time of the latest update.
-struct TargetEstimate {
+/// A baseline's target estimate at the time of the latest update.
+struct BaselineEstimate {
   bool valid = false;  ///< False until the first observation.
   Vec2 position_m;
   Vec2 velocity_m_s;
 };
 
-/// Which estimator a controller uses.
-enum class EstimatorKind : uint8_t {
-  kKalman,            ///< Constant-velocity Kalman filter (the default for everyone).
+/// Which estimator a baseline uses.
+enum class BaselineEstimatorKind : uint8_t {
+  kKalman,            ///< Constant-velocity Kalman filter (lgvf's and l1's default).
   kFiniteDifference,  ///< The paper's x_k - x_{k-1} on raw observations.
 };
 
 /// Constant-velocity Kalman filter on [x, y, vx, vy] with white-acceleration process noise.
 /// Dropouts (no observation) predict only; a gap of dt_s <= 0 is treated as no motion.
-class KalmanCv {
+class BaselineKalman {
  public:
   /// accel_psd_m2_s3: process noise spectral density; noise_variance_m2: per-axis R.
-  KalmanCv(double accel_psd_m2_s3, double noise_variance_m2);
+  BaselineKalman(double accel_psd_m2_s3, double noise_variance_m2);
   void Reset();
   /// Advances to time t_s and folds in the observation if there is one.
-  TargetEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
 
  private:
   double q_;
@@ -42,10 +44,10 @@ class KalmanCv {
 
 /// The paper's estimator: velocity from the last two observations (dropouts hold the last
 /// velocity and dead-reckon the position).
-class FiniteDifference {
+class BaselineFiniteDifference {
  public:
   void Reset();
-  TargetEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
 
  private:
   bool have_ = false;
@@ -55,20 +57,20 @@ class FiniteDifference {
 };
 
 /// Either estimator behind one call.
-class TargetEstimator {
+class BaselineEstimator {
  public:
-  TargetEstimator(EstimatorKind kind, double noise_variance_m2);
+  BaselineEstimator(BaselineEstimatorKind kind, double noise_variance_m2);
   void Reset();
-  TargetEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
-  [[nodiscard]] EstimatorKind kind() const { return kind_; }
+  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+  [[nodiscard]] BaselineEstimatorKind kind() const { return kind_; }
 
   /// Process noise of the Kalman filter (m^2/s^3); tuned on the paper paths (see report).
   static constexpr double kAccelPsd = 0.5;
 
  private:
-  EstimatorKind kind_;
-  KalmanCv kf_;
-  FiniteDifference fd_;
+  BaselineEstimatorKind kind_;
+  BaselineKalman kf_;
+  BaselineFiniteDifference fd_;
 };
 
 }  // namespace mdptrack::sim

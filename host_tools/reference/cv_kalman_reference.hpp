@@ -1,0 +1,52 @@
+#pragma once
+/// The double twin of lib/estimate's CvKalmanFilter and CourseHold: the same model,
+/// initialisation, gate, re-initialisation, staleness and heading hold, with the same integer
+/// configuration (estimate::EstimatorConfig), in double. It is the estimator of the Tracker's
+/// twin (tracker_reference.hpp) and of the studies, so that the fixed-point Tracker and its
+/// twin differ only by fixed-point rounding, not by algorithm.
+#include <optional>
+
+#include "mdptrack/estimate/estimate_types.hpp"
+#include "reference/geometry.hpp"
+
+namespace mdptrack::reference {
+
+/// The twin of estimate::TargetEstimate: what the estimator publishes, in double.
+struct TargetEstimateReference {
+  bool valid = false;  ///< False until the first observation.
+  Vec2 position_m;     ///< World position, m.
+  Vec2 velocity_m_s;   ///< World velocity, m/s.
+  double speed_m_s = 0.0;
+  double course_rad = 0.0;  ///< Held below the hold speed (see estimate_types.hpp).
+  bool course_held = true;
+};
+
+class CvKalmanReference {
+ public:
+  explicit CvKalmanReference(const estimate::EstimatorConfig& config);
+
+  /// One decision step: fuse the observation, or predict when there is none.
+  /// @param[in] obs_m [m] the observed world position, nullopt on a dropout.
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m);
+
+ private:
+  enum class Quality { kNone, kPositionOnly, kTracking, kStale };
+  void Initialise(const Vec2& z);
+  void PredictState();
+  void CountMissed();
+  TargetEstimateReference Publish();
+  [[nodiscard]] bool Maneuvering() const;
+
+  estimate::EstimatorConfig config_;
+  double dt_s_, r_m2_, q00_, q01_, q11_, gate2_;
+  Quality quality_ = Quality::kNone;
+  Vec2 p_m_{}, v_m_s_{};
+  double p00_ = 0.0, p01_ = 0.0, p11_ = 0.0;
+  double nis_mean_ = 1.0;  ///< The manoeuvre detector's running mean NIS per axis.
+  int missed_ = 0;
+  int rejections_ = 0;
+  bool held_ = true;
+  double course_rad_ = 0.0;
+};
+
+}  // namespace mdptrack::reference

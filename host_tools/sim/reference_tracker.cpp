@@ -1,0 +1,33 @@
+#include "sim/reference_tracker.hpp"
+
+#include <numbers>
+#include <utility>
+
+namespace mdptrack::sim {
+namespace {
+
+/// The table action of a grid state, from the policy.
+refine::reference::LookupCallback PolicyLookup(const DoublePolicy& policy) {
+  return [&policy](int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
+    return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
+                       .action[model::StateIndex(policy.params, ix, iy, heading)]};
+  };
+}
+
+}  // namespace
+
+ReferenceTrackerController::ReferenceTrackerController(std::shared_ptr<const DoublePolicy> policy,
+                                                       std::string name,
+                                                       reference::TrackerReferenceMode mode)
+    : policy_(std::move(policy)),
+      name_(std::move(name)),
+      twin_(policy_->params, mode, PolicyLookup(*policy_)) {}
+
+void ReferenceTrackerController::Reset(const ControllerSetup&) { twin_.Reset(); }
+
+double ReferenceTrackerController::Decide(const StepInput& in) {
+  const double step_rad = 2.0 * std::numbers::pi / policy_->params.heading_count;
+  return twin_.Update(in.obs_m, in.uav_position_m, in.uav_heading_rad) * step_rad;
+}
+
+}  // namespace mdptrack::sim

@@ -1,0 +1,36 @@
+#include "support/sim_fixtures.hpp"
+
+#include <memory>
+#include <utility>
+
+#include "config/default_paths.hpp"
+#include "sim/policy.hpp"
+
+// CppUTest last: its leak detector redefines operator new.
+#include <CppUTest/TestHarness.h>
+
+namespace mdptrack::test {
+
+sim::ControllerContext CommittedTableContext() {
+  sim::ControllerContext ctx;
+  const std::filesystem::path policy_path = sim::DefaultPolicyPath();
+  CHECK_TRUE_TEXT(!policy_path.empty(), "the committed Table I set is missing");
+  sim::PolicyLoadResult loaded = sim::LoadPolicy(policy_path);
+  CHECK_TRUE_TEXT(loaded.policy.has_value(), loaded.error.c_str());
+  ctx.policy = std::make_shared<const sim::DoublePolicy>(std::move(*loaded.policy));
+  ctx.tables_path = config::DefaultTablePath();
+  ctx.config_path = config::DefaultConfigPath();
+  return ctx;
+}
+
+std::vector<std::string> EveryRegisteredController(const sim::ControllerContext& ctx) {
+  std::vector<std::string> names;
+  for (const sim::ControllerEntry& e : sim::DefaultRegistry().entries()) {
+    std::string why;
+    CHECK_TRUE_TEXT(e.factory(ctx, &why) != nullptr, (e.name + ": " + why).c_str());
+    names.push_back(e.name);
+  }
+  return names;
+}
+
+}  // namespace mdptrack::test

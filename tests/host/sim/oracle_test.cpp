@@ -39,17 +39,10 @@ double OracleRmse(const std::string& scenario, int32_t steps, OracleOptions opti
 TEST_GROUP(OracleFloor){};
 
 TEST(OracleFloor, BeatsEveryControllerOnTheStraightTargets) {
-  BatchOptions b;
-  b.scenarios = {"straight1.3", "straight4.0", "straight11.0"};
   // The whole 300 s tracks: cut at 120 s the fast target's slow approach dominates, and
   // there the reduced search and the lookup are within 1% of each other.
-  b.max_steps = 0;
-  b.seeds = 2;
-  b.jobs = 2;
-  b.keep_first_run = false;
-  b.context = mdptrack::test::CommittedTableContext();
-  b.context.oracle = kSmall;
-  b.controllers = mdptrack::test::EveryRegisteredController(b.context);
+  const BatchOptions b = mdptrack::test::EveryControllerRace(
+      {"straight1.3", "straight4.0", "straight11.0"}, 0, 2, kSmall);
   const BatchResult r = RunBatch(b);
   STRCMP_EQUAL("", r.error.c_str());
   int32_t exceptions = 0;

@@ -22,17 +22,9 @@ namespace {
 const std::vector<std::string> kExpectedMdp = {"lookup", "lookup-fx", "online", "online-ref"};
 
 BatchResult ShortPaperRuns() {
-  BatchOptions b;
-  b.scenarios = {"cycloid", "arrowhead", "zigzag"};
-  b.max_steps = 150;
-  b.seeds = 3;
-  b.jobs = 2;
-  b.keep_first_run = false;
-  b.context = mdptrack::test::CommittedTableContext();
   // A smaller search than the CLI default (H 32, beam 128) for speed; still the floor.
-  b.context.oracle = {20, 96, 8.0};
-  b.controllers = mdptrack::test::EveryRegisteredController(b.context);
-  return RunBatch(b);
+  return RunBatch(mdptrack::test::EveryControllerRace({"cycloid", "arrowhead", "zigzag"}, 150, 3,
+                                                      {20, 96, 8.0}));
 }
 
 void OracleBeatsEveryControllerOnEverySeed(const BatchResult& r) {

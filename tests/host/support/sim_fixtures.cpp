@@ -33,4 +33,18 @@ std::vector<std::string> EveryRegisteredController(const sim::ControllerContext&
   return names;
 }
 
+sim::BatchOptions EveryControllerRace(std::vector<std::string> scenarios, int32_t max_steps,
+                                      int32_t seeds, const sim::OracleOptions& oracle) {
+  sim::BatchOptions b;
+  b.scenarios = std::move(scenarios);
+  b.max_steps = max_steps;
+  b.seeds = seeds;
+  b.jobs = 2;
+  b.keep_first_run = false;
+  b.context = CommittedTableContext();
+  b.context.oracle = oracle;
+  b.controllers = EveryRegisteredController(b.context);
+  return b;
+}
+
 }  // namespace mdptrack::test

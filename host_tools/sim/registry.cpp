@@ -12,17 +12,26 @@ ControllerFactory Simple() {
   return [](const ControllerContext&, std::string*) { return std::make_unique<T>(); };
 }
 
+/// The lib/ Tracker's double twin on ctx.policy: `lookup` (the twin of `lookup-fx`) and
+/// `online-ref` (the twin of `online`).
+ControllerFactory ReferenceTracker(const char* name, reference::TrackerReferenceMode mode) {
+  return
+      [name, mode](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
+        if (!ctx.policy) {
+          if (why) {
+            *why = std::string(name) +
+                   " needs a policy (--policy FILE from `mdptrack solve`, or the committed table)";
+          }
+          return nullptr;
+        }
+        return std::make_unique<ReferenceTrackerController>(ctx.policy, name, mode);
+      };
+}
+
 void RegisterBuiltinControllers(ControllerRegistry& reg) {
   reg.Add({"lookup", ControllerRole::kMdp,
            "offline policy, double reference: Kalman estimate, nearest vertex/heading/speed",
-           [](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
-             if (!ctx.policy) {
-               if (why) *why = "lookup needs a policy (--policy FILE from `mdptrack solve`)";
-               return nullptr;
-             }
-             return std::make_unique<ReferenceTrackerController>(
-                 ctx.policy, "lookup", reference::TrackerReferenceMode::kLookup);
-           }});
+           ReferenceTracker("lookup", reference::TrackerReferenceMode::kLookup)});
   reg.Add({"rafi", ControllerRole::kBaseline, "Rafi et al.: tangent to the R_min orbit",
            Simple<RafiController>()});
   reg.Add({"heuristic", ControllerRole::kBaseline,
@@ -63,14 +72,7 @@ ControllerFactory LibTracker(const char* name, tracker::ControllerMode mode) {
 void RegisterLibControllers(ControllerRegistry& reg) {
   reg.Add({"online-ref", ControllerRole::kMdp,
            "double twin of online: the rollouts' double reference, with the trend and lead",
-           [](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
-             if (!ctx.policy) {
-               if (why) *why = "online-ref needs a policy (--policy FILE or the committed table)";
-               return nullptr;
-             }
-             return std::make_unique<ReferenceTrackerController>(
-                 ctx.policy, "online-ref", reference::TrackerReferenceMode::kOnline);
-           }});
+           ReferenceTracker("online-ref", reference::TrackerReferenceMode::kOnline)});
   reg.Add({"lookup-fx", ControllerRole::kMdp, "lib/ Tracker, fixed point, table lookup only",
            LibTracker("lookup-fx", tracker::ControllerMode::kLookup)});
   reg.Add({"online", ControllerRole::kMdp,

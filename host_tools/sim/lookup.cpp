@@ -73,17 +73,17 @@ double LookupController::Decide(const StepInput& in) {
     // the hold speed).
     history_.push_back({speed, e.velocity_m_s});
     const tracker::TrackerConfig defaults = tracker::DefaultConfig(p);
-    const auto window = static_cast<size_t>(defaults.steady_window_steps);
-    const double band_m_s = defaults.steady_speed_change_q16 / 65536.0;
+    const auto window = static_cast<size_t>(defaults.motion_trend.steady_window_steps);
+    const double band_m_s = defaults.motion_trend.steady_speed_change_q16 / 65536.0;
     const size_t n = history_.size();
     if (n > window) {
       const Sample& past = history_[n - 1 - window];
       const double change = speed - past.speed_m_s;
       if (std::abs(change) > band_m_s) accel_m_s2 = change / static_cast<double>(window);
       const Vec2 dv = e.velocity_m_s - past.velocity_m_s;
-      if (defaults.velocity_lead_steps != 0 && !e.course_held &&
+      if (defaults.motion_trend.velocity_lead_steps != 0 && !e.course_held &&
           std::hypot(dv.x, dv.y) > band_m_s) {
-        const double lead = defaults.velocity_lead_steps / static_cast<double>(window);
+        const double lead = defaults.motion_trend.velocity_lead_steps / static_cast<double>(window);
         const Vec2 led = e.velocity_m_s + lead * dv;
         speed = std::hypot(led.x, led.y);
         const double hold_m_s = 1e-3 * defaults.estimator_config.hold_below_speed_mm_s;

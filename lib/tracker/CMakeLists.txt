@@ -1,1 +1,2 @@
-target_sources(mdptrack PRIVATE src/version.cpp src/tracker.cpp src/c_api.cpp)
+target_sources(mdptrack PRIVATE
+  src/version.cpp src/command.cpp src/decision.cpp src/tracker.cpp src/c_api.cpp)

@@ -127,7 +127,7 @@ int main() {
     if (used > peak) peak = used;
     total += insn;
     if (insn > max) max = insn;
-    if (g_tracker.last_step().rollout_ran) {
+    if (g_tracker.last_step().decision.engine() == tracker::DecisionEngine::kRollout) {
       ++updates_rollout;
       if (insn > max_rollout) max_rollout = insn;
     } else if (insn > max_other) {

@@ -77,6 +77,8 @@ mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* 
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
   // The C values equal the ControllerMode values (static_asserts above).
   config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
+  // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
+  // it on the C++ side): with the default config only the table's model can be refused.
   if (object->tracker.Init(view, config, &object->corridor) != mdptrack::tracker::InitStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }

@@ -37,7 +37,8 @@ mdptrack_add_unit_firmware(fixed SOURCES ${MDPTRACK_HOST_TESTS_DIR}/fixed/fixed_
   TIMEOUT 60)
 mdptrack_add_unit_firmware(model SOURCES ${MDPTRACK_HOST_TESTS_DIR}/model/model_params_test.cpp)
 mdptrack_add_unit_firmware(frame SOURCES ${MDPTRACK_HOST_TESTS_DIR}/frame/frame_test.cpp)
-mdptrack_add_unit_firmware(estimate SOURCES ${MDPTRACK_HOST_TESTS_DIR}/estimate/estimate_test.cpp)
+mdptrack_add_unit_firmware(estimate SOURCES ${MDPTRACK_HOST_TESTS_DIR}/estimate/estimate_test.cpp
+  ${MDPTRACK_HOST_TESTS_DIR}/estimate/motion_test.cpp)
 mdptrack_add_unit_firmware(table
   SOURCES ${MDPTRACK_HOST_TESTS_DIR}/table/crc32_test.cpp
     ${MDPTRACK_HOST_TESTS_DIR}/table/table1_test.cpp
@@ -45,7 +46,8 @@ mdptrack_add_unit_firmware(table
 # The tracker tests run on the committed Table I (src/tracker_table1.cpp provides Shared()).
 # The C ABI tests are an image of their own: both sets' buffers do not fit 128 KB together.
 mdptrack_add_unit_firmware(tracker
-  SOURCES ${MDPTRACK_HOST_TESTS_DIR}/tracker/tracker_test.cpp
+  SOURCES ${MDPTRACK_HOST_TESTS_DIR}/tracker/command_test.cpp
+    ${MDPTRACK_HOST_TESTS_DIR}/tracker/tracker_test.cpp
     ${MDPTRACK_HOST_TESTS_DIR}/tracker/version_test.cpp src/tracker_table1.cpp
   LIBS mdptrack_table1)
 target_compile_definitions(fw_unit_tracker PRIVATE MDPTRACK_PROJECT_VERSION="${PROJECT_VERSION}")

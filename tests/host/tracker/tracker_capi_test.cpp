@@ -146,8 +146,9 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
       LONGS_EQUAL(expect.action_steps, cmd.action_steps);
       LONGS_EQUAL(expect.status, cmd.status_flags);
       LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);
-      if (reference.last_step().rollout_ran) ++rollout_steps;
-      if (reference.last_step().accel_q16 != 0) ++accel_steps;
+      if (reference.last_step().decision.engine() == tracker::DecisionEngine::kRollout)
+        ++rollout_steps;
+      if (reference.last_step().motion.accel_q16 != 0) ++accel_steps;
     }
     // Each mode ran its engine: corridor never rolls out; rollout always, at constant speed;
     // online always, with the acceleration on part of the ramp.

@@ -10,6 +10,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
 #include <limits>
 
 #include "mdptrack/tracker/tracker.hpp"
@@ -181,8 +182,8 @@ TEST_GROUP(TrackerRefineChoice) {
   }
   // One step: the target at (x_mm, 0), the UAV 50 m behind it and 60 m to its left, flying +x
   // (inside the coarse grid at every speed here). Sets `reached` when the step reached the
-  // refinement, and then checks the command came from the engine StepInfo names. (void: the
-  // firmware shim's checks `return` on failure.)
+  // refinement, and then checks the command came from the engine StepInfo::decision names. (void:
+  // the firmware shim's checks `return` on failure.)
   bool reached = false;
   void Step(int32_t x_mm) {
     reached = false;
@@ -191,10 +192,13 @@ TEST_GROUP(TrackerRefineChoice) {
     const tracker::StepInfo& info = t->last_step();
     if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return;
     reached = true;
-    if (info.rollout_ran ? info.rollout.status == mdptrack::refine::RefineStatus::kOk
-                         : info.refine.status == mdptrack::refine::RefineStatus::kOk) {
+    const mdptrack::refine::RolloutResult* rollout = info.decision.rollout();
+    const mdptrack::refine::RefineResult* corridor = info.decision.corridor();
+    CHECK(rollout != nullptr || corridor != nullptr);  // A refinement engine ran.
+    if (rollout != nullptr ? rollout->status == mdptrack::refine::RefineStatus::kOk
+                           : corridor->status == mdptrack::refine::RefineStatus::kOk) {
       CHECK(c.source == tracker::CommandSource::kRefine);
-      LONGS_EQUAL(info.rollout_ran ? info.rollout.action : info.refine.action, c.action_steps);
+      LONGS_EQUAL(rollout != nullptr ? rollout->action : corridor->action, c.action_steps);
     } else {
       CHECK(c.source == tracker::CommandSource::kLookup);  // Fallback (e.g. speed gated).
       CHECK(c.status & tracker::kStatusRefineFallback);
@@ -209,26 +213,27 @@ TEST(TrackerRefineChoice, OnlineRunsRolloutsAtConstantSpeed) {
     Step(ConstantSpeedXmm(step));
     if (!reached) continue;
     ++refined;
-    CHECK(t->last_step().rollout_ran);  // Online mode: the rollouts, every step.
+    CHECK(t->last_step().decision.engine() ==
+          tracker::DecisionEngine::kRollout);  // Online mode: the rollouts, every step.
     // Less history than the window (the first 8 estimates): steady by definition.
-    if (refined <= 8) LONGS_EQUAL(0, t->last_step().accel_q16);
+    if (refined <= 8) LONGS_EQUAL(0, t->last_step().motion.accel_q16);
     // After the filter's warm-up the estimate stays at 4 m/s: no acceleration.
-    if (step >= 25) LONGS_EQUAL(0, t->last_step().accel_q16);
+    if (step >= 25) LONGS_EQUAL(0, t->last_step().motion.accel_q16);
   }
   CHECK(refined >= 35);
 }
 
-// StepInfo::rollout_ran describes this step only: a step that turns toward the target
+// StepInfo::decision describes this step only: a step that turns toward the target
 // (outside the grid) after rollout steps must not report the rollouts as run.
 TEST(TrackerRefineChoice, RolloutRanIsClearedOnStepsWithoutRefinement) {
   Init(tracker::ControllerMode::kOnline);
   for (int32_t step = 0; step < 12; ++step) Step(ConstantSpeedXmm(step));
-  CHECK(t->last_step().rollout_ran);
+  CHECK(t->last_step().decision.engine() == tracker::DecisionEngine::kRollout);
   const mdptrack::estimate::Observation obs{ConstantSpeedXmm(12), 0};
   // 5 km from the target: far outside the coarse grid.
   const tracker::Command c = t->Update(&obs, {ConstantSpeedXmm(12) - 5000000, 0, Angle()});
   CHECK(c.source == tracker::CommandSource::kTurnToTarget);
-  CHECK_FALSE(t->last_step().rollout_ran);
+  CHECK_FALSE(t->last_step().decision.engine() == tracker::DecisionEngine::kRollout);
 }
 
 TEST(TrackerRefineChoice, OnlineGivesTheRolloutsTheAccelerationWhileTheSpeedChanges) {
@@ -241,8 +246,8 @@ TEST(TrackerRefineChoice, OnlineGivesTheRolloutsTheAccelerationWhileTheSpeedChan
   for (int32_t step = 0; step < 50; ++step) {
     Step(RampThenCruiseXmm(step));
     if (!reached) continue;
-    CHECK(t->last_step().rollout_ran);
-    const int32_t accel_q16 = t->last_step().accel_q16;
+    CHECK(t->last_step().decision.engine() == tracker::DecisionEngine::kRollout);
+    const int32_t accel_q16 = t->last_step().motion.accel_q16;
     // Mid-ramp (window full from step 9, the filter on the ramp by then) the acceleration is
     // the ramp's 0.5 m/s^2; the Kalman estimate's lag and noise-free rounding keep it within
     // 0.35..0.65 m/s^2 (measured 0.455..0.518).
@@ -274,8 +279,9 @@ TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
       Step(mode == tracker::ControllerMode::kRollout ? RampThenCruiseXmm(step)
                                                      : ConstantSpeedXmm(step));
       if (!reached) continue;
-      CHECK(t->last_step().rollout_ran == (mode == tracker::ControllerMode::kRollout));
-      LONGS_EQUAL(0, t->last_step().accel_q16);
+      CHECK((t->last_step().decision.engine() == tracker::DecisionEngine::kRollout) ==
+            (mode == tracker::ControllerMode::kRollout));
+      LONGS_EQUAL(0, t->last_step().motion.accel_q16);
       ++steps;
     }
     CHECK(steps >= 35);
@@ -284,30 +290,32 @@ TEST(TrackerRefineChoice, ForcedModesAlwaysUseTheirEngine) {
 
 TEST(TrackerRefineChoice, BadSteadyWindowOrThresholdIsRefused) {
   const auto base = tracker::DefaultConfig(Shared().params);
-  LONGS_EQUAL(3 << 15, base.steady_speed_change_q16);  // 1.5 m/s, the documented default.
-  LONGS_EQUAL(8, base.steady_window_steps);
-  for (const int32_t window : std::array<int32_t, 3>{0, -1, tracker::kMaxSteadyWindow + 1}) {
+  LONGS_EQUAL(3 << 15,
+              base.motion_trend.steady_speed_change_q16);  // 1.5 m/s, the documented default.
+  LONGS_EQUAL(8, base.motion_trend.steady_window_steps);
+  for (const int32_t window :
+       std::array<int32_t, 3>{0, -1, mdptrack::estimate::kMaxSteadyWindow + 1}) {
     auto config = base;
-    config.steady_window_steps = window;
-    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+    config.motion_trend.steady_window_steps = window;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadMotionConfig);
     CHECK_FALSE(t->initialised());
   }
   auto config = base;
-  config.steady_speed_change_q16 = -1;
-  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+  config.motion_trend.steady_speed_change_q16 = -1;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadMotionConfig);
   // A bad rollout config is refused by the modes that run the rollouts.
   for (const auto mode : {tracker::ControllerMode::kOnline, tracker::ControllerMode::kRollout}) {
     config = base;
     config.mode = mode;
     config.rollout_config.samples = 0;
-    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRolloutConfig);
   }
   // The range ends are accepted.
   config = base;
-  config.steady_window_steps = tracker::kMaxSteadyWindow;
-  config.steady_speed_change_q16 = 0;
+  config.motion_trend.steady_window_steps = mdptrack::estimate::kMaxSteadyWindow;
+  config.motion_trend.steady_speed_change_q16 = 0;
   CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
-  config.steady_window_steps = 1;
+  config.motion_trend.steady_window_steps = 1;
   CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
 }
 
@@ -318,7 +326,7 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
     Step(AcceleratingXmm(step));
     before_q16[static_cast<size_t>(step)] = t->estimate().speed_m_s.raw();
   }
-  CHECK(t->last_step().accel_q16 > 0);  // Accelerating.
+  CHECK(t->last_step().motion.accel_q16 > 0);  // Accelerating.
   t->ResetTarget();
   // A new, stationary target: with the history cleared its first estimates are steady (fewer
   // than 8 of them). Had the old history been kept, each would be compared with the estimate
@@ -327,8 +335,8 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
   for (int32_t step = 0; step < 8; ++step) {
     Step(AcceleratingXmm(20));
     if (!reached) continue;
-    CHECK(t->last_step().rollout_ran);
-    LONGS_EQUAL(0, t->last_step().accel_q16);
+    CHECK(t->last_step().decision.engine() == tracker::DecisionEngine::kRollout);
+    LONGS_EQUAL(0, t->last_step().motion.accel_q16);
     const int32_t old_q16 = before_q16[static_cast<size_t>(13 + step)];
     CHECK(std::abs(int64_t{t->estimate().speed_m_s.raw()} - old_q16) > (3 << 15));
     ++refined;
@@ -336,11 +344,11 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
   CHECK(refined >= 6);
 }
 
-// Online mode's velocity lead (TrackerConfig::velocity_lead_steps): the frame takes v + L dv / W
-// when the velocity vector changed by more than the band over the window.
+// Online mode's velocity lead (TrackerConfig::motion_trend.velocity_lead_steps): the frame takes v
+// + L dv / W when the velocity vector changed by more than the band over the window.
 TEST(TrackerRefineChoice, DefaultLeadIsTheKalmanLagOnARamp) {
   Init(tracker::ControllerMode::kOnline);
-  LONGS_EQUAL(3, t->config().velocity_lead_steps);  // The documented default.
+  LONGS_EQUAL(3, t->config().motion_trend.velocity_lead_steps);  // The documented default.
   // 0.5 m/s^2 from rest, noise-free: true speed 0.5 * step m/s. Once the filter has settled
   // (step 20 on), its speed trails by lag * a; the default lead is that lag, rounded.
   constexpr double kAccelM_s2 = 0.5;
@@ -361,13 +369,14 @@ TEST(TrackerRefineChoice, DefaultLeadIsTheKalmanLagOnARamp) {
     // The led speed is within 0.55 a of the truth, where the estimate trails by 2.53 a: the
     // lead's rounding (3 - 2.53 = 0.47 steps of a) plus up to 0.05 a while the window still
     // holds the filter's settling (measured 0.52 a at step 20, 0.47 a from step 22).
-    CHECK(t->last_step().velocity_led);
+    CHECK(t->last_step().motion.velocity_led);
     CHECK(std::abs(frame_m_s - truth_m_s) <= 0.55 * kAccelM_s2);
   }
   const double mean_lag_steps = lag_sum_steps / lag_count;
   std::printf("\nramp: Kalman speed lag %.3f steps, velocity_lead_steps %d\n", mean_lag_steps,
-              static_cast<int>(t->config().velocity_lead_steps));
-  LONGS_EQUAL(t->config().velocity_lead_steps, static_cast<int32_t>(std::lround(mean_lag_steps)));
+              static_cast<int>(t->config().motion_trend.velocity_lead_steps));
+  LONGS_EQUAL(t->config().motion_trend.velocity_lead_steps,
+              static_cast<int32_t>(std::lround(mean_lag_steps)));
 }
 
 TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
@@ -375,7 +384,7 @@ TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
     auto config = tracker::DefaultConfig(Shared().params);
     config.mode =
         variant == 1 ? tracker::ControllerMode::kLookup : tracker::ControllerMode::kOnline;
-    if (variant == 2) config.velocity_lead_steps = 0;
+    if (variant == 2) config.motion_trend.velocity_lead_steps = 0;
     CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
     int led = 0;
     for (int32_t step = 0; step < 30; ++step) {
@@ -385,12 +394,12 @@ TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
       const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
       if (c.source == tracker::CommandSource::kHoldHeading) continue;
       const tracker::StepInfo& info = t->last_step();
-      if (info.velocity_led) ++led;
+      if (info.motion.velocity_led) ++led;
       // At constant speed, once the filter has settled (by step 12) and the window has passed
       // its warm-up: no lead.
-      if (variant == 0 && step >= 20) CHECK_FALSE(info.velocity_led);
+      if (variant == 0 && step >= 20) CHECK_FALSE(info.motion.velocity_led);
       // Unled, the frame takes the estimate's speed and course as they are.
-      if (!info.velocity_led) {
+      if (!info.motion.velocity_led) {
         LONGS_EQUAL(t->estimate().speed_m_s.raw(), info.frame_state.speed_m_s.raw());
       }
     }
@@ -422,7 +431,7 @@ TEST(TrackerRefineChoice, LeadTurnsTheCourseAheadOnACircle) {
     static_cast<void>(t->Update(&obs, own));
     if (step < 20) continue;
     const tracker::StepInfo& info = t->last_step();
-    CHECK(info.velocity_led);
+    CHECK(info.motion.velocity_led);
     // frame_state.theta is the UAV heading minus the target course used; the UAV flies the
     // true course, so theta is the course error.
     const double led_error = std::abs(info.frame_state.theta.ToRadQ16().raw() / 65536.0);
@@ -460,10 +469,10 @@ TEST(TrackerRefineChoice, NoLeadWhileTheCourseIsHeld) {
     const bool changed = (dv < 0 ? -dv : dv) > (3 << 15);
     if (e.course_held && changed) {
       ++held_and_changed;
-      CHECK_FALSE(info.velocity_led);
+      CHECK_FALSE(info.motion.velocity_led);
       LONGS_EQUAL(e.speed_m_s.raw(), info.frame_state.speed_m_s.raw());
     }
-    if (!e.course_held && changed && info.velocity_led) ++led_moving;
+    if (!e.course_held && changed && info.motion.velocity_led) ++led_moving;
   }
   CHECK(held_and_changed >= 3);  // The case is exercised...
   CHECK(led_moving >= 3);        // ... and leading is on while the course is trusted.
@@ -487,13 +496,44 @@ TEST(TrackerRefineChoice, CorridorModeNeedsTheCallersArenaAndNoOtherModeDoes) {
 
 TEST(TrackerRefineChoice, BadVelocityLeadIsRefused) {
   auto config = tracker::DefaultConfig(Shared().params);
-  for (const int32_t lead : std::array<int32_t, 2>{-1, tracker::kMaxSteadyWindow + 1}) {
-    config.velocity_lead_steps = lead;
-    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadRefineConfig);
+  for (const int32_t lead : std::array<int32_t, 2>{-1, mdptrack::estimate::kMaxSteadyWindow + 1}) {
+    config.motion_trend.velocity_lead_steps = lead;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadMotionConfig);
     CHECK_FALSE(t->initialised());
   }
-  for (const int32_t lead : std::array<int32_t, 2>{0, tracker::kMaxSteadyWindow}) {
-    config.velocity_lead_steps = lead;
+  for (const int32_t lead : std::array<int32_t, 2>{0, mdptrack::estimate::kMaxSteadyWindow}) {
+    config.motion_trend.velocity_lead_steps = lead;
     CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
   }
+}
+
+// Each refusal names the stage and field that refused, and every status has a name of its own.
+TEST(TrackerRefineChoice, InitNamesTheCauseOfEachRefusal) {
+  const auto base = tracker::DefaultConfig(Shared().params);
+  auto config = base;
+  config.mode = static_cast<tracker::ControllerMode>(9);
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadControllerMode);
+  config = base;
+  config.estimator = static_cast<mdptrack::estimate::EstimatorKind>(5);
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadEstimatorKind);
+  config = base;
+  config.mode = tracker::ControllerMode::kCorridor;
+  config.refine_config.fine_cell_mm = 1;  // Below the 500 mm minimum.
+  CHECK(t->Init(Shared().view, config, &g_corridor) == tracker::InitStatus::kBadRefineConfig);
+  CHECK_FALSE(t->initialised());
+  // The finite difference is a valid choice in every mode.
+  config = base;
+  config.estimator = mdptrack::estimate::EstimatorKind::kFiniteDifference;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  // Stable values (the C ABI's callers log them), distinct names.
+  LONGS_EQUAL(4, static_cast<int>(tracker::InitStatus::kBadRefineConfig));
+  LONGS_EQUAL(9, static_cast<int>(tracker::InitStatus::kBadControllerMode));
+  for (int a = 0; a <= 9; ++a) {
+    const char* name_a = tracker::InitStatusName(static_cast<tracker::InitStatus>(a));
+    CHECK(std::strcmp(name_a, "unknown") != 0);
+    for (int b = 0; b < a; ++b) {
+      CHECK(std::strcmp(name_a, tracker::InitStatusName(static_cast<tracker::InitStatus>(b))) != 0);
+    }
+  }
+  STRCMP_EQUAL("bad_motion_config", tracker::InitStatusName(tracker::InitStatus::kBadMotionConfig));
 }

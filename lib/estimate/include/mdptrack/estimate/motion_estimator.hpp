@@ -1,0 +1,82 @@
+#pragma once
+/// The motion stage: the chosen target estimator and, when asked for, the motion trend (the
+/// acceleration and the velocity lead, motion_trend.hpp), as one owned stage. Per step it fuses
+/// or predicts and publishes the target's motion over the ground (GroundMotion).
+///
+/// Storage: the estimator chosen at Init() is constructed in this object's own storage (the
+/// size of the larger estimator) and called through TargetEstimator, so only the chosen one
+/// exists and no step chooses again. Both estimators are trivially destructible
+/// (static_asserted in motion_estimator.cpp), so Init() constructs over the previous one.
+#include <cstddef>
+#include <cstdint>
+
+#include "mdptrack/estimate/cv_kalman.hpp"
+#include "mdptrack/estimate/estimate_types.hpp"
+#include "mdptrack/estimate/finite_difference.hpp"
+#include "mdptrack/estimate/motion_trend.hpp"
+#include "mdptrack/estimate/observation.hpp"
+#include "mdptrack/estimate/target_estimator.hpp"
+
+namespace mdptrack::estimate {
+
+/// Whether the stage reads the trend.
+enum class MotionTrendUse : uint8_t {
+  kOff = 0,  ///< The motion is the estimate as it is, acceleration 0 (constant velocity).
+  kOn = 1,   ///< The trend's acceleration and velocity lead (motion_trend.hpp).
+};
+
+/// Why MotionEstimator::Init() refused (the stage then keeps its previous state).
+enum class MotionEstimatorStatus : uint8_t {
+  kOk = 0,
+  kBadEstimatorKind,    ///< Not an EstimatorKind value.
+  kBadEstimatorConfig,  ///< estimate::Validate(EstimatorConfig) failed.
+  kBadTrendConfig,      ///< estimate::Validate(MotionTrendConfig) failed (even with kOff).
+};
+
+/// What one MotionEstimator::Step() did.
+struct MotionStep {
+  EstimateStatus estimate_status;  ///< What the estimator did with this step's observation.
+  GroundMotion motion;             ///< The motion after the step (quality kNone: no target).
+};
+
+class MotionEstimator {
+ public:
+  /// A Kalman filter at DefaultConfig(), trend off, until Init().
+  MotionEstimator();
+  MotionEstimator(const MotionEstimator&) = delete;
+  MotionEstimator& operator=(const MotionEstimator&) = delete;
+
+  /// Chooses and configures the estimator and the trend, and forgets the target. Checks, in
+  /// this order, the kind, the estimator config and the trend config (validated whatever
+  /// `use`, so a config is accepted or refused alike in every mode).
+  [[nodiscard]] MotionEstimatorStatus Init(EstimatorKind kind, const EstimatorConfig& estimator,
+                                           const MotionTrendConfig& trend, MotionTrendUse use);
+
+  /// One step: fuses `observation` (or predicts when it is nullptr). A refused observation
+  /// (kRejectedNotFinite, kRejectedOutOfRange) leaves the estimate alone and the step is
+  /// predicted; the status is the refusal. With kOn every step that ends with an estimate
+  /// enters the trend's history.
+  [[nodiscard]] MotionStep Step(const Observation* observation);
+
+  /// Forgets the target and the trend's history; keeps the configuration.
+  void Reset();
+
+  [[nodiscard]] const TargetEstimate& estimate() const { return live_->estimate(); }
+  [[nodiscard]] EstimatorKind kind() const { return kind_; }
+
+ private:
+  [[nodiscard]] EstimateStatus StepEstimator(const Observation* observation);
+
+  static constexpr size_t kStorageBytes = sizeof(CvKalmanFilter) > sizeof(FiniteDifferenceEstimator)
+                                              ? sizeof(CvKalmanFilter)
+                                              : sizeof(FiniteDifferenceEstimator);
+  /// The chosen estimator lives here; live_ points to it.
+  alignas(CvKalmanFilter) alignas(FiniteDifferenceEstimator) std::byte storage_[kStorageBytes];
+  TargetEstimator* live_ = nullptr;
+  EstimatorKind kind_ = EstimatorKind::kKalman;
+  MotionTrend trend_;
+  MotionTrendUse use_ = MotionTrendUse::kOff;
+  int32_t hold_below_speed_mm_s_ = 0;  ///< The estimator's hold speed, for the lead's course.
+};
+
+}  // namespace mdptrack::estimate

@@ -1,0 +1,67 @@
+#include "mdptrack/estimate/motion_estimator.hpp"
+
+#include <new>
+#include <type_traits>
+
+namespace mdptrack::estimate {
+namespace {
+
+static_assert(std::is_trivially_destructible_v<CvKalmanFilter> &&
+                  std::is_trivially_destructible_v<FiniteDifferenceEstimator>,
+              "MotionEstimator constructs over the previous estimator without destroying it");
+
+}  // namespace
+
+MotionEstimator::MotionEstimator()
+    : live_(::new (static_cast<void*>(storage_)) CvKalmanFilter(DefaultConfig())),
+      hold_below_speed_mm_s_(DefaultConfig().hold_below_speed_mm_s) {}
+
+MotionEstimatorStatus MotionEstimator::Init(EstimatorKind kind, const EstimatorConfig& estimator,
+                                            const MotionTrendConfig& trend, MotionTrendUse use) {
+  if (kind != EstimatorKind::kKalman && kind != EstimatorKind::kFiniteDifference) {
+    return MotionEstimatorStatus::kBadEstimatorKind;
+  }
+  if (Validate(estimator) != ConfigStatus::kOk) return MotionEstimatorStatus::kBadEstimatorConfig;
+  if (trend_.Init(trend) != MotionTrendStatus::kOk) return MotionEstimatorStatus::kBadTrendConfig;
+  // The one choice of the estimator: constructed here, called through TargetEstimator after.
+  void* const storage = static_cast<void*>(storage_);
+  if (kind == EstimatorKind::kKalman) {
+    live_ = ::new (storage) CvKalmanFilter(estimator);
+  } else {
+    live_ = ::new (storage) FiniteDifferenceEstimator(estimator);
+  }
+  kind_ = kind;
+  use_ = use;
+  hold_below_speed_mm_s_ = estimator.hold_below_speed_mm_s;
+  return MotionEstimatorStatus::kOk;
+}
+
+void MotionEstimator::Reset() {
+  live_->Reset();
+  trend_.Reset();
+}
+
+EstimateStatus MotionEstimator::StepEstimator(const Observation* observation) {
+  if (observation == nullptr) return live_->Predict();
+  const EstimateStatus status = live_->Step(*observation);
+  // A refused observation leaves the estimate and the clock alone; the step still passes.
+  if (status != EstimateStatus::kRejectedNotFinite &&
+      status != EstimateStatus::kRejectedOutOfRange) {
+    return status;
+  }
+  const EstimateStatus predicted = live_->Predict();
+  (void)predicted;  // The refusal is what the caller must see; the estimate says the rest.
+  return status;
+}
+
+MotionStep MotionEstimator::Step(const Observation* observation) {
+  MotionStep step{StepEstimator(observation), GroundMotion{}};
+  const TargetEstimate& target = live_->estimate();
+  if (target.quality == EstimateQuality::kNone) return step;
+  step.motion = use_ == MotionTrendUse::kOn
+                    ? trend_.Lead(target, trend_.Push(target), hold_below_speed_mm_s_)
+                    : UnledMotion(target);
+  return step;
+}
+
+}  // namespace mdptrack::estimate

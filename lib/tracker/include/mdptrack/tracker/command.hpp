@@ -1,0 +1,92 @@
+#pragma once
+/// The command stage: an action (a heading change in heading steps) becomes the autopilot's
+/// Command (heading change, turn rate, bank angle), plus the two commands that need no
+/// decision: hold heading, and turn toward the target when the UAV is outside the grid.
+#include <array>
+#include <cstdint>
+
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/fixed/q.hpp"
+#include "mdptrack/frame/target_frame.hpp"
+#include "mdptrack/model/model_params.hpp"
+
+namespace mdptrack::tracker {
+
+/// Bits of Command::status. Several may be set.
+enum StatusFlag : uint16_t {
+  kStatusNone = 0,
+  kStatusNotInitialised = 1U << 0,       ///< Init() has not succeeded: heading held.
+  kStatusNoTarget = 1U << 1,             ///< No target estimate yet: heading held.
+  kStatusNoObservation = 1U << 2,        ///< No observation this step: predicted (dropout).
+  kStatusObservationInvalid = 1U << 3,   ///< Observation NaN/inf/out of range: ignored.
+  kStatusObservationRejected = 1U << 4,  ///< Observation outside the estimator's gate.
+  kStatusEstimateStale = 1U << 5,        ///< Too many missed steps: target frozen (loiter).
+  kStatusCourseHeld = 1U << 6,           ///< Slow or new target: the frame's course is held.
+  kStatusSpeedClamped = 1U << 7,         ///< Target speed beyond the table: nearest used.
+  kStatusOutsideGrid = 1U << 8,          ///< Outside the coarse grid: turning toward target.
+  kStatusRefineFallback = 1U << 9,       ///< Refinement did not run: lookup action used.
+};
+
+/// Where the command's action came from.
+enum class CommandSource : uint8_t {
+  kHoldHeading = 0,   ///< No usable estimate (or not initialised).
+  kLookup = 1,        ///< The coarse table.
+  kRefine = 2,        ///< The online refinement.
+  kTurnToTarget = 3,  ///< Outside the coarse grid.
+};
+
+/// One step's guidance output.
+struct Command {
+  /// Heading change over the next step in heading steps of 2 pi / heading_count, in
+  /// [-(action_count - 1) / 2, +(action_count - 1) / 2]; positive is counter-clockwise.
+  int32_t action_steps;
+  /// The same as an angle, rad Q16 (action_steps * 2 pi / heading_count, rounded).
+  fixed::Q16 heading_change_rad;
+  /// Equivalent constant turn rate over the step, rad/s Q16 (heading change / step).
+  fixed::Q16 turn_rate_rad_s;
+  /// Coordinated-turn bank angle atan(u * turn_rate / g), rad Q16, positive for a left
+  /// (counter-clockwise) turn; for the autopilot's lateral loop.
+  fixed::Q16 bank_angle_rad;
+  uint16_t status;  ///< StatusFlag bits.
+  CommandSource source;
+};
+
+/// The kinematics of one action: action_steps, heading change (exact BAM32 heading, rounded to
+/// Q16), turn rate (heading change * 1000 / step_ms, rounded) and bank angle
+/// (atan2(u * turn rate, g), u = uav_speed_mm_s, g = 9.80665 m/s^2), status 0, source
+/// kHoldHeading. A non-positive heading_count counts as 1 and step_ms as 1000, so the result
+/// is defined for any params.
+[[nodiscard]] Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
+                                       int32_t heading_count);
+
+/// The per-action command table of one model; the per-step path does no trigonometry.
+class CommandBuilder {
+ public:
+  /// Tabulates ActionKinematics of every action -MaxActionSteps(params)..+MaxActionSteps(params)
+  /// (at most model::kMaxActions); heading_count is the table's, > 0.
+  void Init(const model::ModelParams& params, int32_t heading_count);
+
+  /// The command of `action_steps`, clamped to +-MaxActionSteps (every caller's action is in
+  /// range; the clamp only keeps the index valid), with `status` and `source`. Before Init()
+  /// every action is the hold-heading command.
+  [[nodiscard]] Command ForAction(int32_t action_steps, uint16_t status,
+                                  CommandSource source) const;
+
+  /// Outside the grid: the action nearest the bearing error from `uav` to the target
+  /// position (world mm), clamped to +-MaxActionSteps (the largest turn that does not
+  /// overshoot the bearing), source kTurnToTarget. Needs Init().
+  [[nodiscard]] Command TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
+                                         const frame::UavPose& uav, uint16_t status) const;
+
+  /// Action 0, all zero but `status`, source kHoldHeading: the only command that needs no
+  /// table (the same as ForAction(0, ...) of any model, whose action 0 is all zero).
+  [[nodiscard]] static Command HoldHeading(uint16_t status);
+
+ private:
+  int32_t heading_count_ = 1;
+  int32_t max_steps_ = 0;
+  /// ActionKinematics at index action + max_steps_; all zero (= action 0) before Init().
+  std::array<Command, model::kMaxActions> by_action_{};
+};
+
+}  // namespace mdptrack::tracker

@@ -1,0 +1,80 @@
+#include "mdptrack/tracker/command.hpp"
+
+#include <algorithm>
+
+#include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/trig.hpp"
+
+namespace mdptrack::tracker {
+namespace {
+
+/// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
+constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
+
+}  // namespace
+
+Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
+                         int32_t heading_count) {
+  Command command{};
+  command.action_steps = action_steps;
+  const int32_t m = heading_count > 0 ? heading_count : 1;
+  command.heading_change_rad = fixed::Angle::FromHeadingIndex(action_steps, m).ToRadQ16();
+  const int32_t step_ms = params.step_ms > 0 ? params.step_ms : 1000;
+  // rad / s = rad * 1000 / step_ms, rounded to nearest.
+  command.turn_rate_rad_s = fixed::Q16::FromRaw(fixed::SaturateToInt32(
+      fixed::RoundDiv(int64_t{command.heading_change_rad.raw()} * 1000, step_ms)));
+  // tan(bank) = u * omega / g: the angle of the vector (g, u * omega).
+  const fixed::Q16 uav_speed_m_s = fixed::Q16::FromMilli(params.uav_speed_mm_s);
+  const fixed::Q16 lateral_m_s2 = uav_speed_m_s * command.turn_rate_rad_s;
+  command.bank_angle_rad = fixed::Atan2(lateral_m_s2.raw(), kGravityM_s2.raw()).ToRadQ16();
+  command.status = kStatusNone;
+  command.source = CommandSource::kHoldHeading;
+  return command;
+}
+
+void CommandBuilder::Init(const model::ModelParams& params, int32_t heading_count) {
+  heading_count_ = heading_count > 0 ? heading_count : 1;
+  max_steps_ = std::clamp(model::MaxActionSteps(params), int32_t{0}, (model::kMaxActions - 1) / 2);
+  by_action_ = {};
+  for (int32_t a = -max_steps_; a <= max_steps_; ++a) {
+    by_action_[static_cast<size_t>(a + max_steps_)] = ActionKinematics(a, params, heading_count_);
+  }
+}
+
+Command CommandBuilder::ForAction(int32_t action_steps, uint16_t status,
+                                  CommandSource source) const {
+  Command command = by_action_[static_cast<size_t>(
+      std::clamp(action_steps, -max_steps_, max_steps_) + max_steps_)];
+  command.status = status;
+  command.source = source;
+  return command;
+}
+
+Command CommandBuilder::TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
+                                         const frame::UavPose& uav, uint16_t status) const {
+  int64_t dx_mm = int64_t{target_x_mm} - uav.x_mm;
+  int64_t dy_mm = int64_t{target_y_mm} - uav.y_mm;
+  // Atan2 takes int32: halve both until they fit (the angle is unchanged). At most 1 pass.
+  for (int i = 0;
+       i < 2 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
+       ++i) {
+    dx_mm /= 2;
+    dy_mm /= 2;
+  }
+  const fixed::Angle bearing =
+      fixed::Atan2(static_cast<int32_t>(dy_mm), static_cast<int32_t>(dx_mm));
+  const fixed::Angle error = bearing - uav.heading;
+  const int64_t step_bam32 = (int64_t{1} << 32) / heading_count_;
+  const auto steps = static_cast<int32_t>(fixed::RoundDiv(error.raw_bam32(), step_bam32));
+  return ForAction(std::clamp(steps, -max_steps_, max_steps_), status,
+                   CommandSource::kTurnToTarget);
+}
+
+Command CommandBuilder::HoldHeading(uint16_t status) {
+  Command command{};
+  command.status = status;
+  command.source = CommandSource::kHoldHeading;
+  return command;
+}
+
+}  // namespace mdptrack::tracker

@@ -1,0 +1,92 @@
+#include "mdptrack/tracker/decision.hpp"
+
+namespace mdptrack::tracker {
+
+void Decision::Begin(DecisionEngine engine, int32_t lookup_action) {
+  engine_ = engine;
+  refined_ = false;
+  action_ = lookup_action;
+  lookup_action_ = lookup_action;
+}
+
+void Decision::Settle(refine::RefineStatus status, int32_t engine_action) {
+  refined_ = status == refine::RefineStatus::kOk;
+  if (refined_) action_ = engine_action;
+}
+
+DecisionStatus ActionDecider::Init(const table::TableView& table, DecisionEngine engine,
+                                   const refine::RefineConfig& corridor_config,
+                                   const refine::RolloutConfig& rollout_config,
+                                   CorridorArena* corridor) {
+  engine_ = DecisionEngine::kNone;
+  corridor_ = nullptr;
+  switch (engine) {
+    case DecisionEngine::kLookup:
+      break;
+    case DecisionEngine::kRollout:
+      if (rollout_.Init(table.params, rollout_config) != refine::RefineStatus::kOk) {
+        return DecisionStatus::kBadRolloutConfig;
+      }
+      break;
+    case DecisionEngine::kCorridor:
+      if (corridor == nullptr) return DecisionStatus::kNoCorridorArena;
+      if (corridor->Init(table.params, corridor_config) != refine::RefineStatus::kOk) {
+        return DecisionStatus::kBadCorridorConfig;
+      }
+      corridor_ = corridor;
+      break;
+    case DecisionEngine::kNone:
+    default:
+      return DecisionStatus::kBadEngine;
+  }
+  table_ = table;
+  engine_ = engine;
+  return DecisionStatus::kOk;
+}
+
+void ActionDecider::Decide(const frame::TargetFrameState& state, const frame::GridState& grid,
+                           int32_t accel_q16, Decision* decision) {
+  const int32_t lookup_action =
+      table::Action(table_, grid.speed_index, grid.ix, grid.iy, grid.heading);
+  const refine::CoarseLookup lookup{&table::ActionOf, &table_};
+  decision->Begin(engine_, lookup_action);
+  switch (engine_) {
+    case DecisionEngine::kRollout: {
+      refine::RolloutInput input;
+      input.x_q16 = state.x_m.raw();
+      input.y_q16 = state.y_m.raw();
+      input.theta = state.theta;
+      input.speed_q16 = state.speed_m_s.raw();
+      input.accel_q16 = accel_q16;
+      decision->rollout_ = rollout_.Decide(input, lookup);
+      decision->Settle(decision->rollout_.status, decision->rollout_.action);
+      return;
+    }
+    case DecisionEngine::kCorridor:
+      DecideCorridor(state, grid, lookup, decision);
+      return;
+    case DecisionEngine::kLookup:
+    case DecisionEngine::kNone:
+      return;
+  }
+}
+
+void ActionDecider::DecideCorridor(const frame::TargetFrameState& state,
+                                   const frame::GridState& grid, const refine::CoarseLookup& lookup,
+                                   Decision* decision) {
+  if (corridor_ == nullptr) {
+    // Init() refused kCorridor without an arena; a default report (kNotInitialised) falls back
+    // to the lookup action anyway.
+    decision->corridor_ = refine::RefineResult{};
+  } else {
+    refine::RefineInput input;
+    input.x_q16 = state.x_m.raw();
+    input.y_q16 = state.y_m.raw();
+    input.heading_index = grid.heading;
+    input.speed_q16 = state.speed_m_s.raw();
+    decision->corridor_ = corridor_->Decide(input, lookup);
+  }
+  decision->Settle(decision->corridor_.status, decision->corridor_.action);
+}
+
+}  // namespace mdptrack::tracker

@@ -1,0 +1,111 @@
+// Portable tests of the command stage (host under CppUTest, firmware under tests/firmware/unit):
+// the per-action command table against the kinematics in double, the clamp, the hold-heading
+// command, and the turn toward the target outside the grid, on the Table I model.
+#include <cmath>
+#include <cstdint>
+
+#include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/model/model_params.hpp"
+#include "mdptrack/tracker/command.hpp"
+
+// Last: CppUTest's leak-detection macros redefine new.
+#include <CppUTest/TestHarness.h>
+
+namespace {
+
+namespace tracker = mdptrack::tracker;
+using mdptrack::fixed::Angle;
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr uint16_t kFlags = tracker::kStatusCourseHeld | tracker::kStatusSpeedClamped;
+
+void CheckSameCommand(const tracker::Command& a, const tracker::Command& b) {
+  LONGS_EQUAL(a.action_steps, b.action_steps);
+  LONGS_EQUAL(a.heading_change_rad.raw(), b.heading_change_rad.raw());
+  LONGS_EQUAL(a.turn_rate_rad_s.raw(), b.turn_rate_rad_s.raw());
+  LONGS_EQUAL(a.bank_angle_rad.raw(), b.bank_angle_rad.raw());
+  LONGS_EQUAL(a.status, b.status);
+  CHECK(a.source == b.source);
+}
+
+}  // namespace
+
+TEST_GROUP(CommandBuilder) {
+  mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  tracker::CommandBuilder commands;
+  void setup() override { commands.Init(params, params.heading_count); }
+};
+
+// Table I: 64 headings, 1 s steps, 12 m/s. Each entry is the kinematics of its action; the
+// double reference is a * 2 pi / 64, / 1 s, atan(12 omega / g). Tolerance 1e-4 rad: the Q16
+// rounding of each quantity (1.5e-5) plus the Q16 product in the bank angle's argument.
+TEST(CommandBuilder, TableIsTheKinematicsOfEveryAction) {
+  const int32_t max_steps = mdptrack::model::MaxActionSteps(params);
+  LONGS_EQUAL(2, max_steps);
+  for (int32_t a = -max_steps; a <= max_steps; ++a) {
+    const tracker::Command c = commands.ForAction(a, kFlags, tracker::CommandSource::kRefine);
+    tracker::Command expect = tracker::ActionKinematics(a, params, params.heading_count);
+    expect.status = kFlags;
+    expect.source = tracker::CommandSource::kRefine;
+    CheckSameCommand(expect, c);
+    const double heading_change = a * 2.0 * kPi / 64.0;
+    const double omega = heading_change / 1.0;
+    DOUBLES_EQUAL(heading_change, c.heading_change_rad.raw() / 65536.0, 1e-4);
+    DOUBLES_EQUAL(omega, c.turn_rate_rad_s.raw() / 65536.0, 1e-4);
+    DOUBLES_EQUAL(std::atan(12.0 * omega / 9.80665), c.bank_angle_rad.raw() / 65536.0, 1e-4);
+    // Left and right turns are mirror images, exactly.
+    const tracker::Command mirror = commands.ForAction(-a, kFlags, tracker::CommandSource::kRefine);
+    LONGS_EQUAL(-c.heading_change_rad.raw(), mirror.heading_change_rad.raw());
+    LONGS_EQUAL(-c.turn_rate_rad_s.raw(), mirror.turn_rate_rad_s.raw());
+    LONGS_EQUAL(-c.bank_angle_rad.raw(), mirror.bank_angle_rad.raw());
+  }
+}
+
+TEST(CommandBuilder, ActionsBeyondTheRangeAreClampedToTheEnds) {
+  for (const int32_t beyond : {3, 100, 2147483647}) {
+    CheckSameCommand(commands.ForAction(2, 0, tracker::CommandSource::kLookup),
+                     commands.ForAction(beyond, 0, tracker::CommandSource::kLookup));
+    CheckSameCommand(commands.ForAction(-2, 0, tracker::CommandSource::kLookup),
+                     commands.ForAction(-beyond, 0, tracker::CommandSource::kLookup));
+  }
+}
+
+TEST(CommandBuilder, HoldHeadingIsActionZeroAndNeedsNoTable) {
+  const tracker::Command hold = tracker::CommandBuilder::HoldHeading(kFlags);
+  CheckSameCommand(commands.ForAction(0, kFlags, tracker::CommandSource::kHoldHeading), hold);
+  LONGS_EQUAL(0, hold.action_steps);
+  LONGS_EQUAL(0, hold.heading_change_rad.raw());
+  LONGS_EQUAL(0, hold.turn_rate_rad_s.raw());
+  LONGS_EQUAL(0, hold.bank_angle_rad.raw());
+  // Before Init every action is the hold-heading command.
+  const tracker::CommandBuilder empty;
+  CheckSameCommand(hold, empty.ForAction(2, kFlags, tracker::CommandSource::kHoldHeading));
+}
+
+TEST(CommandBuilder, TurnTowardTargetTurnsAtMostTheLargestAction) {
+  // Target at the origin, UAV 5 km east. Heading north: the target is to the left (CCW);
+  // south: to the right; west: straight ahead; east: behind (the largest turn, to the right:
+  // a half-turn error is -2^31 in BAM32).
+  const struct {
+    Angle heading;
+    int32_t action;
+  } cases[] = {{Angle::QuarterTurn(), 2},
+               {-Angle::QuarterTurn(), -2},
+               {Angle::HalfTurn(), 0},
+               {Angle(), -2},
+               // Heading 1/64 turn left of the bearing: one step right.
+               {Angle::HalfTurn() + Angle::FromHeadingIndex(1, 64), -1}};
+  for (const auto& c : cases) {
+    const tracker::Command command =
+        commands.TurnTowardTarget(0, 0, {5000000, 0, c.heading}, kFlags);
+    LONGS_EQUAL(c.action, command.action_steps);
+    LONGS_EQUAL(kFlags, command.status);
+    CHECK(command.source == tracker::CommandSource::kTurnToTarget);
+    CheckSameCommand(commands.ForAction(c.action, kFlags, tracker::CommandSource::kTurnToTarget),
+                     command);
+  }
+  // Offsets beyond int32 (the world's opposite corners) keep the bearing: north-east.
+  const tracker::Command far = commands.TurnTowardTarget(
+      2147483647, 2147483647, {-2147483647 - 1, -2147483647 - 1, Angle::QuarterTurn()}, 0);
+  LONGS_EQUAL(-2, far.action_steps);
+}

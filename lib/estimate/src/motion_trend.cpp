@@ -56,14 +56,12 @@ MotionTrendReading MotionTrend::Push(const TargetEstimate& estimate) {
 }
 
 GroundMotion UnledMotion(const TargetEstimate& estimate) {
-  GroundMotion motion;
-  motion.x_mm = estimate.x_mm;
-  motion.y_mm = estimate.y_mm;
-  motion.course = estimate.course;
-  motion.speed_m_s = estimate.speed_m_s;
-  motion.course_held = estimate.course_held;
-  motion.quality = estimate.quality;
-  return motion;
+  return {.x_mm = estimate.x_mm,
+          .y_mm = estimate.y_mm,
+          .course = estimate.course,
+          .speed_m_s = estimate.speed_m_s,
+          .course_held = estimate.course_held,
+          .quality = estimate.quality};
 }
 
 GroundMotion MotionTrend::Lead(const TargetEstimate& estimate, const MotionTrendReading& reading,

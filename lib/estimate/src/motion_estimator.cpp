@@ -3,18 +3,27 @@
 #include <new>
 #include <type_traits>
 
+#include "target_estimator.hpp"
+
 namespace mdptrack::estimate {
 namespace {
 
-static_assert(std::is_trivially_destructible_v<CvKalmanFilter> &&
-                  std::is_trivially_destructible_v<FiniteDifferenceEstimator>,
-              "MotionEstimator constructs over the previous estimator without destroying it");
+using Kalman = EstimatorBehindInterface<CvKalmanFilter>;
+using FiniteDifference = EstimatorBehindInterface<FiniteDifferenceEstimator>;
 
 }  // namespace
 
 MotionEstimator::MotionEstimator()
-    : live_(::new (static_cast<void*>(storage_)) CvKalmanFilter(DefaultConfig())),
-      hold_below_speed_mm_s_(DefaultConfig().hold_below_speed_mm_s) {}
+    : live_(::new (static_cast<void*>(storage_)) Kalman(DefaultConfig())),
+      hold_below_speed_mm_s_(DefaultConfig().hold_below_speed_mm_s) {
+  static_assert(sizeof(Kalman) <= kStorageBytes && sizeof(FiniteDifference) <= kStorageBytes &&
+                    alignof(Kalman) <= kStorageAlign && alignof(FiniteDifference) <= kStorageAlign,
+                "the storage holds either estimator");
+  // Init() constructs over the previous estimator without destroying it.
+  static_assert(std::is_trivially_destructible_v<Kalman> &&
+                    std::is_trivially_destructible_v<FiniteDifference>,
+                "the estimators need no destructor");
+}
 
 MotionEstimatorStatus MotionEstimator::Init(EstimatorKind kind, const EstimatorConfig& estimator,
                                             const MotionTrendConfig& trend, MotionTrendUse use) {
@@ -26,15 +35,17 @@ MotionEstimatorStatus MotionEstimator::Init(EstimatorKind kind, const EstimatorC
   // The one choice of the estimator: constructed here, called through TargetEstimator after.
   void* const storage = static_cast<void*>(storage_);
   if (kind == EstimatorKind::kKalman) {
-    live_ = ::new (storage) CvKalmanFilter(estimator);
+    live_ = ::new (storage) Kalman(estimator);
   } else {
-    live_ = ::new (storage) FiniteDifferenceEstimator(estimator);
+    live_ = ::new (storage) FiniteDifference(estimator);
   }
   kind_ = kind;
   use_ = use;
   hold_below_speed_mm_s_ = estimator.hold_below_speed_mm_s;
   return MotionEstimatorStatus::kOk;
 }
+
+const TargetEstimate& MotionEstimator::estimate() const { return live_->estimate(); }
 
 void MotionEstimator::Reset() {
   live_->Reset();

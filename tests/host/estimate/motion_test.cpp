@@ -267,24 +267,27 @@ TEST(MotionEstimator, RunsTheChosenEstimatorBitForBit) {
           estimate::MotionEstimatorStatus::kOk);
     estimate::CvKalmanFilter kalman(config);
     estimate::FiniteDifferenceEstimator finite_difference(config);
-    estimate::TargetEstimator& alone = kind == estimate::EstimatorKind::kKalman
-                                           ? static_cast<estimate::TargetEstimator&>(kalman)
-                                           : finite_difference;
+    const bool use_kalman = kind == estimate::EstimatorKind::kKalman;
     int rejected = 0;
     for (int32_t k = 0; k < 40; ++k) {
       estimate::Observation storage{};
       const estimate::Observation* obs = ObservationOf(k, &storage);
-      EstimateStatus expect = obs != nullptr ? alone.Step(*obs) : alone.Predict();
+      // The chosen estimator alone, refused fixes predicted.
+      EstimateStatus expect = obs == nullptr
+                                  ? (use_kalman ? kalman.Predict() : finite_difference.Predict())
+                              : use_kalman ? kalman.Step(*obs)
+                                           : finite_difference.Step(*obs);
       if (expect == EstimateStatus::kRejectedNotFinite ||
           expect == EstimateStatus::kRejectedOutOfRange) {
-        (void)alone.Predict();
+        (void)(use_kalman ? kalman.Predict() : finite_difference.Predict());
         ++rejected;
       }
+      const TargetEstimate& alone = use_kalman ? kalman.estimate() : finite_difference.estimate();
       const estimate::MotionStep step = stage.Step(obs);
       CHECK(step.estimate_status == expect);
-      CheckSameEstimate(alone.estimate(), stage.estimate());
+      CheckSameEstimate(alone, stage.estimate());
       // Trend off: the motion is the estimate as it is.
-      LONGS_EQUAL(alone.estimate().speed_m_s.raw(), step.motion.speed_m_s.raw());
+      LONGS_EQUAL(alone.speed_m_s.raw(), step.motion.speed_m_s.raw());
       LONGS_EQUAL(0, step.motion.accel_q16);
       CHECK_FALSE(step.motion.velocity_led);
     }

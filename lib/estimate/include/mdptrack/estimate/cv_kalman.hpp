@@ -31,28 +31,27 @@
 
 #include "mdptrack/estimate/estimate_types.hpp"
 #include "mdptrack/estimate/observation.hpp"
-#include "mdptrack/estimate/target_estimator.hpp"
 #include "mdptrack/fixed/q.hpp"
 
 namespace mdptrack::estimate {
 
-class CvKalmanFilter final : public TargetEstimator {
+class CvKalmanFilter {
  public:
   /// config must pass Validate(); otherwise the filter uses DefaultConfig() and
   /// config_status() says why.
   explicit CvKalmanFilter(const EstimatorConfig& config);
 
   /// One step with an observation: initialise, fuse, or reject (see EstimateStatus).
-  [[nodiscard]] EstimateStatus Step(const Observation& obs) override;
+  [[nodiscard]] EstimateStatus Step(const Observation& obs);
   /// One step with an observation in metres (checked conversion; on NaN/inf/out-of-range the
   /// estimate is unchanged, time does not advance, and the caller should Predict()).
   [[nodiscard]] EstimateStatus StepFromMetres(float x_m, float y_m);
   /// One step without an observation (dropout): predict, or mark stale.
-  [[nodiscard]] EstimateStatus Predict() override;
+  [[nodiscard]] EstimateStatus Predict();
   /// Forgets everything (back to kNone).
-  void Reset() override;
+  void Reset();
 
-  [[nodiscard]] const TargetEstimate& estimate() const override { return estimate_; }
+  [[nodiscard]] const TargetEstimate& estimate() const { return estimate_; }
   [[nodiscard]] ConfigStatus config_status() const { return config_status_; }
 
   /// Covariance, for tests and diagnostics.

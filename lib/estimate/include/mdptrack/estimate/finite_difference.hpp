@@ -13,22 +13,21 @@
 
 #include "mdptrack/estimate/estimate_types.hpp"
 #include "mdptrack/estimate/observation.hpp"
-#include "mdptrack/estimate/target_estimator.hpp"
 
 namespace mdptrack::estimate {
 
-class FiniteDifferenceEstimator final : public TargetEstimator {
+class FiniteDifferenceEstimator {
  public:
   /// config must pass Validate(); otherwise DefaultConfig() is used and config_status() says why.
   explicit FiniteDifferenceEstimator(const EstimatorConfig& config);
 
-  [[nodiscard]] EstimateStatus Step(const Observation& obs) override;
+  [[nodiscard]] EstimateStatus Step(const Observation& obs);
   /// Checked float boundary; on NaN/inf/out-of-range the estimate is unchanged.
   [[nodiscard]] EstimateStatus StepFromMetres(float x_m, float y_m);
-  [[nodiscard]] EstimateStatus Predict() override;
-  void Reset() override;
+  [[nodiscard]] EstimateStatus Predict();
+  void Reset();
 
-  [[nodiscard]] const TargetEstimate& estimate() const override { return estimate_; }
+  [[nodiscard]] const TargetEstimate& estimate() const { return estimate_; }
   [[nodiscard]] ConfigStatus config_status() const { return config_status_; }
 
  private:

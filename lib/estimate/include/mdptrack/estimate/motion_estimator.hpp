@@ -4,9 +4,10 @@
 /// or predicts and publishes the target's motion over the ground (GroundMotion).
 ///
 /// Storage: the estimator chosen at Init() is constructed in this object's own storage (the
-/// size of the larger estimator) and called through TargetEstimator, so only the chosen one
-/// exists and no step chooses again. Both estimators are trivially destructible
-/// (static_asserted in motion_estimator.cpp), so Init() constructs over the previous one.
+/// size of the larger estimator) and called through one interface (lib/estimate's private
+/// TargetEstimator, src/target_estimator.hpp), so only the chosen one exists and no step
+/// chooses again. The adapters are trivially destructible (static_asserted in
+/// motion_estimator.cpp), so Init() constructs over the previous one.
 #include <cstddef>
 #include <cstdint>
 
@@ -15,9 +16,16 @@
 #include "mdptrack/estimate/finite_difference.hpp"
 #include "mdptrack/estimate/motion_trend.hpp"
 #include "mdptrack/estimate/observation.hpp"
-#include "mdptrack/estimate/target_estimator.hpp"
 
 namespace mdptrack::estimate {
+
+/// Which target estimator a MotionEstimator runs.
+enum class EstimatorKind : uint8_t {
+  kKalman = 0,            ///< Constant-velocity Kalman filter (default; cv_kalman.hpp).
+  kFiniteDifference = 1,  ///< The paper's finite difference, for reproduction.
+};
+
+class TargetEstimator;  // src/target_estimator.hpp: the estimators' interface, private.
 
 /// Whether the stage reads the trend.
 enum class MotionTrendUse : uint8_t {
@@ -61,17 +69,23 @@ class MotionEstimator {
   /// Forgets the target and the trend's history; keeps the configuration.
   void Reset();
 
-  [[nodiscard]] const TargetEstimate& estimate() const { return live_->estimate(); }
+  [[nodiscard]] const TargetEstimate& estimate() const;
   [[nodiscard]] EstimatorKind kind() const { return kind_; }
 
  private:
   [[nodiscard]] EstimateStatus StepEstimator(const Observation* observation);
 
-  static constexpr size_t kStorageBytes = sizeof(CvKalmanFilter) > sizeof(FiniteDifferenceEstimator)
-                                              ? sizeof(CvKalmanFilter)
-                                              : sizeof(FiniteDifferenceEstimator);
+  static constexpr size_t kStorageAlign = 8;
+  /// The larger estimator plus the interface's vtable pointer, rounded up to the alignment
+  /// (checked in motion_estimator.cpp).
+  static constexpr size_t kStorageBytes =
+      ((sizeof(CvKalmanFilter) > sizeof(FiniteDifferenceEstimator)
+            ? sizeof(CvKalmanFilter)
+            : sizeof(FiniteDifferenceEstimator)) +
+       sizeof(void*) + kStorageAlign - 1) /
+      kStorageAlign * kStorageAlign;
   /// The chosen estimator lives here; live_ points to it.
-  alignas(CvKalmanFilter) alignas(FiniteDifferenceEstimator) std::byte storage_[kStorageBytes];
+  alignas(kStorageAlign) std::byte storage_[kStorageBytes];
   TargetEstimator* live_ = nullptr;
   EstimatorKind kind_ = EstimatorKind::kKalman;
   MotionTrend trend_;

@@ -27,7 +27,6 @@
 #include "mdptrack/estimate/motion_estimator.hpp"
 #include "mdptrack/estimate/motion_trend.hpp"
 #include "mdptrack/estimate/observation.hpp"
-#include "mdptrack/estimate/target_estimator.hpp"
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/frame/target_frame.hpp"
 #include "mdptrack/refine/refiner.hpp"

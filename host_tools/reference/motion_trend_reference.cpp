@@ -6,9 +6,9 @@ namespace mdptrack::reference {
 
 MotionTrendReferenceConfig TrendConfigOf(const tracker::TrackerConfig& config) {
   MotionTrendReferenceConfig c;
-  c.window_steps = config.steady_window_steps;
-  c.band_m_s = config.steady_speed_change_q16 / 65536.0;
-  c.lead_steps = config.velocity_lead_steps;
+  c.window_steps = config.motion_trend.steady_window_steps;
+  c.band_m_s = config.motion_trend.steady_speed_change_q16 / 65536.0;
+  c.lead_steps = config.motion_trend.velocity_lead_steps;
   c.hold_speed_m_s = 1e-3 * config.estimator_config.hold_below_speed_mm_s;
   return c;
 }

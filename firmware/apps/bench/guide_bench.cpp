@@ -87,7 +87,7 @@ int main() {
     const std::uint32_t used = platform::StackUsedBytes(paint);
     if (used > peak) peak = used;
     const std::uint64_t insn = update.last();
-    if (g_tracker.last_step().rollout_ran) {
+    if (g_tracker.last_step().decision.engine() == tracker::DecisionEngine::kRollout) {
       ++updates_rollout;
       if (insn > max_rollout) max_rollout = insn;
     } else if (insn > max_other) {

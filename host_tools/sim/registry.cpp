@@ -76,7 +76,7 @@ void RegisterLibControllers(ControllerRegistry& reg) {
   reg.Add({"lookup-fx", ControllerRole::kMdp, "lib/ Tracker, fixed point, table lookup only",
            LibTracker("lookup-fx", tracker::ControllerMode::kLookup)});
   reg.Add({"online", ControllerRole::kMdp,
-           "lib/ Tracker, fixed point, lookup refined online on the 3 m corridor",
+           "lib/ Tracker, fixed point, lookup refined online by rollouts, with the trend and lead",
            LibTracker("online", tracker::ControllerMode::kOnline)});
 }
 

@@ -47,7 +47,7 @@ constexpr InitStatus FromDecision(DecisionStatus status) {
     case DecisionStatus::kNoCorridorArena:
       return InitStatus::kNoCorridorArena;
     case DecisionStatus::kBadCorridorConfig:
-      return InitStatus::kBadRefineConfig;
+      return InitStatus::kBadCorridorConfig;
     case DecisionStatus::kBadRolloutConfig:
       return InitStatus::kBadRolloutConfig;
   }
@@ -92,8 +92,8 @@ const char* InitStatusName(InitStatus status) {
       return "bad_estimator_config";
     case InitStatus::kStepMismatch:
       return "step_mismatch";
-    case InitStatus::kBadRefineConfig:
-      return "bad_refine_config";
+    case InitStatus::kBadCorridorConfig:
+      return "bad_corridor_config";
     case InitStatus::kNoCorridorArena:
       return "no_corridor_arena";
     case InitStatus::kBadRolloutConfig:

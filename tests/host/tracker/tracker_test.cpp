@@ -519,14 +519,14 @@ TEST(TrackerRefineChoice, InitNamesTheCauseOfEachRefusal) {
   config = base;
   config.mode = tracker::ControllerMode::kCorridor;
   config.corridor_config.fine_cell_mm = 1;  // Below the 500 mm minimum.
-  CHECK(t->Init(Shared().view, config, &g_corridor) == tracker::InitStatus::kBadRefineConfig);
+  CHECK(t->Init(Shared().view, config, &g_corridor) == tracker::InitStatus::kBadCorridorConfig);
   CHECK_FALSE(t->initialised());
   // The finite difference is a valid choice in every mode.
   config = base;
   config.estimator = mdptrack::estimate::EstimatorKind::kFiniteDifference;
   CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
   // Stable values (the C ABI's callers log them), distinct names.
-  LONGS_EQUAL(4, static_cast<int>(tracker::InitStatus::kBadRefineConfig));
+  LONGS_EQUAL(4, static_cast<int>(tracker::InitStatus::kBadCorridorConfig));
   LONGS_EQUAL(9, static_cast<int>(tracker::InitStatus::kBadControllerMode));
   for (int a = 0; a <= 9; ++a) {
     const char* name_a = tracker::InitStatusName(static_cast<tracker::InitStatus>(a));

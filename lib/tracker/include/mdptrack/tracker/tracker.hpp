@@ -73,7 +73,7 @@ enum class InitStatus : uint8_t {
   kEmptyTable = 1,          ///< The view was never loaded (table::Load must succeed first).
   kBadEstimatorConfig = 2,  ///< estimate::Validate(estimator_config) failed.
   kStepMismatch = 3,        ///< The estimator's step differs from the model's step.
-  kBadRefineConfig = 4,     ///< The corridor (kCorridor) refused the model or corridor_config.
+  kBadCorridorConfig = 4,   ///< The corridor (kCorridor) refused the model or corridor_config.
   kNoCorridorArena = 5,     ///< kCorridor mode without a CorridorArena.
   kBadRolloutConfig = 6,    ///< The rollouts (kOnline, kRollout) refused the model or
                             ///< rollout_config.

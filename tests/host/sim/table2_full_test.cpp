@@ -1,4 +1,4 @@
-// The Table II regression at full length (issue 7): over 20 seeds of the three paper paths,
+// The Table II regression at full length: over 20 seeds of the three paper paths,
 // the default online controller (the fixed-point lib/ Tracker) beats the lookup it refines
 // and every baseline. Registered only in unsanitized host builds (host.sim_full): with
 // 20 seeds x 3 full paths it takes about 20 s there and would take minutes under ASan; the

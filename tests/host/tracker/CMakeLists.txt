@@ -4,6 +4,6 @@
 mdptrack_add_host_test(version SOURCES version_test.cpp)
 mdptrack_add_host_test(tracker SOURCES command_test.cpp tracker_test.cpp tracker_capi_test.cpp tracker_host_test.cpp LIBS mdptrack_tools)
 
-# `--target bench`: lookup_action_agreement_pct, fixed-point pipeline vs double (issue 5).
+# `--target bench`: lookup_action_agreement_pct, fixed-point pipeline vs double.
 mdptrack_add_bench(lookup_agreement COMMAND $<TARGET_FILE:tracker_test> -g TrackerLookupAgreement
   DEPENDS tracker_test)

@@ -119,7 +119,7 @@ const mdptrack::test::TrackerTestTable& mdptrack::test::Shared() {
 
 TEST_GROUP(TrackerLookupAgreement){};
 
-// Issue 5 item 8: fixed-point frame + quantisation + table lookup agrees with the double
+// The fixed-point frame + quantisation + table lookup agrees with the double
 // pipeline on >= 99.9% of random states, and each disagreement sits at a rounding boundary.
 TEST(TrackerLookupAgreement, FixedMatchesDoubleOnRandomStates) {
   const Fixture& f = Solved();

@@ -14,9 +14,7 @@ target_compile_definitions(mdptrack_tools PUBLIC
   MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
 foreach(part config solve pack reference sim guide study gen)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
+  add_subdirectory(${part})
 endforeach()
 
 add_subdirectory(cli)

@@ -19,9 +19,7 @@ target_link_libraries(mdptrack PRIVATE
 set_target_properties(mdptrack PROPERTIES EXPORT_NAME mdptrack)
 
 foreach(module IN LISTS MDPTRACK_LIB_MODULES)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/CMakeLists.txt)
-    add_subdirectory(${module})
-  endif()
+  add_subdirectory(${module})
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${module}/include)
     target_include_directories(mdptrack PUBLIC
       $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/${module}/include>)

@@ -7,9 +7,6 @@
 #   guide_golden_gen   firmware/apps/guide/generated/guide_golden.hpp (boot self-test goldens)
 # tests/firmware/guide/paper_requests.txt is written by the e2e test's closed loop (it records
 # what the simulator sent the firmware), see tests/host/e2e/paper_requests_test.cpp.
-if(NOT TARGET mdptrack_table1)
-  return()
-endif()
 add_library(mdptrack_gen_support STATIC gen_support.cpp)
 target_link_libraries(mdptrack_gen_support PUBLIC mdptrack mdptrack_table1
   PRIVATE mdptrack_warnings mdptrack_host)

@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
          "off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct Case {\n  int32_t x_q16, y_q16, heading_index, speed_q16;\n"
-      << "  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.\n"
+      << "  // host_tools/reference twin; lib/refine on the host; FNV-1a of its result.\n"
       << "  int8_t double_action;\n  int8_t fixed_action;\n  uint32_t fixed_checksum;\n};\n\n"
       << "inline constexpr Case kCases[] = {\n";
   int agree = 0;

@@ -43,12 +43,7 @@ int RunGuide(const GuideOptions& o) {
     }
   }
   const sim::ControllerRegistry& reg = sim::DefaultRegistry();
-  std::string name = Implementation(o.controller, o.reference);
-  if (reg.Find(name) == nullptr && (o.controller == "online" || o.controller == "lookup")) {
-    std::cerr << "guide: notice: '" << name
-              << "' is not in this build yet; using the double reference lookup\n";
-    name = "lookup";
-  }
+  const std::string name = Implementation(o.controller, o.reference);
   std::string why;
   std::unique_ptr<sim::Controller> controller = reg.Make(name, ctx, &why);
   if (!controller) {

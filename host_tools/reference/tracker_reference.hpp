@@ -5,7 +5,7 @@
 ///   trend      MotionTrendReference (online only: the rollouts' acceleration, the lead)
 ///   frame      NearestGridState (lib/frame)
 ///   decide     the table action at the grid state (lookup), or the rollout refinement's
-///              double reference (online: refine/rollout_reference.hpp)
+///              double reference (online: reference/rollout_reference.hpp)
 /// Off the grid it turns toward the target (the nearest action), as the Tracker does. So the
 /// fixed-point Tracker and its twin differ by fixed-point rounding only, not by algorithm.
 

@@ -47,7 +47,7 @@ void RegisterBuiltinControllers(ControllerRegistry& reg) {
 }
 
 /// The fixed-point lib/ Tracker, compiled for the host: `lookup-fx` (table lookup only) and
-/// `online` (lookup refined on the fine grid, the Tracker's default), both on the packed table
+/// `online` (lookup refined online by rollouts, the Tracker's default), both on the packed table
 /// at ctx.tables_path.
 ControllerFactory LibTracker(const char* name, tracker::ControllerMode mode) {
   return

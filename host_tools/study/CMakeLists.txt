@@ -6,7 +6,5 @@
 add_executable(refine_study refine_study.cpp)
 target_link_libraries(refine_study PRIVATE mdptrack_tools CLI11::CLI11 mdptrack_warnings)
 
-if(TARGET mdptrack_table1)
-  add_executable(refine_eval refine_eval.cpp)
-  target_link_libraries(refine_eval PRIVATE mdptrack_tools mdptrack_table1 mdptrack_warnings)
-endif()
+add_executable(refine_eval refine_eval.cpp)
+target_link_libraries(refine_eval PRIVATE mdptrack_tools mdptrack_table1 mdptrack_warnings)

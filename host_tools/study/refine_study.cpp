@@ -1,7 +1,7 @@
 // refine_study: closed-loop study of online-refinement variants against the lookup, in the
 // project's simulator (same scenarios, observation streams, estimator and metrics as
-// `mdptrack sim`). It exists to answer the question "which terminal value?" with
-// numbers; lib/refine/README.md ("Terminal values studied") records what it printed.
+// `mdptrack sim`). It answers "which refinement, with which terminal value?" with numbers
+// (RMSE differences against the lookup, per scenario and seed set).
 //
 //   mdptrack solve --config tables/configs/table1.json --out build/host/table1.policy
 //   build/host/bin/refine_study --policy build/host/table1.policy --seeds 20

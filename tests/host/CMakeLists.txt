@@ -22,7 +22,5 @@ endfunction()
 
 foreach(unit fixed model table frame estimate refine tracker solve pack reference sim guide gen
     e2e install layers)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${unit}/CMakeLists.txt)
-    add_subdirectory(${unit})
-  endif()
+  add_subdirectory(${unit})
 endforeach()

@@ -14,9 +14,6 @@
 mdptrack_add_firmware(platform_bench SOURCES platform_bench.cpp)
 mdptrack_add_firmware_bench(platform ELF platform_bench)
 
-if(NOT TARGET mdptrack_table1)
-  return()
-endif()
 
 mdptrack_add_firmware(table_lookup_bench SOURCES table_lookup_bench.cpp
   LIBS mdptrack_table1 mdptrack)

@@ -1,4 +1,4 @@
-# Platform self-test firmware and the two firmware that must fail (tests in tests/firmware).
+# Platform self-test firmware and the four firmware that must fail (exit 1, fault, stack overflow, hang) (tests in tests/firmware).
 mdptrack_add_firmware(selftest SOURCES selftest.cpp LIBS mdptrack)
 mdptrack_add_firmware(selftest_fail SOURCES selftest_fail.cpp)
 mdptrack_add_firmware(selftest_fault SOURCES selftest_fault.cpp)

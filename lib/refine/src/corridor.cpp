@@ -129,7 +129,7 @@ CorridorStatus CorridorRefiner::Init(const model::ModelParams& p, const Corridor
   const int64_t value_bound_mm = (int64_t{p.c_max_mm} + reach_mm) * kPpm / (kPpm - p.discount_ppm) +
                                  RoundDiv(int64_t{config.goal_reward_q16} * 1000, 1 << 16);
   if (value_bound_mm >= kMaxValueMm) return CorridorStatus::kBadModel;
-  // Squared fine-vertex distances must fit SqrtQ17 (n = gx^2 + gy^2 < 2^23).
+  // Squared fine-vertex distances must fit fixed::IsqrtRoundedQ17 (n = gx^2 + gy^2 < 2^23).
   if (reach_mm / config.fine_cell_mm + 2 >= (1 << 11)) return CorridorStatus::kBadModel;
 
   params_ = p;

@@ -61,7 +61,6 @@ mdptrack_add_unit_firmware(refine
   LIBS mdptrack_table1)
 target_include_directories(fw_unit_refine PRIVATE ${MDPTRACK_HOST_TESTS_DIR}/refine
   ${PROJECT_SOURCE_DIR}/firmware/apps/bench/generated)
-target_compile_definitions(fw_unit_refine PRIVATE MDPTRACK_REFINE_HAVE_TABLE1=1)
 foreach(image fw_unit_tracker fw_unit_tracker_capi)
   target_include_directories(${image} PRIVATE ${MDPTRACK_HOST_TESTS_DIR}/tracker)
 endforeach()

@@ -3,9 +3,6 @@
 #                      byte for byte (fresh.cmake)
 #   host.gen           bench_cases_test.cpp: the rollout cases against this lib/ and the
 #                      double reference (agreement bound), and their coverage
-if(NOT TARGET mdptrack_table1)
-  return()
-endif()
 set(bench_generated ${PROJECT_SOURCE_DIR}/firmware/apps/bench/generated)
 set(fresh_script ${CMAKE_CURRENT_SOURCE_DIR}/fresh.cmake)
 function(mdptrack_gen_fresh_test name gen committed)

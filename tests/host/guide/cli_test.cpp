@@ -117,13 +117,19 @@ TEST(GuideCli, NoOptionsFromAnotherDirectory) {
   for (const char c : input) lines += c == '\n' ? 1U : 0U;
   LONGS_EQUAL(lines, got.lines.size());
   const double step = 2.0 * 3.14159265358979323846 / 64.0;
+  size_t answered = 0;
   for (const auto& line : got.lines) {
     if (line.find(",error,") != std::string::npos) continue;
     const double change = std::stod(line.substr(line.find(',') + 1));
     // One of the five actions, up to the rounding of k * step.
     DOUBLES_EQUAL(std::round(change / step), change / step, 1e-9);
     CHECK(std::abs(change) <= 2.0 * step + 1e-12);
+    ++answered;
   }
+  // MakeInput's 60 track steps are answered with a heading change; its 8 malformed lines
+  // (4 "oops", 3 NaN, 1 overlong) with an error.
+  LONGS_EQUAL(60, answered);
+  LONGS_EQUAL(lines - 60, got.lines.size() - answered);
 }
 
 TEST(GuideCli, BadOptionsFailBeforeReading) {

@@ -4,8 +4,5 @@
 mdptrack_add_host_test(refine SOURCES refine_test.cpp refine_host_test.cpp rollout_host_test.cpp
   LIBS mdptrack_tools)
 # The committed f405 benchmark cases must match what lib/refine computes on the host now.
-if(TARGET mdptrack_table1)
-  target_link_libraries(refine_test PRIVATE mdptrack_table1)
-  target_include_directories(refine_test PRIVATE ${PROJECT_SOURCE_DIR}/firmware/apps/bench/generated)
-  target_compile_definitions(refine_test PRIVATE MDPTRACK_REFINE_HAVE_TABLE1=1)
-endif()
+target_link_libraries(refine_test PRIVATE mdptrack_table1)
+target_include_directories(refine_test PRIVATE ${PROJECT_SOURCE_DIR}/firmware/apps/bench/generated)

@@ -28,7 +28,8 @@ using mdptrack::model::ModelParams;
 using namespace mdptrack::refine;
 namespace ref = mdptrack::reference;
 
-// Fixed-point error bound on any fine-grid Q-value (lib/refine/README.md, "Error bound"):
+// Fixed-point error bound on any fine-grid Q-value (lib/refine/README.md, "Formats and error
+// bound"):
 // <= 32 LSB of Q16 = 4.9e-4 m; we state 5e-4 m.
 constexpr double kQErrorBoundM = 5e-4;
 
@@ -166,7 +167,7 @@ TEST(RefineHost, FixedAgreesWithDoubleOnRandomStates) {
   CHECK(refined_differs * 100 >= kStates);
 }
 
-// The reference's terminal-value hook (a study tool: host_tools/refine/refine_study) must
+// The reference's terminal-value hook (a study tool: host_tools/study/refine_study) must
 // actually value the corridor's exits: a hook that pays 1e4 m per heading index of left turn
 // (from the start heading) pulls the refined first action to the hardest left turn, and the
 // mirrored hook to the hardest right turn. Not on every state: where the lookup path itself

@@ -16,8 +16,12 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/corridor.hpp"
+#include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
+#include "mdptrack/table/policy_table.hpp"
+#include "refine_bench_cases.hpp"
 #include "refine_test_coarse.hpp"
+#include "table1.hpp"
 
 // CppUTest last: its leak-detection macros must not see the standard headers.
 #include <CppUTest/TestHarness.h>
@@ -523,12 +527,6 @@ TEST(Rollout, ExtremePositionsStayClampedAndDefined) {
   }
 }
 
-#if defined(MDPTRACK_REFINE_HAVE_TABLE1)
-#include "mdptrack/refine/result_checksum.hpp"
-#include "mdptrack/table/policy_table.hpp"
-#include "refine_bench_cases.hpp"
-#include "table1.hpp"
-
 // The committed benchmark cases (firmware/apps/bench/generated) were made by this lib/refine: if
 // this fails, regenerate them with the command in their first line.
 TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
@@ -550,4 +548,3 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
   }
   CHECK(checked == 300);
 }
-#endif

@@ -73,7 +73,7 @@ TEST(OracleFloor, BeatsEveryControllerOnTheStraightTargets) {
 TEST(OracleFloor, RolloutCostToComeLowersItsRmse) {
   // Without the rollout the search ranks by cost so far only and ends its plans wherever the
   // horizon cuts them; with it, the same search must do at least as well on the slow
-  // straight target and the cycloid (the two the old search lost most on).
+  // straight target and the cycloid, where a plan cut at the horizon costs most.
   OracleOptions bare = kSmall;
   bare.tail_steps = 0;
   for (const char* path : {"straight4.0", "cycloid"}) {

@@ -76,6 +76,7 @@ TEST(TrackerBehaviour, NoObservationYetHoldsHeading) {
 TEST(TrackerBehaviour, LookupCommandIsTheTableActionAtTheGridState) {
   InitLookup();
   // A target driving along +x at 4 m/s, the UAV 100 m to its left, both observed each step.
+  int checked = 0;
   for (int step = 0; step < 20; ++step) {
     const mdptrack::estimate::Observation obs{4000 * step, 0};
     const auto c = t->Update(&obs, {4000 * step - 50000, 100000, Angle()});
@@ -85,7 +86,11 @@ TEST(TrackerBehaviour, LookupCommandIsTheTableActionAtTheGridState) {
                               info.grid_state.iy, info.grid_state.heading),
                 c.action_steps);
     CHECK(c.source == tracker::CommandSource::kLookup);
+    ++checked;
   }
+  // The UAV stays 112 m from the target, well inside the grid: every step (the first one
+  // too, from the first fix at zero speed) is a lookup and was checked.
+  LONGS_EQUAL(20, checked);
 }
 
 TEST(TrackerBehaviour, OutsideGridTurnsTowardTarget) {
@@ -387,12 +392,14 @@ TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
     if (variant == 2) config.motion_trend.velocity_lead_steps = 0;
     CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
     int led = 0;
+    int decided = 0;
     for (int32_t step = 0; step < 30; ++step) {
       // Variant 0 at constant speed; the others on the ramp, which variant 0 would lead.
       const int32_t x_mm = variant == 0 ? ConstantSpeedXmm(step) : AcceleratingXmm(step);
       const mdptrack::estimate::Observation obs{x_mm, 0};
       const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
       if (c.source == tracker::CommandSource::kHoldHeading) continue;
+      ++decided;
       const tracker::StepInfo& info = t->last_step();
       if (info.motion.velocity_led) ++led;
       // At constant speed, once the filter has settled (by step 12) and the window has passed
@@ -403,6 +410,8 @@ TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
         LONGS_EQUAL(t->estimate().speed_m_s.raw(), info.frame_state.speed_m_s.raw());
       }
     }
+    // Every step decided (an estimate exists from the first fix), so the checks above ran.
+    LONGS_EQUAL(30, decided);
     // Ramps in lookup mode or with L = 0: never led.
     if (variant != 0) LONGS_EQUAL(0, led);
   }

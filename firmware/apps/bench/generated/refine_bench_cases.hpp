@@ -8,7 +8,7 @@ namespace refine_bench {
 
 struct Case {
   int32_t x_q16, y_q16, heading_index, speed_q16;
-  // host_tools/refine reference; lib/refine on the host; FNV-1a of its result.
+  // host_tools/reference twin; lib/refine on the host; FNV-1a of its result.
   int8_t double_action;
   int8_t fixed_action;
   uint32_t fixed_checksum;

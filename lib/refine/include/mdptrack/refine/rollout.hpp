@@ -2,8 +2,7 @@
 /// Online refinement by Monte Carlo rollouts of the lookup policy: one policy-improvement
 /// step over the coarse lookup policy, evaluated at the *continuous* state (exact position,
 /// exact relative heading, estimated continuous target speed) in the paper's model with its
-/// heading noise p. See lib/refine/README.md ("Rollout refinement") for why and when the
-/// Tracker uses it instead of the corridor.
+/// heading noise p: the Tracker's default engine (lib/refine/README.md, "The rollouts").
 ///
 /// Per decision, for every first action a: `samples` rollouts of `steps` steps each, all
 /// actions on the same noise sequences (common random numbers, a 32-bit LCG from `seed`),
@@ -65,7 +64,7 @@ struct RolloutConfig {
 
 /// 16 samples of 40 steps (1 - gamma^40 = 87% of the discounted horizon for gamma 0.95),
 /// speed clamp 2 u, acceleration extrapolated for 20 steps. Chosen with
-/// host_tools/refine/refine_study and `mdptrack sim` (lib/refine/README.md).
+/// host_tools/study/refine_study and `mdptrack sim`.
 [[nodiscard]] RolloutConfig DefaultRolloutConfig(const model::ModelParams& params);
 
 /// One decision's input: the continuous target-frame state.

@@ -8,7 +8,7 @@
 ///      acceleration for the rollouts and the velocity lead (estimate/motion_trend.hpp);
 ///   2. frame (lib/frame): the UAV in the target frame, quantised to the grid state;
 ///   3. decision (ActionDecider): the table lookup at the nearest table speed, refined by the
-///      mode's engine (lib/refine/README.md, "Which refinement when");
+///      mode's engine (lib/refine/README.md);
 ///   4. command (CommandBuilder): the action becomes heading change, turn rate and bank angle.
 ///
 /// Defined safe behaviour instead of failure:

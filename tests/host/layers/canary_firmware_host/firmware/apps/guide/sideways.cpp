@@ -1,0 +1,2 @@
+// Canary: firmware must not include host_tools.
+#include "sim/types.hpp"

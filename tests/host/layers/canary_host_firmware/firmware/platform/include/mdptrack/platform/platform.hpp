@@ -1,0 +1,2 @@
+#pragma once
+// Canary: a firmware header.

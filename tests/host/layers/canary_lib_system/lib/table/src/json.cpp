@@ -1,0 +1,2 @@
+// Canary: lib/ is freestanding; a host library header is refused.
+#include <nlohmann/json.hpp>

@@ -8,11 +8,8 @@
 #   soft float:       __aeabi_f* __aeabi_d*  (float/double arithmetic under -mfloat-abi=soft)
 # On failure it prints every offending symbol with its object, and the one-line summary
 # "nm-guard: N forbidden symbol(s): <sorted names>".
-foreach(required NM ARCHIVE)
-  if(NOT DEFINED ${required})
-    message(FATAL_ERROR "MdptrackNmGuard: -D${required}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/MdptrackScriptArgs.cmake)
+mdptrack_require_script_args(MdptrackNmGuard NM ARCHIVE)
 if(NOT EXISTS "${ARCHIVE}")
   message(FATAL_ERROR "nm-guard: archive ${ARCHIVE} does not exist")
 endif()

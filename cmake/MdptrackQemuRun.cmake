@@ -7,11 +7,8 @@
 # The firmware's console is QEMU's stdio (semihosting ":tt"); its SYS_EXIT_EXTENDED status
 # becomes QEMU's exit status. The script succeeds iff that status is 0 within TIMEOUT seconds
 # (default 60); otherwise it fails, saying why.
-foreach(required QEMU MACHINE ELF)
-  if(NOT DEFINED ${required})
-    message(FATAL_ERROR "MdptrackQemuRun: -D${required}=... is required")
-  endif()
-endforeach()
+include(${CMAKE_CURRENT_LIST_DIR}/MdptrackScriptArgs.cmake)
+mdptrack_require_script_args(MdptrackQemuRun QEMU MACHINE ELF)
 if(NOT EXISTS "${ELF}")
   message(FATAL_ERROR "qemu: firmware ${ELF} does not exist (build it first)")
 endif()

@@ -49,6 +49,29 @@ std::optional<int> ParseSamples(int argc, char** argv, int index, int fallback, 
   return samples;
 }
 
+std::optional<BenchCaseSetup> SetupBenchCases(int argc, char** argv, const char* tool) {
+  if (argc < 2) {
+    std::fprintf(stderr, "usage: %s <out.hpp> [samples]\n", tool);
+    return std::nullopt;
+  }
+  const std::optional<int> samples = ParseSamples(argc, argv, 2, 400, tool);
+  const std::optional<table::TableView> view = LoadTable1(tool);
+  if (!samples || !view) return std::nullopt;
+  return BenchCaseSetup{*samples, *view, model::Table1Params()};
+}
+
+int RunBenchCaseGen(int argc, char** argv, const char* tool, BenchCaseWriter write) {
+  const std::optional<BenchCaseSetup> setup = SetupBenchCases(argc, argv, tool);
+  return setup ? write(*setup, argv[1]) : 2;
+}
+
+GridDraws::GridDraws(const model::ModelParams& params, uint32_t seed)
+    : half_m(GridHalfWidthM(params)),
+      rng(seed),
+      pos(-half_m, half_m),
+      speed(0.0, 12.0),
+      heading(0, params.heading_count - 1) {}
+
 int32_t Q16(double value) { return static_cast<int32_t>(std::lround(value * 65536.0)); }
 
 double GridHalfWidthM(const model::ModelParams& params) {

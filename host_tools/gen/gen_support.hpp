@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <optional>
 #include <ostream>
+#include <random>
 #include <string>
 
 #include "mdptrack/model/model_params.hpp"
@@ -35,6 +36,38 @@ void WriteGeneratedHeader(std::ostream& out, const std::string& command,
 /// message naming `tool`) when out of range.
 [[nodiscard]] std::optional<int> ParseSamples(int argc, char** argv, int index, int fallback,
                                               const char* tool);
+
+/// What the benchmark-case generators (refine_bench_gen, rollout_bench_gen) start from.
+struct BenchCaseSetup {
+  int samples = 0;            ///< How many cases to write.
+  table::TableView view;      ///< The committed Table I table.
+  model::ModelParams params;  ///< Its model, Table1Params().
+};
+
+/// The arguments `<tool> <out.hpp> [samples]` (400 samples when absent), the committed Table I
+/// table and its model; nullopt (and a usage or error message naming `tool` on stderr) when an
+/// argument is missing or out of range or the table does not load.
+[[nodiscard]] std::optional<BenchCaseSetup> SetupBenchCases(int argc, char** argv,
+                                                            const char* tool);
+
+/// Writes a generator's cases to `out_path`; the generator's exit status.
+using BenchCaseWriter = int (*)(const BenchCaseSetup& setup, const char* out_path);
+
+/// A benchmark-case generator's main: SetupBenchCases, then `write` to argv[1]; 2 when the
+/// setup fails.
+[[nodiscard]] int RunBenchCaseGen(int argc, char** argv, const char* tool, BenchCaseWriter write);
+
+/// The benchmark generators' random draws of states inside the grid: positions in [-half_m,
+/// half_m] metres (GridHalfWidthM), speeds in [0, 12] m/s, heading indices of the model, all
+/// from one Mersenne Twister seeded with `seed`.
+struct GridDraws {
+  GridDraws(const model::ModelParams& params, uint32_t seed);
+  double half_m;
+  std::mt19937 rng;
+  std::uniform_real_distribution<double> pos;
+  std::uniform_real_distribution<double> speed;
+  std::uniform_int_distribution<int32_t> heading;
+};
 
 /// `value` in Q16, rounded to nearest.
 [[nodiscard]] int32_t Q16(double value);

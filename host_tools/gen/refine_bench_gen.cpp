@@ -22,39 +22,25 @@
 #include "mdptrack/table/policy_table.hpp"
 #include "reference/corridor_reference.hpp"
 
-namespace gen = mdptrack::gen;
-namespace refine = mdptrack::refine;
-namespace reference = mdptrack::reference;
-namespace table = mdptrack::table;
+namespace mdptrack::gen {
+namespace {
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: refine_bench_gen <out.hpp> [samples]\n");
-    return 2;
-  }
-  const std::optional<int> parsed = gen::ParseSamples(argc, argv, 2, 400, "refine_bench_gen");
-  const std::optional<table::TableView> loaded = gen::LoadTable1("refine_bench_gen");
-  if (!parsed || !loaded) return 2;
-  const int samples = *parsed;
-  const table::TableView& view = *loaded;
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+int WriteCorridorCases(const BenchCaseSetup& setup, const char* out_path) {
+  const auto& [samples, view, params] = setup;
   static refine::StaticCorridorRefiner<> refiner;
   // The speed gate off: every case runs the full refinement (the worst case is the same).
   refine::CorridorConfig config = refine::DefaultCorridorConfig(params);
   config.refine_max_speed_q16 = 0;
   if (refiner.Init(params, config) != refine::CorridorStatus::kOk) return 1;
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
-  const auto ref_lookup = gen::ReferenceLookup(view);
+  const auto ref_lookup = ReferenceLookup(view);
 
   // Random states inside the grid, then adversarial ones: grid edge, speeds at and beyond the
   // table, heading wrap.
-  std::mt19937 rng(2026);
-  const double half_m = gen::GridHalfWidthM(params);
-  std::uniform_real_distribution<double> pos(-half_m, half_m);
-  std::uniform_real_distribution<double> speed(0.0, 12.0);
-  std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
+  GridDraws draws(params, 2026);
+  auto& [half_m, rng, pos, speed, heading] = draws;
   std::vector<refine::CorridorInput> inputs;
-  const auto q16 = gen::Q16;
+  const auto q16 = Q16;
   const int adversarial = samples / 10;
   for (int i = 0; i < samples - adversarial; ++i) {
     inputs.push_back({q16(pos(rng)), q16(pos(rng)), heading(rng), q16(speed(rng))});
@@ -68,12 +54,12 @@ int main(int argc, char** argv) {
     inputs.push_back({x, y, k, v});
   }
 
-  std::ofstream out(argv[1]);
-  gen::WriteGeneratedHeader(out,
-                            "build/host/bin/refine_bench_gen "
-                            "firmware/apps/bench/generated/refine_bench_cases.hpp " +
-                                std::to_string(samples),
-                            "host_tools/gen/refine_bench_gen.cpp", view);
+  std::ofstream out(out_path);
+  WriteGeneratedHeader(out,
+                       "build/host/bin/refine_bench_gen "
+                       "firmware/apps/bench/generated/refine_bench_cases.hpp " +
+                           std::to_string(samples),
+                       "host_tools/gen/refine_bench_gen.cpp", view);
   out << "// lib/refine kDefaultCorridorShape, DefaultCorridorConfig(Table1Params()), speed gate "
          "off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
@@ -95,4 +81,12 @@ int main(int argc, char** argv) {
   std::printf("refine_bench_gen: %zu cases, host fixed vs double agreement %d\n", inputs.size(),
               agree);
   return 0;
+}
+
+}  // namespace
+}  // namespace mdptrack::gen
+
+int main(int argc, char** argv) {
+  return mdptrack::gen::RunBenchCaseGen(argc, argv, "refine_bench_gen",
+                                        &mdptrack::gen::WriteCorridorCases);
 }

@@ -32,22 +32,11 @@
 #include "mdptrack/table/policy_table.hpp"
 #include "reference/rollout_reference.hpp"
 
-namespace gen = mdptrack::gen;
-namespace refine = mdptrack::refine;
-namespace reference = mdptrack::reference;
-namespace table = mdptrack::table;
+namespace mdptrack::gen {
+namespace {
 
-int main(int argc, char** argv) {
-  if (argc < 2) {
-    std::fprintf(stderr, "usage: rollout_bench_gen <out.hpp> [samples]\n");
-    return 2;
-  }
-  const std::optional<int> parsed = gen::ParseSamples(argc, argv, 2, 400, "rollout_bench_gen");
-  const std::optional<table::TableView> loaded = gen::LoadTable1("rollout_bench_gen");
-  if (!parsed || !loaded) return 2;
-  const int samples = *parsed;
-  const table::TableView& view = *loaded;
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+int WriteRolloutCases(const BenchCaseSetup& setup, const char* out_path) {
+  const auto& [samples, view, params] = setup;
   const refine::RolloutConfig config = refine::DefaultRolloutConfig(params);
   refine::RolloutRefiner rollout;
   if (rollout.Init(params, config) != refine::RolloutStatus::kOk) {
@@ -55,16 +44,13 @@ int main(int argc, char** argv) {
     return 1;
   }
   const refine::CoarseLookup lookup{&table::ActionOf, &view};
-  const auto ref_lookup = gen::ReferenceLookup(view);
+  const auto ref_lookup = ReferenceLookup(view);
 
-  std::mt19937 rng(2027);
-  const double half_m = gen::GridHalfWidthM(params);
-  std::uniform_real_distribution<double> pos(-half_m, half_m);
-  std::uniform_real_distribution<double> speed(0.0, 12.0);
+  GridDraws draws(params, 2027);
+  auto& [half_m, rng, pos, speed, heading] = draws;
   std::uniform_int_distribution<int32_t> bam(std::numeric_limits<int32_t>::min(),
                                              std::numeric_limits<int32_t>::max());
-  std::uniform_int_distribution<int32_t> heading(0, params.heading_count - 1);
-  const auto q16 = gen::Q16;
+  const auto q16 = Q16;
   // BAM32 per heading index (heading_count divides 2^32: RolloutRefiner::Init checks it).
   const int64_t bam_per_index = (int64_t{1} << 32) / params.heading_count;
   const auto index_bam = [bam_per_index](int64_t k2) {  // k2 = twice the (half-)index.
@@ -83,8 +69,8 @@ int main(int argc, char** argv) {
     const int32_t y = q16(pos(rng));
     const int32_t theta = bam(rng);
     const int32_t v = q16(speed(rng));
-    inputs.push_back(refine::RolloutInputFromTargetFrame(
-        x, y, mdptrack::fixed::Angle::FromBam32(theta), v, a, params));
+    inputs.push_back(
+        refine::RolloutInputFromTargetFrame(x, y, fixed::Angle::FromBam32(theta), v, a, params));
   }
   const int32_t edge_vertex = q16(half_m);
   const int32_t outside = q16(half_m + params.cell_mm / 2000.0);
@@ -146,16 +132,16 @@ int main(int argc, char** argv) {
       default:
         break;
     }
-    inputs.push_back(refine::RolloutInputFromTargetFrame(
-        x, y, mdptrack::fixed::Angle::FromBam32(theta), v, a, params));
+    inputs.push_back(
+        refine::RolloutInputFromTargetFrame(x, y, fixed::Angle::FromBam32(theta), v, a, params));
   }
 
-  std::ofstream out(argv[1]);
-  gen::WriteGeneratedHeader(out,
-                            "build/host/bin/rollout_bench_gen "
-                            "firmware/apps/bench/generated/rollout_bench_cases.hpp " +
-                                std::to_string(samples),
-                            "host_tools/gen/rollout_bench_gen.cpp", view);
+  std::ofstream out(out_path);
+  WriteGeneratedHeader(out,
+                       "build/host/bin/rollout_bench_gen "
+                       "firmware/apps/bench/generated/rollout_bench_cases.hpp " +
+                           std::to_string(samples),
+                       "host_tools/gen/rollout_bench_gen.cpp", view);
   out << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16, accel_q16;\n"
@@ -176,11 +162,19 @@ int main(int argc, char** argv) {
   }
   out << "};\n\n}  // namespace refine_bench\n";
   if (!out) {
-    std::fprintf(stderr, "rollout_bench_gen: write to %s failed\n", argv[1]);
+    std::fprintf(stderr, "rollout_bench_gen: write to %s failed\n", out_path);
     return 1;
   }
   std::printf(
       "rollout_bench_gen: %zu cases (%d with rollouts), host fixed vs double agreement %d\n",
       inputs.size(), refined, agree);
   return 0;
+}
+
+}  // namespace
+}  // namespace mdptrack::gen
+
+int main(int argc, char** argv) {
+  return mdptrack::gen::RunBenchCaseGen(argc, argv, "rollout_bench_gen",
+                                        &mdptrack::gen::WriteRolloutCases);
 }

@@ -12,42 +12,26 @@ namespace {
 
 constexpr std::array<char, 8> kMagic = {'M', 'D', 'P', 'T', 'P', 'O', 'L', '\0'};
 constexpr uint32_t kHeaderBytes = 216;
-constexpr size_t kParamFields = 13 + model::kMaxTargetSpeeds;
+constexpr size_t kParamFields = model::kParamFieldCount;
 constexpr size_t kSpeedHeaderBytes = 32;
 
 static_assert(std::endian::native == std::endian::little,
               "policy files are little-endian; add byte swapping for this host");
 
-std::array<int32_t, kParamFields> ParamFields(const model::ModelParams& p) {
-  std::array<int32_t, kParamFields> f{
-      p.uav_speed_mm_s,    p.min_turn_radius_mm, p.step_ms,          p.heading_count,
-      p.action_count,      p.grid_vertices_x,    p.grid_vertices_y,  p.cell_mm,
-      p.c_max_mm,          p.discount_ppm,       p.heading_keep_ppm, p.distance_epsilon_um,
-      p.target_speed_count};
-  for (int32_t i = 0; i < model::kMaxTargetSpeeds; ++i) {
-    f[13 + static_cast<size_t>(i)] = p.target_speed_mm_s[i];
-  }
+// The model's fields in the one stored order (model::ParamFields), and back.
+std::array<int32_t, kParamFields> FieldsOf(const model::ModelParams& p) {
+  const int32_t* fields[kParamFields];
+  model::ParamFields(p, fields);
+  std::array<int32_t, kParamFields> f{};
+  for (size_t i = 0; i < kParamFields; ++i) f[i] = *fields[i];
   return f;
 }
 
 model::ModelParams ParamsFromFields(const std::array<int32_t, kParamFields>& f) {
   model::ModelParams p{};
-  p.uav_speed_mm_s = f[0];
-  p.min_turn_radius_mm = f[1];
-  p.step_ms = f[2];
-  p.heading_count = f[3];
-  p.action_count = f[4];
-  p.grid_vertices_x = f[5];
-  p.grid_vertices_y = f[6];
-  p.cell_mm = f[7];
-  p.c_max_mm = f[8];
-  p.discount_ppm = f[9];
-  p.heading_keep_ppm = f[10];
-  p.distance_epsilon_um = f[11];
-  p.target_speed_count = f[12];
-  for (int32_t i = 0; i < model::kMaxTargetSpeeds; ++i) {
-    p.target_speed_mm_s[i] = f[13 + static_cast<size_t>(i)];
-  }
+  int32_t* fields[kParamFields];
+  model::ParamFields(p, fields);
+  for (size_t i = 0; i < kParamFields; ++i) *fields[i] = f[i];
   return p;
 }
 
@@ -168,7 +152,7 @@ bool WritePolicyFile(const std::filesystem::path& path, const PolicySet& set, st
   w.PutBytes(kMagic.data(), kMagic.size());
   w.Put(kPolicyFileVersion);
   w.Put(kHeaderBytes);
-  for (const int32_t f : ParamFields(set.params)) w.Put(f);
+  for (const int32_t f : FieldsOf(set.params)) w.Put(f);
   w.Put(set.model_hash);
   w.Put(static_cast<uint32_t>(set.speeds.size()));
   w.Put(n);

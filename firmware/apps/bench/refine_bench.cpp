@@ -64,7 +64,7 @@ struct EngineRun {
   template <typename Result, typename Case>
   void Count(const Result& result, std::uint32_t checksum, const Case& c) {
     if (result.action == c.double_action) ++agree;
-    if (result.status == refine::CorridorStatus::kOk) ++refined;
+    if (result.status == decltype(result.status)::kOk) ++refined;
     if (result.action == c.fixed_action && checksum == c.fixed_checksum) ++bitexact;
   }
 

@@ -24,12 +24,14 @@ constexpr int32_t kRecentreLimitRaw = 1024 << 16;  // 1024 m
 
 }  // namespace
 
+// config_ is the base's, set (to DefaultConfig() if `config` fails Validate()) before these.
 CvKalmanFilter::CvKalmanFilter(const EstimatorConfig& config)
-    : config_(config), config_status_(Validate(config)) {
-  if (config_status_ != ConfigStatus::kOk) config_ = DefaultConfig();
-  dt_s_ = Q16::FromRatio(config_.step_ms, 1000);
-  dt2_s2_ = dt_s_ * dt_s_;
-  r_m2_ = Q16::FromRatio(int64_t{config_.obs_sigma_mm} * config_.obs_sigma_mm, 1000000);
+    : EstimatorBase(config),
+      dt_s_(Q16::FromRatio(config_.step_ms, 1000)),
+      dt2_s2_(dt_s_ * dt_s_),
+      r_m2_(Q16::FromRatio(int64_t{config_.obs_sigma_mm} * config_.obs_sigma_mm, 1000000)),
+      gate2_(Q16::FromRatio(int64_t{config_.gate_millisigma} * config_.gate_millisigma, 1000000)),
+      maneuver_nis_(Q16::FromRatio(config_.maneuver_nis_milli, 1000)) {
   const Q16 a2 =
       Q16::FromRatio(int64_t{config_.accel_sigma_mm_s2} * config_.accel_sigma_mm_s2, 1000000);
   q11_m2_s2_ = a2 * dt2_s2_;
@@ -37,8 +39,6 @@ CvKalmanFilter::CvKalmanFilter(const EstimatorConfig& config)
       fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt_s_).raw()}, 1)));
   q00_m2_ = Q16::FromRaw(
       fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt2_s2_).raw()}, 2)));
-  gate2_ = Q16::FromRatio(int64_t{config_.gate_millisigma} * config_.gate_millisigma, 1000000);
-  maneuver_nis_ = Q16::FromRatio(config_.maneuver_nis_milli, 1000);
   Reset();
 }
 
@@ -47,12 +47,7 @@ void CvKalmanFilter::Reset() {
   px_m_ = py_m_ = vx_m_s_ = vy_m_s_ = Q16();
   p00_ = p01_ = p11_ = Q16();
   nis_mean_ = Q16::FromInt(1);
-  hold_.Reset();
-  const uint32_t rejected = estimate_.rejected_total;
-  estimate_ = TargetEstimate{};
-  estimate_.rejected_total = rejected;
-  estimate_.course_held = true;
-  estimate_.quality = EstimateQuality::kNone;
+  ResetEstimate();
 }
 
 void CvKalmanFilter::Initialise(const Observation& obs) {
@@ -132,12 +127,7 @@ void CvKalmanFilter::Publish() {
   estimate_.vx_m_s = vx_m_s_;
   estimate_.vy_m_s = vy_m_s_;
   estimate_.speed_m_s = fixed::HypotQ(vx_m_s_, vy_m_s_);
-  if (estimate_.quality == EstimateQuality::kTracking) {
-    estimate_.course = hold_.Update(vx_m_s_, vy_m_s_, estimate_.speed_m_s, config_);
-  } else {
-    estimate_.course = hold_.course();
-  }
-  estimate_.course_held = hold_.held();
+  PublishCourse(vx_m_s_, vy_m_s_);
   estimate_.maneuver = Maneuvering();
 }
 
@@ -170,17 +160,7 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
   const uint64_t nu2 = fixed::Magnitude(nx.raw()) * fixed::Magnitude(nx.raw()) +
                        fixed::Magnitude(ny.raw()) * fixed::Magnitude(ny.raw());
   const uint64_t limit = static_cast<uint64_t>(int64_t{s.raw()} * gate2_.raw());
-  if (!fits || nu2 > limit) {
-    if (estimate_.rejected_total < UINT32_MAX) ++estimate_.rejected_total;
-    ++estimate_.consecutive_rejections;
-    if (estimate_.consecutive_rejections >= config_.reinit_after_rejections) {
-      Initialise(obs);
-      return EstimateStatus::kReinitialised;
-    }
-    CountMissedStep(config_, &estimate_);
-    Publish();
-    return EstimateStatus::kRejectedOutlier;
-  }
+  if (!fits || nu2 > limit) return RejectOutlier(obs);
   // Per-axis NIS |nu|^2 / (2 S): Q32 over 2 * Q16 is Q16; an accepted fix has nu2 <= g^2 S,
   // so the quotient is at most g^2 / 2 <= 200 (gate <= 20 sigma).
   const int64_t nis_raw = fixed::RoundDiv(static_cast<int64_t>(nu2), int64_t{s.raw()} * 2);
@@ -201,11 +181,6 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
   return EstimateStatus::kUpdated;
 }
 
-EstimateStatus CvKalmanFilter::StepFromMetres(float x_m, float y_m) {
-  const ObservationResult r = ObservationFromMetres(x_m, y_m);
-  return r.status == ObservationStatus::kOk ? Step(r.obs) : RejectionStatus(r.status);
-}
-
 EstimateStatus CvKalmanFilter::Predict() {
   switch (estimate_.quality) {
     case EstimateQuality::kNone:
@@ -218,10 +193,7 @@ EstimateStatus CvKalmanFilter::Predict() {
       PredictState();
       break;
   }
-  CountMissedStep(config_, &estimate_);
-  Publish();
-  return estimate_.quality == EstimateQuality::kStale ? EstimateStatus::kStale
-                                                      : EstimateStatus::kPredicted;
+  return CountPrediction();
 }
 
 }  // namespace mdptrack::estimate

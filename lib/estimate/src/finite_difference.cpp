@@ -22,19 +22,13 @@ uint64_t ClampedDiff(int64_t a, int64_t b) {
 }  // namespace
 
 FiniteDifferenceEstimator::FiniteDifferenceEstimator(const EstimatorConfig& config)
-    : config_(config), config_status_(Validate(config)) {
-  if (config_status_ != ConfigStatus::kOk) config_ = DefaultConfig();
+    : EstimatorBase(config) {
   Reset();
 }
 
 void FiniteDifferenceEstimator::Reset() {
   last_ = {};
-  hold_.Reset();
-  const uint32_t rejected = estimate_.rejected_total;
-  estimate_ = TargetEstimate{};
-  estimate_.rejected_total = rejected;
-  estimate_.course_held = true;
-  estimate_.quality = EstimateQuality::kNone;
+  ResetEstimate();
 }
 
 void FiniteDifferenceEstimator::Initialise(const Observation& obs) {
@@ -52,13 +46,7 @@ void FiniteDifferenceEstimator::Publish() {
   estimate_.x_mm = fixed::SaturateToInt32(last_.x_mm + Travel(estimate_.vx_m_s, since_ms));
   estimate_.y_mm = fixed::SaturateToInt32(last_.y_mm + Travel(estimate_.vy_m_s, since_ms));
   estimate_.speed_m_s = fixed::HypotQ(estimate_.vx_m_s, estimate_.vy_m_s);
-  if (estimate_.quality == EstimateQuality::kTracking) {
-    estimate_.course =
-        hold_.Update(estimate_.vx_m_s, estimate_.vy_m_s, estimate_.speed_m_s, config_);
-  } else {
-    estimate_.course = hold_.course();
-  }
-  estimate_.course_held = hold_.held();
+  PublishCourse(estimate_.vx_m_s, estimate_.vy_m_s);
 }
 
 EstimateStatus FiniteDifferenceEstimator::Step(const Observation& obs) {
@@ -76,17 +64,7 @@ EstimateStatus FiniteDifferenceEstimator::Step(const Observation& obs) {
     const uint64_t dx = ClampedDiff(obs.x_mm, last_.x_mm + Travel(estimate_.vx_m_s, elapsed_ms));
     const uint64_t dy = ClampedDiff(obs.y_mm, last_.y_mm + Travel(estimate_.vy_m_s, elapsed_ms));
     const auto gate = static_cast<uint64_t>(config_.gate_distance_mm);
-    if (dx * dx + dy * dy > gate * gate) {
-      if (estimate_.rejected_total < UINT32_MAX) ++estimate_.rejected_total;
-      ++estimate_.consecutive_rejections;
-      if (estimate_.consecutive_rejections >= config_.reinit_after_rejections) {
-        Initialise(obs);
-        return EstimateStatus::kReinitialised;
-      }
-      CountMissedStep(config_, &estimate_);
-      Publish();
-      return EstimateStatus::kRejectedOutlier;
-    }
+    if (dx * dx + dy * dy > gate * gate) return RejectOutlier(obs);
   }
   // mm / ms = m / s: the paper's finite difference, one rounding.
   estimate_.vx_m_s = Q16::FromRatio(int64_t{obs.x_mm} - last_.x_mm, elapsed_ms);
@@ -99,18 +77,10 @@ EstimateStatus FiniteDifferenceEstimator::Step(const Observation& obs) {
   return EstimateStatus::kUpdated;
 }
 
-EstimateStatus FiniteDifferenceEstimator::StepFromMetres(float x_m, float y_m) {
-  const ObservationResult r = ObservationFromMetres(x_m, y_m);
-  return r.status == ObservationStatus::kOk ? Step(r.obs) : RejectionStatus(r.status);
-}
-
 EstimateStatus FiniteDifferenceEstimator::Predict() {
   if (estimate_.quality == EstimateQuality::kNone) return EstimateStatus::kNotInitialised;
   if (estimate_.quality == EstimateQuality::kStale) return EstimateStatus::kStale;
-  CountMissedStep(config_, &estimate_);
-  Publish();
-  return estimate_.quality == EstimateQuality::kStale ? EstimateStatus::kStale
-                                                      : EstimateStatus::kPredicted;
+  return CountPrediction();
 }
 
 }  // namespace mdptrack::estimate

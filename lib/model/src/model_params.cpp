@@ -60,13 +60,9 @@ ModelStatus Validate(const ModelParams& p) {
 
 uint64_t ModelHash(const ModelParams& p) {
   uint64_t h = kFnvOffset;
-  const int32_t fields[] = {
-      p.uav_speed_mm_s,    p.min_turn_radius_mm, p.step_ms,          p.heading_count,
-      p.action_count,      p.grid_vertices_x,    p.grid_vertices_y,  p.cell_mm,
-      p.c_max_mm,          p.discount_ppm,       p.heading_keep_ppm, p.distance_epsilon_um,
-      p.target_speed_count};
-  for (const int32_t f : fields) h = HashInt(h, f);
-  for (const int32_t v : p.target_speed_mm_s) h = HashInt(h, v);
+  const int32_t* fields[kParamFieldCount];
+  ParamFields(p, fields);
+  for (const int32_t* f : fields) h = HashInt(h, *f);
   return h;
 }
 

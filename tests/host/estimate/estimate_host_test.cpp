@@ -23,19 +23,12 @@
 
 namespace {
 
-using mdptrack::estimate::CvKalmanFilter;
-using mdptrack::estimate::EstimateQuality;
-using mdptrack::estimate::EstimateStatus;
-using mdptrack::estimate::EstimatorConfig;
-using mdptrack::estimate::FiniteDifferenceEstimator;
-using mdptrack::estimate::Observation;
-using mdptrack::estimate::ObservationStatus;
-using mdptrack::estimate::TargetEstimate;
+namespace estimate = mdptrack::estimate;
 
 // The same filter as lib/estimate/cv_kalman.hpp documents, in double with Eigen.
 class RefKalman {
  public:
-  explicit RefKalman(const EstimatorConfig& c)
+  explicit RefKalman(const estimate::EstimatorConfig& c)
       : c_(c),
         dt_(c.step_ms / 1000.0),
         r_(std::pow(c.obs_sigma_mm / 1000.0, 2)),
@@ -46,22 +39,24 @@ class RefKalman {
         a2 * dt_ * dt_;
     f_ << 1, dt_, 0, 1;
   }
-  EstimateStatus Step(const Eigen::Vector2d& z) {
-    if (quality_ == EstimateQuality::kNone || quality_ == EstimateQuality::kStale) {
-      const bool was_stale = quality_ == EstimateQuality::kStale;
+  estimate::EstimateStatus Step(const Eigen::Vector2d& z) {
+    if (quality_ == estimate::EstimateQuality::kNone ||
+        quality_ == estimate::EstimateQuality::kStale) {
+      const bool was_stale = quality_ == estimate::EstimateQuality::kStale;
       Init(z);
-      return was_stale ? EstimateStatus::kReinitialised : EstimateStatus::kInitialised;
+      return was_stale ? estimate::EstimateStatus::kReinitialised
+                       : estimate::EstimateStatus::kInitialised;
     }
-    if (quality_ == EstimateQuality::kPositionOnly) {
+    if (quality_ == estimate::EstimateQuality::kPositionOnly) {
       const double t = (missed_ + 1) * dt_;
       x_.row(1) = (z.transpose() - x_.row(0)) / t;
       x_.row(0) = z.transpose();
       p_ << r_, r_ / t, r_ / t, 2 * r_ / (t * t);
       nis_mean_ = 1.0;
-      quality_ = EstimateQuality::kTracking;
+      quality_ = estimate::EstimateQuality::kTracking;
       missed_ = 0;
       rejections_ = 0;
-      return EstimateStatus::kUpdated;
+      return estimate::EstimateStatus::kUpdated;
     }
     PredictState();
     const double s = p_(0, 0) + r_;
@@ -70,10 +65,10 @@ class RefKalman {
       ++rejections_;
       if (rejections_ >= c_.reinit_after_rejections) {
         Init(z);
-        return EstimateStatus::kReinitialised;
+        return estimate::EstimateStatus::kReinitialised;
       }
       CountMissed();
-      return EstimateStatus::kRejectedOutlier;
+      return estimate::EstimateStatus::kRejectedOutlier;
     }
     nis_mean_ = 0.5 * (nis_mean_ + nu.squaredNorm() / (2.0 * s));
     const Eigen::Vector2d k = p_.col(0) / s;
@@ -82,15 +77,16 @@ class RefKalman {
     p_ = (Eigen::Matrix2d::Identity() - k * h) * p_;
     missed_ = 0;
     rejections_ = 0;
-    return EstimateStatus::kUpdated;
+    return estimate::EstimateStatus::kUpdated;
   }
-  EstimateStatus Predict() {
-    if (quality_ == EstimateQuality::kNone) return EstimateStatus::kNotInitialised;
-    if (quality_ == EstimateQuality::kStale) return EstimateStatus::kStale;
-    if (quality_ == EstimateQuality::kTracking) PredictState();
+  estimate::EstimateStatus Predict() {
+    if (quality_ == estimate::EstimateQuality::kNone)
+      return estimate::EstimateStatus::kNotInitialised;
+    if (quality_ == estimate::EstimateQuality::kStale) return estimate::EstimateStatus::kStale;
+    if (quality_ == estimate::EstimateQuality::kTracking) PredictState();
     CountMissed();
-    return quality_ == EstimateQuality::kStale ? EstimateStatus::kStale
-                                               : EstimateStatus::kPredicted;
+    return quality_ == estimate::EstimateQuality::kStale ? estimate::EstimateStatus::kStale
+                                                         : estimate::EstimateStatus::kPredicted;
   }
   Eigen::Vector2d position_m() const { return x_.row(0).transpose(); }
   Eigen::Vector2d velocity_m_s() const { return x_.row(1).transpose(); }
@@ -103,7 +99,7 @@ class RefKalman {
     x_.row(1).setZero();
     p_ << r_, 0, 0, 0;
     nis_mean_ = 1.0;
-    quality_ = EstimateQuality::kPositionOnly;
+    quality_ = estimate::EstimateQuality::kPositionOnly;
     missed_ = 0;
     rejections_ = 0;
   }
@@ -113,14 +109,14 @@ class RefKalman {
   }
   void CountMissed() {
     ++missed_;
-    if (missed_ >= c_.stale_after_missed) quality_ = EstimateQuality::kStale;
+    if (missed_ >= c_.stale_after_missed) quality_ = estimate::EstimateQuality::kStale;
   }
-  EstimatorConfig c_;
+  estimate::EstimatorConfig c_;
   double dt_, r_, g2_, maneuver_nis_;
   double nis_mean_ = 1.0;
   Eigen::Matrix2d q_, f_, p_ = Eigen::Matrix2d::Zero();
   Eigen::Matrix2d x_ = Eigen::Matrix2d::Zero();  // rows: position, velocity; cols: x, y
-  EstimateQuality quality_ = EstimateQuality::kNone;
+  estimate::EstimateQuality quality_ = estimate::EstimateQuality::kNone;
   int missed_ = 0;
   int rejections_ = 0;
 };
@@ -148,7 +144,7 @@ Track MakeTrack(std::mt19937_64& rng, int steps, double dt_s) {
   return t;
 }
 
-Observation ToObservation(const Eigen::Vector2d& z_m) {
+estimate::Observation ToObservation(const Eigen::Vector2d& z_m) {
   return {static_cast<int32_t>(std::lround(z_m.x() * 1000.0)),
           static_cast<int32_t>(std::lround(z_m.y() * 1000.0))};
 }
@@ -162,30 +158,30 @@ TEST(ObservationHost, FloatAndDoubleConversionMatchReferenceRounding) {
   for (int i = 0; i < 200000; ++i) {
     const auto bits = static_cast<uint32_t>(rng());
     const float f = std::bit_cast<float>(bits);
-    const mdptrack::estimate::MmResult r = mdptrack::estimate::MmFromMetres(f);
+    const estimate::MmResult r = estimate::MmFromMetres(f);
     if (!std::isfinite(f)) {
-      CHECK(r.status == ObservationStatus::kNotFinite);
+      CHECK(r.status == estimate::ObservationStatus::kNotFinite);
       continue;
     }
     // f * 1000 is exact in double (24 + 10 bits); llround rounds ties away from zero.
     const double mm = static_cast<double>(f) * 1000.0;
     if (std::fabs(mm) > 1.0000000005e9 || std::llround(mm) > 1000000000 ||
         std::llround(mm) < -1000000000) {
-      CHECK(r.status == ObservationStatus::kOutOfRange);
+      CHECK(r.status == estimate::ObservationStatus::kOutOfRange);
     } else {
-      CHECK(r.status == ObservationStatus::kOk);
+      CHECK(r.status == estimate::ObservationStatus::kOk);
       LONGS_EQUAL(std::llround(mm), r.mm);
     }
     // Doubles in a useful range: d * 1000 rounded in long double (64-bit mantissa) is exact
     // enough except within 2^-11 mm of a tie, which random doubles do not hit.
     const double d = (static_cast<double>(rng() % 4000000001ULL) - 2e9) / 1000.0 +
                      static_cast<double>(rng() % 1000) / 1e6;
-    const mdptrack::estimate::MmResult rd = mdptrack::estimate::MmFromMetres(d);
+    const estimate::MmResult rd = estimate::MmFromMetres(d);
     const long long ref = std::llround(static_cast<long double>(d) * 1000.0L);
     if (ref > 1000000000 || ref < -1000000000) {
-      CHECK(rd.status == ObservationStatus::kOutOfRange);
+      CHECK(rd.status == estimate::ObservationStatus::kOutOfRange);
     } else {
-      CHECK(rd.status == ObservationStatus::kOk);
+      CHECK(rd.status == estimate::ObservationStatus::kOk);
       LONGS_EQUAL(ref, rd.mm);
     }
   }
@@ -196,23 +192,23 @@ TEST_GROUP(FiniteDifferenceHost){};
 TEST(FiniteDifferenceHost, IsThePapersDifferenceOfTheLastTwoObservations) {
   std::mt19937_64 rng(32);
   std::normal_distribution<double> noise(0.0, 5.0);
-  EstimatorConfig c = mdptrack::estimate::DefaultConfig();
+  estimate::EstimatorConfig c = estimate::DefaultConfig();
   c.gate_distance_mm = 100000000;  // no gating here: compare the raw formula
   for (int trial = 0; trial < 20; ++trial) {
-    FiniteDifferenceEstimator fd(c);
+    estimate::FiniteDifferenceEstimator fd(c);
     const Track t = MakeTrack(rng, 200, 1.0);
-    Observation prev{};
+    estimate::Observation prev{};
     for (size_t k = 0; k < t.truth_m.size(); ++k) {
       const Eigen::Vector2d z(t.truth_m[k].x() + noise(rng), t.truth_m[k].y() + noise(rng));
-      const Observation obs = ToObservation(z);
-      const EstimateStatus st = fd.Step(obs);
-      const TargetEstimate& e = fd.estimate();
+      const estimate::Observation obs = ToObservation(z);
+      const estimate::EstimateStatus st = fd.Step(obs);
+      const estimate::TargetEstimate& e = fd.estimate();
       LONGS_EQUAL(obs.x_mm, e.x_mm);
       if (k == 0) {
-        CHECK(st == EstimateStatus::kInitialised);
-        CHECK(e.quality == EstimateQuality::kPositionOnly);
+        CHECK(st == estimate::EstimateStatus::kInitialised);
+        CHECK(e.quality == estimate::EstimateQuality::kPositionOnly);
       } else {
-        CHECK(st == EstimateStatus::kUpdated);
+        CHECK(st == estimate::EstimateStatus::kUpdated);
         // v = (z_k - z_{k-1}) / dT, in Q16 m/s: mm/ms rounded to nearest (2^16 / 1000 exact
         // as a ratio, so the reference is exact integer arithmetic).
         const double vx = (static_cast<double>(obs.x_mm) - prev.x_mm) * 65536.0 / 1000.0;
@@ -230,7 +226,7 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
   std::mt19937_64 rng(33);
   std::normal_distribution<double> noise(0.0, 5.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const EstimatorConfig c = mdptrack::estimate::DefaultConfig();
+  const estimate::EstimatorConfig c = estimate::DefaultConfig();
   double max_pos_err_mm = 0.0;
   double max_vel_err_m_s = 0.0;
   double max_p00_rel = 0.0;
@@ -238,27 +234,27 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
   int rejected = 0;
   int maneuver_steps = 0;
   for (int trial = 0; trial < 40; ++trial) {
-    CvKalmanFilter kf(c);
+    estimate::CvKalmanFilter kf(c);
     RefKalman ref(c);
     const Track t = MakeTrack(rng, 400, 1.0);
     for (const Eigen::Vector2d& truth : t.truth_m) {
-      EstimateStatus st;
-      EstimateStatus st_ref;
+      estimate::EstimateStatus st;
+      estimate::EstimateStatus st_ref;
       if (u(rng) < 0.1) {  // 10% dropouts
         st = kf.Predict();
         st_ref = ref.Predict();
       } else {
         // Occasional 200 m outliers on top of the 5 m noise.
         const double jump = u(rng) < 0.02 ? 200.0 : 0.0;
-        const Observation obs =
+        const estimate::Observation obs =
             ToObservation(Eigen::Vector2d(truth.x() + noise(rng) + jump, truth.y() + noise(rng)));
         st = kf.Step(obs);
         st_ref = ref.Step(Eigen::Vector2d(obs.x_mm / 1000.0, obs.y_mm / 1000.0));
       }
       // The same decisions (gating, stale, re-init) every step.
       CHECK(st == st_ref);
-      if (st == EstimateStatus::kRejectedOutlier) ++rejected;
-      const TargetEstimate& e = kf.estimate();
+      if (st == estimate::EstimateStatus::kRejectedOutlier) ++rejected;
+      const estimate::TargetEstimate& e = kf.estimate();
       // The same manoeuvre-detector decisions (the next prediction's process noise).
       CHECK(e.maneuver == ref.maneuvering());
       if (e.maneuver) ++maneuver_steps;

@@ -22,14 +22,7 @@
 
 namespace {
 
-using mdptrack::estimate::CvKalmanFilter;
-using mdptrack::estimate::EstimateQuality;
-using mdptrack::estimate::EstimateStatus;
-using mdptrack::estimate::EstimatorConfig;
-using mdptrack::estimate::FiniteDifferenceEstimator;
-using mdptrack::estimate::Observation;
-using mdptrack::estimate::ObservationStatus;
-using mdptrack::estimate::TargetEstimate;
+namespace estimate = mdptrack::estimate;
 
 // An observation of (x_m, y_m) metres plus noise drawn for y first, then x, rounded to whole
 // mm. The draw order is explicit because the evaluation order of function arguments is not:
@@ -37,14 +30,14 @@ using mdptrack::estimate::TargetEstimate;
 // sequences, and with the firmware's one ParkedTargetHoldsCourse held a course beyond its
 // 45 degree bound (the hold engages at low speed, where the course estimate is noisy).
 template <typename Noise>
-Observation NoisyObservation(double x_m, double y_m, Noise& noise) {
+estimate::Observation NoisyObservation(double x_m, double y_m, Noise& noise) {
   const double y_noisy_m = y_m + noise();
   const double x_noisy_m = x_m + noise();
   return {static_cast<int32_t>(std::lround(x_noisy_m * 1000.0)),
           static_cast<int32_t>(std::lround(y_noisy_m * 1000.0))};
 }
 
-bool SameEstimate(const TargetEstimate& a, const TargetEstimate& b) {
+bool SameEstimate(const estimate::TargetEstimate& a, const estimate::TargetEstimate& b) {
   return a.x_mm == b.x_mm && a.y_mm == b.y_mm && a.vx_m_s == b.vx_m_s && a.vy_m_s == b.vy_m_s &&
          a.speed_m_s == b.speed_m_s && a.course == b.course && a.course_held == b.course_held &&
          a.quality == b.quality && a.missed_steps == b.missed_steps &&
@@ -59,136 +52,139 @@ TEST_GROUP(Observation){};
 TEST(Observation, NonFiniteOutOfRangeAndEdgeValues) {
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  CHECK(mdptrack::estimate::MmFromMetres(nan).status == ObservationStatus::kNotFinite);
-  CHECK(mdptrack::estimate::MmFromMetres(-nan).status == ObservationStatus::kNotFinite);
-  CHECK(mdptrack::estimate::MmFromMetres(inf).status == ObservationStatus::kNotFinite);
-  CHECK(mdptrack::estimate::MmFromMetres(-inf).status == ObservationStatus::kNotFinite);
-  CHECK(mdptrack::estimate::MmFromMetres(std::numeric_limits<double>::signaling_NaN()).status ==
-        ObservationStatus::kNotFinite);
-  CHECK(mdptrack::estimate::MmFromMetres(3.0e38F).status == ObservationStatus::kOutOfRange);
-  CHECK(mdptrack::estimate::MmFromMetres(-1.0e300).status == ObservationStatus::kOutOfRange);
-  CHECK(mdptrack::estimate::MmFromMetres(1000001.0F).status == ObservationStatus::kOutOfRange);
-  LONGS_EQUAL(1000000000, mdptrack::estimate::MmFromMetres(1000000.0F).mm);
-  LONGS_EQUAL(0, mdptrack::estimate::MmFromMetres(-0.0F).mm);
-  LONGS_EQUAL(0, mdptrack::estimate::MmFromMetres(1e-40F).mm);  // subnormal
-  LONGS_EQUAL(0, mdptrack::estimate::MmFromMetres(4.9e-324).mm);
-  LONGS_EQUAL(1, mdptrack::estimate::MmFromMetres(0.0005).mm);     // tie away from zero
-  LONGS_EQUAL(-1, mdptrack::estimate::MmFromMetres(-0.0005F).mm);  // 0.0005f is just above
-  LONGS_EQUAL(-1234568, mdptrack::estimate::MmFromMetres(-1234.5678F).mm);
-  CHECK(mdptrack::estimate::ObservationFromMetres(1.0F, nan).status ==
-        ObservationStatus::kNotFinite);
-  CHECK(mdptrack::estimate::Check({1000000001, 0}) == ObservationStatus::kOutOfRange);
-  CHECK(mdptrack::estimate::Check({0, std::numeric_limits<int32_t>::min()}) ==
-        ObservationStatus::kOutOfRange);
-  CHECK(mdptrack::estimate::Check({-1000000000, 1000000000}) == ObservationStatus::kOk);
+  CHECK(estimate::MmFromMetres(nan).status == estimate::ObservationStatus::kNotFinite);
+  CHECK(estimate::MmFromMetres(-nan).status == estimate::ObservationStatus::kNotFinite);
+  CHECK(estimate::MmFromMetres(inf).status == estimate::ObservationStatus::kNotFinite);
+  CHECK(estimate::MmFromMetres(-inf).status == estimate::ObservationStatus::kNotFinite);
+  CHECK(estimate::MmFromMetres(std::numeric_limits<double>::signaling_NaN()).status ==
+        estimate::ObservationStatus::kNotFinite);
+  CHECK(estimate::MmFromMetres(3.0e38F).status == estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::MmFromMetres(-1.0e300).status == estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::MmFromMetres(1000001.0F).status == estimate::ObservationStatus::kOutOfRange);
+  LONGS_EQUAL(1000000000, estimate::MmFromMetres(1000000.0F).mm);
+  LONGS_EQUAL(0, estimate::MmFromMetres(-0.0F).mm);
+  LONGS_EQUAL(0, estimate::MmFromMetres(1e-40F).mm);  // subnormal
+  LONGS_EQUAL(0, estimate::MmFromMetres(4.9e-324).mm);
+  LONGS_EQUAL(1, estimate::MmFromMetres(0.0005).mm);     // tie away from zero
+  LONGS_EQUAL(-1, estimate::MmFromMetres(-0.0005F).mm);  // 0.0005f is just above
+  LONGS_EQUAL(-1234568, estimate::MmFromMetres(-1234.5678F).mm);
+  CHECK(estimate::ObservationFromMetres(1.0F, nan).status ==
+        estimate::ObservationStatus::kNotFinite);
+  CHECK(estimate::Check({1000000001, 0}) == estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::Check({0, std::numeric_limits<int32_t>::min()}) ==
+        estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::Check({-1000000000, 1000000000}) == estimate::ObservationStatus::kOk);
 }
 
 TEST_GROUP(Config){};
 
 TEST(Config, ValidationRefusesEachBadField) {
-  CHECK(mdptrack::estimate::Validate(mdptrack::estimate::DefaultConfig()) ==
-        mdptrack::estimate::ConfigStatus::kOk);
-  EstimatorConfig c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(estimate::DefaultConfig()) == estimate::ConfigStatus::kOk);
+  estimate::EstimatorConfig c = estimate::DefaultConfig();
   c.step_ms = 0;
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadStep);
-  c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadStep);
+  c = estimate::DefaultConfig();
   c.release_above_speed_mm_s = c.hold_below_speed_mm_s - 1;
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadHold);
-  c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadHold);
+  c = estimate::DefaultConfig();
   c.stale_after_missed = 0;
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadStale);
-  c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadStale);
+  c = estimate::DefaultConfig();
   c.step_ms = 10000;
   c.accel_sigma_mm_s2 = 20000;  // each in range, but Q00 = 400 * 10^4 / 4 m^2 would saturate
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadAccelSigma);
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadAccelSigma);
   c.accel_sigma_mm_s2 = 1000;  // 1 * 10^4 = 1e4 > 4000: still refused
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadAccelSigma);
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadAccelSigma);
   c.accel_sigma_mm_s2 = 500;  // 0.25 * 10^4 = 2500, but 50x while manoeuvring: refused
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadManeuver);
   c.maneuver_q_scale = 1;  // 2500 m^2 without the boost: accepted
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kOk);
-  c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kOk);
+  c = estimate::DefaultConfig();
   c.maneuver_q_scale = 0;
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadManeuver);
   c.maneuver_q_scale = 1001;
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
-  c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadManeuver);
+  c = estimate::DefaultConfig();
   c.maneuver_nis_milli = -1;
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kBadManeuver);
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadManeuver);
   c.maneuver_nis_milli = 0;  // detector off
-  CHECK(mdptrack::estimate::Validate(c) == mdptrack::estimate::ConfigStatus::kOk);
-  c = mdptrack::estimate::DefaultConfig();
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kOk);
+  c = estimate::DefaultConfig();
   c.obs_sigma_mm = -5;
-  const CvKalmanFilter kf(c);  // falls back to the defaults and says so
-  CHECK(kf.config_status() == mdptrack::estimate::ConfigStatus::kBadObsSigma);
+  const estimate::CvKalmanFilter kf(c);  // falls back to the defaults and says so
+  CHECK(kf.config_status() == estimate::ConfigStatus::kBadObsSigma);
 }
 
 TEST_GROUP(FiniteDifference){};
 
 TEST(FiniteDifference, DropoutsGateReinitAndStale) {
-  EstimatorConfig c = mdptrack::estimate::DefaultConfig();
-  FiniteDifferenceEstimator fd(c);
-  CHECK(fd.Predict() == EstimateStatus::kNotInitialised);
-  CHECK(fd.Step({0, 0}) == EstimateStatus::kInitialised);
-  CHECK(fd.Step({10000, 0}) == EstimateStatus::kUpdated);  // 10 m/s east
-  CHECK(fd.Predict() == EstimateStatus::kPredicted);
+  estimate::EstimatorConfig c = estimate::DefaultConfig();
+  estimate::FiniteDifferenceEstimator fd(c);
+  CHECK(fd.Predict() == estimate::EstimateStatus::kNotInitialised);
+  CHECK(fd.Step({0, 0}) == estimate::EstimateStatus::kInitialised);
+  CHECK(fd.Step({10000, 0}) == estimate::EstimateStatus::kUpdated);  // 10 m/s east
+  CHECK(fd.Predict() == estimate::EstimateStatus::kPredicted);
   LONGS_EQUAL(20000, fd.estimate().x_mm);  // propagated one step
   // After one dropout the difference spans 2 steps: 30 m in 2 s -> 10 m/s.
-  CHECK(fd.Step({30000, 0}) == EstimateStatus::kUpdated);
+  CHECK(fd.Step({30000, 0}) == estimate::EstimateStatus::kUpdated);
   LONGS_EQUAL(10 << 16, fd.estimate().vx_m_s.raw());
   // Outlier 100 m off the prediction (gate 50 m): rejected, counted, predicted.
-  CHECK(fd.Step({40000, 100000}) == EstimateStatus::kRejectedOutlier);
+  CHECK(fd.Step({40000, 100000}) == estimate::EstimateStatus::kRejectedOutlier);
   LONGS_EQUAL(1, fd.estimate().rejected_total);
   LONGS_EQUAL(40000, fd.estimate().x_mm);
-  CHECK(fd.Step({50000, 100000}) == EstimateStatus::kRejectedOutlier);
-  CHECK(fd.Step({60000, 100000}) == EstimateStatus::kReinitialised);  // 3rd in a row
+  CHECK(fd.Step({50000, 100000}) == estimate::EstimateStatus::kRejectedOutlier);
+  CHECK(fd.Step({60000, 100000}) == estimate::EstimateStatus::kReinitialised);  // 3rd in a row
   LONGS_EQUAL(100000, fd.estimate().y_mm);
-  CHECK(fd.estimate().quality == EstimateQuality::kPositionOnly);
-  for (int i = 1; i < c.stale_after_missed; ++i) CHECK(fd.Predict() == EstimateStatus::kPredicted);
-  CHECK(fd.Predict() == EstimateStatus::kStale);
-  CHECK(fd.estimate().quality == EstimateQuality::kStale);
-  CHECK(fd.Step({0, 0}) == EstimateStatus::kReinitialised);
+  CHECK(fd.estimate().quality == estimate::EstimateQuality::kPositionOnly);
+  for (int i = 1; i < c.stale_after_missed; ++i)
+    CHECK(fd.Predict() == estimate::EstimateStatus::kPredicted);
+  CHECK(fd.Predict() == estimate::EstimateStatus::kStale);
+  CHECK(fd.estimate().quality == estimate::EstimateQuality::kStale);
+  CHECK(fd.Step({0, 0}) == estimate::EstimateStatus::kReinitialised);
 }
 
 TEST_GROUP(Kalman){};
 
 TEST(Kalman, DropoutsPredictThenGoStaleThenReinitialise) {
-  const EstimatorConfig c = mdptrack::estimate::DefaultConfig();
-  CvKalmanFilter kf(c);
-  CHECK(kf.Predict() == EstimateStatus::kNotInitialised);
-  CHECK(kf.Step({1000000, 2000000}) == EstimateStatus::kInitialised);
-  CHECK(kf.Step({1005000, 2000000}) == EstimateStatus::kUpdated);  // 5 m/s east
+  const estimate::EstimatorConfig c = estimate::DefaultConfig();
+  estimate::CvKalmanFilter kf(c);
+  CHECK(kf.Predict() == estimate::EstimateStatus::kNotInitialised);
+  CHECK(kf.Step({1000000, 2000000}) == estimate::EstimateStatus::kInitialised);
+  CHECK(kf.Step({1005000, 2000000}) == estimate::EstimateStatus::kUpdated);  // 5 m/s east
   LONGS_EQUAL(5 << 16, kf.estimate().vx_m_s.raw());
   for (int i = 1; i < c.stale_after_missed; ++i) {
-    CHECK(kf.Predict() == EstimateStatus::kPredicted);
+    CHECK(kf.Predict() == estimate::EstimateStatus::kPredicted);
     LONGS_EQUAL(1005000 + 5000 * i, kf.estimate().x_mm);  // constant-velocity prediction
-    CHECK(kf.estimate().quality == EstimateQuality::kTracking);
+    CHECK(kf.estimate().quality == estimate::EstimateQuality::kTracking);
   }
-  CHECK(kf.Predict() == EstimateStatus::kStale);
-  CHECK(kf.estimate().quality == EstimateQuality::kStale);
-  const TargetEstimate frozen = kf.estimate();
-  CHECK(kf.Predict() == EstimateStatus::kStale);
+  CHECK(kf.Predict() == estimate::EstimateStatus::kStale);
+  CHECK(kf.estimate().quality == estimate::EstimateQuality::kStale);
+  const estimate::TargetEstimate frozen = kf.estimate();
+  CHECK(kf.Predict() == estimate::EstimateStatus::kStale);
   LONGS_EQUAL(frozen.x_mm, kf.estimate().x_mm);  // not propagated any more
-  CHECK(kf.Step({0, 0}) == EstimateStatus::kReinitialised);
-  CHECK(kf.estimate().quality == EstimateQuality::kPositionOnly);
+  CHECK(kf.Step({0, 0}) == estimate::EstimateStatus::kReinitialised);
+  CHECK(kf.estimate().quality == estimate::EstimateQuality::kPositionOnly);
 }
 
 TEST(Kalman, OutliersAreGatedCountedAndReinitialiseAfterN) {
-  const EstimatorConfig c = mdptrack::estimate::DefaultConfig();
-  CvKalmanFilter kf(c);
-  for (int k = 0; k < 20; ++k) CHECK(kf.Step({10000 * k, 0}) != EstimateStatus::kRejectedOutlier);
-  const TargetEstimate before = kf.estimate();
-  CHECK(kf.Step({200000, 300000}) == EstimateStatus::kRejectedOutlier);
+  const estimate::EstimatorConfig c = estimate::DefaultConfig();
+  estimate::CvKalmanFilter kf(c);
+  for (int k = 0; k < 20; ++k)
+    CHECK(kf.Step({10000 * k, 0}) != estimate::EstimateStatus::kRejectedOutlier);
+  const estimate::TargetEstimate before = kf.estimate();
+  CHECK(kf.Step({200000, 300000}) == estimate::EstimateStatus::kRejectedOutlier);
   LONGS_EQUAL(before.rejected_total + 1, kf.estimate().rejected_total);
   LONGS_EQUAL(1, kf.estimate().consecutive_rejections);
   CHECK(std::abs(kf.estimate().x_mm - 200000) < 100);  // predicted, not pulled to the outlier
   CHECK(std::abs(kf.estimate().y_mm) < 100);
-  CHECK(kf.Step({210000, 0}) == EstimateStatus::kUpdated);  // back on track resets the run
+  CHECK(kf.Step({210000, 0}) ==
+        estimate::EstimateStatus::kUpdated);  // back on track resets the run
   LONGS_EQUAL(0, kf.estimate().consecutive_rejections);
   for (int i = 1; i < c.reinit_after_rejections; ++i) {
-    CHECK(kf.Step({0, 900000}) == EstimateStatus::kRejectedOutlier);
+    CHECK(kf.Step({0, 900000}) == estimate::EstimateStatus::kRejectedOutlier);
   }
-  CHECK(kf.Step({0, 900000}) == EstimateStatus::kReinitialised);  // the target really moved
+  CHECK(kf.Step({0, 900000}) ==
+        estimate::EstimateStatus::kReinitialised);  // the target really moved
   LONGS_EQUAL(900000, kf.estimate().y_mm);
 }
 
@@ -198,11 +194,11 @@ struct TurnRun {
   int steps_to_follow = -1;         ///< Steps after the turn until the course is within 10 deg.
 };
 // East at 10.5 m/s for 60 s, then a 90-degree left turn (the zigzag's legs), paper noise.
-TurnRun RunTurn(const EstimatorConfig& c, uint64_t seed) {
+TurnRun RunTurn(const estimate::EstimatorConfig& c, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, std::sqrt(5.0));
   auto draw = [&] { return noise(rng); };
-  CvKalmanFilter kf(c);
+  estimate::CvKalmanFilter kf(c);
   TurnRun run;
   for (int k = 0; k < 60; ++k) {
     (void)kf.Step(NoisyObservation(10.5 * k, 0.0, draw));
@@ -227,10 +223,10 @@ struct ParkedRun {
   mdptrack::fixed::Angle held_course;
 };
 // Drives east at 8 m/s for 60 s, then parks for 300 s; counts the last 270 parked steps.
-ParkedRun RunParked(const EstimatorConfig& c, uint64_t seed) {
+ParkedRun RunParked(const estimate::EstimatorConfig& c, uint64_t seed) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, std::sqrt(5.0));  // the paper: variance 5 m^2
-  CvKalmanFilter kf(c);
+  estimate::CvKalmanFilter kf(c);
   auto draw = [&] { return noise(rng); };
   double x = 0.0;
   for (int k = 0; k < 60; ++k, x += 8.0) {
@@ -241,7 +237,7 @@ ParkedRun RunParked(const EstimatorConfig& c, uint64_t seed) {
   bool was_held = false;
   for (int k = 0; k < 300; ++k) {
     (void)kf.Step(NoisyObservation(x, 0.0, draw));
-    const TargetEstimate& e = kf.estimate();
+    const estimate::TargetEstimate& e = kf.estimate();
     if (k < 30) continue;  // the filter needs ~tens of steps to see the stop
     if (e.course_held) {
       if (was_held && !(e.course == run.held_course)) ++run.course_changes_while_held;
@@ -255,15 +251,14 @@ ParkedRun RunParked(const EstimatorConfig& c, uint64_t seed) {
 }  // namespace
 
 TEST(Kalman, ManoeuvreDetectorFollowsATurnAndStaysOffOnAStraightRoad) {
-  EstimatorConfig off = mdptrack::estimate::DefaultConfig();
+  estimate::EstimatorConfig off = estimate::DefaultConfig();
   off.maneuver_nis_milli = 0;
   int on_total = 0;
   int off_total = 0;
   int false_alarms = 0;
   constexpr int kRuns = 20;
   for (int seed = 0; seed < kRuns; ++seed) {
-    const TurnRun on =
-        RunTurn(mdptrack::estimate::DefaultConfig(), 500U + static_cast<uint64_t>(seed));
+    const TurnRun on = RunTurn(estimate::DefaultConfig(), 500U + static_cast<uint64_t>(seed));
     const TurnRun plain = RunTurn(off, 500U + static_cast<uint64_t>(seed));
     CHECK(on.steps_to_follow > 0);
     CHECK(plain.steps_to_follow > 0);
@@ -287,7 +282,7 @@ TEST(Kalman, ManoeuvreDetectorFollowsATurnAndStaysOffOnAStraightRoad) {
 
 TEST(Kalman, ParkedTargetHoldsCourse) {
   // Default filter (manoeuvre detector on).
-  const ParkedRun run = RunParked(mdptrack::estimate::DefaultConfig(), 34);
+  const ParkedRun run = RunParked(estimate::DefaultConfig(), 34);
   std::printf("\nparked: course held on %d of 270 steps at %ld BAM32\n", run.held,
               static_cast<long>(run.held_course.raw_bam32()));
   CHECK_FALSE(run.moving_course_held);
@@ -302,7 +297,7 @@ TEST(Kalman, ParkedTargetHoldsCourse) {
   // (boosted process noise), so the held course is wherever the decaying velocity pointed: only
   // the hold itself is required there. For a parked target the orbit hardly depends on the
   // course (see DefaultConfig).
-  EstimatorConfig off = mdptrack::estimate::DefaultConfig();
+  estimate::EstimatorConfig off = estimate::DefaultConfig();
   off.maneuver_nis_milli = 0;
   const ParkedRun slow = RunParked(off, 34);
   CHECK_FALSE(slow.moving_course_held);
@@ -312,48 +307,51 @@ TEST(Kalman, ParkedTargetHoldsCourse) {
 }
 
 TEST(Kalman, BadInputLeavesTheEstimateUnchanged) {
-  CvKalmanFilter kf(mdptrack::estimate::DefaultConfig());
-  FiniteDifferenceEstimator fd(mdptrack::estimate::DefaultConfig());
+  estimate::CvKalmanFilter kf(estimate::DefaultConfig());
+  estimate::FiniteDifferenceEstimator fd(estimate::DefaultConfig());
   for (int k = 0; k < 5; ++k) {
     (void)kf.Step({3000 * k, 1000 * k});
     (void)fd.Step({3000 * k, 1000 * k});
   }
-  const TargetEstimate kf_before = kf.estimate();
-  const TargetEstimate fd_before = fd.estimate();
+  const estimate::TargetEstimate kf_before = kf.estimate();
+  const estimate::TargetEstimate fd_before = fd.estimate();
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
-  CHECK(kf.StepFromMetres(nan, 0.0F) == EstimateStatus::kRejectedNotFinite);
-  CHECK(kf.StepFromMetres(0.0F, -inf) == EstimateStatus::kRejectedNotFinite);
-  CHECK(kf.StepFromMetres(2.0e6F, 0.0F) == EstimateStatus::kRejectedOutOfRange);
-  CHECK(kf.Step({std::numeric_limits<int32_t>::max(), 0}) == EstimateStatus::kRejectedOutOfRange);
-  CHECK(kf.Step({0, std::numeric_limits<int32_t>::min()}) == EstimateStatus::kRejectedOutOfRange);
+  CHECK(kf.StepFromMetres(nan, 0.0F) == estimate::EstimateStatus::kRejectedNotFinite);
+  CHECK(kf.StepFromMetres(0.0F, -inf) == estimate::EstimateStatus::kRejectedNotFinite);
+  CHECK(kf.StepFromMetres(2.0e6F, 0.0F) == estimate::EstimateStatus::kRejectedOutOfRange);
+  CHECK(kf.Step({std::numeric_limits<int32_t>::max(), 0}) ==
+        estimate::EstimateStatus::kRejectedOutOfRange);
+  CHECK(kf.Step({0, std::numeric_limits<int32_t>::min()}) ==
+        estimate::EstimateStatus::kRejectedOutOfRange);
   CHECK(SameEstimate(kf_before, kf.estimate()));
-  CHECK(fd.StepFromMetres(nan, nan) == EstimateStatus::kRejectedNotFinite);
-  CHECK(fd.StepFromMetres(-3.0e38F, 0.0F) == EstimateStatus::kRejectedOutOfRange);
-  CHECK(fd.Step({-1000000001, 0}) == EstimateStatus::kRejectedOutOfRange);
+  CHECK(fd.StepFromMetres(nan, nan) == estimate::EstimateStatus::kRejectedNotFinite);
+  CHECK(fd.StepFromMetres(-3.0e38F, 0.0F) == estimate::EstimateStatus::kRejectedOutOfRange);
+  CHECK(fd.Step({-1000000001, 0}) == estimate::EstimateStatus::kRejectedOutOfRange);
   CHECK(SameEstimate(fd_before, fd.estimate()));
   // A valid float observation goes through.
-  CHECK(kf.StepFromMetres(15.0F, 5.0F) == EstimateStatus::kUpdated);
+  CHECK(kf.StepFromMetres(15.0F, 5.0F) == estimate::EstimateStatus::kUpdated);
 }
 
 TEST(Kalman, ExtremeButValidObservationsStayDefined) {
   // Jumps across the whole observation range: the filter must re-initialise, never overflow.
-  CvKalmanFilter kf(mdptrack::estimate::DefaultConfig());
-  FiniteDifferenceEstimator fd(mdptrack::estimate::DefaultConfig());
-  const int32_t edge = mdptrack::estimate::kMaxObservationMm;
-  const Observation seq[] = {{edge, edge},  {-edge, -edge}, {edge, -edge},         {0, 0},
-                             {-edge, edge}, {-edge, edge},  {-edge + 30000, edge}, {edge, edge}};
+  estimate::CvKalmanFilter kf(estimate::DefaultConfig());
+  estimate::FiniteDifferenceEstimator fd(estimate::DefaultConfig());
+  const int32_t edge = estimate::kMaxObservationMm;
+  const estimate::Observation seq[] = {
+      {edge, edge},  {-edge, -edge}, {edge, -edge},         {0, 0},
+      {-edge, edge}, {-edge, edge},  {-edge + 30000, edge}, {edge, edge}};
   for (int round = 0; round < 3; ++round) {
-    for (const Observation& o : seq) {
+    for (const estimate::Observation& o : seq) {
       (void)kf.Step(o);
       (void)fd.Step(o);
-      CHECK(kf.estimate().quality != EstimateQuality::kNone);
-      CHECK(fd.estimate().quality != EstimateQuality::kNone);
+      CHECK(kf.estimate().quality != estimate::EstimateQuality::kNone);
+      CHECK(fd.estimate().quality != estimate::EstimateQuality::kNone);
     }
   }
   for (int i = 0; i < 100; ++i) {
     (void)kf.Predict();
     (void)fd.Predict();
   }
-  CHECK(kf.estimate().quality == EstimateQuality::kStale);
+  CHECK(kf.estimate().quality == estimate::EstimateQuality::kStale);
 }

@@ -17,20 +17,16 @@
 
 namespace {
 
-using mdptrack::fixed::Angle;
-using mdptrack::fixed::Q16;
-using mdptrack::frame::GridState;
-using mdptrack::frame::TargetFrameState;
-using mdptrack::frame::TargetMotion;
-using mdptrack::frame::UavPose;
+namespace fixed = mdptrack::fixed;
+namespace frame = mdptrack::frame;
 
 constexpr double kTwoPi = 2.0 * std::numbers::pi;
 constexpr double kBamToRad = kTwoPi / 4294967296.0;
 // Documented sin/cos error: kSinCosQ30MaxErrorLsb LSB of Q30.
-const double kTrigError = mdptrack::fixed::kSinCosQ30MaxErrorLsb / 1073741824.0;
+const double kTrigError = fixed::kSinCosQ30MaxErrorLsb / 1073741824.0;
 
 // The double reference of the transform: (x, y) = R(-c) (p_u - p_t) in mm.
-Eigen::Vector2d RefTargetFrameMm(const UavPose& u, const TargetMotion& t) {
+Eigen::Vector2d RefTargetFrameMm(const frame::UavPose& u, const frame::TargetMotion& t) {
   const Eigen::Vector2d d(static_cast<double>(u.x_mm) - t.x_mm,
                           static_cast<double>(u.y_mm) - t.y_mm);
   const Eigen::Rotation2Dd rot(-t.course.raw_bam32() * kBamToRad);
@@ -41,7 +37,7 @@ int32_t RandomIn(std::mt19937_64& rng, int32_t lo, int32_t hi) {
   return std::uniform_int_distribution<int32_t>(lo, hi)(rng);
 }
 
-double Extent(const UavPose& u, const TargetMotion& t) {
+double Extent(const frame::UavPose& u, const frame::TargetMotion& t) {
   return std::fabs(static_cast<double>(u.x_mm) - t.x_mm) +
          std::fabs(static_cast<double>(u.y_mm) - t.y_mm);
 }
@@ -62,11 +58,11 @@ TEST(TargetFrameHost, MatchesDoubleReferenceOnRandomSamples) {
     const int32_t ty = RandomIn(rng, -1000000000, 1000000000);
     // Boxes of 1 km and 20 km: |x|, |y| <= 28.3 km stay inside the Q16 range (32.7 km).
     const int32_t range = (i % 2 == 0) ? 1000000 : 20000000;
-    const UavPose uav{tx + RandomIn(rng, -range, range), ty + RandomIn(rng, -range, range),
-                      Angle::FromBam32(static_cast<int32_t>(rng()))};
-    const TargetMotion target{tx, ty, Angle::FromBam32(static_cast<int32_t>(rng())),
-                              Q16::FromRaw(RandomIn(rng, 0, 20 << 16))};
-    const TargetFrameState s = mdptrack::frame::ToTargetFrame(uav, target);
+    const frame::UavPose uav{tx + RandomIn(rng, -range, range), ty + RandomIn(rng, -range, range),
+                             fixed::Angle::FromBam32(static_cast<int32_t>(rng()))};
+    const frame::TargetMotion target{tx, ty, fixed::Angle::FromBam32(static_cast<int32_t>(rng())),
+                                     fixed::Q16::FromRaw(RandomIn(rng, 0, 20 << 16))};
+    const frame::TargetFrameState s = frame::ToTargetFrame(uav, target);
     const Eigen::Vector2d ref = RefTargetFrameMm(uav, target);
     // Documented bound: 0.5 (rounding) + sin/cos error * (|dx| + |dy|); 1e-6 mm covers the
     // double reference (53-bit rotation of values below 3e7 mm).
@@ -102,12 +98,11 @@ TEST(GridStateHost, MatchesDoubleQuantisationOnRandomSamples) {
   int boundary_cases = 0;
   for (int i = 0; i < 200000; ++i) {
     const int32_t reach = static_cast<int32_t>(1.3 * half_x * p.cell_mm);  // 30% beyond edges
-    const UavPose uav{RandomIn(rng, -reach, reach), RandomIn(rng, -reach, reach),
-                      Angle::FromBam32(static_cast<int32_t>(rng()))};
-    const TargetMotion target{0, 0, Angle::FromBam32(static_cast<int32_t>(rng())),
-                              Q16::FromRaw(RandomIn(rng, 0, 15 << 16))};
-    const GridState g =
-        mdptrack::frame::ToGridState(mdptrack::frame::ToTargetFrame(uav, target), p);
+    const frame::UavPose uav{RandomIn(rng, -reach, reach), RandomIn(rng, -reach, reach),
+                             fixed::Angle::FromBam32(static_cast<int32_t>(rng()))};
+    const frame::TargetMotion target{0, 0, fixed::Angle::FromBam32(static_cast<int32_t>(rng())),
+                                     fixed::Q16::FromRaw(RandomIn(rng, 0, 15 << 16))};
+    const frame::GridState g = frame::ToGridState(frame::ToTargetFrame(uav, target), p);
     const Eigen::Vector2d ref = RefTargetFrameMm(uav, target);
     // The fixed pipeline's position error (0.5 mm + trig) in cells; a double value closer than
     // that to a rounding boundary may legitimately round the other way.

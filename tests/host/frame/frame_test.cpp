@@ -14,12 +14,8 @@
 
 namespace {
 
-using mdptrack::fixed::Angle;
-using mdptrack::fixed::Q16;
-using mdptrack::frame::GridState;
-using mdptrack::frame::TargetFrameState;
-using mdptrack::frame::TargetMotion;
-using mdptrack::frame::UavPose;
+namespace fixed = mdptrack::fixed;
+namespace frame = mdptrack::frame;
 
 }  // namespace
 
@@ -32,9 +28,10 @@ TEST(TargetFrame, ExtremeInputsSaturateWithoutOverflow) {
   for (int32_t ux : corners) {
     for (int32_t ty : corners) {
       for (int32_t k = 0; k < 8; ++k) {
-        const UavPose uav{ux, ~ty, Angle::FromHeadingIndex(k, 8)};
-        const TargetMotion target{~ux, ty, Angle::FromHeadingIndex(3 * k, 8), Q16::Max()};
-        const TargetFrameState s = mdptrack::frame::ToTargetFrame(uav, target);
+        const frame::UavPose uav{ux, ~ty, fixed::Angle::FromHeadingIndex(k, 8)};
+        const frame::TargetMotion target{~ux, ty, fixed::Angle::FromHeadingIndex(3 * k, 8),
+                                         fixed::Q16::Max()};
+        const frame::TargetFrameState s = frame::ToTargetFrame(uav, target);
         const double dx = static_cast<double>(ux) - static_cast<double>(~ux);
         const double dy = static_cast<double>(~ty) - ty;
         // max(|x|, |y|) >= |d| / sqrt(2): beyond 46.4 km one component exceeds 32768 m.
@@ -48,9 +45,9 @@ TEST(TargetFrame, ExtremeInputsSaturateWithoutOverflow) {
       }
     }
   }
-  const TargetFrameState parked =
-      mdptrack::frame::ToTargetFrame({5000, 0, Angle()}, {0, 0, Angle(), Q16::FromInt(-3)});
-  CHECK(parked.speed_m_s == Q16());  // negative speed is treated as 0
+  const frame::TargetFrameState parked = frame::ToTargetFrame(
+      {5000, 0, fixed::Angle()}, {0, 0, fixed::Angle(), fixed::Q16::FromInt(-3)});
+  CHECK(parked.speed_m_s == fixed::Q16());  // negative speed is treated as 0
   LONGS_EQUAL(5000, parked.x_mm);
 }
 
@@ -78,17 +75,19 @@ TEST(GridState, GridEdgesAreReportedNotClampedSilently) {
       {0, -(edge_mm + half_cell - 1), true, half_x},
   };
   for (const Case& c : cases) {
-    const GridState g = mdptrack::frame::ToGridState(
-        mdptrack::frame::ToTargetFrame({c.x_mm, c.y_mm, Angle()}, {0, 0, Angle(), Q16()}), p);
+    const frame::GridState g =
+        frame::ToGridState(frame::ToTargetFrame({c.x_mm, c.y_mm, fixed::Angle()},
+                                                {0, 0, fixed::Angle(), fixed::Q16()}),
+                           p);
     CHECK_EQUAL(c.in_grid, g.in_grid);
     LONGS_EQUAL(c.ix, g.ix);
     CHECK(g.iy >= 0 && g.iy < p.grid_vertices_y);
   }
   // A rotated target frame: target heading +y, UAV 100 m north of it is at x = +100 m.
-  const GridState g = mdptrack::frame::ToGridState(
-      mdptrack::frame::ToTargetFrame({0, 100000, Angle::QuarterTurn()},
-                                     {0, 0, Angle::QuarterTurn(), Q16()}),
-      p);
+  const frame::GridState g =
+      frame::ToGridState(frame::ToTargetFrame({0, 100000, fixed::Angle::QuarterTurn()},
+                                              {0, 0, fixed::Angle::QuarterTurn(), fixed::Q16()}),
+                         p);
   LONGS_EQUAL(half_x + 8, g.ix);  // 100 m / 12 m = 8.33 -> 8
   LONGS_EQUAL((p.grid_vertices_y - 1) / 2, g.iy);
   LONGS_EQUAL(0, g.heading);
@@ -116,9 +115,9 @@ TEST(GridState, HeadingsAroundZeroAndTwoPi) {
       {-30 * step, 30 * step, 4},  // -60 headings == +4
   };
   for (const Case& c : cases) {
-    const GridState g = mdptrack::frame::ToGridState(
-        mdptrack::frame::ToTargetFrame({0, 0, Angle::FromBam32(c.heading_bam32)},
-                                       {0, 0, Angle::FromBam32(c.course_bam32), Q16()}),
+    const frame::GridState g = frame::ToGridState(
+        frame::ToTargetFrame({0, 0, fixed::Angle::FromBam32(c.heading_bam32)},
+                             {0, 0, fixed::Angle::FromBam32(c.course_bam32), fixed::Q16()}),
         p);
     LONGS_EQUAL(c.expected, g.heading);
   }
@@ -139,22 +138,22 @@ TEST(GridState, SpeedsAtZeroBetweenAndBeyondTheTable) {
       {32768, 0, false},  // 0.5 m/s exactly: tie, lower speed
       {32769, 1, false},
       {32794, 1, false},  // 0.5004 m/s: nearer 1 m/s (compared exactly, not in whole mm/s)
-      {Q16::FromMilli(6400).raw(), 6, false},
+      {fixed::Q16::FromMilli(6400).raw(), 6, false},
       {12 << 16, last, false},
       {(12 << 16) + 1, last, true},
       {40 << 16, last, true},
-      {Q16::Max().raw(), last, true},
-      {Q16::Min().raw(), 0, true},
+      {fixed::Q16::Max().raw(), last, true},
+      {fixed::Q16::Min().raw(), 0, true},
   };
   for (const Case& c : cases) {
-    const mdptrack::frame::SpeedIndex s =
-        mdptrack::frame::NearestSpeedIndex(Q16::FromRaw(c.speed_q16), p);
+    const frame::SpeedIndex s = frame::NearestSpeedIndex(fixed::Q16::FromRaw(c.speed_q16), p);
     LONGS_EQUAL(c.index, s.index);
     CHECK_EQUAL(c.clamped, s.clamped);
   }
   // Through ToGridState with a Q16 speed.
-  const GridState g = mdptrack::frame::ToGridState(
-      mdptrack::frame::ToTargetFrame({0, 0, Angle()}, {0, 0, Angle(), Q16::FromInt(30)}), p);
+  const frame::GridState g = frame::ToGridState(
+      frame::ToTargetFrame({0, 0, fixed::Angle()}, {0, 0, fixed::Angle(), fixed::Q16::FromInt(30)}),
+      p);
   LONGS_EQUAL(last, g.speed_index);
   CHECK(g.speed_clamped);
 }
@@ -165,15 +164,16 @@ TEST(GridState, InvalidParamsGiveDefinedResults) {
   p.heading_count = 0;
   p.target_speed_count = 0;
   p.grid_vertices_x = -5;
-  const GridState g = mdptrack::frame::ToGridState(
-      mdptrack::frame::ToTargetFrame({1000, 0, Angle()}, {0, 0, Angle(), Q16()}), p);
+  const frame::GridState g = frame::ToGridState(
+      frame::ToTargetFrame({1000, 0, fixed::Angle()}, {0, 0, fixed::Angle(), fixed::Q16()}), p);
   CHECK_FALSE(g.in_grid);
   LONGS_EQUAL(0, g.heading);
   LONGS_EQUAL(0, g.speed_index);
   CHECK(g.speed_clamped);
   p = mdptrack::model::Table1Params();
   p.target_speed_count = 1000;  // beyond kMaxTargetSpeeds: clamped, no out-of-range read
-  const GridState g2 = mdptrack::frame::ToGridState(
-      mdptrack::frame::ToTargetFrame({0, 0, Angle()}, {0, 0, Angle(), Q16::FromInt(5)}), p);
+  const frame::GridState g2 = frame::ToGridState(
+      frame::ToTargetFrame({0, 0, fixed::Angle()}, {0, 0, fixed::Angle(), fixed::Q16::FromInt(5)}),
+      p);
   CHECK(g2.speed_index < mdptrack::model::kMaxTargetSpeeds);
 }

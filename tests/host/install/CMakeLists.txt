@@ -5,30 +5,35 @@
 if(MDPTRACK_SANITIZE)
   return()
 endif()
+
+# Configures, builds and runs the consumer project in <source_dir> (its executable `consumer`)
+# as the tests host.install.<prefix>configure, <prefix>build and <prefix>run, each needing the
+# one before; configure also needs the fixture `requires` when it is not empty. The remaining
+# arguments go to the configure step, before -DCMAKE_BUILD_TYPE=Release.
+function(_mdptrack_add_consumer_tests prefix source_dir build_dir requires)
+  set(test host.install.${prefix})
+  set(fixture mdptrack_${prefix}consumer)
+  add_test(NAME ${test}configure
+    COMMAND ${CMAKE_COMMAND} -S ${source_dir} -B ${build_dir} -G Ninja ${ARGN}
+            -DCMAKE_BUILD_TYPE=Release)
+  add_test(NAME ${test}build COMMAND ${CMAKE_COMMAND} --build ${build_dir})
+  add_test(NAME ${test}run COMMAND ${build_dir}/consumer)
+  if(requires)
+    set_tests_properties(${test}configure PROPERTIES FIXTURES_REQUIRED ${requires})
+  endif()
+  set_tests_properties(${test}configure PROPERTIES FIXTURES_SETUP ${fixture}_configured)
+  set_tests_properties(${test}build PROPERTIES
+    FIXTURES_REQUIRED ${fixture}_configured FIXTURES_SETUP ${fixture}_built)
+  set_tests_properties(${test}run PROPERTIES FIXTURES_REQUIRED ${fixture}_built)
+endfunction()
+
 set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
-set(consumer_build ${CMAKE_CURRENT_BINARY_DIR}/consumer-build)
 add_test(NAME host.install.install
   COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix})
-add_test(NAME host.install.configure
-  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/consumer -B ${consumer_build}
-          -G Ninja -DCMAKE_PREFIX_PATH=${prefix} -DCMAKE_BUILD_TYPE=Release)
-add_test(NAME host.install.build COMMAND ${CMAKE_COMMAND} --build ${consumer_build})
-add_test(NAME host.install.run COMMAND ${consumer_build}/consumer)
 set_tests_properties(host.install.install PROPERTIES FIXTURES_SETUP mdptrack_installed)
-set_tests_properties(host.install.configure PROPERTIES
-  FIXTURES_REQUIRED mdptrack_installed FIXTURES_SETUP mdptrack_consumer_configured)
-set_tests_properties(host.install.build PROPERTIES
-  FIXTURES_REQUIRED mdptrack_consumer_configured FIXTURES_SETUP mdptrack_consumer_built)
-set_tests_properties(host.install.run PROPERTIES FIXTURES_REQUIRED mdptrack_consumer_built)
+_mdptrack_add_consumer_tests("" ${CMAKE_CURRENT_SOURCE_DIR}/consumer
+  ${CMAKE_CURRENT_BINARY_DIR}/consumer-build mdptrack_installed -DCMAKE_PREFIX_PATH=${prefix})
 
 # The same integrator check with add_subdirectory(lib) + add_subdirectory(tables).
-set(subdir_build ${CMAKE_CURRENT_BINARY_DIR}/subdir-consumer-build)
-add_test(NAME host.install.subdir_configure
-  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/subdir_consumer -B ${subdir_build}
-          -G Ninja -DMDPTRACK_SOURCE=${PROJECT_SOURCE_DIR} -DCMAKE_BUILD_TYPE=Release)
-add_test(NAME host.install.subdir_build COMMAND ${CMAKE_COMMAND} --build ${subdir_build})
-add_test(NAME host.install.subdir_run COMMAND ${subdir_build}/consumer)
-set_tests_properties(host.install.subdir_configure PROPERTIES FIXTURES_SETUP mdptrack_subdir_cfg)
-set_tests_properties(host.install.subdir_build PROPERTIES
-  FIXTURES_REQUIRED mdptrack_subdir_cfg FIXTURES_SETUP mdptrack_subdir_built)
-set_tests_properties(host.install.subdir_run PROPERTIES FIXTURES_REQUIRED mdptrack_subdir_built)
+_mdptrack_add_consumer_tests(subdir_ ${CMAKE_CURRENT_SOURCE_DIR}/subdir_consumer
+  ${CMAKE_CURRENT_BINARY_DIR}/subdir-consumer-build "" -DMDPTRACK_SOURCE=${PROJECT_SOURCE_DIR})

@@ -13,30 +13,25 @@
 
 #include <CppUTest/TestHarness.h>
 
-using mdptrack::model::ModelParams;
-using mdptrack::model::StateIndex;
-using mdptrack::model::StatesPerSpeed;
-using mdptrack::solve::RowEntry;
-using mdptrack::solve::SpeedSolution;
-using mdptrack::solve::Transition;
-using mdptrack::solve::TransitionRow;
+namespace model = mdptrack::model;
+namespace solve = mdptrack::solve;
 
 namespace {
 
 // Exact V_pi for a policy: (I - gamma P_pi) V = r by sparse LU.
-Eigen::VectorXd ExactValue(const Transition& t, const std::vector<int8_t>& policy) {
-  const ModelParams& p = t.params();
-  const auto n = static_cast<Eigen::Index>(StatesPerSpeed(p));
+Eigen::VectorXd ExactValue(const solve::Transition& t, const std::vector<int8_t>& policy) {
+  const model::ModelParams& p = t.params();
+  const auto n = static_cast<Eigen::Index>(model::StatesPerSpeed(p));
   std::vector<Eigen::Triplet<double>> triplets;
   Eigen::VectorXd r(n);
   for (int32_t k = 0; k < p.heading_count; ++k) {
     for (int32_t iy = 0; iy < p.grid_vertices_y; ++iy) {
       for (int32_t ix = 0; ix < p.grid_vertices_x; ++ix) {
-        const size_t s = StateIndex(p, ix, iy, k);
+        const size_t s = model::StateIndex(p, ix, iy, k);
         const auto row = static_cast<Eigen::Index>(s);
         r[row] = t.Reward(ix, iy);
         triplets.emplace_back(row, row, 1.0);
-        for (const RowEntry& e : TransitionRow(t, ix, iy, k, policy[s])) {
+        for (const solve::RowEntry& e : solve::TransitionRow(t, ix, iy, k, policy[s])) {
           triplets.emplace_back(row, static_cast<Eigen::Index>(e.state),
                                 -t.discount() * e.probability);
         }
@@ -51,10 +46,10 @@ Eigen::VectorXd ExactValue(const Transition& t, const std::vector<int8_t>& polic
   return lu.solve(r);
 }
 
-SpeedSolution SolveSmall(int32_t speed_mm_s) {
+solve::SpeedSolution SolveSmall(int32_t speed_mm_s) {
   std::string error;
-  auto s = mdptrack::solve::SolveSpeed(mdptrack::solve::testing::SmallParams(), speed_mm_s,
-                                       mdptrack::solve::testing::TestOptions(), &error);
+  auto s = solve::SolveSpeed(solve::testing::SmallParams(), speed_mm_s,
+                             solve::testing::TestOptions(), &error);
   CHECK_TRUE_TEXT(s.has_value(), error.c_str());
   return *s;
 }
@@ -65,8 +60,8 @@ TEST_GROUP(PolicyEvaluation){};
 
 TEST(PolicyEvaluation, FixedPointMatchesExactSparseSolve) {
   for (const int32_t speed_mm_s : {0, 4000, 11000}) {
-    const SpeedSolution sol = SolveSmall(speed_mm_s);
-    const Transition t(mdptrack::solve::testing::SmallParams(), speed_mm_s);
+    const solve::SpeedSolution sol = SolveSmall(speed_mm_s);
+    const solve::Transition t(solve::testing::SmallParams(), speed_mm_s);
     const Eigen::VectorXd exact = ExactValue(t, sol.action);
     double worst_rel = 0.0;
     for (Eigen::Index i = 0; i < exact.size(); ++i) {
@@ -84,15 +79,15 @@ TEST(PolicyEvaluation, FixedPointMatchesExactSparseSolve) {
 
 TEST(PolicyEvaluation, NoSingleStateChangeImproves) {
   const int32_t speed_mm_s = 4000;
-  const SpeedSolution sol = SolveSmall(speed_mm_s);
-  const ModelParams p = mdptrack::solve::testing::SmallParams();
-  const Transition t(p, speed_mm_s);
+  const solve::SpeedSolution sol = SolveSmall(speed_mm_s);
+  const model::ModelParams p = solve::testing::SmallParams();
+  const solve::Transition t(p, speed_mm_s);
   const Eigen::VectorXd base = ExactValue(t, sol.action);
   // A spread of states (interior, near the target, edges); every other action there.
   const int32_t probes[][3] = {{5, 6, 3},  {4, 5, 0},   {6, 7, 12}, {0, 0, 5},
                                {10, 3, 8}, {5, 10, 15}, {7, 5, 9}};
   for (const auto& probe : probes) {
-    const size_t s = StateIndex(p, probe[0], probe[1], probe[2]);
+    const size_t s = model::StateIndex(p, probe[0], probe[1], probe[2]);
     for (int8_t a = -2; a <= 2; ++a) {
       if (a == sol.action[s]) continue;
       std::vector<int8_t> changed = sol.action;

@@ -16,15 +16,10 @@
 // CppUTest last: its leak-detector macros redefine new.
 #include <CppUTest/TestHarness.h>
 
-namespace {
-
-using mdptrack::fixed::Angle;
-using mdptrack::fixed::Q16;
+namespace fixed = mdptrack::fixed;
 namespace tracker = mdptrack::tracker;
 namespace table = mdptrack::table;
 using mdptrack::test::Shared;
-
-}  // namespace
 
 // One C ABI storage object (40 KB) for all CApi tests, and the C++ reference tracker on the
 // heap, not the stack: the f405 firmware test image has 128 KB of RAM and a 16 KB stack.
@@ -76,9 +71,9 @@ TEST(CApi, UpdateMatchesTheCppObject) {
     LONGS_EQUAL(MDPTRACK_OK,
                 mdptrack_tracker_update(&storage, step % 4 == 3 ? nullptr : &obs, &own, &cmd));
     const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm};
-    const auto expect =
-        reference.Update(step % 4 == 3 ? nullptr : &cobs,
-                         {own.x_mm, own.y_mm, Angle::FromRadQ16(Q16::FromRaw(own.heading_q16))});
+    const auto expect = reference.Update(
+        step % 4 == 3 ? nullptr : &cobs,
+        {own.x_mm, own.y_mm, fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(own.heading_q16))});
     LONGS_EQUAL(expect.action_steps, cmd.action_steps);
     LONGS_EQUAL(expect.status, cmd.status_flags);
     LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);
@@ -142,7 +137,7 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
       mdptrack_command cmd{};
       LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, &obs, &own, &cmd));
       const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm};
-      const auto expect = reference.Update(&cobs, {own.x_mm, own.y_mm, Angle()});
+      const auto expect = reference.Update(&cobs, {own.x_mm, own.y_mm, fixed::Angle()});
       LONGS_EQUAL(expect.action_steps, cmd.action_steps);
       LONGS_EQUAL(expect.status, cmd.status_flags);
       LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);

@@ -30,12 +30,14 @@
 #include <cstdint>
 
 #include "mdptrack/estimate/estimate_types.hpp"
+#include "mdptrack/estimate/estimator_base.hpp"
 #include "mdptrack/estimate/observation.hpp"
 #include "mdptrack/fixed/q.hpp"
 
 namespace mdptrack::estimate {
 
-class CvKalmanFilter {
+/// StepFromMetres(), estimate() and config_status() come from EstimatorBase.
+class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
  public:
   /// config must pass Validate(); otherwise the filter uses DefaultConfig() and
   /// config_status() says why.
@@ -43,16 +45,10 @@ class CvKalmanFilter {
 
   /// One step with an observation: initialise, fuse, or reject (see EstimateStatus).
   [[nodiscard]] EstimateStatus Step(const Observation& obs);
-  /// One step with an observation in metres (checked conversion; on NaN/inf/out-of-range the
-  /// estimate is unchanged, time does not advance, and the caller should Predict()).
-  [[nodiscard]] EstimateStatus StepFromMetres(float x_m, float y_m);
   /// One step without an observation (dropout): predict, or mark stale.
   [[nodiscard]] EstimateStatus Predict();
   /// Forgets everything (back to kNone).
   void Reset();
-
-  [[nodiscard]] const TargetEstimate& estimate() const { return estimate_; }
-  [[nodiscard]] ConfigStatus config_status() const { return config_status_; }
 
   /// Covariance, for tests and diagnostics.
   struct Covariance {
@@ -69,9 +65,8 @@ class CvKalmanFilter {
   void Recentre();
   void Publish();
   [[nodiscard]] bool Maneuvering() const;
+  friend class EstimatorBase<CvKalmanFilter>;
 
-  EstimatorConfig config_;
-  ConfigStatus config_status_;
   fixed::Q16 dt_s_;
   fixed::Q16 dt2_s2_;
   fixed::Q16 r_m2_;
@@ -86,8 +81,6 @@ class CvKalmanFilter {
   fixed::Q16 px_m_, py_m_, vx_m_s_, vy_m_s_;
   fixed::Q16 p00_, p01_, p11_;
   fixed::Q16 nis_mean_;  // running mean NIS per axis (see the class comment)
-  CourseHold hold_;
-  TargetEstimate estimate_{};
 };
 
 }  // namespace mdptrack::estimate

@@ -12,33 +12,28 @@
 #include <cstdint>
 
 #include "mdptrack/estimate/estimate_types.hpp"
+#include "mdptrack/estimate/estimator_base.hpp"
 #include "mdptrack/estimate/observation.hpp"
 
 namespace mdptrack::estimate {
 
-class FiniteDifferenceEstimator {
+/// The calls are CvKalmanFilter's (cv_kalman.hpp); StepFromMetres(), estimate() and
+/// config_status() come from EstimatorBase.
+class FiniteDifferenceEstimator : public EstimatorBase<FiniteDifferenceEstimator> {
  public:
   /// config must pass Validate(); otherwise DefaultConfig() is used and config_status() says why.
   explicit FiniteDifferenceEstimator(const EstimatorConfig& config);
 
   [[nodiscard]] EstimateStatus Step(const Observation& obs);
-  /// Checked float boundary; on NaN/inf/out-of-range the estimate is unchanged.
-  [[nodiscard]] EstimateStatus StepFromMetres(float x_m, float y_m);
   [[nodiscard]] EstimateStatus Predict();
   void Reset();
-
-  [[nodiscard]] const TargetEstimate& estimate() const { return estimate_; }
-  [[nodiscard]] ConfigStatus config_status() const { return config_status_; }
 
  private:
   void Initialise(const Observation& obs);
   void Publish();
+  friend class EstimatorBase<FiniteDifferenceEstimator>;
 
-  EstimatorConfig config_;
-  ConfigStatus config_status_;
   Observation last_{};
-  CourseHold hold_;
-  TargetEstimate estimate_{};
 };
 
 }  // namespace mdptrack::estimate

@@ -43,6 +43,25 @@ struct ModelParams {
   int32_t target_speed_mm_s[kMaxTargetSpeeds];  ///< Ascending; unused entries are 0.
 };
 
+/// The number of int32_t fields of a ModelParams: 13 scalars, then target_speed_mm_s.
+inline constexpr uint32_t kParamFieldCount = 13U + static_cast<uint32_t>(kMaxTargetSpeeds);
+
+/// Points fields[i] at the i-th int32_t field of `p` in declaration order: the one field order
+/// of ModelHash and of the stored formats (lib/table's header, host_tools' policy files).
+/// `Params` is ModelParams or const ModelParams, `Int` int32_t or const int32_t.
+template <typename Params, typename Int>
+void ParamFields(Params& p, Int* fields[kParamFieldCount]) {
+  Int* scalars[13] = {
+      &p.uav_speed_mm_s,    &p.min_turn_radius_mm, &p.step_ms,          &p.heading_count,
+      &p.action_count,      &p.grid_vertices_x,    &p.grid_vertices_y,  &p.cell_mm,
+      &p.c_max_mm,          &p.discount_ppm,       &p.heading_keep_ppm, &p.distance_epsilon_um,
+      &p.target_speed_count};
+  for (uint32_t i = 0; i < 13U; ++i) fields[i] = scalars[i];
+  for (uint32_t i = 0; i < static_cast<uint32_t>(kMaxTargetSpeeds); ++i) {
+    fields[13U + i] = &p.target_speed_mm_s[i];
+  }
+}
+
 /// Why a ModelParams was refused.
 enum class ModelStatus : uint8_t {
   kOk = 0,

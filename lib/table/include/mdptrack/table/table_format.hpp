@@ -66,7 +66,7 @@ inline constexpr uint32_t kActionBits = 64;
 inline constexpr uint32_t kFlags = 68;
 inline constexpr uint32_t kSections = 72;      ///< kSectionCount x (offset u32, size u32).
 inline constexpr uint32_t kModelParams = 104;  ///< 45 x i32 in ModelParams declaration order.
-inline constexpr uint32_t kModelParamsWords = 13 + model::kMaxTargetSpeeds;
+inline constexpr uint32_t kModelParamsWords = model::kParamFieldCount;
 inline constexpr uint32_t kStepBits = kModelParams + 4 * kModelParamsWords;
 inline constexpr uint32_t kReservedBegin = kStepBits + 4;  ///< Zeros up to kHeaderBytes.
 }  // namespace offsets

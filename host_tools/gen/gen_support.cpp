@@ -23,6 +23,16 @@ void WriteGeneratedHeader(std::ostream& out, const std::string& command,
       << blob.size() << " bytes, " << hashes << ").\n";
 }
 
+void WriteBenchCasesHeader(std::ostream& out, const std::string& tool,
+                           const std::string& cases_file, int samples,
+                           const table::TableView& view) {
+  const std::string source = "host_tools/gen/" + tool + ".cpp";
+  WriteGeneratedHeader(out,
+                       "build/host/bin/" + tool + " firmware/apps/bench/generated/" + cases_file +
+                           " " + std::to_string(samples),
+                       source.c_str(), view);
+}
+
 std::optional<table::TableView> LoadTable1(const char* tool) {
   table::TableView view;
   const table::TableStatus status =

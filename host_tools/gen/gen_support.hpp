@@ -25,6 +25,13 @@ inline constexpr const char* kTable1TablePath = "tables/generated/table1.bin";
 void WriteGeneratedHeader(std::ostream& out, const std::string& command,
                           const char* generator_source, const table::TableView& view);
 
+/// WriteGeneratedHeader for a benchmark-case file of firmware/apps/bench/generated, made by
+/// `build/host/bin/<tool> firmware/apps/bench/generated/<cases_file> <samples>` from
+/// host_tools/gen/<tool>.cpp.
+void WriteBenchCasesHeader(std::ostream& out, const std::string& tool,
+                           const std::string& cases_file, int samples,
+                           const table::TableView& view);
+
 /// The committed Table I table, validated against Table1Params()' model hash; nullopt (and a
 /// message on stderr naming `tool`) if it does not load.
 [[nodiscard]] std::optional<table::TableView> LoadTable1(const char* tool);

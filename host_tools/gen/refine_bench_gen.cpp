@@ -55,11 +55,7 @@ int WriteCorridorCases(const BenchCaseSetup& setup, const char* out_path) {
   }
 
   std::ofstream out(out_path);
-  WriteGeneratedHeader(out,
-                       "build/host/bin/refine_bench_gen "
-                       "firmware/apps/bench/generated/refine_bench_cases.hpp " +
-                           std::to_string(samples),
-                       "host_tools/gen/refine_bench_gen.cpp", view);
+  WriteBenchCasesHeader(out, "refine_bench_gen", "refine_bench_cases.hpp", samples, view);
   out << "// lib/refine kDefaultCorridorShape, DefaultCorridorConfig(Table1Params()), speed gate "
          "off.\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"

@@ -137,11 +137,7 @@ int WriteRolloutCases(const BenchCaseSetup& setup, const char* out_path) {
   }
 
   std::ofstream out(out_path);
-  WriteGeneratedHeader(out,
-                       "build/host/bin/rollout_bench_gen "
-                       "firmware/apps/bench/generated/rollout_bench_cases.hpp " +
-                           std::to_string(samples),
-                       "host_tools/gen/rollout_bench_gen.cpp", view);
+  WriteBenchCasesHeader(out, "rollout_bench_gen", "rollout_bench_cases.hpp", samples, view);
   out << "// lib/refine RolloutRefiner, DefaultRolloutConfig(Table1Params()).\n"
       << "#pragma once\n#include <cstdint>\n\nnamespace refine_bench {\n\n"
       << "struct RolloutCase {\n  int32_t x_q16, y_q16, theta_bam32, speed_q16, accel_q16;\n"

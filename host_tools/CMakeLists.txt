@@ -13,7 +13,7 @@ target_link_libraries(mdptrack_tools
 target_compile_definitions(mdptrack_tools PUBLIC
   MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 
-foreach(part config solve pack reference sim guide study gen)
+foreach(part config io solve pack reference sim guide study gen)
   add_subdirectory(${part})
 endforeach()
 

@@ -1,6 +1,7 @@
 #include <CLI/CLI.hpp>
 
 #include "guide/guide_command.hpp"
+#include "io/output_file.hpp"
 #include "pack/pack_command.hpp"
 #include "sim/sim_command.hpp"
 #include "solve/solve_command.hpp"
@@ -12,6 +13,14 @@ int main(int argc, char** argv) {
   mdptrack::pack::RegisterPackCommand(app);
   mdptrack::sim::RegisterSimCommand(app);
   mdptrack::guide::RegisterGuideCommand(app);
-  CLI11_PARSE(app, argc, argv);
-  return 0;
+  int rc = 0;
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    rc = app.exit(e);
+  }
+  // Whatever was printed must have reached stdout (e.g. not a full disk): else exit 1.
+  // (A command that already failed has said why.)
+  if (rc == 0 && !mdptrack::io::FlushStandardOutput("mdptrack")) rc = 1;
+  return rc;
 }

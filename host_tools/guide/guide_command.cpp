@@ -6,6 +6,7 @@
 
 #include "config/default_paths.hpp"
 #include "guide/session.hpp"
+#include "io/output_file.hpp"
 #include "sim/batch.hpp"
 #include "sim/registry.hpp"
 
@@ -57,7 +58,8 @@ int RunGuide(const GuideOptions& o) {
   GuideSession session(std::move(controller), setup);
   std::ios::sync_with_stdio(false);
   session.Run(std::cin, std::cout);
-  return 0;
+  // Replies that could not be written (stdout a full disk, a closed pipe) are lost: an error.
+  return io::FlushStandardOutput("guide") ? 0 : 1;
 }
 
 }  // namespace

@@ -2,11 +2,13 @@
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
-#include <fstream>
 #include <memory>
+#include <string_view>
+#include <vector>
 
 #include "config/default_paths.hpp"
 #include "config/model_config.hpp"
+#include "io/output_file.hpp"
 #include "pack/generated_cpp.hpp"
 
 namespace mdptrack::pack {
@@ -14,13 +16,14 @@ namespace {
 
 bool WriteFile(const std::filesystem::path& path, const void* data, size_t size,
                std::string* error) {
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  out.write(static_cast<const char*>(data), static_cast<std::streamsize>(size));
-  if (!out) {
-    *error = "cannot write " + path.string();
-    return false;
-  }
-  return true;
+  return io::WriteFileAtomically(path, std::string_view(static_cast<const char*>(data), size),
+                                 error);
+}
+
+/// The header written beside --out-cpp.
+std::filesystem::path HeaderPathOf(std::filesystem::path cpp) {
+  cpp.replace_extension(".hpp");
+  return cpp;
 }
 
 // A path as written in generated notices: relative to the source tree when inside it.
@@ -40,8 +43,31 @@ struct PackArgs {
   std::string config;
 };
 
+/// Refuses, before any work, an output that is an input or another output, or that cannot be
+/// written.
+bool CheckOutputs(const PackArgs& a, std::string* error) {
+  std::vector<io::NamedPath> outputs;
+  if (!a.out_bin.empty()) outputs.push_back({"--out-bin", a.out_bin});
+  if (!a.out_cpp.empty()) {
+    outputs.push_back({"--out-cpp", a.out_cpp});
+    outputs.push_back({"--out-cpp's header", HeaderPathOf(a.out_cpp)});
+  }
+  std::vector<io::NamedPath> inputs;
+  inputs.push_back({"--policy", a.policy});
+  if (!a.config.empty()) inputs.push_back({"--config", a.config});
+  if (!io::CheckDistinctOutputs(inputs, outputs, error)) return false;
+  for (const io::NamedPath& o : outputs) {
+    if (!io::CheckWritableFile(o.path, error)) return false;
+  }
+  return true;
+}
+
 int RunPack(const PackArgs& a) {
   std::string error;
+  if (!CheckOutputs(a, &error)) {
+    std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
+    return 2;
+  }
   const auto set = solve::ReadPolicyFile(a.policy, &error);
   if (!set) {
     std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
@@ -71,7 +97,7 @@ int RunPack(const PackArgs& a) {
   }
   std::printf("packed %zu speeds into %zu bytes, every state verified\n", set->speeds.size(),
               blob.size());
-  return 0;
+  return io::FlushStandardOutput("mdptrack pack") ? 0 : 1;
 }
 
 }  // namespace
@@ -109,8 +135,7 @@ bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r, std::ve
     names.command = "mdptrack pack --policy " + r.policy_name + " --config " + r.config_name;
     const std::string cpp = GenerateTableCpp(packed.blob, names);
     const std::string hpp = GenerateTableHpp(names);
-    auto hpp_path = r.out_cpp;
-    hpp_path.replace_extension(".hpp");
+    const auto hpp_path = HeaderPathOf(r.out_cpp);
     if (!WriteFile(r.out_cpp, cpp.data(), cpp.size(), error) ||
         !WriteFile(hpp_path, hpp.data(), hpp.size(), error)) {
       return false;

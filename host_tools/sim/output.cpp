@@ -1,9 +1,10 @@
 #include "sim/output.hpp"
 
 #include <cstdio>
-#include <cstdlib>
-#include <fstream>
 #include <sstream>
+
+#include "io/output_file.hpp"
+#include "io/process.hpp"
 
 namespace mdptrack::sim {
 namespace {
@@ -27,26 +28,43 @@ std::string Num(double v) {
 /// One panel: the target path, the UAV path, dots every 5 s (as in the paper's figures).
 std::string Panel(const std::string& file, const std::string& title) {
   std::ostringstream os;
-  os << "set title '" << title << "'\n"
-     << "plot '" << file << "' using 2:3 with lines lw 2 lc rgb '#d62728' title 'target', \\\n"
+  os << "set title " << GnuplotQuoted(title) << "\n"
+     << "plot " << GnuplotQuoted(file)
+     << " using 2:3 with lines lw 2 lc rgb '#d62728' title 'target', \\\n"
      << "     '' using 6:7 with lines lw 1 lc rgb '#1f77b4' title 'UAV', \\\n"
      << "     '' every 5 using 6:7 with points pt 7 ps 0.4 lc rgb '#1f77b4' notitle, \\\n"
      << "     '' every 5 using 2:3 with points pt 7 ps 0.4 lc rgb '#d62728' notitle\n";
   return os.str();
 }
 
-bool HaveGnuplot() { return std::system("command -v gnuplot >/dev/null 2>&1") == 0; }
-
-bool TerminalAvailable(const char* name) {
-  const std::string cmd = std::string("gnuplot -e \"set terminal ") + name + "\" >/dev/null 2>&1";
-  return std::system(cmd.c_str()) == 0;
+bool TerminalAvailable(const fs::path& gnuplot, const char* name) {
+  return io::RunProgram({gnuplot.string(), "-e", std::string("set terminal ") + name}, {}, true) ==
+         0;
 }
 
 }  // namespace
 
-bool WriteTrackCsv(const fs::path& path, const RunResult& run) {
-  std::ofstream out(path);
-  if (!out) return false;
+std::string GnuplotQuoted(std::string_view text) {
+  std::string q = "'";
+  for (const char c : text) {
+    if (c == '\'') {
+      q += "''";
+    } else if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) {
+      q += ' ';
+    } else {
+      q += c;
+    }
+  }
+  q += '\'';
+  return q;
+}
+
+bool WriteTrackCsv(const fs::path& path, const RunResult& run, std::string* error) {
+  return io::WriteFileAtomically(
+      path, [&run](std::ostream& out) { return WriteTrackCsv(out, run); }, error);
+}
+
+bool WriteTrackCsv(std::ostream& out, const RunResult& run) {
   out << "t_s,target_x_m,target_y_m,obs_x_m,obs_y_m,uav_x_m,uav_y_m,uav_heading_rad,distance_m,"
          "heading_change_rad\n";
   for (const auto& s : run.steps) {
@@ -62,23 +80,35 @@ bool WriteTrackCsv(const fs::path& path, const RunResult& run) {
   return static_cast<bool>(out);
 }
 
-std::vector<fs::path> WriteOutputs(const BatchResult& r, const fs::path& dir,
-                                   const std::string& primary, std::string* log) {
-  std::vector<fs::path> pngs;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) {
-    if (log) *log += "cannot create " + dir.string() + ": " + ec.message() + "\n";
-    return pngs;
+WrittenOutputs WriteOutputs(const BatchResult& r, const fs::path& dir, const std::string& primary,
+                            std::string* log) {
+  WrittenOutputs written;
+  std::string error;
+  auto note = [&](const std::string& line) {
+    if (log) *log += line + "\n";
+  };
+  if (!io::PrepareOutputFolder(dir, &error)) {
+    note(error);
+    written.write_failed = true;
+    return written;
   }
+  auto write = [&](const fs::path& path, std::string_view bytes) {
+    if (!io::WriteFileAtomically(path, bytes, &error)) {
+      note(error);
+      written.write_failed = true;
+      return false;
+    }
+    return true;
+  };
   for (const auto& c : r.cells) {
     if (c.first_run.steps.empty()) continue;
-    if (!WriteTrackCsv(dir / TrackFile(c.scenario, c.controller), c.first_run) && log) {
-      *log += "cannot write " + (dir / TrackFile(c.scenario, c.controller)).string() + "\n";
+    if (!WriteTrackCsv(dir / TrackFile(c.scenario, c.controller), c.first_run, &error)) {
+      note(error);
+      written.write_failed = true;
     }
   }
   {
-    std::ofstream t(dir / "table2.csv");
+    std::ostringstream t;
     t << "scenario,controller,rmse_mean_m,rmse_std_m,mean_distance_m,within_c_max,us_per_step,"
          "seeds\n";
     for (const auto& c : r.cells) {
@@ -87,6 +117,7 @@ std::vector<fs::path> WriteOutputs(const BatchResult& r, const fs::path& dir,
         << Num(c.within_c_max.mean) << ',' << Num(c.compute_us_per_step) << ',' << c.per_seed.size()
         << '\n';
     }
+    write(dir / "table2.csv", t.str());
   }
   auto have = [&](const std::string& s, const std::string& c) {
     const CellResult* cell = r.Find(s, c);
@@ -122,9 +153,10 @@ std::vector<fs::path> WriteOutputs(const BatchResult& r, const fs::path& dir,
                       {"cycloid", "heuristic"},
                       {"arrowhead", "heuristic"},
                       {"zigzag", "heuristic"}}});
-  const bool gnuplot = HaveGnuplot();
-  const std::string terminal = gnuplot && TerminalAvailable("pngcairo") ? "pngcairo" : "png";
-  if (!gnuplot && log) *log += "gnuplot not found: wrote CSV and .gp scripts only\n";
+  const std::optional<fs::path> gnuplot = io::FindProgram("gnuplot");
+  const std::string terminal =
+      gnuplot && TerminalAvailable(*gnuplot, "pngcairo") ? "pngcairo" : "png";
+  if (!gnuplot) note("gnuplot not found: wrote CSV and .gp scripts only");
   std::vector<std::string> scripts;
   for (const auto& f : figures) {
     bool all = true;
@@ -133,7 +165,7 @@ std::vector<fs::path> WriteOutputs(const BatchResult& r, const fs::path& dir,
     std::ostringstream gp;
     gp << "# Generated by mdptrack sim: " << f.name << "\n"
        << "set terminal " << terminal << " size " << f.width_px << "," << f.height_px << "\n"
-       << "set output '" << f.name << ".png'\n"
+       << "set output " << GnuplotQuoted(f.name + ".png") << "\n"
        << "set datafile separator ','\nset key top left\nset size ratio -1\n"
        << "set xlabel 'x (m)'\nset ylabel 'y (m)'\nset grid\n";
     if (f.rows * f.cols > 1) gp << "set multiplot layout " << f.rows << "," << f.cols << "\n";
@@ -142,41 +174,40 @@ std::vector<fs::path> WriteOutputs(const BatchResult& r, const fs::path& dir,
       gp << Panel(TrackFile(s, c), s + ", " + c + " (RMSE " + Num(cell->rmse_m.mean) + " m)");
     }
     if (f.rows * f.cols > 1) gp << "unset multiplot\n";
-    std::ofstream(dir / (f.name + ".gp")) << gp.str();
-    scripts.push_back(f.name);
+    if (write(dir / (f.name + ".gp"), gp.str())) scripts.push_back(f.name);
   }
   for (const auto& sc : r.scenarios) {
     std::ostringstream gp;
     const std::string name = "distance_" + TrackFile(sc.name, "x").substr(6);
     const std::string base = name.substr(0, name.size() - 6);  // drop "_x.csv"
-    gp << "# Generated by mdptrack sim: distance over time, " << sc.name << "\n"
+    gp << "# Generated by mdptrack sim: distance over time\n"
        << "set terminal " << terminal << " size 900,420\n"
-       << "set output '" << base << ".png'\n"
+       << "set output " << GnuplotQuoted(base + ".png") << "\n"
        << "set datafile separator ','\nset key outside right\nset grid\n"
        << "set xlabel 't (s)'\nset ylabel 'UAV-target distance (m)'\n"
-       << "set title '" << sc.name << "'\nplot ";
+       << "set title " << GnuplotQuoted(sc.name) << "\nplot ";
     bool first = true;
     for (const auto& c : r.cells) {
       if (c.scenario != sc.name || c.first_run.steps.empty()) continue;
-      gp << (first ? "" : ", \\\n     ") << "'" << TrackFile(c.scenario, c.controller)
-         << "' using 1:9 with lines title '" << c.controller << "'";
+      gp << (first ? "" : ", \\\n     ") << GnuplotQuoted(TrackFile(c.scenario, c.controller))
+         << " using 1:9 with lines title " << GnuplotQuoted(c.controller);
       first = false;
     }
     gp << "\n";
     if (first) continue;
-    std::ofstream(dir / (base + ".gp")) << gp.str();
-    scripts.push_back(base);
+    if (write(dir / (base + ".gp"), gp.str())) scripts.push_back(base);
   }
-  if (!gnuplot) return pngs;
+  if (!gnuplot) return written;
   for (const auto& s : scripts) {
-    const std::string cmd = "cd '" + dir.string() + "' && gnuplot '" + s + ".gp' 2>/dev/null";
-    if (std::system(cmd.c_str()) == 0) {
-      pngs.push_back(dir / (s + ".png"));
-    } else if (log) {
-      *log += "gnuplot failed on " + s + ".gp\n";
+    // gnuplot runs in `dir` (the scripts name their files relative to it), started with an
+    // argument vector: no shell sees the folder or file names.
+    if (io::RunProgram({gnuplot->string(), "./" + s + ".gp"}, dir, true) == 0) {
+      written.pngs.push_back(dir / (s + ".png"));
+    } else {
+      note("gnuplot failed on " + s + ".gp");
     }
   }
-  return pngs;
+  return written;
 }
 
 }  // namespace mdptrack::sim

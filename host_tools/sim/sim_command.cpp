@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "config/default_paths.hpp"
+#include "io/output_file.hpp"
 #include "sim/batch.hpp"
 #include "sim/output.hpp"
 
@@ -151,6 +152,14 @@ int RunSim(const SimOptions& opt_in) {
     o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
     if (o.out.empty()) o.out = "mdptrack_paper";
   }
+  if (!o.out.empty()) {
+    // The output folder is made and checked before the batch runs, not after.
+    std::string error;
+    if (!io::PrepareOutputFolder(o.out, &error)) {
+      std::cerr << "sim: " << error << "\n";
+      return 2;
+    }
+  }
   if (o.controllers.empty()) o.controllers = AvailableControllers(ctx, true);
   BatchOptions b;
   b.scenarios = o.scenarios;
@@ -186,13 +195,16 @@ int RunSim(const SimOptions& opt_in) {
   if (o.paper || o.oracle_check) OracleCheck(o, ctx, r);
   if (!o.out.empty()) {
     std::string log;
-    const auto pngs = WriteOutputs(r, o.out, Primary(o.controllers), &log);
+    const WrittenOutputs written = WriteOutputs(r, o.out, Primary(o.controllers), &log);
     std::cerr << log;
-    std::printf("# wrote CSV tracks and %zu plot(s) into %s\n", pngs.size(), o.out.c_str());
-    for (const auto& p : pngs) std::printf("# plot: %s\n", p.string().c_str());
+    if (written.write_failed) {
+      std::cerr << "sim: some outputs in " << o.out << " could not be written\n";
+      return 1;
+    }
+    std::printf("# wrote CSV tracks and %zu plot(s) into %s\n", written.pngs.size(), o.out.c_str());
+    for (const auto& p : written.pngs) std::printf("# plot: %s\n", p.string().c_str());
   }
-  std::fflush(stdout);
-  return 0;
+  return io::FlushStandardOutput("sim") ? 0 : 1;
 }
 
 }  // namespace

@@ -5,7 +5,10 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <string_view>
 #include <system_error>
+
+#include "io/output_file.hpp"
 
 namespace mdptrack::solve {
 namespace {
@@ -183,16 +186,11 @@ bool WritePolicyFile(const std::filesystem::path& path, const PolicySet& set, st
     w.PutBytes(s.value.data(), s.value.size() * sizeof(double));
   }
   w.Put(Crc32(w.data().data(), w.data().size(), 0));
-  std::ofstream out(path, std::ios::binary | std::ios::trunc);
-  if (!out) {
-    SetError(error, "cannot open " + path.string() + " for writing");
-    return false;
-  }
-  out.write(reinterpret_cast<const char*>(w.data().data()),
-            static_cast<std::streamsize>(w.data().size()));
-  out.close();
-  if (!out) {
-    SetError(error, "write to " + path.string() + " failed");
+  std::string why;
+  if (!io::WriteFileAtomically(
+          path, std::string_view(reinterpret_cast<const char*>(w.data().data()), w.data().size()),
+          &why)) {
+    SetError(error, why);
     return false;
   }
   return true;

@@ -61,7 +61,8 @@ struct PolicySet {
   std::vector<SpeedSolution> speeds;
 };
 
-/// Writes `set` to `path` (overwriting). Refuses (returns false, sets *error) if the set is
+/// Writes `set` to `path`, whole or not at all (a temporary file renamed into place; a file
+/// already at `path` survives a failed write). Refuses (returns false, sets *error) if the set is
 /// inconsistent: invalid params, wrong hash, speed count or order, vector sizes, actions out
 /// of range, non-finite values; or on any I/O error. error may be null.
 [[nodiscard]] bool WritePolicyFile(const std::filesystem::path& path, const PolicySet& set,

@@ -8,9 +8,11 @@
 #include <filesystem>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "config/default_paths.hpp"
 #include "config/model_config.hpp"
+#include "io/output_file.hpp"
 #include "solve/policy_file.hpp"
 #include "solve/solver.hpp"
 
@@ -35,6 +37,17 @@ void DrawProgress(int32_t done, int32_t total) {
 
 int RunSolve(const SolveArgs& args) {
   std::string error;
+  // The output is checked before the solve: the same file as the config, or a folder that
+  // does not exist or cannot be written, is refused at once.
+  std::vector<io::NamedPath> inputs;
+  inputs.push_back({"--config", args.config_path});
+  std::vector<io::NamedPath> outputs;
+  outputs.push_back({"--out", args.out_path});
+  if (!io::CheckDistinctOutputs(inputs, outputs, &error) ||
+      !io::CheckWritableFile(args.out_path, &error)) {
+    std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
+    return 2;
+  }
   const auto params = config::LoadModelConfig(args.config_path, &error);
   if (!params) {
     std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
@@ -66,7 +79,7 @@ int RunSolve(const SolveArgs& args) {
   std::printf("wrote %s: %d speeds x %zu states, model hash 0x%016" PRIx64 ", %.3f s\n",
               args.out_path.c_str(), params->target_speed_count, model::StatesPerSpeed(*params),
               set->model_hash, total_s);
-  return 0;
+  return io::FlushStandardOutput("mdptrack solve") ? 0 : 1;
 }
 
 }  // namespace

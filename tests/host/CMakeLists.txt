@@ -20,7 +20,7 @@ function(mdptrack_add_host_test name)
   add_test(NAME host.${name} COMMAND ${name}_test -v)
 endfunction()
 
-foreach(unit fixed model table frame estimate refine tracker solve pack reference sim guide gen
+foreach(unit fixed model table frame estimate refine tracker solve pack reference sim guide io gen
     e2e install layers)
   add_subdirectory(${unit})
 endforeach()

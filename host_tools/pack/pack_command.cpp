@@ -71,18 +71,18 @@ int RunPack(const PackArgs& a) {
   const auto set = solve::ReadPolicyFile(a.policy, &error);
   if (!set) {
     std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
-    return 1;
+    return 2;
   }
   if (!a.config.empty()) {
     const auto params = config::LoadModelConfig(a.config, &error);
     if (!params) {
       std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
-      return 1;
+      return 2;
     }
     if (model::ModelHash(*params) != set->model_hash) {
       std::fprintf(stderr, "mdptrack pack: %s was solved for another model than %s\n",
                    a.policy.c_str(), a.config.c_str());
-      return 1;
+      return 2;
     }
   }
   PackFilesRequest request;

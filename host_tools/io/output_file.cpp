@@ -107,7 +107,7 @@ bool WriteFileAtomically(const fs::path& path, const std::function<bool(std::ost
   std::string tmp = (FolderOf(path) / ("." + path.filename().string() + ".tmp.XXXXXX")).string();
   const int fd = ::mkstemp(tmp.data());
   if (fd < 0) {
-    *error = "cannot write " + path.string() + ": " + std::strerror(errno);
+    *error = "cannot open " + path.string() + " for writing: " + std::strerror(errno);
     return false;
   }
   const bool mode_ok = ::fchmod(fd, mode) == 0;

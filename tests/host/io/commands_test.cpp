@@ -13,10 +13,7 @@
 // 2 for a refused command line (checked before any work), 1 for a failed write.
 
 using namespace mdptrack;
-using io_test::CountEntries;
-using io_test::ReadAll;
-using io_test::ScratchFolder;
-using io_test::WriteAll;
+using namespace mdptrack::io_test;  // the scratch-folder helpers of io/scratch.hpp
 namespace fs = std::filesystem;
 
 namespace {

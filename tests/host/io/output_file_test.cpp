@@ -9,10 +9,7 @@
 #include <CppUTest/TestHarness.h>
 
 using namespace mdptrack;
-using io_test::CountEntries;
-using io_test::ReadAll;
-using io_test::ScratchFolder;
-using io_test::WriteAll;
+using namespace mdptrack::io_test;  // the scratch-folder helpers of io/scratch.hpp
 namespace fs = std::filesystem;
 
 TEST_GROUP(OutputPaths){};

@@ -1,4 +1,7 @@
 #include <CLI/CLI.hpp>
+#include <cstdio>
+#include <exception>
+#include <new>
 
 #include "guide/guide_command.hpp"
 #include "io/output_file.hpp"
@@ -16,8 +19,20 @@ int main(int argc, char** argv) {
   int rc = 0;
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    rc = e.get_exit_code();  // A command's own failure: it has said why (1 or 2).
   } catch (const CLI::ParseError& e) {
-    rc = app.exit(e);
+    // A refused command line (unknown option, bad value, missing option) is bad input: 2, not
+    // CLI11's own codes (105, 106, ...). --help and --version exit 0.
+    rc = app.exit(e) == 0 ? 0 : 2;
+  } catch (const std::bad_alloc&) {
+    // Inputs are bounded and solve estimates its memory first, so this is a machine short
+    // of memory for what it was asked: say so, exit 1 (never abort with 134).
+    std::fprintf(stderr, "mdptrack: out of memory\n");
+    return 1;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "mdptrack: internal error: %s\n", e.what());
+    return 1;
   }
   // Whatever was printed must have reached stdout (e.g. not a full disk): else exit 1.
   // (A command that already failed has said why.)

@@ -1,11 +1,12 @@
 #include "config/model_config.hpp"
 
 #include <cmath>
-#include <fstream>
 #include <initializer_list>
 #include <numbers>
 #include <stdexcept>
 #include <vector>
+
+#include "io/input_file.hpp"
 
 namespace mdptrack::config {
 namespace {
@@ -79,10 +80,12 @@ class JsonSection {
 };
 
 json ReadJsonFile(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(path.string() + ": cannot open");
+  std::string why;
+  const std::optional<std::string> text =
+      io::ReadTextFileBounded(path, io::kMaxConfigFileBytes, "config", &why);
+  if (!text) throw ConfigError(why);
   try {
-    return json::parse(in);
+    return json::parse(*text);
   } catch (const json::parse_error& e) {
     throw ConfigError(path.string() + ": JSON syntax error: " + e.what());
   }

@@ -58,6 +58,11 @@ int RunGuide(const GuideOptions& o) {
   GuideSession session(std::move(controller), setup);
   std::ios::sync_with_stdio(false);
   session.Run(std::cin, std::cout);
+  if (std::cin.bad()) {
+    std::cerr << "guide: cannot read standard input (a folder, or a read error)\n";
+    static_cast<void>(io::FlushStandardOutput("guide"));  // The replies so far still go out.
+    return 1;
+  }
   // Replies that could not be written (stdout a full disk, a closed pipe) are lost: an error.
   return io::FlushStandardOutput("guide") ? 0 : 1;
 }

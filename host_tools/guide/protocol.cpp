@@ -3,6 +3,8 @@
 #include <array>
 #include <charconv>
 #include <cmath>
+#include <ios>
+#include <istream>
 #include <system_error>
 
 namespace mdptrack::guide {
@@ -160,7 +162,15 @@ bool ReadBoundedLine(std::istream& in, std::string& out, size_t max_bytes, bool*
   std::streambuf* sb = in.rdbuf();
   // Bound: one iteration per input byte; the stored part is capped at max_bytes.
   while (true) {
-    const int c = sb->sbumpc();
+    int c = 0;
+    try {
+      c = sb->sbumpc();
+    } catch (const std::ios_base::failure&) {
+      // libstdc++'s filebuf throws on a read(2) error (EISDIR, EIO) whatever the stream's
+      // exception mask: a stream that cannot be read is a bad stream, not a crash.
+      in.setstate(std::ios::badbit);
+      return false;
+    }
     if (c == std::char_traits<char>::eof()) {
       in.setstate(std::ios::eofbit);
       return any;

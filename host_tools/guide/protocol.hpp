@@ -71,7 +71,8 @@ struct ParseResult {
 
 /// Reads one line of at most max_bytes; a longer line is consumed up to its '\n' and
 /// reported with *too_long = true (out holds its first max_bytes). Returns false at EOF with
-/// nothing read.
+/// nothing read, and false with in.bad() set when the stream cannot be read (e.g. standard
+/// input is a folder); never throws.
 [[nodiscard]] bool ReadBoundedLine(std::istream& in, std::string& out, size_t max_bytes,
                                    bool* too_long);
 

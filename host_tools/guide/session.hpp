@@ -20,7 +20,7 @@ class GuideSession {
   [[nodiscard]] std::string Process(std::string_view line, bool too_long = false);
 
   /// Reads `in` to EOF, writing and flushing one answer per line to `out`. Returns the number
-  /// of lines answered.
+  /// of lines answered; in.bad() afterwards says the input could not be read to its end.
   size_t Run(std::istream& in, std::ostream& out);
 
  private:

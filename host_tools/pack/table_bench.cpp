@@ -2,12 +2,12 @@
 // Usage: mdptrack_table_bench [table.bin]   (default: the committed tables/generated/table1.bin;
 // with --synthetic, a synthetic Table I policy set instead).
 #include <cstdio>
-#include <fstream>
-#include <iterator>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "config/default_paths.hpp"
+#include "io/input_file.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "pack/encoder.hpp"
 #include "pack/synthetic_policy.hpp"
@@ -26,12 +26,14 @@ int main(int argc, char** argv) {
     blob = pack::EncodeTable(p, set).blob;
     source = "synthetic";
   } else {
-    std::ifstream in(arg, std::ios::binary);
-    if (!in) {
-      std::fprintf(stderr, "cannot read %s\n", arg.c_str());
+    std::string error;
+    std::optional<std::vector<uint8_t>> read =
+        io::ReadFileBounded(arg, io::kMaxTableFileBytes, "table", &error);
+    if (!read) {
+      std::fprintf(stderr, "%s\n", error.c_str());
       return 1;
     }
-    blob.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    blob = std::move(*read);
     source = arg;
   }
   table::TableView view;

@@ -1,22 +1,18 @@
 #include "sim/lib_tracker.hpp"
 
 #include <cmath>
-#include <fstream>
-#include <iterator>
 
+#include "io/input_file.hpp"
 #include "mdptrack/estimate/observation.hpp"
 
 namespace mdptrack::sim {
 
 std::vector<uint8_t> ReadTableBlob(const std::string& path, std::string* why) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    *why = "cannot open table " + path;
-    return {};
-  }
-  std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  if (blob.empty()) *why = "empty table " + path;
-  return blob;
+  std::optional<std::vector<uint8_t>> blob =
+      io::ReadFileBounded(path, io::kMaxTableFileBytes, "table", why);
+  if (!blob) return {};
+  if (blob->empty()) *why = "empty table " + path;
+  return std::move(*blob);
 }
 
 LibTrackerController::LibTrackerController(std::string name, tracker::ControllerMode mode,

@@ -1,10 +1,10 @@
 #include "sim/policy.hpp"
 
 #include <fstream>
-#include <iterator>
 #include <system_error>
 
 #include "config/default_paths.hpp"
+#include "io/input_file.hpp"
 #include "mdptrack/table/policy_table.hpp"
 
 #if __has_include("solve/policy_file.hpp")
@@ -88,15 +88,10 @@ PolicyLoadResult LoadPolicy(const std::filesystem::path& path) {
     const bool packed = in.gcount() >= 4 && std::string(magic, 4) == "MDPT" &&
                         !(in.gcount() == 8 && std::string(magic, 7) == "MDPTPOL");
     if (packed) {
-      constexpr std::uintmax_t kMaxTableBytes = 64u << 20;
-      if (std::filesystem::file_size(path, ec) > kMaxTableBytes) {
-        r.error = "table " + path.string() + " is larger than 64 MiB";
-        return r;
-      }
-      in.seekg(0);
-      const std::vector<uint8_t> blob((std::istreambuf_iterator<char>(in)),
-                                      std::istreambuf_iterator<char>());
-      return FromPackedTable(path, blob);
+      const std::optional<std::vector<uint8_t>> blob =
+          io::ReadFileBounded(path, io::kMaxTableFileBytes, "table", &r.error);
+      if (!blob) return r;
+      return FromPackedTable(path, *blob);
     }
   }
 #if MDPTRACK_SIM_HAVE_SOLVER

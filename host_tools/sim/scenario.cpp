@@ -3,10 +3,11 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <numbers>
 #include <random>
 #include <sstream>
+
+#include "io/input_file.hpp"
 
 namespace mdptrack::sim {
 namespace {
@@ -158,11 +159,10 @@ Scenario ZigzagScenario(int32_t legs, double leg_m, double speed_m_s) {
 
 CsvTrackResult ReadCsvTrack(const std::filesystem::path& path, double step_s) {
   CsvTrackResult result;
-  std::ifstream in(path);
-  if (!in) {
-    result.error = "cannot open " + path.string();
-    return result;
-  }
+  const std::optional<std::string> text =
+      io::ReadTextFileBounded(path, io::kMaxTrackFileBytes, "track", &result.error);
+  if (!text) return result;
+  std::istringstream in(*text);
   constexpr double kLimit = 1e7;
   constexpr double kTimeTolS = 1e-6;
   Scenario sc;

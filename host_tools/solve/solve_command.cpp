@@ -23,7 +23,20 @@ struct SolveArgs {
   std::string config_path = config::DefaultConfigPath().string();
   std::string out_path;
   int32_t threads = 0;
+  /// Refuse a model whose solve would need more bytes than this; 0 = the machine's physical
+  /// memory.
+  uint64_t max_memory_bytes = 0;
 };
+
+/// The machine's physical memory in bytes (sysconf), or 0 when it cannot be told.
+uint64_t PhysicalMemoryBytes() {
+  const long pages = ::sysconf(_SC_PHYS_PAGES);
+  const long page_bytes = ::sysconf(_SC_PAGE_SIZE);
+  if (pages <= 0 || page_bytes <= 0) return 0;
+  return static_cast<uint64_t>(pages) * static_cast<uint64_t>(page_bytes);
+}
+
+double Gib(uint64_t bytes) { return static_cast<double>(bytes) / static_cast<double>(1ULL << 30); }
 
 void DrawProgress(int32_t done, int32_t total) {
   constexpr int32_t kWidth = 30;
@@ -51,6 +64,21 @@ int RunSolve(const SolveArgs& args) {
   const auto params = config::LoadModelConfig(args.config_path, &error);
   if (!params) {
     std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
+    return 2;
+  }
+  // The cost is estimated from the model before anything is allocated: a model that would
+  // not fit is refused at once instead of failing (or swapping) hours later.
+  const uint64_t limit_bytes =
+      args.max_memory_bytes != 0 ? args.max_memory_bytes : PhysicalMemoryBytes();
+  const uint64_t need_bytes = EstimateSolveMemoryBytes(*params, args.threads);
+  if (limit_bytes != 0 && need_bytes > limit_bytes) {
+    std::fprintf(stderr,
+                 "mdptrack solve: %s needs about %.2f GiB (%d speeds x %" PRIu64
+                 " states), above the memory limit of %.2f GiB (%s); use a coarser grid, fewer "
+                 "headings or speeds, or --max-memory\n",
+                 args.config_path.c_str(), Gib(need_bytes), params->target_speed_count,
+                 static_cast<uint64_t>(model::StatesPerSpeed(*params)), Gib(limit_bytes),
+                 args.max_memory_bytes != 0 ? "--max-memory" : "this machine's memory");
     return 2;
   }
   SolveOptions options;
@@ -95,6 +123,10 @@ void RegisterSolveCommand(CLI::App& app) {
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 64));
+  cmd->add_option("--max-memory", args->max_memory_bytes,
+                  "Refuse a model whose solve needs more memory than this (bytes, or with a "
+                  "K/M/G suffix, powers of 1024; default: the machine's memory)")
+      ->transform(CLI::AsSizeValue(false));
   cmd->callback([args] {
     const int rc = RunSolve(*args);
     if (rc != 0) throw CLI::RuntimeError(rc);

@@ -401,6 +401,34 @@ std::optional<SpeedSolution> SolveSpeed(const model::ModelParams& params, int32_
   return solution;
 }
 
+uint64_t EstimateSolveMemoryBytes(const model::ModelParams& params, int32_t threads) {
+  // The process itself (binary, stacks, allocator slack): `mdptrack solve` refusing a model
+  // peaks at 5 MiB resident; 16 MiB leaves room.
+  constexpr uint64_t kProcessBytes = uint64_t{16} << 20;
+  const auto count = static_cast<uint64_t>(params.target_speed_count);
+  const uint64_t n = model::StatesPerSpeed(params);
+  const auto m = static_cast<uint64_t>(params.heading_count);
+  int32_t reach_cells = 0;
+  for (int32_t i = 0; i < params.target_speed_count; ++i) {
+    reach_cells =
+        std::max(reach_cells, Transition(params, params.target_speed_mm_s[i]).reach_cells());
+  }
+  const auto pad = static_cast<uint64_t>(reach_cells);
+  const uint64_t plane = (static_cast<uint64_t>(params.grid_vertices_x) + 2 * pad) *
+                         (static_cast<uint64_t>(params.grid_vertices_y) + 2 * pad);
+  const uint64_t grid =
+      static_cast<uint64_t>(params.grid_vertices_x) * static_cast<uint64_t>(params.grid_vertices_y);
+  // SpeedSolver: value_ (double) and policy_ (int8) per state, mix_ (double) per padded plane
+  // and heading, reward_ (double) per vertex; its result copies actions and values again.
+  const uint64_t per_solver =
+      n * (sizeof(double) + 1) * 2 + plane * m * sizeof(double) + grid * sizeof(double);
+  const uint64_t concurrent =
+      std::min<uint64_t>(count, static_cast<uint64_t>(ResolveThreads(threads)));
+  // Solved speeds (actions and values) and the file's bytes (the same again, plus headers).
+  const uint64_t per_result = n * (sizeof(double) + 1);
+  return kProcessBytes + concurrent * per_solver + 2 * count * per_result;
+}
+
 std::optional<PolicySet> SolveAll(const model::ModelParams& params, const SolveOptions& options,
                                   std::string* error) {
   if (!CheckParams(params, error)) return std::nullopt;

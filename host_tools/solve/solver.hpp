@@ -62,6 +62,14 @@ struct SolveOptions {
 [[nodiscard]] std::optional<PolicySet> SolveAll(const model::ModelParams& params,
                                                 const SolveOptions& options, std::string* error);
 
+/// What SolveAll will hold in memory at its peak, in bytes, for `threads` workers (0 = all
+/// cores), computed from the model alone before anything is allocated: per speed being solved
+/// its value, policy and padded heading-mixed planes; per solved speed its actions and values
+/// (kept until the file is written); the serialised policy file; and a fixed allowance for the
+/// process. An over-estimate by design, so a refused model would truly not fit. params must
+/// pass model::Validate().
+[[nodiscard]] uint64_t EstimateSolveMemoryBytes(const model::ModelParams& params, int32_t threads);
+
 /// max_s |max_a Q(s, a) - V(s)| for a value vector (metres); QValues() per state.
 [[nodiscard]] double BellmanResidual(const model::ModelParams& params, int32_t target_speed_mm_s,
                                      const std::vector<double>& value);

@@ -1,7 +1,8 @@
-# Tests of host_tools/io (output paths, whole-or-nothing writes, programs started without a
-# shell) and of how the `mdptrack` commands use it: the real binary run on hostile file names,
-# clashing and unwritable outputs.
-mdptrack_add_host_test(io SOURCES output_file_test.cpp process_test.cpp commands_test.cpp
+# Tests of host_tools/io (bounded reads, output paths, whole-or-nothing writes, programs started
+# without a shell) and of how the `mdptrack` commands use it: the real binary run on hostile
+# file names, folders and endless devices as inputs, clashing and unwritable outputs.
+mdptrack_add_host_test(io SOURCES input_file_test.cpp output_file_test.cpp process_test.cpp
+  commands_test.cpp
   LIBS mdptrack_tools)
 add_dependencies(io_test mdptrack_cli)
 target_compile_definitions(io_test PRIVATE MDPTRACK_CLI_PATH="$<TARGET_FILE:mdptrack_cli>"

@@ -1,3 +1,7 @@
+#include <fcntl.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -124,4 +128,98 @@ TEST(PackCommand, OutputsOntoInputsOrEachOtherAreRefused) {
   }
   LONGS_EQUAL(
       2, Mdptrack({"pack", "--policy", "v.policy", "--out-bin", "/nonexistent/t.bin"}, dir.path()));
+}
+
+TEST_GROUP(BoundedInputs){};
+
+namespace {
+
+/// `mdptrack args...` with its standard input opened from `stdin_path` (a folder here), the
+/// way a shell's `< path` would; its exit status, or -1.
+int MdptrackWithStdin(const std::vector<std::string>& args, const char* stdin_path) {
+  const pid_t pid = ::fork();
+  if (pid == 0) {
+    const int in = ::open(stdin_path, O_RDONLY);
+    const int null = ::open("/dev/null", O_WRONLY);
+    if (in < 0 || null < 0 || ::dup2(in, 0) < 0 || ::dup2(null, 1) < 0 || ::dup2(null, 2) < 0) {
+      ::_exit(127);
+    }
+    std::vector<char*> argv;
+    std::string cli = MDPTRACK_CLI_PATH;
+    argv.push_back(cli.data());
+    std::vector<std::string> copy = args;
+    for (std::string& a : copy) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    ::execv(argv[0], argv.data());
+    ::_exit(127);
+  }
+  int status = 0;
+  if (pid < 0 || ::waitpid(pid, &status, 0) != pid || !WIFEXITED(status)) return -1;
+  return WEXITSTATUS(status);
+}
+
+}  // namespace
+
+TEST(BoundedInputs, FoldersAndEndlessDevicesAsInputsExitTwoNotAbort) {
+  ScratchFolder dir;
+  // Each would abort (an uncaught exception, or reading until bad_alloc) if read unbounded.
+  const std::vector<std::vector<std::string>> refused = {
+      {"guide", "--tables", "/tmp"},
+      {"guide", "--tables", "/dev/zero"},
+      {"solve", "--config", "/dev/zero", "--out", "x.policy"},
+      {"sim", "--scenario", "csv:/dev/zero", "--controller", "rafi", "--seeds", "1"},
+      {"sim", "--scenario", "csv:/tmp", "--controller", "rafi", "--seeds", "1"},
+      {"pack", "--policy", "/dev/zero", "--out-bin", "t.bin"},
+      {"pack", "--policy", "/tmp", "--out-bin", "t.bin"},
+  };
+  for (const auto& args : refused) {
+    LONGS_EQUAL(2, Mdptrack(args, dir.path()));
+  }
+  LONGS_EQUAL(0, CountEntries(dir.path()));
+}
+
+TEST(BoundedInputs, GuideWithAFolderAsStandardInputExitsOne) {
+  LONGS_EQUAL(1, MdptrackWithStdin({"guide", "--controller", "rafi"}, "/"));
+}
+
+TEST(SolveCommand, AModelAboveTheMemoryLimitIsRefusedBeforeAnythingIsAllocated) {
+  ScratchFolder dir;
+  const std::string config = std::string(MDPTRACK_CONFIGS_DIR) + "/table1.json";
+  // Table I needs about 0.12 GiB by the estimate (13 speeds of 222 784 states): 10 MiB is
+  // refused at once, before the solve, and nothing is written.
+  LONGS_EQUAL(2, Mdptrack({"solve", "--config", config, "--out", "t.policy", "--max-memory", "10M"},
+                          dir.path()));
+  LONGS_EQUAL(0, CountEntries(dir.path()));
+  LONGS_EQUAL(2,
+              Mdptrack({"solve", "--config", config, "--out", "t.policy", "--max-memory", "lots"},
+                       dir.path()));
+}
+
+TEST(SolveCommand, AModelOfBillionsOfStatesIsRefusedWithTheDefaultLimit) {
+  ScratchFolder dir;
+  // 1023 x 1023 vertices, 256 headings, 32 speeds: 8.6e9 states, far above any machine.
+  const std::string configs = MDPTRACK_CONFIGS_DIR;
+  std::string speeds;
+  for (int s = 0; s < 32; ++s) speeds += (s == 0 ? "" : ",") + std::to_string(s);
+  WriteAll(dir.path() / "huge.json",
+           "{\"name\":\"huge\",\"description\":\"8.6e9 states\",\"airframe\":\"" + configs +
+               "/airframes/table1_uav.json\",\"sensor\":\"" + configs +
+               "/sensors/table1_camera.json\",\"grid\":{\"name\":\"g\",\"description\":\"d\","
+               "\"extent_m\":12264.0,\"cell_m\":12.0},\"mdp\":{\"step_s\":1.0,"
+               "\"heading_count\":256,\"action_count\":5,\"discount\":0.95,"
+               "\"heading_keep_p\":0.8,\"distance_epsilon_m\":0.0001,\"target_speeds_m_s\":[" +
+               speeds + "]}}");
+  LONGS_EQUAL(2, Mdptrack({"solve", "--config", "huge.json", "--out", "h.policy"}, dir.path()));
+  LONGS_EQUAL(1, CountEntries(dir.path()));  // only the config
+}
+
+TEST_GROUP(CommandLine){};
+
+TEST(CommandLine, ARefusedCommandLineExitsTwo) {
+  ScratchFolder dir;
+  LONGS_EQUAL(2, Mdptrack({"solve", "--bogus"}, dir.path()));
+  LONGS_EQUAL(2, Mdptrack({"solve", "--out", "x", "--threads", "99"}, dir.path()));
+  LONGS_EQUAL(2, Mdptrack({}, dir.path()));
+  LONGS_EQUAL(2, Mdptrack({"guide", "--controller", "nonesuch"}, dir.path()));
+  LONGS_EQUAL(0, Mdptrack({"--help"}, dir.path()));
 }

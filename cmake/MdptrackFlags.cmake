@@ -3,7 +3,13 @@
 #   mdptrack_embedded: the rules for code that may be flashed (lib/, firmware/):
 #                      no exceptions, RTTI or thread-safe statics; sections for --gc-sections.
 #   mdptrack_host:     host-only options (sanitizers when MDPTRACK_SANITIZE is ON).
+# MDPTRACK_COVERAGE (the host-coverage preset) instruments lib/ for gcov, unoptimised so that
+# lines and branches map to the source, and links every binary with the gcov runtime.
 option(MDPTRACK_SANITIZE "Build host code with ASan and UBSan" OFF)
+option(MDPTRACK_COVERAGE "Instrument lib/ for gcov (host only)" OFF)
+if(MDPTRACK_COVERAGE)
+  add_link_options(--coverage)
+endif()
 
 add_library(mdptrack_warnings INTERFACE)
 target_compile_options(mdptrack_warnings INTERFACE

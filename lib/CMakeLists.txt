@@ -17,6 +17,9 @@ target_compile_features(mdptrack PUBLIC cxx_std_20)
 target_link_libraries(mdptrack PRIVATE
   $<BUILD_INTERFACE:mdptrack_warnings> $<BUILD_INTERFACE:mdptrack_embedded>)
 set_target_properties(mdptrack PROPERTIES EXPORT_NAME mdptrack)
+if(MDPTRACK_COVERAGE)
+  target_compile_options(mdptrack PRIVATE --coverage -O0)
+endif()
 
 foreach(module IN LISTS MDPTRACK_LIB_MODULES)
   add_subdirectory(${module})

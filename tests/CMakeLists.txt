@@ -3,7 +3,14 @@ if(MDPTRACK_FIRMWARE)
   add_subdirectory(firmware)
 else()
   add_subdirectory(host)
-  add_subdirectory(fuzz)
+  # The fuzzers are their own clang build with ASan and UBSan whatever the preset: run once, in
+  # the plain host preset.
+  if(NOT MDPTRACK_SANITIZE)
+    add_subdirectory(fuzz)
+  endif()
+  if(MDPTRACK_COVERAGE)
+    add_subdirectory(coverage)
+  endif()
 endif()
 
 # The docs' figures (tests/check_figures): every `<!--fig PRESET/BENCH KEY-->` marker of this

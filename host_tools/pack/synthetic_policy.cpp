@@ -50,6 +50,14 @@ SpeedActions SyntheticSpeedActions(const model::ModelParams& p, int32_t speed_in
   return out;
 }
 
+std::vector<uint8_t> SyntheticTableBlob(const model::ModelParams& params, uint32_t seed) {
+  std::vector<SpeedActions> set;
+  for (int32_t s = 0; s < params.target_speed_count; ++s) {
+    set.push_back(SyntheticSpeedActions(params, s, seed));
+  }
+  return EncodeTable(params, set).blob;
+}
+
 model::ModelParams SmallTestParams() {
   model::ModelParams p = model::Table1Params();
   p.heading_count = 16;

@@ -4,6 +4,7 @@
 /// benchmarks of the table format without running the solver.
 
 #include <cstdint>
+#include <vector>
 
 #include "mdptrack/model/model_params.hpp"
 #include "pack/encoder.hpp"
@@ -14,6 +15,10 @@ namespace mdptrack::pack {
 /// `seed` perturbs the orbit radius and bias so that different seeds give different tables.
 [[nodiscard]] SpeedActions SyntheticSpeedActions(const model::ModelParams& params,
                                                  int32_t speed_index, uint32_t seed);
+
+/// The packed table of every speed of `params` with SyntheticSpeedActions(params, s, seed).
+[[nodiscard]] std::vector<uint8_t> SyntheticTableBlob(const model::ModelParams& params,
+                                                      uint32_t seed);
 
 /// A small valid model (for fast exhaustive tests): 15 x 11 grid, 16 headings, 5 actions,
 /// 3 speeds.

@@ -21,6 +21,18 @@ LibTrackerController::LibTrackerController(std::string name, tracker::Controller
   const table::TableStatus status = table::Load(blob_, &view_);
   if (status != table::TableStatus::kOk) {
     error_ = std::string("table refused: ") + table::StatusName(status);
+    return;
+  }
+  // Initialised once here, so that a table this mode cannot serve (e.g. a heading count the
+  // rollouts refuse) is refused with its reason when the controller is made, instead of
+  // holding heading silently on every step.
+  tracker_ = std::make_unique<tracker::Tracker>();
+  tracker::TrackerConfig config = tracker::DefaultConfig(view_.params);
+  config.mode = mode_;
+  const tracker::InitStatus init = tracker_->Init(view_, config);
+  if (init != tracker::InitStatus::kOk) {
+    error_ = "the table cannot be served by " + name_ + ": tracker init refused it (" +
+             tracker::InitStatusName(init) + ")";
   }
 }
 

@@ -162,11 +162,16 @@ CsvTrackResult ReadCsvTrack(const std::filesystem::path& path, double step_s) {
   const std::optional<std::string> text =
       io::ReadTextFileBounded(path, io::kMaxTrackFileBytes, "track", &result.error);
   if (!text) return result;
-  std::istringstream in(*text);
+  return ParseCsvTrack(*text, "csv:" + path.filename().string(), step_s);
+}
+
+CsvTrackResult ParseCsvTrack(const std::string& text, const std::string& name, double step_s) {
+  CsvTrackResult result;
+  std::istringstream in(text);
   constexpr double kLimit = 1e7;
   constexpr double kTimeTolS = 1e-6;
   Scenario sc;
-  sc.name = "csv:" + path.filename().string();
+  sc.name = name;
   std::string line;
   int32_t line_no = 0;
   bool header_allowed = true;

@@ -65,6 +65,10 @@ struct CsvTrackResult {
 /// 150 m south of the first sample heading +x. Errors name the line.
 [[nodiscard]] CsvTrackResult ReadCsvTrack(const std::filesystem::path& path, double step_s = 1.0);
 
+/// The same on a track's text already in memory; `name` becomes the scenario's name.
+[[nodiscard]] CsvTrackResult ParseCsvTrack(const std::string& text, const std::string& name,
+                                           double step_s = 1.0);
+
 /// Scenario by name: straight1.3, straight4.0, straight11.0 (each 300 steps), cycloid,
 /// arrowhead, zigzag, or csv:<path>. Unknown names and CSV errors set `error`.
 [[nodiscard]] CsvTrackResult MakeScenario(const std::string& name);

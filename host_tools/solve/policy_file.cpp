@@ -61,7 +61,7 @@ class Writer {
 
 class Reader {
  public:
-  explicit Reader(const std::vector<uint8_t>& data) : data_(data) {}
+  explicit Reader(std::span<const uint8_t> data) : data_(data) {}
   template <typename T>
   bool Get(T* v) {
     if (data_.size() - pos_ < sizeof(T)) return false;
@@ -78,7 +78,7 @@ class Reader {
   size_t pos() const { return pos_; }
 
  private:
-  const std::vector<uint8_t>& data_;
+  std::span<const uint8_t> data_;
   size_t pos_ = 0;
 };
 
@@ -180,98 +180,94 @@ bool WritePolicyFile(const std::filesystem::path& path, const PolicySet& set, st
   return true;
 }
 
-std::optional<PolicySet> ReadPolicyFile(const std::filesystem::path& path, std::string* error) {
-  std::error_code ec;
-  const uintmax_t file_size = std::filesystem::file_size(path, ec);
-  if (ec) {
-    SetError(error, "cannot stat " + path.string() + ": " + ec.message());
+namespace {
+
+/// What a policy file's fixed header claims, checked against the model and the file's size.
+struct PolicyHeader {
+  PolicySet set;  ///< params and model_hash filled, speeds empty
+  uint32_t speed_count = 0;
+  uint64_t states = 0;
+  uint64_t expected_bytes = 0;
+};
+
+/// Parses and checks the first kHeaderBytes of a policy file of `file_size` bytes, before
+/// anything is allocated from its claims. `name` prefixes every error.
+std::optional<PolicyHeader> CheckPolicyHeader(std::span<const uint8_t> header, uint64_t file_size,
+                                              const std::string& name, std::string* error) {
+  if (file_size < kHeaderBytes + 4 || header.size() < kHeaderBytes) {
+    SetError(error, name + ": truncated header (" + std::to_string(file_size) + " bytes)");
     return std::nullopt;
   }
-  if (file_size < kHeaderBytes + 4) {
-    SetError(error, path.string() + ": truncated header (" + std::to_string(file_size) + " bytes)");
-    return std::nullopt;
-  }
-  // Read the fixed header first, to learn the expected size before reading the payload.
-  std::ifstream in(path, std::ios::binary);
-  if (!in) {
-    SetError(error, "cannot open " + path.string());
-    return std::nullopt;
-  }
-  std::vector<uint8_t> data(kHeaderBytes);
-  in.read(reinterpret_cast<char*>(data.data()), kHeaderBytes);
-  if (!in) {
-    SetError(error, path.string() + ": read error in header");
-    return std::nullopt;
-  }
-  Reader header(data);
+  Reader r(header.first(kHeaderBytes));
   std::array<char, 8> magic{};
   uint32_t version = 0;
   uint32_t header_bytes = 0;
   std::array<int32_t, kParamFields> fields{};
-  PolicySet set;
-  uint32_t speed_count = 0;
-  uint64_t n = 0;
-  (void)header.GetBytes(magic.data(), magic.size());
-  (void)header.Get(&version);
-  (void)header.Get(&header_bytes);
-  for (int32_t& f : fields) (void)header.Get(&f);
-  (void)header.Get(&set.model_hash);
-  (void)header.Get(&speed_count);
-  (void)header.Get(&n);
+  PolicyHeader h;
+  (void)r.GetBytes(magic.data(), magic.size());
+  (void)r.Get(&version);
+  (void)r.Get(&header_bytes);
+  for (int32_t& f : fields) (void)r.Get(&f);
+  (void)r.Get(&h.set.model_hash);
+  (void)r.Get(&h.speed_count);
+  (void)r.Get(&h.states);
   if (magic != kMagic) {
-    SetError(error, path.string() + ": not a policy file (bad magic)");
+    SetError(error, name + ": not a policy file (bad magic)");
     return std::nullopt;
   }
   if (version != kPolicyFileVersion) {
-    SetError(error, path.string() + ": unsupported version " + std::to_string(version) +
+    SetError(error, name + ": unsupported version " + std::to_string(version) +
                         " (this build reads " + std::to_string(kPolicyFileVersion) + ")");
     return std::nullopt;
   }
   if (header_bytes != kHeaderBytes) {
-    SetError(error, path.string() + ": bad header size " + std::to_string(header_bytes));
+    SetError(error, name + ": bad header size " + std::to_string(header_bytes));
     return std::nullopt;
   }
-  set.params = ParamsFromFields(fields);
-  const model::ModelStatus status = model::Validate(set.params);
+  h.set.params = ParamsFromFields(fields);
+  const model::ModelStatus status = model::Validate(h.set.params);
   if (status != model::ModelStatus::kOk) {
-    SetError(error, path.string() + ": model parameters invalid (ModelStatus " +
+    SetError(error, name + ": model parameters invalid (ModelStatus " +
                         std::to_string(static_cast<int>(status)) + ")");
     return std::nullopt;
   }
-  if (set.model_hash != model::ModelHash(set.params)) {
-    SetError(error, path.string() + ": model hash does not match the parameters");
+  if (h.set.model_hash != model::ModelHash(h.set.params)) {
+    SetError(error, name + ": model hash does not match the parameters");
     return std::nullopt;
   }
-  if (speed_count != static_cast<uint32_t>(set.params.target_speed_count) ||
-      n != model::StatesPerSpeed(set.params)) {
-    SetError(error, path.string() + ": speed count or state count disagrees with the model");
+  if (h.speed_count != static_cast<uint32_t>(h.set.params.target_speed_count) ||
+      h.states != model::StatesPerSpeed(h.set.params)) {
+    SetError(error, name + ": speed count or state count disagrees with the model");
     return std::nullopt;
   }
-  // Validated params bound n (< 2^28) and speed_count (<= 32): no overflow below.
-  const uint64_t expected =
-      kHeaderBytes + speed_count * (kSpeedHeaderBytes + n * (1 + sizeof(double))) + 4;
-  if (file_size != expected) {
-    SetError(error, path.string() + ": size " + std::to_string(file_size) + " bytes, expected " +
-                        std::to_string(expected) + (file_size < expected ? " (truncated)" : ""));
+  // Validated params bound states (< 2^28) and speed_count (<= 32): no overflow below.
+  h.expected_bytes =
+      kHeaderBytes + h.speed_count * (kSpeedHeaderBytes + h.states * (1 + sizeof(double))) + 4;
+  if (file_size != h.expected_bytes) {
+    SetError(error, name + ": size " + std::to_string(file_size) + " bytes, expected " +
+                        std::to_string(h.expected_bytes) +
+                        (file_size < h.expected_bytes ? " (truncated)" : ""));
     return std::nullopt;
   }
-  data.resize(static_cast<size_t>(expected));
-  in.read(reinterpret_cast<char*>(data.data() + kHeaderBytes),
-          static_cast<std::streamsize>(expected - kHeaderBytes));
-  if (!in) {
-    SetError(error, path.string() + ": read error");
-    return std::nullopt;
-  }
+  return h;
+}
+
+}  // namespace
+
+std::optional<PolicySet> ParsePolicyBytes(std::span<const uint8_t> data, const std::string& name,
+                                          std::string* error) {
+  std::optional<PolicyHeader> h = CheckPolicyHeader(data, data.size(), name, error);
+  if (!h) return std::nullopt;
+  const auto expected = static_cast<size_t>(h->expected_bytes);
   uint32_t stored_crc = 0;
   std::memcpy(&stored_crc, data.data() + expected - 4, 4);
-  if (Crc32(data.data(), static_cast<size_t>(expected - 4), 0) != stored_crc) {
-    SetError(error, path.string() + ": CRC mismatch (file corrupted)");
+  if (Crc32(data.data(), expected - 4, 0) != stored_crc) {
+    SetError(error, name + ": CRC mismatch (file corrupted)");
     return std::nullopt;
   }
-  Reader body(data);
-  std::vector<uint8_t> skip(kHeaderBytes);
-  (void)body.GetBytes(skip.data(), kHeaderBytes);
-  set.speeds.resize(speed_count);
+  Reader body(data.subspan(kHeaderBytes, expected - kHeaderBytes));
+  PolicySet set = std::move(h->set);
+  set.speeds.resize(h->speed_count);
   for (SpeedSolution& s : set.speeds) {
     int32_t reserved = 0;
     (void)body.Get(&s.target_speed_mm_s);
@@ -280,17 +276,51 @@ std::optional<PolicySet> ReadPolicyFile(const std::filesystem::path& path, std::
     (void)body.Get(&reserved);
     (void)body.Get(&s.solve_seconds);
     (void)body.Get(&s.bellman_residual);
-    s.action.resize(static_cast<size_t>(n));
-    s.value.resize(static_cast<size_t>(n));
+    s.action.resize(static_cast<size_t>(h->states));
+    s.value.resize(static_cast<size_t>(h->states));
     (void)body.GetBytes(s.action.data(), s.action.size());
     (void)body.GetBytes(s.value.data(), s.value.size() * sizeof(double));
   }
   std::string why;
   if (!CheckSet(set, &why)) {
-    SetError(error, path.string() + ": " + why);
+    SetError(error, name + ": " + why);
     return std::nullopt;
   }
   return set;
+}
+
+std::optional<PolicySet> ReadPolicyFile(const std::filesystem::path& path, std::string* error) {
+  std::error_code ec;
+  const uintmax_t file_size = std::filesystem::file_size(path, ec);
+  if (ec) {
+    SetError(error, "cannot stat " + path.string() + ": " + ec.message());
+    return std::nullopt;
+  }
+  // The fixed header first: its claimed sizes are checked against the file's size before the
+  // payload is read or anything is allocated for it.
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    SetError(error, "cannot open " + path.string());
+    return std::nullopt;
+  }
+  std::vector<uint8_t> data(kHeaderBytes);
+  if (file_size >= kHeaderBytes) {
+    in.read(reinterpret_cast<char*>(data.data()), kHeaderBytes);
+    if (!in) {
+      SetError(error, path.string() + ": read error in header");
+      return std::nullopt;
+    }
+  }
+  const std::optional<PolicyHeader> h = CheckPolicyHeader(data, file_size, path.string(), error);
+  if (!h) return std::nullopt;
+  data.resize(static_cast<size_t>(h->expected_bytes));
+  in.read(reinterpret_cast<char*>(data.data() + kHeaderBytes),
+          static_cast<std::streamsize>(h->expected_bytes - kHeaderBytes));
+  if (!in) {
+    SetError(error, path.string() + ": read error");
+    return std::nullopt;
+  }
+  return ParsePolicyBytes(data, path.string(), error);
 }
 
 }  // namespace mdptrack::solve

@@ -31,6 +31,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,12 @@ struct PolicySet {
 
 /// Reads and fully validates a policy file (see the layout above). nullopt and *error on any
 /// problem; error may be null.
+/// The same checks and parse on a policy file's bytes already in memory (`name` prefixes every
+/// error): what ReadPolicyFile does after reading, and what the fuzz target feeds.
+[[nodiscard]] std::optional<PolicySet> ParsePolicyBytes(std::span<const uint8_t> data,
+                                                        const std::string& name,
+                                                        std::string* error);
+
 [[nodiscard]] std::optional<PolicySet> ReadPolicyFile(const std::filesystem::path& path,
                                                       std::string* error);
 

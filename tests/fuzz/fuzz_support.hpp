@@ -11,8 +11,16 @@
 #include "mdptrack/table/crc32.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "mdptrack/table/table_format.hpp"
+#include "pack/synthetic_policy.hpp"
 
 namespace mdptrack::fuzz {
+
+/// The small synthetic table the mutating targets start from (links host_tools/pack's encoder
+/// and synthetic policy; only the targets that call it need them).
+inline const std::vector<uint8_t>& SmallTableBlob() {
+  static const std::vector<uint8_t> blob = pack::SyntheticTableBlob(pack::SmallTestParams(), 6);
+  return blob;
+}
 
 inline void RepairHashAndCrcs(std::vector<uint8_t>* blob) {
   table::TableHeader h{};

@@ -8,27 +8,9 @@
 #include <vector>
 
 #include "fuzz_support.hpp"
-#include "pack/encoder.hpp"
-#include "pack/synthetic_policy.hpp"
-
-namespace {
-
-const std::vector<uint8_t>& BaseBlob() {
-  static const std::vector<uint8_t> blob = [] {
-    const mdptrack::model::ModelParams p = mdptrack::pack::SmallTestParams();
-    std::vector<mdptrack::pack::SpeedActions> set;
-    for (int32_t s = 0; s < p.target_speed_count; ++s) {
-      set.push_back(mdptrack::pack::SyntheticSpeedActions(p, s, 6));
-    }
-    return mdptrack::pack::EncodeTable(p, set).blob;
-  }();
-  return blob;
-}
-
-}  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
-  std::vector<uint8_t> blob = BaseBlob();
+  std::vector<uint8_t> blob = mdptrack::fuzz::SmallTableBlob();
   for (size_t i = 0; i + 3 <= size; i += 3) {
     const size_t at =
         (static_cast<size_t>(data[i]) | (static_cast<size_t>(data[i + 1]) << 8)) % blob.size();

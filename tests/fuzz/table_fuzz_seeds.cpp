@@ -6,7 +6,6 @@
 #include <string>
 #include <vector>
 
-#include "pack/encoder.hpp"
 #include "pack/synthetic_policy.hpp"
 
 namespace {
@@ -28,12 +27,8 @@ int main(int argc, char** argv) {
   std::ifstream in(argv[2], std::ios::binary);
   const std::vector<uint8_t> table1((std::istreambuf_iterator<char>(in)),
                                     std::istreambuf_iterator<char>());
-  const mdptrack::model::ModelParams p = mdptrack::pack::SmallTestParams();
-  std::vector<mdptrack::pack::SpeedActions> set;
-  for (int32_t s = 0; s < p.target_speed_count; ++s) {
-    set.push_back(mdptrack::pack::SyntheticSpeedActions(p, s, 7));
-  }
-  const std::vector<uint8_t> small = mdptrack::pack::EncodeTable(p, set).blob;
+  const std::vector<uint8_t> small =
+      mdptrack::pack::SyntheticTableBlob(mdptrack::pack::SmallTestParams(), 7);
   bool ok = Write(dir + "/table1.bin", table1, table1.size()) &&
             Write(dir + "/small.bin", small, small.size());
   for (const size_t n : {size_t{0}, size_t{16}, size_t{287}, size_t{288}, size_t{300},

@@ -20,6 +20,8 @@ __attribute__((always_inline)) inline uint32_t ByteSum(uint32_t x) {
 #endif
 }
 
+__attribute__((always_inline)) inline uint32_t Min(uint32_t a, uint32_t b) { return a < b ? a : b; }
+
 // SWAR population count (Cortex-M4 has no popcount instruction): bits per nibble pair, then
 // the byte sum.
 __attribute__((always_inline)) inline uint32_t Popcount(uint32_t x) {
@@ -242,6 +244,9 @@ TableStatus Load(std::span<const uint8_t> blob, TableView* out) {
   t.center_y = (t.grid_y - 1) >> 1;
   t.action_offset = (t.action_count - 1) >> 1;
   t.model_hash = h.model_hash;
+  t.blob = b;
+  t.header_crc = h.header_crc;
+  t.payload_crc = h.payload_crc;
   for (int s = 0; s < kSectionCount; ++s) t.sections[s] = h.sections[s];
   t.total_bytes = h.total_bytes;
   t.params = h.params;
@@ -277,16 +282,30 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
   const auto row = static_cast<uint32_t>(iy - t.center_y);  // < kMaxFoldedRows
   const auto slice = static_cast<uint32_t>(speed_index * t.heading_count + heading);
   // Literal rows at or below `row` (the shift drops the rows above it); bit 0 is set (checked
-  // at load), so rank >= 0.
-  const uint32_t rank = Popcount(LoadU32(t.row_bitmaps + 4U * slice) << (31U - row)) - 1U;
-  const uint8_t* stream = t.run_data +
-                          LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(speed_index)) +
-                          LoadU16(t.slice_offsets + 2U * slice);
+  // at load, and forced here, so that a bitmap overwritten after Load still gives a rank in
+  // [0, 31] and the run-count reads below stay bounded).
+  const uint32_t rank = Popcount((LoadU32(t.row_bitmaps + 4U * slice) | 1U) << (31U - row)) - 1U;
+  // The reads below stay inside the blob whatever its bytes are after Load (a RAM copy or a
+  // flash upset can change them; the view's geometry, a copy, cannot): the stream start is
+  // clamped to the run data, so the run counts below it stay above the blob's header, and
+  // every run window is clamped to the run data's last full word. A table that passed Load
+  // never reaches either clamp (every record was checked against the pads), so its actions
+  // are unchanged; a corrupted one decodes to some action in range, which the CRC scrub
+  // (TableScrub) exists to catch.
+  const uint32_t stream_offset =
+      Min(LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(speed_index)) +
+              LoadU16(t.slice_offsets + 2U * slice),
+          t.run_data_bytes);
+  const uint32_t last_window = t.run_data_bytes - 4U;  // run_data_bytes >= kReadPadBytes (Load)
+  const uint8_t* stream = t.run_data + stream_offset;
   const CountPrefix counts = ReadCounts(stream, rank, t.count_bits);
   const uint32_t fb = t.field_bits;
   uint32_t pos = rank * t.action_bits + counts.extra_runs_before * fb;
+  const auto window = [&](uint32_t bit_pos) {
+    return LoadU32(t.run_data + Min(stream_offset + (bit_pos >> 3), last_window)) >> (bit_pos & 7U);
+  };
   // Codes accumulate unreduced: code = (first + sum(1 + step)) mod action_count.
-  uint32_t code_sum = (LoadU32(stream + (pos >> 3)) >> (pos & 7U)) & t.action_mask;
+  uint32_t code_sum = window(pos) & t.action_mask;
   pos += t.action_bits;
   // field = start << step_bits | step, so field >= limit exactly when start > ix.
   const uint32_t limit = (static_cast<uint32_t>(ix) + 1U) << t.step_bits;
@@ -294,7 +313,7 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
   const uint32_t step_mask = t.step_mask;
   uint32_t left = counts.more_runs;
   for (; left != 0U; --left) {  // <= grid_x - 1 runs (checked at load)
-    const uint32_t field = (LoadU32(stream + (pos >> 3)) >> (pos & 7U)) & field_mask;
+    const uint32_t field = window(pos) & field_mask;
     if (field >= limit) break;
     code_sum += field & step_mask;
     pos += fb;

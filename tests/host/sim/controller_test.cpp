@@ -4,8 +4,10 @@
 #include <memory>
 #include <numbers>
 
+#include "pack/synthetic_policy.hpp"
 #include "sim/baseline_estimator.hpp"
 #include "sim/baselines.hpp"
+#include "sim/lib_tracker.hpp"
 #include "sim/oracle.hpp"
 #include "sim/reference_tracker.hpp"
 #include "sim/registry.hpp"
@@ -18,6 +20,8 @@
 
 using namespace mdptrack::sim;
 namespace model = mdptrack::model;
+namespace pack = mdptrack::pack;
+namespace tracker = mdptrack::tracker;
 
 namespace {
 
@@ -219,4 +223,20 @@ TEST(Lookup, ReadsSolverFilesAndRefusesCorruptOnes) {
   const PolicyLoadResult junk = LoadPolicy(path);
   CHECK_FALSE(junk.policy.has_value());
   CHECK(junk.error.find("refused") != std::string::npos);
+}
+
+TEST_GROUP(LibTracker){};
+
+// A packed table whose heading count the rollouts cannot serve: `online` is refused when it is
+// made, with the Tracker's reason, instead of holding heading silently; `lookup-fx` (no
+// rollouts) serves it.
+TEST(LibTracker, ATableTheModeCannotServeIsRefusedWhenTheControllerIsMade) {
+  model::ModelParams p = pack::SmallTestParams();
+  p.heading_count = 48;
+  const std::vector<uint8_t> blob = pack::SyntheticTableBlob(p, 3);
+  LibTrackerController online("online", tracker::ControllerMode::kOnline, blob);
+  CHECK_FALSE(online.ok());
+  CHECK(online.error().find("tracker init refused it (bad_rollout_config)") != std::string::npos);
+  LibTrackerController lookup("lookup-fx", tracker::ControllerMode::kLookup, blob);
+  CHECK_TEXT(lookup.ok(), lookup.error().c_str());
 }

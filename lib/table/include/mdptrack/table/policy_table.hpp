@@ -60,6 +60,10 @@ struct TableView {
   int32_t center_y = 0;       ///< (grid_y - 1) / 2: the first folded row.
   int32_t action_offset = 0;  ///< (action_count - 1) / 2: action = code - action_offset.
   uint64_t model_hash = 0;
+  /// The blob Load validated and its two CRCs as they were then: what TableScrub re-checks.
+  const uint8_t* blob = nullptr;
+  uint32_t header_crc = 0;
+  uint32_t payload_crc = 0;
   SectionExtent sections[kSectionCount] = {};
   uint32_t total_bytes = 0;
   model::ModelParams params = {};
@@ -77,6 +81,9 @@ struct TableView {
 /// at speed index `speed_index`, grid vertex (ix, iy) and heading index `heading` (see
 /// model_params.hpp for the conventions). Out-of-range arguments or an empty view give 0
 /// (hold heading). Work is bounded by the runs of one row (<= grid_x, ~2.4 on Table I).
+/// Every read stays inside the blob Load validated even when its bytes have changed since
+/// (a RAM copy overwritten, a flash upset): the result is then some action in range, and
+/// TableScrub is the way to notice.
 [[nodiscard]] int8_t Action(const TableView& table, int32_t speed_index, int32_t ix, int32_t iy,
                             int32_t heading);
 

@@ -287,33 +287,33 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
   const uint32_t rank = Popcount((LoadU32(t.row_bitmaps + 4U * slice) | 1U) << (31U - row)) - 1U;
   // The reads below stay inside the blob whatever its bytes are after Load (a RAM copy or a
   // flash upset can change them; the view's geometry, a copy, cannot): the stream start is
-  // clamped to the run data, so the run counts below it stay above the blob's header, and
-  // every run window is clamped to the run data's last full word. A table that passed Load
-  // never reaches either clamp (every record was checked against the pads), so its actions
-  // are unchanged; a corrupted one decodes to some action in range, which the CRC scrub
-  // (TableScrub) exists to catch.
+  // clamped to the run data's last full word, so the run counts below it stay above the
+  // blob's header, and no run window is read past that word (`last_bit`: the last bit
+  // position whose 32-bit window is inside the run data). A table that passed Load never
+  // reaches either bound (every record was checked against the pads), so its actions are
+  // unchanged; a corrupted one decodes to some action in range (0 when the first window is
+  // out), which the CRC scrub (TableScrub) exists to catch.
+  const uint32_t last_window = t.run_data_bytes - 4U;  // run_data_bytes >= kReadPadBytes (Load)
   const uint32_t stream_offset =
       Min(LoadU32(t.speed_bases + 4U * static_cast<uint32_t>(speed_index)) +
               LoadU16(t.slice_offsets + 2U * slice),
-          t.run_data_bytes);
-  const uint32_t last_window = t.run_data_bytes - 4U;  // run_data_bytes >= kReadPadBytes (Load)
+          last_window);
+  const uint32_t last_bit = (last_window - stream_offset) * 8U + 7U;  // < 2^31: tables < 256 MiB
   const uint8_t* stream = t.run_data + stream_offset;
   const CountPrefix counts = ReadCounts(stream, rank, t.count_bits);
   const uint32_t fb = t.field_bits;
   uint32_t pos = rank * t.action_bits + counts.extra_runs_before * fb;
-  const auto window = [&](uint32_t bit_pos) {
-    return LoadU32(t.run_data + Min(stream_offset + (bit_pos >> 3), last_window)) >> (bit_pos & 7U);
-  };
+  if (pos > last_bit) return 0;
   // Codes accumulate unreduced: code = (first + sum(1 + step)) mod action_count.
-  uint32_t code_sum = window(pos) & t.action_mask;
+  uint32_t code_sum = (LoadU32(stream + (pos >> 3)) >> (pos & 7U)) & t.action_mask;
   pos += t.action_bits;
   // field = start << step_bits | step, so field >= limit exactly when start > ix.
   const uint32_t limit = (static_cast<uint32_t>(ix) + 1U) << t.step_bits;
   const uint32_t field_mask = t.field_mask;
   const uint32_t step_mask = t.step_mask;
   uint32_t left = counts.more_runs;
-  for (; left != 0U; --left) {  // <= grid_x - 1 runs (checked at load)
-    const uint32_t field = window(pos) & field_mask;
+  for (; left != 0U && pos <= last_bit; --left) {  // <= grid_x - 1 runs (checked at load)
+    const uint32_t field = (LoadU32(stream + (pos >> 3)) >> (pos & 7U)) & field_mask;
     if (field >= limit) break;
     code_sum += field & step_mask;
     pos += fb;

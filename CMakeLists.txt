@@ -3,7 +3,7 @@
 #   host presets (host, host-asan): lib/ for the host, host_tools/, CppUTest host tests;
 #   firmware presets (f405, m3, m7): lib/ and firmware/ for Cortex-M, QEMU tests.
 cmake_minimum_required(VERSION 3.25)
-project(mdptrack VERSION 0.1.0 LANGUAGES C CXX ASM)
+project(mdptrack VERSION 0.2.0 LANGUAGES C CXX ASM)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

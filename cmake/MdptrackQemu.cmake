@@ -14,9 +14,9 @@
 #     (through mdptrack_add_bench); its `key: value` lines are printed as they come.
 #
 #   mdptrack_add_nm_guard(NAME <test> LIBRARY <target> [WILL_FAIL])
-#     Registers a test running arm-none-eabi-nm on the archive of LIBRARY; it fails if the
-#     archive references the heap, C++ runtime support or soft-float helpers (see
-#     MdptrackNmGuard.cmake for the list).
+#     Registers a test running arm-none-eabi-nm and -objdump on the archive of LIBRARY; it
+#     fails if the archive references the heap, C++ runtime support or soft-float helpers, or
+#     contains VFP arithmetic instructions (see MdptrackNmGuard.cmake for the lists).
 include_guard(GLOBAL)
 include(MdptrackFirmware)
 
@@ -84,8 +84,8 @@ function(mdptrack_add_nm_guard)
     message(FATAL_ERROR "mdptrack_add_nm_guard: NAME and LIBRARY are required")
   endif()
   add_test(NAME ${ARG_NAME}
-    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DARCHIVE=$<TARGET_FILE:${ARG_LIBRARY}>
-      -P ${MDPTRACK_NM_GUARD_SCRIPT})
+    COMMAND ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DOBJDUMP=${CMAKE_OBJDUMP}
+      -DARCHIVE=$<TARGET_FILE:${ARG_LIBRARY}> -P ${MDPTRACK_NM_GUARD_SCRIPT})
   set_tests_properties(${ARG_NAME} PROPERTIES TIMEOUT 60 LABELS "firmware;nm")
   if(ARG_WILL_FAIL)
     set_tests_properties(${ARG_NAME} PROPERTIES WILL_FAIL TRUE)

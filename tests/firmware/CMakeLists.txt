@@ -9,7 +9,8 @@
 #   link.*             the linker scripts' ASSERTs: links that must be rejected
 #   nm_guard.lib       the nm guard on the target archive of lib/ (mdptrack)
 #   nm_guard.canary    the nm guard on a canary using malloc, new, delete and float: WILL_FAIL
-#   nm_guard.canary_report  ... and the guard names exactly those symbols
+#   nm_guard.canary_report  ... and the guard names exactly those symbols (and, under the
+#                      hard-float ABI, the VFP multiply the float arithmetic became)
 mdptrack_add_qemu_test(NAME fw.selftest ELF selftest ICOUNT TIMEOUT 120 STDIN selftest_stdin.txt)
 mdptrack_add_qemu_test(NAME fw.fail ELF selftest_fail WILL_FAIL)
 mdptrack_add_qemu_test(NAME fw.fault ELF selftest_fault WILL_FAIL)
@@ -37,8 +38,13 @@ add_library(nm_guard_canary STATIC nm_canary/nm_canary.cpp)
 target_link_libraries(nm_guard_canary PRIVATE mdptrack_embedded)
 mdptrack_add_nm_guard(NAME nm_guard.canary LIBRARY nm_guard_canary WILL_FAIL)
 mdptrack_add_nm_guard(NAME nm_guard.canary_report LIBRARY nm_guard_canary)
-set_tests_properties(nm_guard.canary_report PROPERTIES
-  PASS_REGULAR_EXPRESSION "nm-guard: 4 forbidden symbol\\(s\\): _ZdlPvj _Znwj __aeabi_fmul malloc")
+if(MDPTRACK_FLOAT_ABI STREQUAL "hard")
+  # The float multiply is one VFP instruction: no helper symbol, caught in the disassembly.
+  set(canary_report "nm-guard: 3 forbidden symbol\\(s\\): _ZdlPvj _Znwj malloc\n.*nm-guard: 1 floating-point instruction\\(s\\): vmul.f32")
+else()
+  set(canary_report "nm-guard: 4 forbidden symbol\\(s\\): _ZdlPvj _Znwj __aeabi_fmul malloc")
+endif()
+set_tests_properties(nm_guard.canary_report PROPERTIES PASS_REGULAR_EXPRESSION "${canary_report}")
 
 # Link-time guards of the linker scripts: each canary is linked by hand with the board's
 # script and must be rejected with the script's own message (or ld's region overflow).

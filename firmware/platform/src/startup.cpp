@@ -1,6 +1,6 @@
 // Reset handler and vector table for the Cortex-M firmware (M3, M4, M7).
-// Reset: switch thread mode to the thread stack (PSP; exceptions keep the MSP handler
-// stack), copy .data from flash, zero .bss, enable the configurable faults and the MPU
+// Reset: enable the FPU when the image is built for one (hard-float ABI), switch thread mode
+// to the thread stack (PSP; exceptions keep the MSP handler stack), copy .data from flash, zero .bss, enable the configurable faults and the MPU
 // guard at the bottom of the thread stack, run C++ static constructors, call main(), exit
 // with main's status.
 #include <cstdint>
@@ -109,11 +109,23 @@ const VectorEntry mdptrack_vector_table[16] = {
     mdptrack_SysTickHandler,       // SysTick
 };
 
-// Runs on the MSP (handler stack) out of reset: point PSP at the thread stack, make thread
-// mode use it (CONTROL.SPSEL = 1), then continue in mdptrack_Start on the new stack. Naked,
-// because no compiler-made frame may straddle the stack switch.
+// Runs on the MSP (handler stack) out of reset: with an FPU (__ARM_FP: built with -mfpu and
+// a hard or softfp float ABI) grant full access to CP10/CP11 in CPACR first, because the
+// compiler may use VFP registers in any function from here on (the hard-float ABI passes
+// floats in them) and an access while they are disabled is a UsageFault (NOCP); then point
+// PSP at the thread stack, make thread mode use it (CONTROL.SPSEL = 1), and continue in
+// mdptrack_Start on the new stack. Naked, because no compiler-made frame may straddle the
+// stack switch.
 extern "C" __attribute__((naked)) void mdptrack_ResetHandler() {
   asm volatile(
+#if defined(__ARM_FP)
+      "ldr r0, =0xE000ED88\n\t"  // SCB CPACR (ARMv7-M ARM B3.2.20)
+      "ldr r1, [r0]\n\t"
+      "orr r1, r1, #0x00F00000\n\t"  // CP10 and CP11: full access
+      "str r1, [r0]\n\t"
+      "dsb\n\t"
+      "isb\n\t"
+#endif
       "ldr r0, =mdptrack_stack_top\n\t"
       "msr psp, r0\n\t"
       "movs r0, #2\n\t"

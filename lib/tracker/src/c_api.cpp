@@ -1,5 +1,6 @@
 // The C ABI of mdptrack.h over tracker::Tracker, constructed in caller-owned storage.
 #include <new>
+#include <type_traits>
 
 #include "mdptrack/mdptrack.h"
 #include "mdptrack/tracker/tracker.hpp"
@@ -8,15 +9,21 @@ namespace {
 
 using mdptrack::tracker::Tracker;
 
-// What the opaque storage holds: the Tracker and, for MDPTRACK_CONTROLLER_CORRIDOR, its
-// corridor arena (the C ABI keeps every controller available in one fixed size).
+// What the tracker storage holds: the Tracker. The corridor controller's arena is a
+// separate mdptrack_corridor_arena, so the other controllers do not pay for it.
 struct Storage {
   Tracker tracker;
-  mdptrack::tracker::CorridorArena corridor;
 };
+using mdptrack::tracker::CorridorArena;
+using mdptrack::table::TableStatus;
 
-static_assert(sizeof(Storage) <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER_BYTES");
+static_assert(sizeof(Storage) + 8 <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER_BYTES");
 static_assert(alignof(Storage) <= 8, "mdptrack_tracker storage is 8-byte aligned");
+static_assert(sizeof(CorridorArena) <= MDPTRACK_CORRIDOR_ARENA_BYTES,
+              "raise MDPTRACK_CORRIDOR_ARENA_BYTES");
+static_assert(alignof(CorridorArena) <= 8, "mdptrack_corridor_arena storage is 8-byte aligned");
+static_assert(std::is_trivially_destructible_v<CorridorArena>,
+              "re-init constructs a new arena over the old one without destroying it");
 static_assert(MDPTRACK_FLAG_OUTSIDE_GRID == mdptrack::tracker::kStatusOutsideGrid);
 static_assert(MDPTRACK_FLAG_REFINE_FALLBACK == mdptrack::tracker::kStatusRefineFallback);
 static_assert(MDPTRACK_CONTROLLER_ONLINE ==
@@ -28,6 +35,28 @@ static_assert(MDPTRACK_CONTROLLER_CORRIDOR ==
 static_assert(MDPTRACK_CONTROLLER_ROLLOUT ==
               static_cast<int>(mdptrack::tracker::ControllerMode::kRollout));
 static_assert(MDPTRACK_FLAG_NOT_INITIALISED == mdptrack::tracker::kStatusNotInitialised);
+
+// The C table codes are MDPTRACK_ERR_TABLE + TableStatus, one for one, first to last.
+constexpr bool TableCodeIs(mdptrack_status code, TableStatus status) {
+  return code == MDPTRACK_ERR_TABLE + static_cast<int>(status);
+}
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_TOO_SMALL, TableStatus::kTooSmall));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_MAGIC, TableStatus::kBadMagic));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_VERSION, TableStatus::kBadVersion));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_HEADER_SIZE, TableStatus::kBadHeaderSize));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_TOTAL_SIZE, TableStatus::kBadTotalSize));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_HEADER_CRC, TableStatus::kBadHeaderCrc));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC, TableStatus::kBadPayloadCrc));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_MODEL, TableStatus::kBadModel));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_MODEL_HASH, TableStatus::kBadModelHash));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_FOREIGN_MODEL, TableStatus::kForeignModel));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_GEOMETRY, TableStatus::kBadGeometry));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_SECTION, TableStatus::kBadSection));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_SLICE_MAP, TableStatus::kBadSliceMap));
+static_assert(TableCodeIs(MDPTRACK_ERR_TABLE_BAD_ROW_DATA, TableStatus::kBadRowData));
+// The last C table code; tests/host/tracker/tracker_capi_test.cpp fails when lib/table gains
+// a status past it without a C code.
+constexpr auto kLastTableStatus = TableStatus::kBadRowData;
 
 // A tracker is live once init has constructed it; the marker word sits after the object.
 constexpr uint64_t kLiveMarker = 0x4d44505454524b52ULL;  // "MDPTTRKR"
@@ -57,29 +86,70 @@ void ToC(const mdptrack::tracker::Command& in, mdptrack_command* out) {
 
 extern "C" {
 
-mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
-                                      size_t table_bytes, int32_t controller) {
+const char* mdptrack_status_str(mdptrack_status status) {
+  switch (status) {
+    case MDPTRACK_OK:
+      return "ok";
+    case MDPTRACK_ERR_NULL:
+      return "null_pointer";
+    case MDPTRACK_ERR_NOT_INITIALISED:
+      return "not_initialised";
+    case MDPTRACK_ERR_BAD_CONTROLLER:
+      return "bad_controller";
+    case MDPTRACK_ERR_TRACKER_CONFIG:
+      return "tracker_config";
+    case MDPTRACK_ERR_BAD_INPUT:
+      return "bad_input";
+    case MDPTRACK_ERR_ABI:
+      return "abi_mismatch";
+    case MDPTRACK_ERR_NO_CORRIDOR_ARENA:
+      return "no_corridor_arena";
+    default:
+      break;
+  }
+  const int table_code = static_cast<int>(status) - MDPTRACK_ERR_TABLE;
+  if (table_code > 0 && table_code <= static_cast<int>(kLastTableStatus)) {
+    return mdptrack::table::StatusName(static_cast<TableStatus>(table_code));
+  }
+  return "unknown";
+}
+
+mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
+                                          mdptrack_corridor_arena* corridor_arena,
+                                          size_t corridor_arena_bytes, uint32_t abi_version,
+                                          const uint8_t* table_blob, size_t table_bytes,
+                                          int32_t controller) {
   if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
+  // Storage of another size or layout than this library's would be written out of bounds.
+  if (abi_version != MDPTRACK_ABI_VERSION || tracker_bytes != sizeof(mdptrack_tracker) ||
+      (corridor_arena != nullptr && corridor_arena_bytes != sizeof(mdptrack_corridor_arena))) {
+    return MDPTRACK_ERR_ABI;
+  }
   if (controller < MDPTRACK_CONTROLLER_ONLINE || controller > MDPTRACK_CONTROLLER_ROLLOUT) {
     return MDPTRACK_ERR_BAD_CONTROLLER;
+  }
+  if (controller == MDPTRACK_CONTROLLER_CORRIDOR && corridor_arena == nullptr) {
+    return MDPTRACK_ERR_NO_CORRIDOR_ARENA;
   }
   Storage* live = Live(tracker);
   if (live != nullptr) live->~Storage();
   tracker->opaque[kMarkerIndex] = 0;
   mdptrack::table::TableView view;
-  const mdptrack::table::TableStatus table_status =
+  const TableStatus table_status =
       mdptrack::table::Load(std::span<const uint8_t>(table_blob, table_bytes), &view);
-  if (table_status != mdptrack::table::TableStatus::kOk) {
+  if (table_status != TableStatus::kOk) {
     return static_cast<mdptrack_status>(MDPTRACK_ERR_TABLE + static_cast<int>(table_status));
   }
   auto* object = new (tracker->opaque) Storage();
   tracker->opaque[kMarkerIndex] = kLiveMarker;
+  CorridorArena* arena = nullptr;
+  if (controller == MDPTRACK_CONTROLLER_CORRIDOR) arena = new (corridor_arena->opaque) CorridorArena();
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
   // The C values equal the ControllerMode values (static_asserts above).
   config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
   // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
   // it on the C++ side): with the default config only the table's model can be refused.
-  if (object->tracker.Init(view, config, &object->corridor) != mdptrack::tracker::InitStatus::kOk) {
+  if (object->tracker.Init(view, config, arena) != mdptrack::tracker::InitStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }
   return MDPTRACK_OK;

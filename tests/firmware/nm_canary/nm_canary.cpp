@@ -13,5 +13,6 @@ int* CanaryNew(int value) { return new int(value); }
 /// Frees with operator delete (references _ZdlPvj, the sized delete).
 void CanaryDelete(int* boxed) { delete boxed; }
 
-/// Float arithmetic: under -mfloat-abi=soft this is a call to __aeabi_fmul.
+/// Float arithmetic: under -mfloat-abi=soft a call to __aeabi_fmul, under -mfloat-abi=hard
+/// one vmul.f32 instruction.
 float CanaryScale(float value, float gain) { return value * gain; }

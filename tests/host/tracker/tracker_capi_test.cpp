@@ -1,16 +1,19 @@
 // Portable tests of the C ABI (mdptrack.h) over lib/tracker (host under CppUTest, firmware
 // under tests/firmware/unit), on the table Shared() provides (tracker_test_table.hpp). A file
 // of its own so that on f405 (128 KB of RAM) it is an image of its own: its 48 KB blob copy
-// and 40 KB trackers do not fit next to tracker_test.cpp's.
+// and 30 KB corridor arena do not fit next to tracker_test.cpp's.
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <cstdio>
 #include <memory>
+#include <string_view>
 #include <utility>
 #include <vector>
 
 #include "mdptrack/mdptrack.h"
 #include "mdptrack/tracker/tracker.hpp"
+#include "mdptrack/tracker/version.hpp"
 #include "tracker_test_table.hpp"
 
 // CppUTest last: its leak-detector macros redefine new.
@@ -21,16 +24,98 @@ namespace tracker = mdptrack::tracker;
 namespace table = mdptrack::table;
 using mdptrack::test::Shared;
 
-// One C ABI storage object (40 KB) for all CApi tests, and the C++ reference tracker on the
-// heap, not the stack: the f405 firmware test image has 128 KB of RAM and a 16 KB stack.
-// Each test initialises the storage itself, so the tests stay independent of their order.
+// One C ABI tracker and one corridor arena (30 KB) for all CApi tests, and the C++ reference
+// tracker on the heap, not the stack: the f405 firmware test image has 128 KB of RAM and a
+// 16 KB stack. Each test initialises the storage itself, so the tests stay independent of
+// their order.
 TEST_GROUP(CApi) {
   mdptrack_tracker& storage = Storage();
+  mdptrack_corridor_arena& arena = Arena();
   static mdptrack_tracker& Storage() {
     static mdptrack_tracker object;
     return object;
   }
+  static mdptrack_corridor_arena& Arena() {
+    static mdptrack_corridor_arena object;
+    return object;
+  }
 };
+
+TEST(CApi, VersionMacrosAreTheLibraryVersion) {
+  char expect[32];
+  std::snprintf(expect, sizeof expect, "%d.%d.%d", MDPTRACK_VERSION_MAJOR,
+                MDPTRACK_VERSION_MINOR, MDPTRACK_VERSION_PATCH);
+  STRCMP_EQUAL(expect, mdptrack::VersionString());
+  CHECK(MDPTRACK_ABI_VERSION >= 1);
+}
+
+// A caller compiled against another ABI version or storage size is refused before anything is
+// written, and the storage stays uninitialised.
+TEST(CApi, InitRefusesAnotherAbi) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_ERR_ABI,
+              mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
+                                        MDPTRACK_ABI_VERSION + 1, blob.data(), blob.size(),
+                                        MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI,
+              mdptrack_tracker_init_abi(&storage, sizeof storage - 8, nullptr, 0,
+                                        MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
+                                        MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI,
+              mdptrack_tracker_init_abi(&storage, sizeof storage, &arena, sizeof arena + 8,
+                                        MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
+                                        MDPTRACK_CONTROLLER_CORRIDOR));
+  mdptrack_own_state own{0, 0, 0};
+  mdptrack_command cmd{};
+  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED, mdptrack_tracker_update(&storage, nullptr, &own, &cmd));
+  // The same call with this header's values succeeds: only the mismatch was refused.
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
+                                                     MDPTRACK_ABI_VERSION, blob.data(),
+                                                     blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+}
+
+TEST(CApi, CorridorNeedsItsArena) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_ERR_NO_CORRIDOR_ARENA,
+              mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                    MDPTRACK_CONTROLLER_CORRIDOR));
+  LONGS_EQUAL(MDPTRACK_OK,
+              mdptrack_tracker_init_corridor(&storage, &arena, blob.data(), blob.size()));
+  // The other controllers take no arena: the tracker alone is their storage.
+  CHECK(sizeof(mdptrack_tracker) < sizeof(mdptrack_corridor_arena));
+}
+
+// Every status has its own name; each table code is named by the table loader, one for one
+// with table::TableStatus, and the first value past the last table code is unknown, which
+// also fails when lib/table gains a status the C ABI has no code for.
+TEST(CApi, StatusStringsNameEveryStatus) {
+  const std::array<std::pair<mdptrack_status, const char*>, 8> own{{
+      {MDPTRACK_OK, "ok"},
+      {MDPTRACK_ERR_NULL, "null_pointer"},
+      {MDPTRACK_ERR_NOT_INITIALISED, "not_initialised"},
+      {MDPTRACK_ERR_BAD_CONTROLLER, "bad_controller"},
+      {MDPTRACK_ERR_TRACKER_CONFIG, "tracker_config"},
+      {MDPTRACK_ERR_BAD_INPUT, "bad_input"},
+      {MDPTRACK_ERR_ABI, "abi_mismatch"},
+      {MDPTRACK_ERR_NO_CORRIDOR_ARENA, "no_corridor_arena"},
+  }};
+  for (const auto& [status, name] : own) STRCMP_EQUAL(name, mdptrack_status_str(status));
+  int table_codes = 0;
+  for (int code = MDPTRACK_ERR_TABLE_TOO_SMALL; code <= MDPTRACK_ERR_TABLE_BAD_ROW_DATA; ++code) {
+    const auto table_status = static_cast<table::TableStatus>(code - MDPTRACK_ERR_TABLE);
+    STRCMP_EQUAL(table::StatusName(table_status),
+                 mdptrack_status_str(static_cast<mdptrack_status>(code)));
+    CHECK(std::string_view("unknown") != table::StatusName(table_status));
+    ++table_codes;
+  }
+  LONGS_EQUAL(14, table_codes);
+  const int past_last = MDPTRACK_ERR_TABLE_BAD_ROW_DATA - MDPTRACK_ERR_TABLE + 1;
+  STRCMP_EQUAL("unknown", table::StatusName(static_cast<table::TableStatus>(past_last)));
+  for (const int unknown : std::array<int, 4>{-1, 8, static_cast<int>(MDPTRACK_ERR_TABLE),
+                                             MDPTRACK_ERR_TABLE_BAD_ROW_DATA + 1}) {
+    STRCMP_EQUAL("unknown", mdptrack_status_str(static_cast<mdptrack_status>(unknown)));
+  }
+}
 
 TEST(CApi, InitValidatesTheBlob) {
   const auto& blob = Shared().blob;
@@ -41,9 +126,9 @@ TEST(CApi, InitValidatesTheBlob) {
   std::vector<uint8_t> corrupt(blob.begin(), blob.end());
   corrupt[corrupt.size() / 2] ^= 0x5a;
   LONGS_EQUAL(
-      MDPTRACK_ERR_TABLE + static_cast<int>(table::TableStatus::kBadPayloadCrc),
+      MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC,
       mdptrack_tracker_init(&storage, corrupt.data(), corrupt.size(), MDPTRACK_CONTROLLER_LOOKUP));
-  LONGS_EQUAL(MDPTRACK_ERR_TABLE + static_cast<int>(table::TableStatus::kTooSmall),
+  LONGS_EQUAL(MDPTRACK_ERR_TABLE_TOO_SMALL,
               mdptrack_tracker_init(&storage, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
   // A failed init leaves no live tracker behind.
   mdptrack_own_state own{0, 0, 0};
@@ -58,9 +143,6 @@ TEST(CApi, UpdateMatchesTheCppObject) {
                                                  MDPTRACK_CONTROLLER_LOOKUP));
   const std::unique_ptr<tracker::Tracker> reference_owner = std::make_unique<tracker::Tracker>();
   tracker::Tracker& reference = *reference_owner;
-  // The C++ corridor mode needs a caller-owned arena (the C storage holds its own).
-  const std::unique_ptr<tracker::CorridorArena> corridor_owner =
-      std::make_unique<tracker::CorridorArena>();
   auto config = tracker::DefaultConfig(Shared().params);
   config.mode = tracker::ControllerMode::kLookup;
   CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
@@ -113,7 +195,7 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
   LONGS_EQUAL(3, MDPTRACK_CONTROLLER_ROLLOUT);
   const std::unique_ptr<tracker::Tracker> reference_owner = std::make_unique<tracker::Tracker>();
   tracker::Tracker& reference = *reference_owner;
-  // The C++ corridor mode needs a caller-owned arena (the C storage holds its own).
+  // The C++ corridor mode needs a caller-owned arena, as the C one does.
   const std::unique_ptr<tracker::CorridorArena> corridor_owner =
       std::make_unique<tracker::CorridorArena>();
   const std::array<std::pair<int32_t, tracker::ControllerMode>, 3> modes{{
@@ -122,7 +204,10 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
       {MDPTRACK_CONTROLLER_ROLLOUT, tracker::ControllerMode::kRollout},
   }};
   for (const auto& [controller, mode] : modes) {
-    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(), controller));
+    LONGS_EQUAL(MDPTRACK_OK,
+                controller == MDPTRACK_CONTROLLER_CORRIDOR
+                    ? mdptrack_tracker_init_corridor(&storage, &arena, blob.data(), blob.size())
+                    : mdptrack_tracker_init(&storage, blob.data(), blob.size(), controller));
     auto config = tracker::DefaultConfig(Shared().params);
     config.mode = mode;
     CHECK(reference.Init(Shared().view, config, corridor_owner.get()) == tracker::InitStatus::kOk);

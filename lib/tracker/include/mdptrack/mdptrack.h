@@ -1,14 +1,27 @@
 /* mdptrack C ABI: the Tracker for C firmware.
  *
- * The caller owns the storage (static, no heap): declare one mdptrack_tracker per tracked
- * target, e.g. `static mdptrack_tracker tracker;`, initialise it with a table blob that must
- * stay valid (normally the flash-resident Table I set), then call mdptrack_tracker_update()
- * once per decision step (ModelParams::step_ms, 1 s for Table I).
+ * Storage: the caller owns it (static, no heap). One mdptrack_tracker per tracked target,
+ * e.g. `static mdptrack_tracker tracker;` (MDPTRACK_TRACKER_BYTES of RAM); the corridor
+ * controller also needs one mdptrack_corridor_arena (MDPTRACK_CORRIDOR_ARENA_BYTES), which no
+ * other controller uses or pays for. The table blob passed to init (normally the
+ * flash-resident Table I set, mdptrack/tables/table1.h) and the arena must stay valid and
+ * unmoved while the tracker is used.
  *
- * Units: positions in millimetres (int32), angles in radians Q16.16 (int32, value * 65536),
+ * Calls: init once, then mdptrack_tracker_update() once per decision step (ModelParams step,
+ * 1 s for Table I) from a task or the main loop, never from a fast ISR: the worst update is
+ * about 1.3 M instructions (README.md, "Memory and time").
+ *
+ * Threads and interrupts: the library has no global or static mutable state and calls no
+ * OS, so different trackers may be used from different threads or interrupt priorities at
+ * the same time. One tracker (and its arena) belongs to one context: calls on the same
+ * tracker must not overlap (not reentrant per tracker; no locking inside).
+ *
+ * Units: positions in millimetres (int32, world frame: any right-handed x/y ground frame the
+ * autopilot uses, e.g. local east/north), angles in radians Q16.16 (int32, value * 65536),
  * counter-clockwise from world +x. The *_f variants take float metres and radians and check
- * them (NaN, inf, out of range) without using floating-point arithmetic.
- * Every function returns an mdptrack_status; MDPTRACK_OK is 0. */
+ * them (NaN, inf, out of range) without floating-point arithmetic.
+ * Every function returns an mdptrack_status; MDPTRACK_OK is 0; mdptrack_status_str() names it.
+ */
 #ifndef MDPTRACK_MDPTRACK_H_
 #define MDPTRACK_MDPTRACK_H_
 
@@ -19,48 +32,88 @@
 extern "C" {
 #endif
 
-/* Bytes of opaque storage for one tracker; checked against the C++ object at compile time. */
-#define MDPTRACK_TRACKER_BYTES 40960
+/* The library release (the CMake package version is the same number). */
+#define MDPTRACK_VERSION_MAJOR 0
+#define MDPTRACK_VERSION_MINOR 2
+#define MDPTRACK_VERSION_PATCH 0
+/* The binary interface of this header: the storage sizes, the struct layouts and the meaning
+ * of the enum values. Raised whenever any of them changes; init refuses a caller compiled
+ * against another value (MDPTRACK_ERR_ABI). */
+#define MDPTRACK_ABI_VERSION 1
+
+/* Bytes of opaque storage for one tracker, any controller but the corridor's arena; checked
+ * against the C++ object at compile time (it is about 2 KB; the rest is headroom). */
+#define MDPTRACK_TRACKER_BYTES 2560
+/* Bytes of the arena the corridor controller (MDPTRACK_CONTROLLER_CORRIDOR) needs beside its
+ * tracker; checked against the C++ arena at compile time. */
+#define MDPTRACK_CORRIDOR_ARENA_BYTES 30720
 
 typedef struct mdptrack_tracker {
   uint64_t opaque[MDPTRACK_TRACKER_BYTES / 8]; /* 8-byte aligned in C and C++ */
 } mdptrack_tracker;
 
+typedef struct mdptrack_corridor_arena {
+  uint64_t opaque[MDPTRACK_CORRIDOR_ARENA_BYTES / 8]; /* 8-byte aligned in C and C++ */
+} mdptrack_corridor_arena;
+
 typedef enum mdptrack_status {
   MDPTRACK_OK = 0,
-  MDPTRACK_ERR_NULL = 1,            /* a required pointer was NULL */
-  MDPTRACK_ERR_NOT_INITIALISED = 2, /* update before a successful init */
-  MDPTRACK_ERR_BAD_CONTROLLER = 3,  /* unknown mdptrack_controller value */
-  MDPTRACK_ERR_TRACKER_CONFIG = 4,  /* the Tracker refused its configuration */
-  MDPTRACK_ERR_BAD_INPUT = 5,       /* own state NaN, inf or out of range: heading held */
-  /* The table blob was refused: MDPTRACK_ERR_TABLE + the lib/table TableStatus code
-   * (1 too small, 2 bad magic, 3 bad version, ... see mdptrack/table/policy_table.hpp). */
-  MDPTRACK_ERR_TABLE = 64
+  MDPTRACK_ERR_NULL = 1,              /* a required pointer was NULL */
+  MDPTRACK_ERR_NOT_INITIALISED = 2,   /* update before a successful init */
+  MDPTRACK_ERR_BAD_CONTROLLER = 3,    /* unknown mdptrack_controller value */
+  MDPTRACK_ERR_TRACKER_CONFIG = 4,    /* the Tracker refused its configuration */
+  MDPTRACK_ERR_BAD_INPUT = 5,         /* own state NaN, inf or out of range: heading held */
+  MDPTRACK_ERR_ABI = 6,               /* caller built against another MDPTRACK_ABI_VERSION or
+                                         storage size than the library */
+  MDPTRACK_ERR_NO_CORRIDOR_ARENA = 7, /* corridor controller without an arena */
+  /* The table blob was refused: MDPTRACK_ERR_TABLE + the lib/table TableStatus code. */
+  MDPTRACK_ERR_TABLE = 64,
+  MDPTRACK_ERR_TABLE_TOO_SMALL = 65,        /* shorter than the header */
+  MDPTRACK_ERR_TABLE_BAD_MAGIC = 66,        /* not a table ("MDPT" missing) */
+  MDPTRACK_ERR_TABLE_BAD_VERSION = 67,      /* another table format version */
+  MDPTRACK_ERR_TABLE_BAD_HEADER_SIZE = 68,  /* header size field wrong */
+  MDPTRACK_ERR_TABLE_BAD_TOTAL_SIZE = 69,   /* size differs from table_bytes (truncated) */
+  MDPTRACK_ERR_TABLE_BAD_HEADER_CRC = 70,   /* header CRC-32 mismatch */
+  MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC = 71,  /* payload CRC-32 mismatch (corrupt flash) */
+  MDPTRACK_ERR_TABLE_BAD_MODEL = 72,        /* embedded model parameters invalid */
+  MDPTRACK_ERR_TABLE_BAD_MODEL_HASH = 73,   /* stored hash is not the embedded model's */
+  MDPTRACK_ERR_TABLE_FOREIGN_MODEL = 74,    /* a valid table of another model */
+  MDPTRACK_ERR_TABLE_BAD_GEOMETRY = 75,     /* geometry disagrees with the model */
+  MDPTRACK_ERR_TABLE_BAD_SECTION = 76,      /* a section offset or size out of range */
+  MDPTRACK_ERR_TABLE_BAD_SLICE_MAP = 77,    /* a row bitmap or slice offset invalid */
+  MDPTRACK_ERR_TABLE_BAD_ROW_DATA = 78      /* a run count, run start or action invalid */
 } mdptrack_status;
+
+/* A short constant name of a status: "ok", "null_pointer", "abi_mismatch", ...; a table
+ * refusal is named by the table loader ("bad_payload_crc", "foreign_model", ...); "unknown"
+ * for a value that is not an mdptrack_status. Never NULL, static storage. */
+const char* mdptrack_status_str(mdptrack_status status);
 
 typedef enum mdptrack_controller {
   MDPTRACK_CONTROLLER_ONLINE = 0,   /* lookup refined online (default): accel-aware rollouts */
   MDPTRACK_CONTROLLER_LOOKUP = 1,   /* table lookup only */
-  MDPTRACK_CONTROLLER_CORRIDOR = 2, /* always the fine-grid corridor (paper Sec. III-B) */
+  MDPTRACK_CONTROLLER_CORRIDOR = 2, /* always the fine-grid corridor (paper Sec. III-B); needs
+                                       an mdptrack_corridor_arena */
   MDPTRACK_CONTROLLER_ROLLOUT = 3   /* rollouts at constant target speed (paper's model) */
 } mdptrack_controller;
 
 typedef struct mdptrack_observation {
-  int32_t x_mm; /* target position, world frame */
-  int32_t y_mm;
+  int32_t x_mm; /* target position, world frame, mm; any int32 (about +-2147 km) */
+  int32_t y_mm; /* target position, world frame, mm; any int32 */
 } mdptrack_observation;
 
 typedef struct mdptrack_own_state {
-  int32_t x_mm; /* UAV position, world frame */
-  int32_t y_mm;
-  int32_t heading_q16; /* course over ground, rad Q16, CCW from +x, any value (wrapped) */
+  int32_t x_mm;        /* UAV position, world frame, mm; any int32 */
+  int32_t y_mm;        /* UAV position, world frame, mm; any int32 */
+  int32_t heading_q16; /* course over ground, rad Q16, CCW from world +x; any int32 (wrapped) */
 } mdptrack_own_state;
 
 typedef struct mdptrack_command {
-  int32_t action_steps;       /* heading change in steps of 2*pi/heading_count, e.g. -2..2 */
-  int32_t heading_change_q16; /* rad Q16 */
-  int32_t turn_rate_q16;      /* rad/s Q16 */
-  int32_t bank_angle_q16;     /* rad Q16, positive for a left turn */
+  int32_t action_steps;       /* heading change over the step, in heading steps of
+                                 2 pi / heading_count, CCW positive; Table I: -2..2 */
+  int32_t heading_change_q16; /* the same as an angle, rad Q16, CCW positive */
+  int32_t turn_rate_q16;      /* constant turn rate over the step, rad/s Q16, CCW positive */
+  int32_t bank_angle_q16;     /* coordinated-turn bank, rad Q16, positive for a left turn */
   uint32_t status_flags;      /* MDPTRACK_FLAG_* bits */
   uint32_t source;            /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target */
 } mdptrack_command;
@@ -78,11 +131,34 @@ typedef struct mdptrack_command {
 #define MDPTRACK_FLAG_REFINE_FALLBACK 0x0200u
 
 /* Validates the table blob (magic, version, geometry, offsets, CRC) and initialises the
- * tracker; controller is an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER).
- * Uses
- * the default configuration for the table's model. */
-mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
-                                      size_t table_bytes, int32_t controller);
+ * tracker with the default configuration for the table's model. Call it through the macros
+ * below, which pass the caller's storage sizes and MDPTRACK_ABI_VERSION:
+ *   tracker              storage to construct the tracker in (re-init is allowed)
+ *   tracker_bytes        sizeof(mdptrack_tracker) as the caller compiled it
+ *   corridor_arena       the corridor controller's arena, or NULL for the other controllers
+ *   corridor_arena_bytes sizeof(mdptrack_corridor_arena) as the caller compiled it, 0 with NULL
+ *   abi_version          MDPTRACK_ABI_VERSION as the caller compiled it
+ *   table_blob, table_bytes  the packed table (flash); refusals are MDPTRACK_ERR_TABLE_*
+ *   controller           an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER)
+ * Errors, checked in this order: MDPTRACK_ERR_NULL (tracker or blob), MDPTRACK_ERR_ABI,
+ * MDPTRACK_ERR_BAD_CONTROLLER, MDPTRACK_ERR_NO_CORRIDOR_ARENA, MDPTRACK_ERR_TABLE_*,
+ * MDPTRACK_ERR_TRACKER_CONFIG. After any error the tracker is not initialised. */
+mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
+                                          mdptrack_corridor_arena* corridor_arena,
+                                          size_t corridor_arena_bytes, uint32_t abi_version,
+                                          const uint8_t* table_blob, size_t table_bytes,
+                                          int32_t controller);
+
+/* Online, lookup and rollout controllers (no arena). */
+#define mdptrack_tracker_init(tracker, table_blob, table_bytes, controller)                    \
+  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), NULL, 0, MDPTRACK_ABI_VERSION, \
+                            (table_blob), (table_bytes), (controller))
+
+/* The corridor controller, with its arena. */
+#define mdptrack_tracker_init_corridor(tracker, corridor_arena, table_blob, table_bytes)    \
+  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), (corridor_arena),          \
+                            sizeof(mdptrack_corridor_arena), MDPTRACK_ABI_VERSION, (table_blob), \
+                            (table_bytes), MDPTRACK_CONTROLLER_CORRIDOR)
 
 /* One decision step. observation may be NULL (no fix this step). On MDPTRACK_OK, *command
  * holds the step's command; on an error *command is a defined hold-heading command. */

@@ -16,8 +16,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(MdptrackFlags)
 include(MdptrackBench)
+include(MdptrackPolicyTable)
 
 if(CMAKE_CROSSCOMPILING)
   set(MDPTRACK_FIRMWARE ON)

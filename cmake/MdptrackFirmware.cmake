@@ -10,7 +10,13 @@
 # for code and for .data/.bss/stack.)
 include_guard(GLOBAL)
 
-set(MDPTRACK_LINKER_DIR ${PROJECT_SOURCE_DIR}/linker)
+# The linker scripts: linker/ of the source tree, or linker/ beside this file once installed.
+if(EXISTS ${CMAKE_CURRENT_LIST_DIR}/linker)
+  set(MDPTRACK_LINKER_DIR ${CMAKE_CURRENT_LIST_DIR}/linker)
+else()
+  set(MDPTRACK_LINKER_DIR ${CMAKE_CURRENT_LIST_DIR}/../linker)
+endif()
+cmake_path(NORMAL_PATH MDPTRACK_LINKER_DIR)
 if(MDPTRACK_BOARD STREQUAL "netduinoplus2")
   set(MDPTRACK_QEMU_MACHINE netduinoplus2)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/stm32f405.ld)
@@ -56,7 +62,8 @@ function(mdptrack_add_firmware name)
   set_target_properties(${name} PROPERTIES
     SUFFIX ".elf"
     RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin
-    LINK_DEPENDS "${MDPTRACK_LINKER_SCRIPT};${MDPTRACK_LINKER_DIR}/mdptrack_sections.ld")
+    LINK_DEPENDS
+      "${MDPTRACK_LINKER_SCRIPT};${MDPTRACK_LINKER_DIR}/mdptrack_layout.ld;${MDPTRACK_LINKER_DIR}/mdptrack_sections.ld")
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} mdptrack_platform mdptrack_embedded
     mdptrack_warnings)
   target_link_options(${name} PRIVATE

@@ -1,9 +1,12 @@
 # Running firmware ELFs in qemu-system-arm, as CTest tests and as benchmarks.
 #
 #   mdptrack_add_qemu_test(NAME <test> ELF <target> [WILL_FAIL] [TIMEOUT <s>]
-#                          [STDIN <file>] [ICOUNT])
+#                          [STDIN <file>] [EXPECT <file>] [ICOUNT])
 #     Registers CTest test <test>: runs the ELF under QEMU (see MdptrackQemuRun.cmake for the
-#     command line); the test passes iff the firmware exits with status 0 (SYS_EXIT_EXTENDED).
+#     command line); the test passes iff the firmware exits with status 0 (SYS_EXIT_EXTENDED)
+#     and, with EXPECT, its console output is byte for byte the file's content.
+#     Installed with the package (find_package(mdptrack) of a firmware preset's install), it
+#     runs an integrator's own firmware tests: ELF linked with mdptrack::qemu_testing.
 #     TIMEOUT (default 60 s) is enforced twice: by the runner (kills QEMU, test fails) and by
 #     CTest. STDIN feeds a file to the firmware's console input. ICOUNT adds
 #     -icount shift=${MDPTRACK_ICOUNT_SHIFT} (deterministic instruction counts).
@@ -33,10 +36,14 @@ macro(_mdptrack_qemu_defaults default_timeout_s)
   if(ARG_STDIN AND NOT IS_ABSOLUTE "${ARG_STDIN}")
     set(ARG_STDIN ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_STDIN})
   endif()
+  if(ARG_EXPECT AND NOT IS_ABSOLUTE "${ARG_EXPECT}")
+    set(ARG_EXPECT ${CMAKE_CURRENT_SOURCE_DIR}/${ARG_EXPECT})
+  endif()
 endmacro()
 
 # The runner command for one ELF (a list, for add_test / add_custom_target).
 function(_mdptrack_qemu_command out_var elf_target timeout_s stdin_file icount)
+  cmake_parse_arguments(RUN "" "EXPECT" "" ${ARGN})
   set(command ${CMAKE_COMMAND}
     -DQEMU=${MDPTRACK_QEMU}
     -DMACHINE=${MDPTRACK_QEMU_MACHINE}
@@ -48,17 +55,21 @@ function(_mdptrack_qemu_command out_var elf_target timeout_s stdin_file icount)
   if(icount)
     list(APPEND command -DICOUNT_SHIFT=${MDPTRACK_ICOUNT_SHIFT})
   endif()
+  if(RUN_EXPECT)
+    list(APPEND command -DEXPECT=${RUN_EXPECT})
+  endif()
   list(APPEND command -P ${MDPTRACK_QEMU_RUN_SCRIPT})
   set(${out_var} "${command}" PARENT_SCOPE)
 endfunction()
 
 function(mdptrack_add_qemu_test)
-  cmake_parse_arguments(ARG "WILL_FAIL;ICOUNT" "NAME;ELF;TIMEOUT;STDIN" "" ${ARGN})
+  cmake_parse_arguments(ARG "WILL_FAIL;ICOUNT" "NAME;ELF;TIMEOUT;STDIN;EXPECT" "" ${ARGN})
   if(NOT ARG_NAME OR NOT ARG_ELF)
     message(FATAL_ERROR "mdptrack_add_qemu_test: NAME and ELF are required")
   endif()
   _mdptrack_qemu_defaults(60)
-  _mdptrack_qemu_command(command ${ARG_ELF} ${ARG_TIMEOUT} "${ARG_STDIN}" ${ARG_ICOUNT})
+  _mdptrack_qemu_command(command ${ARG_ELF} ${ARG_TIMEOUT} "${ARG_STDIN}" "${ARG_ICOUNT}"
+    EXPECT "${ARG_EXPECT}")
   add_test(NAME ${ARG_NAME} COMMAND ${command})
   # CTest's own limit is a backstop a little beyond the runner's.
   math(EXPR ctest_timeout "${ARG_TIMEOUT} + 10")

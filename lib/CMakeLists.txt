@@ -45,3 +45,17 @@ write_basic_package_version_file(${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfigVersi
 install(FILES ${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfig.cmake
   ${CMAKE_CURRENT_BINARY_DIR}/mdptrackConfigVersion.cmake
   DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
+# Every build installs mdptrack_add_policy_table() (with the host package's bin/mdptrack it
+# finds the tool by itself; a firmware project names it with MDPTRACK_TOOL).
+set(cmake_dir ${CMAKE_CURRENT_LIST_DIR}/../cmake)
+install(FILES ${cmake_dir}/MdptrackPolicyTable.cmake ${cmake_dir}/MdptrackPolicyTableRun.cmake
+  ${cmake_dir}/MdptrackScriptArgs.cmake DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
+# A firmware build also installs the linker scripts (the .tables fragment and the QEMU board
+# scripts) and the QEMU test helpers the package config includes.
+if(MDPTRACK_FIRMWARE)
+  install(FILES ${cmake_dir}/MdptrackQemu.cmake ${cmake_dir}/MdptrackQemuRun.cmake
+    ${cmake_dir}/MdptrackFirmware.cmake ${cmake_dir}/MdptrackNmGuard.cmake
+    DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack)
+  install(DIRECTORY ${CMAKE_CURRENT_LIST_DIR}/../linker/ DESTINATION
+    ${CMAKE_INSTALL_LIBDIR}/cmake/mdptrack/linker FILES_MATCHING PATTERN "*.ld")
+endif()

@@ -22,4 +22,4 @@ REGION_ALIAS("REGION_STACK", SSRAM23);
 /* Override at link time with -Wl,--defsym=mdptrack_stack_size=<bytes>. */
 mdptrack_stack_size = DEFINED(mdptrack_stack_size) ? mdptrack_stack_size : 8K;
 
-INCLUDE mdptrack_sections.ld
+INCLUDE mdptrack_layout.ld

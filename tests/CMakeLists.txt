@@ -5,6 +5,7 @@ else()
   add_subdirectory(host)
   add_subdirectory(fuzz)
 endif()
+add_subdirectory(install)  # the integrator's routes: the C app, installed and from source
 
 # The docs' figures (tests/check_figures): every `<!--fig PRESET/BENCH KEY-->` marker of this
 # preset must equal what its benchmark prints now. MDPTRACK_PRESET is set by CMakePresets.json.

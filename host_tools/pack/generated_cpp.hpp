@@ -26,4 +26,16 @@ struct GeneratedNames {
 /// The .hpp text declaring `std::span<const uint8_t> <function>()` in mdptrack::tables.
 [[nodiscard]] std::string GenerateTableHpp(const GeneratedNames& names);
 
+/// Whether `name` can name a C table: 1 to 64 characters of [a-z0-9_], starting with a letter
+/// (it becomes mdptrack_<name>_data, mdptrack_<name>_size and the file <name>.c).
+[[nodiscard]] bool IsCTableName(const std::string& name);
+
+/// The .c text for C and C++ firmware: notice, the array in section `.tables.<stem>` with
+/// table::kBlobAlignBytes alignment, and `const uint8_t* mdptrack_<stem>_data(void)`,
+/// `size_t mdptrack_<stem>_size(void)`. names.stem must satisfy IsCTableName.
+[[nodiscard]] std::string GenerateTableC(std::span<const uint8_t> blob, const GeneratedNames& names);
+
+/// The .h text declaring the two accessors of GenerateTableC (extern "C" for C++).
+[[nodiscard]] std::string GenerateTableH(const GeneratedNames& names);
+
 }  // namespace mdptrack::pack

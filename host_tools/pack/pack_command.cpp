@@ -26,6 +26,12 @@ std::filesystem::path HeaderPathOf(std::filesystem::path cpp) {
   return cpp;
 }
 
+/// The header written beside --out-c.
+std::filesystem::path CHeaderPathOf(std::filesystem::path c) {
+  c.replace_extension(".h");
+  return c;
+}
+
 // A path as written in generated notices: relative to the source tree when inside it.
 std::string SourceRelative(const std::filesystem::path& path) {
   std::error_code ec;
@@ -40,6 +46,7 @@ struct PackArgs {
   std::string policy;
   std::string out_bin;
   std::string out_cpp;
+  std::string out_c;
   std::string config;
 };
 
@@ -51,6 +58,16 @@ bool CheckOutputs(const PackArgs& a, std::string* error) {
   if (!a.out_cpp.empty()) {
     outputs.push_back({"--out-cpp", a.out_cpp});
     outputs.push_back({"--out-cpp's header", HeaderPathOf(a.out_cpp)});
+  }
+  if (!a.out_c.empty()) {
+    const std::string stem = std::filesystem::path(a.out_c).stem().string();
+    if (!IsCTableName(stem)) {
+      *error = "--out-c " + a.out_c + ": the file name '" + stem +
+               "' is not a C table name (1 to 64 of a-z, 0-9, _, starting with a letter)";
+      return false;
+    }
+    outputs.push_back({"--out-c", a.out_c});
+    outputs.push_back({"--out-c's header", CHeaderPathOf(a.out_c)});
   }
   std::vector<io::NamedPath> inputs;
   inputs.push_back({"--policy", a.policy});
@@ -88,6 +105,7 @@ int RunPack(const PackArgs& a) {
   PackFilesRequest request;
   request.out_bin = a.out_bin;
   request.out_cpp = a.out_cpp;
+  request.out_c = a.out_c;
   request.policy_name = std::filesystem::path(a.policy).filename().generic_string();
   request.config_name = a.config.empty() ? std::string("(none)") : SourceRelative(a.config);
   std::vector<uint8_t> blob;
@@ -141,6 +159,22 @@ bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r, std::ve
       return false;
     }
   }
+  if (!r.out_c.empty()) {
+    GeneratedNames names;
+    names.stem = r.out_c.stem().string();
+    names.config = r.config_name;
+    names.command = "mdptrack pack --policy " + r.policy_name + " --config " + r.config_name;
+    if (!IsCTableName(names.stem)) {
+      *error = "--out-c: '" + names.stem + "' is not a C table name";
+      return false;
+    }
+    const std::string c = GenerateTableC(packed.blob, names);
+    const std::string h = GenerateTableH(names);
+    if (!WriteFile(r.out_c, c.data(), c.size(), error) ||
+        !WriteFile(CHeaderPathOf(r.out_c), h.data(), h.size(), error)) {
+      return false;
+    }
+  }
   *blob = std::move(packed.blob);
   return true;
 }
@@ -153,6 +187,9 @@ void RegisterPackCommand(CLI::App& app) {
   cmd->add_option("--out-bin", args->out_bin, "Packed table binary to write");
   cmd->add_option("--out-cpp", args->out_cpp,
                   "Generated C++ array to write (its .hpp is written beside it)");
+  cmd->add_option("--out-c", args->out_c,
+                  "Generated C array to write, with accessors mdptrack_<stem>_data/size (its .h "
+                  "is written beside it)");
   cmd->add_option("--config", args->config,
                   "Model config the policy was solved from (checked against its model hash, "
                   "recorded in the generated notice)");

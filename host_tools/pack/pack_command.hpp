@@ -1,5 +1,6 @@
 #pragma once
-/// `mdptrack pack`: policy file -> packed table (.bin) and generated C++ (.cpp + .hpp).
+/// `mdptrack pack`: policy file -> packed table (.bin), generated C++ (.cpp + .hpp) and
+/// generated C (.c + .h, accessors mdptrack_<stem>_data/size).
 
 #include <filesystem>
 #include <string>
@@ -23,6 +24,8 @@ void RegisterPackCommand(CLI::App& app);
 struct PackFilesRequest {
   std::filesystem::path out_bin;  ///< Empty: not written.
   std::filesystem::path out_cpp;  ///< Empty: not written; the .hpp goes beside it.
+  std::filesystem::path out_c;    ///< Empty: not written; the .h goes beside it. Its stem
+                                  ///< must be a C table name (IsCTableName).
   std::string policy_name;        ///< Recorded in the generated notice.
   std::string config_name;        ///< Recorded in the generated notice.
 };

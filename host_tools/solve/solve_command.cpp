@@ -23,6 +23,7 @@ struct SolveArgs {
   std::string config_path = config::DefaultConfigPath().string();
   std::string out_path;
   int32_t threads = 0;
+  bool model_hash_only = false;
 };
 
 void DrawProgress(int32_t done, int32_t total) {
@@ -37,6 +38,20 @@ void DrawProgress(int32_t done, int32_t total) {
 
 int RunSolve(const SolveArgs& args) {
   std::string error;
+  if (args.model_hash_only) {
+    // Loads and validates the config only: what a build checks to reuse a policy it has.
+    const auto params = config::LoadModelConfig(args.config_path, &error);
+    if (!params) {
+      std::fprintf(stderr, "mdptrack solve: %s\n", error.c_str());
+      return 2;
+    }
+    std::printf("0x%016" PRIx64 "\n", model::ModelHash(*params));
+    return io::FlushStandardOutput("mdptrack solve") ? 0 : 1;
+  }
+  if (args.out_path.empty()) {
+    std::fprintf(stderr, "mdptrack solve: --out is required\n");
+    return 2;
+  }
   // The output is checked before the solve: the same file as the config, or a folder that
   // does not exist or cannot be written, is refused at once.
   std::vector<io::NamedPath> inputs;
@@ -91,7 +106,9 @@ void RegisterSolveCommand(CLI::App& app) {
   cmd->add_option("--config", args->config_path, "Model config JSON (tables/configs/...)")
       ->capture_default_str()
       ->check(CLI::ExistingFile);
-  cmd->add_option("--out", args->out_path, "Output policy file")->required();
+  cmd->add_option("--out", args->out_path, "Output policy file (required unless --model-hash)");
+  cmd->add_flag("--model-hash", args->model_hash_only,
+                "Print the config's model hash (0x + 16 hex digits) and solve nothing");
   cmd->add_option("--threads", args->threads, "Worker threads (0 = all cores)")
       ->capture_default_str()
       ->check(CLI::Range(0, 64));

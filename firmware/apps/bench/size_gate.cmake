@@ -1,12 +1,16 @@
 # cmake -P script: flash and RAM gates of a firmware image from its linker symbols.
-#   -DNM=arm-none-eabi-nm -DELF=... -DFLASH_BUDGET=bytes -DRAM_BUDGET=bytes
+#   -DNM=arm-none-eabi-nm -DELF=... -DFLASH_BUDGET=bytes -DRAM_BUDGET=bytes [-DPREFIX=<p>]
 # Prints image_flash_bytes (code + rodata + .tables + .data image, from the vector table to
 # mdptrack_flash_end) and image_ram_bytes (.data + .bss) and fails when either is over.
+# With PREFIX (e.g. c_app_) the keys are <p>flash_bytes, <p>static_ram_bytes (.data + .bss),
+# <p>stack_reserved_bytes (thread stack with its guard + exception stack) and <p>ram_bytes,
+# the sum of the two, which RAM_BUDGET then gates: all the RAM the image takes.
 execute_process(COMMAND ${NM} ${ELF} OUTPUT_VARIABLE syms RESULT_VARIABLE rc)
 if(NOT rc STREQUAL "0")
   message(FATAL_ERROR "size_gate: ${NM} failed on ${ELF}")
 endif()
-foreach(sym mdptrack_vector_table mdptrack_flash_end mdptrack_data_start mdptrack_bss_end)
+foreach(sym mdptrack_vector_table mdptrack_flash_end mdptrack_data_start mdptrack_bss_end
+    mdptrack_stack_bottom mdptrack_handler_stack_top)
   if(NOT syms MATCHES "([0-9a-f]+) [A-Za-z] ${sym}\n")
     message(FATAL_ERROR "size_gate: symbol ${sym} missing in ${ELF}")
   endif()
@@ -14,11 +18,23 @@ foreach(sym mdptrack_vector_table mdptrack_flash_end mdptrack_data_start mdptrac
 endforeach()
 math(EXPR flash "${mdptrack_flash_end} - ${mdptrack_vector_table}")
 math(EXPR ram "${mdptrack_bss_end} - ${mdptrack_data_start}")
-message("image_flash_bytes: ${flash}")
-message("image_ram_bytes: ${ram}")
+if(DEFINED PREFIX)
+  math(EXPR stacks "${mdptrack_handler_stack_top} - ${mdptrack_stack_bottom}")
+  message("${PREFIX}flash_bytes: ${flash}")
+  message("${PREFIX}static_ram_bytes: ${ram}")
+  message("${PREFIX}stack_reserved_bytes: ${stacks}")
+  math(EXPR ram "${ram} + ${stacks}")
+  set(flash_key ${PREFIX}flash_bytes)
+  set(ram_key ${PREFIX}ram_bytes)
+else()
+  set(flash_key image_flash_bytes)
+  set(ram_key image_ram_bytes)
+  message("image_flash_bytes: ${flash}")
+endif()
+message("${ram_key}: ${ram}")
 if(flash GREATER FLASH_BUDGET)
-  message(FATAL_ERROR "size_gate: image_flash_bytes ${flash} over the budget ${FLASH_BUDGET}")
+  message(FATAL_ERROR "size_gate: ${flash_key} ${flash} over the budget ${FLASH_BUDGET}")
 endif()
 if(ram GREATER RAM_BUDGET)
-  message(FATAL_ERROR "size_gate: image_ram_bytes ${ram} over the budget ${RAM_BUDGET}")
+  message(FATAL_ERROR "size_gate: ${ram_key} ${ram} over the budget ${RAM_BUDGET}")
 endif()

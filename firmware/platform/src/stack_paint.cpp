@@ -1,5 +1,5 @@
 // Stack painting and the image's footprint, from the linker script's symbols
-// (linker/mdptrack_sections.ld): the benchmarks' shared measurements.
+// (linker/mdptrack_layout.ld): the benchmarks' shared measurements.
 #include <cstdint>
 
 #include "mdptrack/platform/platform.hpp"

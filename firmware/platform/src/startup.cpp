@@ -7,7 +7,7 @@
 
 #include "mdptrack/platform/platform.hpp"
 
-// Symbols from linker/mdptrack_sections.ld. Only their addresses are used.
+// Symbols from linker/mdptrack_layout.ld. Only their addresses are used.
 extern "C" {
 extern std::uint32_t mdptrack_data_start[];
 extern std::uint32_t mdptrack_data_end[];

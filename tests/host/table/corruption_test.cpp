@@ -89,6 +89,29 @@ TEST(TableCorruption, EveryTruncationAndAnExtraByteAreRefused) {
                   static_cast<int>(Load(longer, &view)));
 }
 
+// kLoadAlignBytes is 1: a blob at every offset of a 16-byte line loads, with the same view
+// contents (the decoder reads every field with alignment-free loads).
+TEST(TableCorruption, ABlobAtAnyAddressLoads) {
+  LONGS_EQUAL(1, kLoadAlignBytes);
+  const std::vector<uint8_t> blob = SmallBlob();
+  TableView aligned;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(blob, &aligned)));
+  std::vector<uint8_t> shifted(blob.size() + kBlobAlignBytes);
+  int offsets_loaded = 0;
+  for (size_t offset = 0; offset < kBlobAlignBytes; ++offset) {
+    std::memcpy(shifted.data() + offset, blob.data(), blob.size());
+    TableView view;
+    ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk),
+                    static_cast<int>(Load(std::span<const uint8_t>(shifted.data() + offset,
+                                                                   blob.size()),
+                                          &view)));
+    LONGS_EQUAL(aligned.run_data_bytes, view.run_data_bytes);
+    CHECK(model::ModelHash(view.params) == model::ModelHash(aligned.params));
+    ++offsets_loaded;
+  }
+  LONGS_EQUAL(static_cast<long>(kBlobAlignBytes), offsets_loaded);
+}
+
 TEST(TableCorruption, NullOutputIsRefused) {
   const std::vector<uint8_t> blob = SmallBlob();
   CHECK(Load(blob, nullptr) != TableStatus::kOk);

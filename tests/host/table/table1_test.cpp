@@ -10,6 +10,7 @@
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "mdptrack/table/table_format.hpp"
+#include "mdptrack/tables/table1.h"
 #include "table1.hpp"
 
 namespace mdptrack::table {
@@ -28,6 +29,18 @@ TEST(Table1Committed, LoadsWithTheTable1ModelAndItsGeometry) {
   LONGS_EQUAL(p.action_count, view.action_count);
   LONGS_EQUAL(p.target_speed_count, view.speed_count);
   UNSIGNED_LONGS_EQUAL(tables::Table1Blob().size(), view.total_bytes);
+}
+
+// The C accessors (mdptrack/tables/table1.h) are the same blob, at the generated alignment.
+TEST(Table1Committed, TheCAccessorsAreTheBlobAtItsAlignment) {
+  POINTERS_EQUAL(tables::Table1Blob().data(), mdptrack_table1_data());
+  UNSIGNED_LONGS_EQUAL(tables::Table1Blob().size(), mdptrack_table1_size());
+  UNSIGNED_LONGS_EQUAL(0, reinterpret_cast<uintptr_t>(mdptrack_table1_data()) % kBlobAlignBytes);
+  TableView view;
+  ENUMS_EQUAL_INT(
+      static_cast<int>(TableStatus::kOk),
+      static_cast<int>(Load(std::span<const uint8_t>(mdptrack_table1_data(), mdptrack_table1_size()),
+                            &view)));
 }
 
 // Every state of every speed: the action is one of the model's, and the table is the mirror

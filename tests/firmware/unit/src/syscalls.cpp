@@ -11,7 +11,7 @@
 #include "mdptrack/platform/platform.hpp"
 
 extern "C" {
-// linker/mdptrack_sections.ld: end of .bss. The heap starts there.
+// linker/mdptrack_layout.ld: end of .bss. The heap starts there.
 extern std::uint8_t mdptrack_bss_end[];
 // tests/firmware/unit/CMakeLists.txt: --defsym to the end of the board's RAM region.
 extern std::uint8_t mdptrack_fwunit_heap_end[];

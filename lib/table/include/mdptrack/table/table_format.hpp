@@ -38,6 +38,17 @@ inline constexpr uint32_t kReadPadBytes = 4;       ///< Zero bytes closing the r
 inline constexpr uint32_t kLeadPadBytes = 4;       ///< Zero bytes opening the run data.
 inline constexpr uint32_t kFlagMirrorFolded = 1U;  ///< The only layout of version 2.
 
+/// Alignment of a blob that Load and Action need: none. Every multi-byte field is read with
+/// LoadU32/LoadU16 (byte copies the compiler may merge into unaligned-safe loads), never
+/// through a wider pointer, so a blob at any address loads (tests/host/table checks an odd
+/// one).
+inline constexpr size_t kLoadAlignBytes = 1;
+/// Alignment every generated blob has (`mdptrack pack --out-cpp` and `--out-c` place it in the
+/// `.tables` section with this alignment; linker/mdptrack_sections.ld aligns the section to
+/// 32): a multiple of kLoadAlignBytes, so every generated blob loads.
+inline constexpr size_t kBlobAlignBytes = 16;
+static_assert(kBlobAlignBytes % kLoadAlignBytes == 0);
+
 /// Format limits beyond those of model::Validate.
 inline constexpr int32_t kMaxGridX = 256;      ///< start_bits <= 8.
 inline constexpr int32_t kMaxFoldedRows = 32;  ///< One u32 row bitmap per slice: ny <= 63.

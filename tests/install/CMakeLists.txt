@@ -1,0 +1,84 @@
+# The integrator's routes, end to end, on the C app in c_app/ (guidance.c is the README's
+# example, checked by docs.c_example):
+#   host presets:
+#     host.c_app          the C app built for the host; its output must equal c_app_expect.txt
+#   firmware presets:
+#     fw.c_app            the same sources as an in-tree image (c_app.elf, 4 KiB thread
+#                         stack) in QEMU: output byte for byte c_app_expect.txt, so the MCU
+#                         decides what the host decides
+#     gate.c_app.size     c_app.elf within 80 KiB of flash and 8 KiB of RAM, stacks included
+#                         (bench_c_app_size prints the same figures)
+#     install.fw.*        `cmake --install` of this build into a scratch prefix, then the
+#                         out-of-tree project firmware_consumer (find_package(mdptrack), this
+#                         preset's float ABI): configure, build, and its own CTest, which runs
+#                         the C app in QEMU with the installed mdptrack_add_qemu_test
+#     install.fw_subdir.* the same C app from firmware_subdir_consumer (add_subdirectory of
+#                         lib/, tables/, firmware/platform/)
+set(c_app_dir ${CMAKE_CURRENT_SOURCE_DIR}/c_app)
+set(c_app_expect ${c_app_dir}/c_app_expect.txt)
+set(c_app_sources ${c_app_dir}/main.c ${c_app_dir}/guidance.c)
+
+if(NOT MDPTRACK_FIRMWARE)
+  add_executable(c_app_host ${c_app_sources} ${c_app_dir}/console_host.c)
+  set_target_properties(c_app_host PROPERTIES LINKER_LANGUAGE CXX)
+  target_link_libraries(c_app_host PRIVATE mdptrack_table1 mdptrack mdptrack_host
+    mdptrack_warnings)
+  add_test(NAME host.c_app
+    COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:c_app_host> -DEXPECT=${c_app_expect}
+      -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
+  set_tests_properties(host.c_app PROPERTIES TIMEOUT 60 LABELS "install;float_abi")
+  return()
+endif()
+
+# In-tree image: the figures of the C app on this preset.
+mdptrack_add_firmware(c_app SOURCES ${c_app_sources} ${c_app_dir}/console_qemu.c
+  LIBS mdptrack_table1 mdptrack STACK_SIZE 4096)
+mdptrack_add_qemu_test(NAME fw.c_app ELF c_app EXPECT ${c_app_expect} TIMEOUT 60)
+set(c_app_size_command ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:c_app>
+  -DFLASH_BUDGET=81920 -DRAM_BUDGET=8192 -DPREFIX=c_app_
+  -P ${PROJECT_SOURCE_DIR}/firmware/apps/bench/size_gate.cmake)
+mdptrack_add_bench(c_app_size COMMAND ${c_app_size_command} DEPENDS c_app)
+add_test(NAME gate.c_app.size COMMAND ${c_app_size_command})
+set_tests_properties(gate.c_app.size PROPERTIES TIMEOUT 60 LABELS "firmware;gate;float_abi")
+set_tests_properties(fw.c_app PROPERTIES LABELS "firmware;qemu;float_abi")
+
+# Out-of-tree consumers, configured with this preset's toolchain, board and float ABI.
+set(consumer_args -G Ninja -DCMAKE_BUILD_TYPE=MinSizeRel
+  -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+  -DMDPTRACK_BOARD=${MDPTRACK_BOARD} -DMDPTRACK_FLOAT_ABI=${MDPTRACK_FLOAT_ABI})
+if(CMAKE_CXX_COMPILER_LAUNCHER)
+  list(APPEND consumer_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+    -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER})
+endif()
+
+# Tests install.<prefix>.configure, .build and .run (the consumer's own CTest), each needing
+# the one before; configure also needs the fixture `requires` when it is not empty.
+function(_mdptrack_add_firmware_consumer prefix source_dir requires)
+  set(test install.${prefix})
+  set(build_dir ${CMAKE_CURRENT_BINARY_DIR}/${prefix}-build)
+  add_test(NAME ${test}.configure
+    COMMAND ${CMAKE_COMMAND} -S ${source_dir} -B ${build_dir} ${consumer_args} ${ARGN})
+  add_test(NAME ${test}.build COMMAND ${CMAKE_COMMAND} --build ${build_dir})
+  add_test(NAME ${test}.run
+    COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${build_dir} --output-on-failure
+      --no-tests=error)
+  if(requires)
+    set_tests_properties(${test}.configure PROPERTIES FIXTURES_REQUIRED ${requires})
+  endif()
+  set_tests_properties(${test}.configure PROPERTIES FIXTURES_SETUP ${prefix}_configured)
+  set_tests_properties(${test}.build PROPERTIES
+    FIXTURES_REQUIRED ${prefix}_configured FIXTURES_SETUP ${prefix}_built)
+  set_tests_properties(${test}.run PROPERTIES FIXTURES_REQUIRED ${prefix}_built)
+  set_tests_properties(${test}.configure ${test}.build ${test}.run PROPERTIES
+    TIMEOUT 300 LABELS "install;float_abi")
+endfunction()
+
+set(prefix ${CMAKE_CURRENT_BINARY_DIR}/prefix)
+add_test(NAME install.fw.install
+  COMMAND ${CMAKE_COMMAND} --install ${CMAKE_BINARY_DIR} --prefix ${prefix})
+set_tests_properties(install.fw.install PROPERTIES FIXTURES_SETUP mdptrack_fw_installed
+  TIMEOUT 60 LABELS "install;float_abi")
+_mdptrack_add_firmware_consumer(fw ${CMAKE_CURRENT_SOURCE_DIR}/firmware_consumer
+  mdptrack_fw_installed -DCMAKE_PREFIX_PATH=${prefix})
+_mdptrack_add_firmware_consumer(fw_subdir ${CMAKE_CURRENT_SOURCE_DIR}/firmware_subdir_consumer
+  "" -DMDPTRACK_SOURCE=${PROJECT_SOURCE_DIR})

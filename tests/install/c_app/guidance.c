@@ -1,0 +1,21 @@
+/* Guidance for one ground target with mdptrack's online controller on the Table I set. */
+#include "guidance.h"
+
+#include "mdptrack/mdptrack.h"
+#include "mdptrack/tables/table1.h"
+
+/* Static storage, never the stack: MDPTRACK_TRACKER_BYTES; used by one task only. */
+static mdptrack_tracker tracker;
+
+mdptrack_status guidance_init(void) {
+  return mdptrack_tracker_init(&tracker, mdptrack_table1_data(), mdptrack_table1_size(),
+                               MDPTRACK_CONTROLLER_ONLINE);
+}
+
+/* Call once per decision step (1 s for Table I) from the guidance task, not from an ISR.
+ * Positions in mm in the world frame, heading in rad Q16 counter-clockwise from world +x. */
+mdptrack_status guidance_step(const mdptrack_observation* target, const mdptrack_own_state* uav,
+                              mdptrack_command* command) {
+  /* On any error *command is a defined hold-heading command, so it is always usable. */
+  return mdptrack_tracker_update(&tracker, target, uav, command);
+}

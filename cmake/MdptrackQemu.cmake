@@ -21,7 +21,7 @@
 #     fails if the archive references the heap, C++ runtime support or soft-float helpers, or
 #     contains VFP arithmetic instructions (see MdptrackNmGuard.cmake for the lists).
 include_guard(GLOBAL)
-include(MdptrackFirmware)
+include(${CMAKE_CURRENT_LIST_DIR}/MdptrackFirmware.cmake)
 
 find_program(MDPTRACK_QEMU qemu-system-arm REQUIRED)
 set(MDPTRACK_QEMU_RUN_SCRIPT ${CMAKE_CURRENT_LIST_DIR}/MdptrackQemuRun.cmake)

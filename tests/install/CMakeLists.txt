@@ -2,6 +2,14 @@
 # example, checked by docs.c_example):
 #   host presets:
 #     host.c_app          the C app built for the host; its output must equal c_app_expect.txt
+#   host preset (not host-asan: it cross-builds, and its tool would be instrumented):
+#     install.custom_airframe.*  the out-of-tree firmware project custom_airframe/ for another
+#                         airframe (18 m/s, 80 m turn radius, another camera, small grid):
+#                         configure; build (mdptrack_add_policy_table solves and packs with
+#                         this build's `mdptrack`); rebuild (must not solve again); run (its
+#                         CTest: in QEMU, the guidance uses that airframe's actions);
+#                         bad_configure + bad_build (a config the loader refuses stops the
+#                         build with the loader's message)
 #   firmware presets:
 #     fw.c_app            the same sources as an in-tree image (c_app.elf, 4 KiB thread
 #                         stack) in QEMU: output byte for byte c_app_expect.txt, so the MCU
@@ -27,6 +35,49 @@ if(NOT MDPTRACK_FIRMWARE)
     COMMAND ${CMAKE_COMMAND} -DPROGRAM=$<TARGET_FILE:c_app_host> -DEXPECT=${c_app_expect}
       -P ${CMAKE_CURRENT_SOURCE_DIR}/expect_output.cmake)
   set_tests_properties(host.c_app PROPERTIES TIMEOUT 60 LABELS "install;float_abi")
+  if(MDPTRACK_SANITIZE)
+    return()
+  endif()
+  set(custom_dir ${CMAKE_CURRENT_SOURCE_DIR}/custom_airframe)
+  set(custom_args -G Ninja -DCMAKE_BUILD_TYPE=MinSizeRel
+    -DCMAKE_TOOLCHAIN_FILE=${PROJECT_SOURCE_DIR}/cmake/arm-none-eabi.cmake
+    -DMDPTRACK_BOARD=netduinoplus2 -DMDPTRACK_SOURCE=${PROJECT_SOURCE_DIR}
+    -DMDPTRACK_TOOL=$<TARGET_FILE:mdptrack_cli>)
+  if(CMAKE_CXX_COMPILER_LAUNCHER)
+    list(APPEND custom_args -DCMAKE_CXX_COMPILER_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+      -DCMAKE_C_COMPILER_LAUNCHER=${CMAKE_C_COMPILER_LAUNCHER})
+  endif()
+  set(custom_build ${CMAKE_CURRENT_BINARY_DIR}/custom-airframe-build)
+  set(bad_build ${CMAKE_CURRENT_BINARY_DIR}/custom-airframe-bad-build)
+  set(expect_build ${CMAKE_CURRENT_SOURCE_DIR}/expect_build.cmake)
+  set(t install.custom_airframe)
+  add_test(NAME ${t}.configure
+    COMMAND ${CMAKE_COMMAND} -S ${custom_dir} -B ${custom_build} ${custom_args})
+  add_test(NAME ${t}.build COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${custom_build}
+    "-DREGEX=mdptrack table fast_uav: wrote .*mdptrack table fast_uav: packed 3 speeds"
+    -P ${expect_build})
+  add_test(NAME ${t}.rebuild COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${custom_build}
+    "-DREGEX=mdptrack table fast_uav: model hash 0x[0-9a-f]+ unchanged, not solved again"
+    -P ${expect_build})
+  add_test(NAME ${t}.run
+    COMMAND ${CMAKE_CTEST_COMMAND} --test-dir ${custom_build} --output-on-failure
+      --no-tests=error)
+  add_test(NAME ${t}.bad_configure
+    COMMAND ${CMAKE_COMMAND} -S ${custom_dir} -B ${bad_build} ${custom_args}
+      -DCONFIG=${custom_dir}/configs/bad_airframe.json)
+  add_test(NAME ${t}.bad_build COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${bad_build} -DMUST_FAIL=ON
+    "-DREGEX=mdptrack table fast_uav: [^\n]*bad_airframe_airframe.json[^\n]*speed_m_s"
+    -P ${expect_build})
+  set_tests_properties(${t}.configure PROPERTIES FIXTURES_SETUP custom_configured)
+  set_tests_properties(${t}.build PROPERTIES FIXTURES_REQUIRED custom_configured
+    FIXTURES_SETUP custom_built)
+  set_tests_properties(${t}.rebuild PROPERTIES FIXTURES_REQUIRED custom_built
+    FIXTURES_SETUP custom_rebuilt)
+  set_tests_properties(${t}.run PROPERTIES FIXTURES_REQUIRED "custom_built;custom_rebuilt")
+  set_tests_properties(${t}.bad_configure PROPERTIES FIXTURES_SETUP custom_bad_configured)
+  set_tests_properties(${t}.bad_build PROPERTIES FIXTURES_REQUIRED custom_bad_configured)
+  set_tests_properties(${t}.configure ${t}.build ${t}.rebuild ${t}.run ${t}.bad_configure
+    ${t}.bad_build PROPERTIES TIMEOUT 600 LABELS "install")
   return()
 endif()
 

@@ -45,6 +45,10 @@ else()
   set(canary_report "nm-guard: 4 forbidden symbol\\(s\\): _ZdlPvj _Znwj __aeabi_fmul malloc")
 endif()
 set_tests_properties(nm_guard.canary_report PROPERTIES PASS_REGULAR_EXPRESSION "${canary_report}")
+# The guard's findings depend on the float ABI (helper calls or VFP instructions): part of the
+# f405-soft subset (label float_abi, see tests/run_all).
+set_tests_properties(nm_guard.lib nm_guard.canary nm_guard.canary_report PROPERTIES
+  LABELS "firmware;nm;float_abi")
 
 # Link-time guards of the linker scripts: each canary is linked by hand with the board's
 # script and must be rejected with the script's own message (or ld's region overflow).

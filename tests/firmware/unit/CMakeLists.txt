@@ -76,3 +76,7 @@ set_tests_properties(fw.unit.canary_report PROPERTIES
   PASS_REGULAR_EXPRESSION
     "canary_test.cpp:[0-9]+: FAILED CHECK\\(two \\+ 2 == 5\\).*canary_test.cpp:[0-9]+: FAILED LONGS_EQUAL\\(5, two \\+ 2\\) expected 5 but was 4.*unit: 3 tests, 2 failures, 3 checks"
   FAIL_REGULAR_EXPRESSION "still running after a failed check")
+
+# The C ABI image runs the float boundary (mdptrack_tracker_update_f), whose arguments are
+# passed in core or VFP registers by the float ABI: part of the f405-soft subset.
+set_tests_properties(fw.unit.tracker_capi PROPERTIES LABELS "firmware;qemu;float_abi")

@@ -1,9 +1,23 @@
 #include "reference/frame_reference.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
 namespace mdptrack::reference {
+
+AirRelativeMotionReference RelativeToAirMassReference(double course_rad, double speed_m_s,
+                                                      double accel_m_s2, Vec2 wind_m_s,
+                                                      double course_floor_m_s) {
+  AirRelativeMotionReference out{course_rad, speed_m_s, accel_m_s2, false};
+  if (wind_m_s.x == 0.0 && wind_m_s.y == 0.0) return out;
+  const Vec2 relative = std::max(speed_m_s, 0.0) * UnitFromAngle(course_rad) - wind_m_s;
+  out.speed_m_s = Norm(relative);
+  out.course_kept = out.speed_m_s < course_floor_m_s;
+  if (!out.course_kept) out.course_rad = std::atan2(relative.y, relative.x);
+  out.accel_m_s2 = accel_m_s2 * std::cos(course_rad - out.course_rad);
+  return out;
+}
 
 GridStateReference NearestGridState(const model::ModelParams& p, Vec2 uav_m, double uav_heading_rad,
                                     Vec2 target_m, double target_course_rad,

@@ -32,6 +32,7 @@ void LibTrackerController::Reset(const ControllerSetup& setup) {
   static_cast<void>(setup);  // The model, step and speeds come from the table itself.
   if (!ok()) return;
   tracker_ = std::make_unique<tracker::Tracker>();
+  steps_ = 0;
   tracker::TrackerConfig config = tracker::DefaultConfig(view_.params);
   config.mode = mode_;
   const tracker::InitStatus status = tracker_->Init(view_, config);
@@ -61,7 +62,13 @@ double LibTrackerController::Decide(const StepInput& in) {
       obs_ptr = &obs;
     }
   }
-  const tracker::Command command = tracker_->Update(obs_ptr, own);
+  // The simulator's steps are the model's decision steps: step k is at k * step_ms.
+  tracker::UpdateInput input;
+  input.time_us = steps_ * static_cast<uint64_t>(view_.params.step_ms) * 1000U;
+  input.observation = obs_ptr;
+  input.own = own;
+  ++steps_;
+  const tracker::Command command = tracker_->Update(input);
   return static_cast<double>(command.heading_change_rad.raw()) / 65536.0;
 }
 

@@ -62,6 +62,8 @@ int main() {
   std::uint32_t updates_rollout = 0;
   std::uint32_t runs = 1;
   std::uint32_t peak = 0;
+  const std::uint64_t step_us = static_cast<std::uint64_t>(params.step_ms) * 1000U;
+  std::uint64_t steps = 0;  // Lines of this run: the Tracker's clock.
   bool have_t = false;
   std::int64_t last_t_ns = 0;
   // One iteration per input line; the input is finite.
@@ -73,6 +75,7 @@ int main() {
     if (have_t && p.t_ns <= last_t_ns) {
       if (!InitTracker()) return 1;
       ++runs;
+      steps = 0;
     }
     have_t = true;
     last_t_ns = p.t_ns;
@@ -81,8 +84,13 @@ int main() {
         p.uav_x_mm, p.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
     const platform::StackPaint paint = platform::PaintStack(platform::StackPointer());
-    const tracker::Command command =
-        update.Measure([&] { return g_tracker.Update(p.has_obs ? &obs : nullptr, own); });
+    // Each line of a run is one decision step: line k at k * step.
+    tracker::UpdateInput input;
+    input.time_us = steps * step_us;
+    input.observation = p.has_obs ? &obs : nullptr;
+    input.own = own;
+    ++steps;
+    const tracker::Command command = update.Measure([&] { return g_tracker.Update(input); });
     static_cast<void>(command);
     const std::uint32_t used = platform::StackUsedBytes(paint);
     if (used > peak) peak = used;

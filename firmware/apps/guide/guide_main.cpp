@@ -105,6 +105,9 @@ const char* BootFault() {
 
 int main() {
   const char* const fault = BootFault();
+  const std::uint64_t step_us =
+      static_cast<std::uint64_t>(mdptrack::model::Table1Params().step_ms) * 1000U;
+  std::uint64_t steps = 0;  // Lines answered by the Tracker: its clock.
   bool have_t = false;
   std::int64_t last_t_ns = 0;
   char number[32];
@@ -139,7 +142,13 @@ int main() {
     const tracker::OwnState own{
         p.uav_x_mm, p.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
-    const tracker::Command command = g_tracker.Update(p.has_obs ? &obs : nullptr, own);
+    // Each answered line is one decision step: line k at k * step.
+    tracker::UpdateInput input;
+    input.time_us = steps * step_us;
+    input.observation = p.has_obs ? &obs : nullptr;
+    input.own = own;
+    ++steps;
+    const tracker::Command command = g_tracker.Update(input);
     platform::Write(",");
     platform::Write(number,
                     guide_fw::FormatQ16(command.heading_change_rad.raw(), number, sizeof(number)));

@@ -1,6 +1,7 @@
 #include "mdptrack/frame/target_frame.hpp"
 
 #include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/sqrt.hpp"
 #include "mdptrack/fixed/trig.hpp"
 
 namespace mdptrack::frame {
@@ -55,6 +56,35 @@ TargetFrameState ToTargetFrame(const UavPose& uav, const TargetMotion& target) {
   out.q16_saturated = x_q16 != out.x_m.raw() || y_q16 != out.y_m.raw();
   out.theta = uav.heading - target.course;
   out.speed_m_s = target.speed_m_s.raw() < 0 ? fixed::Q16() : target.speed_m_s;
+  return out;
+}
+
+bool WindInRange(const Wind& wind) {
+  return wind.x_mm_s >= -kMaxWindMmS && wind.x_mm_s <= kMaxWindMmS && wind.y_mm_s >= -kMaxWindMmS &&
+         wind.y_mm_s <= kMaxWindMmS;
+}
+
+AirRelativeMotion RelativeToAirMass(const TargetMotion& ground, int32_t accel_q16, const Wind& wind,
+                                    int32_t course_floor_mm_s) {
+  AirRelativeMotion out{ground, accel_q16, false};
+  if (wind.x_mm_s == 0 && wind.y_mm_s == 0) return out;
+  const fixed::Q16 speed = ground.speed_m_s.raw() < 0 ? fixed::Q16() : ground.speed_m_s;
+  const fixed::SinCos<30> sc = fixed::SinCosQ30(ground.course);
+  // Each component: |v| <= 32768 m/s and |w| <= 100 m/s, so the difference fits Q16 unless
+  // the ground speed is within 100 m/s of the Q16 limit (then it saturates).
+  const int64_t rx =
+      int64_t{fixed::MulTo<16>(speed, sc.cos).raw()} -
+      fixed::Q16::FromMilli(fixed::Clamp(wind.x_mm_s, -kMaxWindMmS, kMaxWindMmS)).raw();
+  const int64_t ry =
+      int64_t{fixed::MulTo<16>(speed, sc.sin).raw()} -
+      fixed::Q16::FromMilli(fixed::Clamp(wind.y_mm_s, -kMaxWindMmS, kMaxWindMmS)).raw();
+  const auto rel_x = fixed::Q16::FromRaw(SaturateToInt32(rx));
+  const auto rel_y = fixed::Q16::FromRaw(SaturateToInt32(ry));
+  out.motion.speed_m_s = fixed::HypotQ(rel_x, rel_y);
+  out.course_kept = out.motion.speed_m_s.ToMilli() < course_floor_mm_s;
+  if (!out.course_kept) out.motion.course = fixed::Atan2(rel_y.raw(), rel_x.raw());
+  const fixed::SinCos<30> turn = fixed::SinCosQ30(ground.course - out.motion.course);
+  out.accel_q16 = fixed::MulTo<16>(fixed::Q16::FromRaw(accel_q16), turn.cos).raw();
   return out;
 }
 

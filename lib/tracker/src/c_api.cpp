@@ -28,6 +28,19 @@ static_assert(MDPTRACK_CONTROLLER_CORRIDOR ==
 static_assert(MDPTRACK_CONTROLLER_ROLLOUT ==
               static_cast<int>(mdptrack::tracker::ControllerMode::kRollout));
 static_assert(MDPTRACK_FLAG_NOT_INITIALISED == mdptrack::tracker::kStatusNotInitialised);
+static_assert(MDPTRACK_FLAG_NO_TARGET == mdptrack::tracker::kStatusNoTarget);
+static_assert(MDPTRACK_FLAG_NO_OBSERVATION == mdptrack::tracker::kStatusNoObservation);
+static_assert(MDPTRACK_FLAG_OBSERVATION_INVALID == mdptrack::tracker::kStatusObservationInvalid);
+static_assert(MDPTRACK_FLAG_OBSERVATION_REJECTED == mdptrack::tracker::kStatusObservationRejected);
+static_assert(MDPTRACK_FLAG_ESTIMATE_STALE == mdptrack::tracker::kStatusEstimateStale);
+static_assert(MDPTRACK_FLAG_COURSE_HELD == mdptrack::tracker::kStatusCourseHeld);
+static_assert(MDPTRACK_FLAG_SPEED_CLAMPED == mdptrack::tracker::kStatusSpeedClamped);
+static_assert(MDPTRACK_FLAG_BETWEEN_DECISIONS == mdptrack::tracker::kStatusBetweenDecisions);
+static_assert(MDPTRACK_FLAG_GAP_PREDICTED == mdptrack::tracker::kStatusGapPredicted);
+static_assert(MDPTRACK_FLAG_TIME_NOT_INCREASING == mdptrack::tracker::kStatusTimeNotIncreasing);
+static_assert(MDPTRACK_FLAG_TARGET_LOST == mdptrack::tracker::kStatusTargetLost);
+static_assert(MDPTRACK_FLAG_ABOVE_TABLE_SPEED == mdptrack::tracker::kStatusAboveTableSpeed);
+static_assert(MDPTRACK_FLAG_WIND_INVALID == mdptrack::tracker::kStatusWindInvalid);
 
 // A tracker is live once init has constructed it; the marker word sits after the object.
 constexpr uint64_t kLiveMarker = 0x4d44505454524b52ULL;  // "MDPTTRKR"
@@ -51,6 +64,8 @@ void ToC(const mdptrack::tracker::Command& in, mdptrack_command* out) {
   out->bank_angle_q16 = in.bank_angle_rad.raw();
   out->status_flags = in.status;
   out->source = static_cast<uint32_t>(in.source);
+  out->heading_setpoint_q16 = in.heading_setpoint.ToRadQ16().raw();
+  out->lateral_accel_q16 = in.lateral_accel_m_s2.raw();
 }
 
 }  // namespace
@@ -85,9 +100,10 @@ mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* 
   return MDPTRACK_OK;
 }
 
-mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
+mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker, uint64_t time_us,
                                         const mdptrack_observation* observation,
-                                        const mdptrack_own_state* own, mdptrack_command* command) {
+                                        const mdptrack_own_state* own, const mdptrack_wind* wind,
+                                        mdptrack_command* command) {
   if (command == nullptr) return MDPTRACK_ERR_NULL;
   if (own == nullptr || tracker == nullptr) {
     HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
@@ -98,30 +114,39 @@ mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
     HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
     return MDPTRACK_ERR_NOT_INITIALISED;
   }
-  const mdptrack::tracker::OwnState own_state{
-      own->x_mm, own->y_mm,
-      mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(own->heading_q16))};
+  mdptrack::tracker::UpdateInput input;
+  input.time_us = time_us;
+  input.own = {own->x_mm, own->y_mm,
+               mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(own->heading_q16))};
   mdptrack::estimate::Observation obs{};
-  const mdptrack::estimate::Observation* obs_ptr = nullptr;
   if (observation != nullptr) {
-    obs = {observation->x_mm, observation->y_mm};
-    obs_ptr = &obs;
+    obs = {observation->x_mm, observation->y_mm, observation->sigma_mm};
+    input.observation = &obs;
   }
-  ToC(live->tracker.Update(obs_ptr, own_state), command);
+  mdptrack::tracker::Wind air{};
+  if (wind != nullptr) {
+    air = {wind->x_mm_s, wind->y_mm_s};
+    input.wind = &air;
+  }
+  ToC(live->tracker.Update(input), command);
   return MDPTRACK_OK;
 }
 
-mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, int has_observation,
-                                          float obs_x_m, float obs_y_m, float uav_x_m,
-                                          float uav_y_m, float uav_heading_rad,
-                                          mdptrack_command* command) {
+mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, uint64_t time_us,
+                                          const mdptrack_observation_f* observation,
+                                          const mdptrack_own_state_f* own,
+                                          const mdptrack_wind_f* wind, mdptrack_command* command) {
   if (command == nullptr) return MDPTRACK_ERR_NULL;
+  if (own == nullptr) {
+    HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
+    return MDPTRACK_ERR_NULL;
+  }
   using mdptrack::estimate::MmFromMetres;
   using mdptrack::estimate::ObservationStatus;
-  const auto x = MmFromMetres(uav_x_m);
-  const auto y = MmFromMetres(uav_y_m);
+  const auto x = MmFromMetres(own->x_m);
+  const auto y = MmFromMetres(own->y_m);
   // MmFromMetres gives value * 1000: milliradians for the heading, which wraps (|h| < 1e6 rad).
-  const auto heading_mrad = MmFromMetres(uav_heading_rad);
+  const auto heading_mrad = MmFromMetres(own->heading_rad);
   if (x.status != ObservationStatus::kOk || y.status != ObservationStatus::kOk ||
       heading_mrad.status != ObservationStatus::kOk || heading_mrad.mm > 1000000000 / 16) {
     HoldHeading(command, 0);
@@ -132,17 +157,39 @@ mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, int has_obs
   const int64_t heading_nrad = (int64_t{heading_mrad.mm} * 1000000) % two_pi_mrad_scaled;
   const auto heading_q16 =
       static_cast<int32_t>(mdptrack::fixed::RoundDiv(heading_nrad * 65536, 1000000000));
-  const mdptrack_own_state own{x.mm, y.mm, heading_q16};
-  if (has_observation == 0) return mdptrack_tracker_update(tracker, nullptr, &own, command);
-  const auto ox = MmFromMetres(obs_x_m);
-  const auto oy = MmFromMetres(obs_y_m);
-  if (ox.status != ObservationStatus::kOk || oy.status != ObservationStatus::kOk) {
-    const mdptrack_status status = mdptrack_tracker_update(tracker, nullptr, &own, command);
-    command->status_flags |= MDPTRACK_FLAG_OBSERVATION_INVALID;
-    return status;
+  const mdptrack_own_state own_mm{x.mm, y.mm, heading_q16};
+  uint32_t flags = 0;
+  mdptrack_wind wind_mm{};
+  const mdptrack_wind* wind_ptr = nullptr;
+  if (wind != nullptr) {
+    // MmFromMetres gives m/s * 1000 = mm/s; the Tracker checks the range.
+    const auto wx = MmFromMetres(wind->x_m_s);
+    const auto wy = MmFromMetres(wind->y_m_s);
+    if (wx.status == ObservationStatus::kOk && wy.status == ObservationStatus::kOk) {
+      wind_mm = {wx.mm, wy.mm};
+      wind_ptr = &wind_mm;
+    } else {
+      flags |= MDPTRACK_FLAG_WIND_INVALID;
+    }
   }
-  const mdptrack_observation obs{ox.mm, oy.mm};
-  return mdptrack_tracker_update(tracker, &obs, &own, command);
+  mdptrack_observation obs{};
+  const mdptrack_observation* obs_ptr = nullptr;
+  if (observation != nullptr) {
+    const auto ox = MmFromMetres(observation->x_m);
+    const auto oy = MmFromMetres(observation->y_m);
+    const auto sigma = MmFromMetres(observation->sigma_m);
+    if (ox.status == ObservationStatus::kOk && oy.status == ObservationStatus::kOk &&
+        sigma.status == ObservationStatus::kOk && sigma.mm >= 0) {
+      obs = {ox.mm, oy.mm, sigma.mm};
+      obs_ptr = &obs;
+    } else {
+      flags |= MDPTRACK_FLAG_OBSERVATION_INVALID;
+    }
+  }
+  const mdptrack_status status =
+      mdptrack_tracker_update(tracker, time_us, obs_ptr, &own_mm, wind_ptr, command);
+  command->status_flags |= flags;
+  return status;
 }
 
 }  // extern "C"

@@ -18,15 +18,17 @@ Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
   Command command{};
   command.action_steps = action_steps;
   const int32_t m = heading_count > 0 ? heading_count : 1;
-  command.heading_change_rad = fixed::Angle::FromHeadingIndex(action_steps, m).ToRadQ16();
+  command.heading_setpoint = fixed::Angle::FromHeadingIndex(action_steps, m);
+  command.heading_change_rad = command.heading_setpoint.ToRadQ16();
   const int32_t step_ms = params.step_ms > 0 ? params.step_ms : 1000;
   // rad / s = rad * 1000 / step_ms, rounded to nearest.
   command.turn_rate_rad_s = fixed::Q16::FromRaw(fixed::SaturateToInt32(
       fixed::RoundDiv(int64_t{command.heading_change_rad.raw()} * 1000, step_ms)));
   // tan(bank) = u * omega / g: the angle of the vector (g, u * omega).
   const fixed::Q16 uav_speed_m_s = fixed::Q16::FromMilli(params.uav_speed_mm_s);
-  const fixed::Q16 lateral_m_s2 = uav_speed_m_s * command.turn_rate_rad_s;
-  command.bank_angle_rad = fixed::Atan2(lateral_m_s2.raw(), kGravityM_s2.raw()).ToRadQ16();
+  command.lateral_accel_m_s2 = uav_speed_m_s * command.turn_rate_rad_s;
+  command.bank_angle_rad =
+      fixed::Atan2(command.lateral_accel_m_s2.raw(), kGravityM_s2.raw()).ToRadQ16();
   command.status = kStatusNone;
   command.source = CommandSource::kHoldHeading;
   return command;
@@ -41,17 +43,18 @@ void CommandBuilder::Init(const model::ModelParams& params, int32_t heading_coun
   }
 }
 
-Command CommandBuilder::ForAction(int32_t action_steps, uint16_t status,
+Command CommandBuilder::ForAction(int32_t action_steps, fixed::Angle heading, uint32_t status,
                                   CommandSource source) const {
   Command command = by_action_[static_cast<size_t>(
       std::clamp(action_steps, -max_steps_, max_steps_) + max_steps_)];
+  command.heading_setpoint = heading + command.heading_setpoint;
   command.status = status;
   command.source = source;
   return command;
 }
 
 Command CommandBuilder::TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
-                                         const frame::UavPose& uav, uint16_t status) const {
+                                         const frame::UavPose& uav, uint32_t status) const {
   int64_t dx_mm = int64_t{target_x_mm} - uav.x_mm;
   int64_t dy_mm = int64_t{target_y_mm} - uav.y_mm;
   // Atan2 takes int32: halve both until they fit (the angle is unchanged). At most 1 pass.
@@ -66,12 +69,13 @@ Command CommandBuilder::TurnTowardTarget(int32_t target_x_mm, int32_t target_y_m
   const fixed::Angle error = bearing - uav.heading;
   const int64_t step_bam32 = (int64_t{1} << 32) / heading_count_;
   const auto steps = static_cast<int32_t>(fixed::RoundDiv(error.raw_bam32(), step_bam32));
-  return ForAction(std::clamp(steps, -max_steps_, max_steps_), status,
+  return ForAction(std::clamp(steps, -max_steps_, max_steps_), uav.heading, status,
                    CommandSource::kTurnToTarget);
 }
 
-Command CommandBuilder::HoldHeading(uint16_t status) {
+Command CommandBuilder::HoldHeading(uint32_t status, fixed::Angle heading) {
   Command command{};
+  command.heading_setpoint = heading;
   command.status = status;
   command.source = CommandSource::kHoldHeading;
   return command;

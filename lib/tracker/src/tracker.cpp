@@ -55,8 +55,8 @@ constexpr InitStatus FromDecision(DecisionStatus status) {
 }
 
 /// The flags the estimator's step raises.
-uint16_t EstimateFlags(estimate::EstimateStatus status, bool has_observation) {
-  uint16_t flags = has_observation ? kStatusNone : kStatusNoObservation;
+uint32_t EstimateFlags(estimate::EstimateStatus status, bool has_observation) {
+  uint32_t flags = has_observation ? kStatusNone : kStatusNoObservation;
   switch (status) {
     case estimate::EstimateStatus::kRejectedNotFinite:
     case estimate::EstimateStatus::kRejectedOutOfRange:
@@ -130,37 +130,53 @@ InitStatus Tracker::Init(const table::TableView& table, const TrackerConfig& con
 
 void Tracker::ResetTarget() { motion_.Reset(); }
 
-Command Tracker::Update(const estimate::Observation* observation, const OwnState& own) {
-  if (!initialised_) return CommandBuilder::HoldHeading(kStatusNotInitialised);
+Command Tracker::Update(const UpdateInput& input) {
+  const OwnState& own = input.own;
+  if (!initialised_) return CommandBuilder::HoldHeading(kStatusNotInitialised, own.heading);
+  const estimate::Observation* const observation = input.observation;
   // Every field is rewritten (field by field: StepInfo{} would be a temporary on the stack).
   const estimate::MotionStep step = motion_.Step(observation);
   last_.estimate_status = step.estimate_status;
   last_.motion = step.motion;
+  last_.air = frame::AirRelativeMotion{};
   last_.frame_state = frame::TargetFrameState{};
   last_.grid_state = frame::GridState{};
   last_.decision.Reset();
-  uint16_t status = EstimateFlags(step.estimate_status, observation != nullptr);
+  uint32_t status = EstimateFlags(step.estimate_status, observation != nullptr);
+  frame::Wind wind{0, 0};
+  if (input.wind != nullptr) {
+    if (frame::WindInRange(*input.wind)) {
+      wind = *input.wind;
+    } else {
+      status |= kStatusWindInvalid;
+    }
+  }
   const estimate::GroundMotion& motion = last_.motion;
   if (motion.quality == estimate::EstimateQuality::kNone) {
-    return CommandBuilder::HoldHeading(static_cast<uint16_t>(status | kStatusNoTarget));
+    return CommandBuilder::HoldHeading(status | kStatusNoTarget, own.heading);
   }
   if (motion.quality == estimate::EstimateQuality::kStale) status |= kStatusEstimateStale;
   if (motion.course_held) status |= kStatusCourseHeld;
 
+  // A velocity the estimator does not know yet (one fix) is not turned into -wind.
+  const frame::TargetMotion ground{motion.x_mm, motion.y_mm, motion.course, motion.speed_m_s};
+  last_.air = motion.quality == estimate::EstimateQuality::kPositionOnly
+                  ? frame::AirRelativeMotion{ground, motion.accel_q16, false}
+                  : frame::RelativeToAirMass(ground, motion.accel_q16, wind,
+                                             config_.estimator_config.hold_below_speed_mm_s);
   const frame::UavPose pose{own.x_mm, own.y_mm, own.heading};
-  last_.frame_state = frame::ToTargetFrame(
-      pose, frame::TargetMotion{motion.x_mm, motion.y_mm, motion.course, motion.speed_m_s});
+  const frame::AirRelativeMotion& air = last_.air;
+  last_.frame_state = frame::ToTargetFrame(pose, air.motion);
   last_.grid_state = frame::ToGridState(last_.frame_state, decider_.table().params);
   if (last_.grid_state.speed_clamped) status |= kStatusSpeedClamped;
   if (!last_.grid_state.in_grid || last_.frame_state.q16_saturated) {
-    return commands_.TurnTowardTarget(motion.x_mm, motion.y_mm, pose,
-                                      static_cast<uint16_t>(status | kStatusOutsideGrid));
+    return commands_.TurnTowardTarget(motion.x_mm, motion.y_mm, pose, status | kStatusOutsideGrid);
   }
 
-  decider_.Decide(last_.frame_state, last_.grid_state, motion.accel_q16, &last_.decision);
+  decider_.Decide(last_.frame_state, last_.grid_state, air.accel_q16, &last_.decision);
   const Decision& decision = last_.decision;
   if (decision.fell_back()) status |= kStatusRefineFallback;
-  return commands_.ForAction(decision.action(), status,
+  return commands_.ForAction(decision.action(), own.heading, status,
                              decision.refined() ? CommandSource::kRefine : CommandSource::kLookup);
 }
 

@@ -21,6 +21,7 @@ void ProtocolTrackerController::Reset(const sim::ControllerSetup& setup) {
     return;
   }
   tracker_ = std::make_unique<tracker::Tracker>();
+  steps_ = 0;
   tracker::TrackerConfig config = tracker::DefaultConfig(params);
   config.mode = mode_;
   if (tracker_->Init(view_, config) != tracker::InitStatus::kOk) error_ = "tracker init failed";
@@ -38,7 +39,12 @@ double ProtocolTrackerController::Decide(const sim::StepInput& in) {
   const estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
   const tracker::OwnState own{p.uav_x_mm, p.uav_y_mm,
                               fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(p.uav_heading_q16))};
-  const tracker::Command c = tracker_->Update(p.has_obs ? &obs : nullptr, own);
+  tracker::UpdateInput input;
+  input.time_us = steps_ * static_cast<uint64_t>(view_.params.step_ms) * 1000U;
+  input.observation = p.has_obs ? &obs : nullptr;
+  input.own = own;
+  ++steps_;
+  const tracker::Command c = tracker_->Update(input);
   changes_q16_.push_back(c.heading_change_rad.raw());
   return static_cast<double>(c.heading_change_rad.raw()) / 65536.0;
 }

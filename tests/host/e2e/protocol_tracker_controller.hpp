@@ -33,6 +33,7 @@ class ProtocolTrackerController final : public sim::Controller {
   tracker::ControllerMode mode_;
   table::TableView view_{};
   std::unique_ptr<tracker::Tracker> tracker_;
+  uint64_t steps_ = 0;  ///< Decide() calls since Reset(): the Tracker's clock (step k at k dT).
   std::vector<int32_t> changes_q16_;
   std::vector<std::string> lines_;
   std::string error_;

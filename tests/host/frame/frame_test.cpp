@@ -177,3 +177,62 @@ TEST(GridState, InvalidParamsGiveDefinedResults) {
       p);
   CHECK(g2.speed_index < mdptrack::model::kMaxTargetSpeeds);
 }
+
+TEST_GROUP(AirRelativeMotion){};
+
+// Still air changes nothing, bit for bit: position, course, speed, acceleration.
+TEST(AirRelativeMotion, ZeroWindIsTheGroundMotionUnchanged) {
+  const frame::TargetMotion ground{1234567, -7654321, fixed::Angle::FromBam32(123456789),
+                                   fixed::Q16::FromRaw(654321)};
+  const frame::AirRelativeMotion air = frame::RelativeToAirMass(ground, -4321, {0, 0}, 1500);
+  LONGS_EQUAL(ground.x_mm, air.motion.x_mm);
+  LONGS_EQUAL(ground.y_mm, air.motion.y_mm);
+  LONGS_EQUAL(ground.course.raw_bam32(), air.motion.course.raw_bam32());
+  LONGS_EQUAL(ground.speed_m_s.raw(), air.motion.speed_m_s.raw());
+  LONGS_EQUAL(-4321, air.accel_q16);
+  CHECK_FALSE(air.course_kept);
+}
+
+// A worked example: a target driving east at 10 m/s under a 6 m/s wind blowing toward the
+// north. Through the air it moves at (10, -6) m/s: speed sqrt(136) = 11.6619 m/s, course
+// atan2(-6, 10) = -0.5404 rad (30.96 degrees right of east); an acceleration of 1 m/s^2 along
+// its course is cos(0.5404) = 0.8575 m/s^2 along the relative course. Tolerances: 3 LSB of Q16
+// for the speed and the acceleration (the velocity components' roundings), 1e-5 rad for the
+// course (those LSBs over 11.7 m/s, plus the CORDIC's 1.5e-9 rad).
+TEST(AirRelativeMotion, WorkedExampleCrossWind) {
+  const frame::TargetMotion ground{5000, 7000, fixed::Angle(), fixed::Q16::FromInt(10)};
+  const frame::AirRelativeMotion air =
+      frame::RelativeToAirMass(ground, fixed::Q16::FromInt(1).raw(), {0, 6000}, 1500);
+  LONGS_EQUAL(5000, air.motion.x_mm);
+  LONGS_EQUAL(7000, air.motion.y_mm);
+  DOUBLES_EQUAL(11.661904, air.motion.speed_m_s.raw() / 65536.0, 3.0 / 65536.0);
+  const double course_rad =
+      air.motion.course.raw_bam32() * (2.0 * 3.14159265358979323846) / 4294967296.0;
+  DOUBLES_EQUAL(-0.5404195, course_rad, 1e-5);
+  DOUBLES_EQUAL(0.8574929, air.accel_q16 / 65536.0, 3.0 / 65536.0);
+  CHECK_FALSE(air.course_kept);
+  // A wind from behind at the target's own speed: it stands still in the air; the course
+  // below the floor is the ground course, the projection of the acceleration is all of it.
+  const frame::AirRelativeMotion drifting =
+      frame::RelativeToAirMass(ground, fixed::Q16::FromInt(1).raw(), {10000, 0}, 1500);
+  LONGS_EQUAL(0, drifting.motion.speed_m_s.raw());
+  CHECK(drifting.course_kept);
+  LONGS_EQUAL(0, drifting.motion.course.raw_bam32());
+  LONGS_EQUAL(65536, drifting.accel_q16);
+  // A head wind: faster through the air, same course.
+  const frame::AirRelativeMotion head = frame::RelativeToAirMass(ground, 0, {-8000, 0}, 1500);
+  LONGS_EQUAL(18 * 65536, head.motion.speed_m_s.raw());
+  LONGS_EQUAL(0, head.motion.course.raw_bam32());
+}
+
+TEST(AirRelativeMotion, WindRangeIsChecked) {
+  CHECK(frame::WindInRange({frame::kMaxWindMmS, -frame::kMaxWindMmS}));
+  CHECK_FALSE(frame::WindInRange({frame::kMaxWindMmS + 1, 0}));
+  CHECK_FALSE(frame::WindInRange({0, -frame::kMaxWindMmS - 1}));
+  CHECK_FALSE(frame::WindInRange({std::numeric_limits<int32_t>::min(), 0}));
+  // Outside the range the components are clamped: still a defined motion.
+  const frame::TargetMotion ground{0, 0, fixed::Angle(), fixed::Q16::FromInt(5)};
+  const frame::AirRelativeMotion air =
+      frame::RelativeToAirMass(ground, 0, {std::numeric_limits<int32_t>::max(), 0}, 1500);
+  LONGS_EQUAL(95 * 65536, air.motion.speed_m_s.raw());
+}

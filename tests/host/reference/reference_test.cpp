@@ -191,3 +191,51 @@ TEST(MotionTrendReference, TheLedCourseOnlyAtOrAboveTheHoldSpeed) {
   DOUBLES_EQUAL(0.5, m.speed_m_s, 1e-12);
   DOUBLES_EQUAL(0.0, m.course_rad, 0.0);
 }
+
+TEST_GROUP(AirRelativeMotionReference){};
+
+// lib/frame's air-relative motion against its double twin on random ground motions and winds
+// (both up to 20 m/s). Tolerances: speed 3 LSB of Q16 (each velocity component rounds twice:
+// the Q30 product and the wind's mm/s -> Q16, and the hypot once); course 3 LSB over the
+// relative speed in rad plus 1e-8 (the CORDIC); acceleration 1 LSB plus |a| times that course
+// error. Within the speed tolerance of the floor the two may keep the course differently: such
+// samples are counted, not compared.
+TEST(AirRelativeMotionReference, FollowsTheFixedPointFrameOpenLoop) {
+  namespace fixed = mdptrack::fixed;
+  namespace frame = mdptrack::frame;
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  constexpr double kLsb = 1.0 / 65536.0;
+  constexpr double kBamToRad = 2.0 * std::numbers::pi / 4294967296.0;
+  int compared = 0;
+  int near_floor = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const auto course = fixed::Angle::FromBam32(static_cast<int32_t>(rng()));
+    const auto speed = fixed::Q16::FromRaw(static_cast<int32_t>((unit(rng) + 1.0) * 10.0 * 65536));
+    const auto accel_q16 = static_cast<int32_t>(unit(rng) * 65536);
+    const frame::Wind wind{static_cast<int32_t>(unit(rng) * 20000),
+                           static_cast<int32_t>(unit(rng) * 20000)};
+    const frame::AirRelativeMotion lib =
+        frame::RelativeToAirMass({0, 0, course, speed}, accel_q16, wind, 1500);
+    const mdptrack::reference::AirRelativeMotionReference twin =
+        mdptrack::reference::RelativeToAirMassReference(
+            course.raw_bam32() * kBamToRad, speed.raw() * kLsb, accel_q16 * kLsb,
+            {wind.x_mm_s * 1e-3, wind.y_mm_s * 1e-3}, 1.5);
+    if (std::fabs(twin.speed_m_s - 1.5) < 3 * kLsb) {
+      ++near_floor;
+      continue;
+    }
+    ++compared;
+    CHECK_EQUAL(twin.course_kept, lib.course_kept);
+    DOUBLES_EQUAL(twin.speed_m_s, lib.motion.speed_m_s.raw() * kLsb, 3 * kLsb);
+    const double course_error_rad = 3 * kLsb / std::max(twin.speed_m_s, 1.5) + 1e-8;
+    const double lib_course_rad = lib.motion.course.raw_bam32() * kBamToRad;
+    DOUBLES_EQUAL(0.0, mdptrack::reference::WrapPi(lib_course_rad - twin.course_rad),
+                  course_error_rad);
+    DOUBLES_EQUAL(twin.accel_m_s2, lib.accel_q16 * kLsb,
+                  kLsb + std::fabs(twin.accel_m_s2) * course_error_rad);
+  }
+  // Nothing passes by omission: nearly every sample was compared.
+  CHECK(compared > 19900);
+  std::printf("\nair_relative_near_floor: %d of 20000\n", near_floor);
+}

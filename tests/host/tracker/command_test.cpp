@@ -17,13 +17,15 @@ namespace tracker = mdptrack::tracker;
 using mdptrack::fixed::Angle;
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr uint16_t kFlags = tracker::kStatusCourseHeld | tracker::kStatusSpeedClamped;
+constexpr uint32_t kFlags = tracker::kStatusCourseHeld | tracker::kStatusSpeedClamped;
 
 void CheckSameCommand(const tracker::Command& a, const tracker::Command& b) {
   LONGS_EQUAL(a.action_steps, b.action_steps);
   LONGS_EQUAL(a.heading_change_rad.raw(), b.heading_change_rad.raw());
   LONGS_EQUAL(a.turn_rate_rad_s.raw(), b.turn_rate_rad_s.raw());
   LONGS_EQUAL(a.bank_angle_rad.raw(), b.bank_angle_rad.raw());
+  LONGS_EQUAL(a.heading_setpoint.raw_bam32(), b.heading_setpoint.raw_bam32());
+  LONGS_EQUAL(a.lateral_accel_m_s2.raw(), b.lateral_accel_m_s2.raw());
   LONGS_EQUAL(a.status, b.status);
   CHECK(a.source == b.source);
 }
@@ -37,13 +39,16 @@ TEST_GROUP(CommandBuilder) {
 };
 
 // Table I: 64 headings, 1 s steps, 12 m/s. Each entry is the kinematics of its action; the
-// double reference is a * 2 pi / 64, / 1 s, atan(12 omega / g). Tolerance 1e-4 rad: the Q16
-// rounding of each quantity (1.5e-5) plus the Q16 product in the bank angle's argument.
+// double reference is a * 2 pi / 64, / 1 s, 12 omega, atan(12 omega / g). Tolerance 1e-4 (rad,
+// rad/s, m/s^2): the Q16 rounding of each quantity (1.5e-5) plus the Q16 product in the lateral
+// acceleration and the bank angle's argument. The heading setpoint is the decision's heading
+// plus the change, exactly in BAM32 (checked from a heading near the wrap).
 TEST(CommandBuilder, TableIsTheKinematicsOfEveryAction) {
   const int32_t max_steps = mdptrack::model::MaxActionSteps(params);
   LONGS_EQUAL(2, max_steps);
   for (int32_t a = -max_steps; a <= max_steps; ++a) {
-    const tracker::Command c = commands.ForAction(a, kFlags, tracker::CommandSource::kRefine);
+    const tracker::Command c =
+        commands.ForAction(a, Angle(), kFlags, tracker::CommandSource::kRefine);
     tracker::Command expect = tracker::ActionKinematics(a, params, params.heading_count);
     expect.status = kFlags;
     expect.source = tracker::CommandSource::kRefine;
@@ -53,33 +58,47 @@ TEST(CommandBuilder, TableIsTheKinematicsOfEveryAction) {
     DOUBLES_EQUAL(heading_change, c.heading_change_rad.raw() / 65536.0, 1e-4);
     DOUBLES_EQUAL(omega, c.turn_rate_rad_s.raw() / 65536.0, 1e-4);
     DOUBLES_EQUAL(std::atan(12.0 * omega / 9.80665), c.bank_angle_rad.raw() / 65536.0, 1e-4);
+    DOUBLES_EQUAL(12.0 * omega, c.lateral_accel_m_s2.raw() / 65536.0, 1e-4);
+    LONGS_EQUAL(Angle::FromHeadingIndex(a, 64).raw_bam32(), c.heading_setpoint.raw_bam32());
+    const Angle near_wrap = Angle::HalfTurn() - Angle::FromHeadingIndex(1, 64);
+    const tracker::Command turned =
+        commands.ForAction(a, near_wrap, kFlags, tracker::CommandSource::kRefine);
+    LONGS_EQUAL(Angle::FromHeadingIndex(31 + a, 64).raw_bam32(),
+                turned.heading_setpoint.raw_bam32());
     // Left and right turns are mirror images, exactly.
-    const tracker::Command mirror = commands.ForAction(-a, kFlags, tracker::CommandSource::kRefine);
+    const tracker::Command mirror =
+        commands.ForAction(-a, Angle(), kFlags, tracker::CommandSource::kRefine);
     LONGS_EQUAL(-c.heading_change_rad.raw(), mirror.heading_change_rad.raw());
     LONGS_EQUAL(-c.turn_rate_rad_s.raw(), mirror.turn_rate_rad_s.raw());
     LONGS_EQUAL(-c.bank_angle_rad.raw(), mirror.bank_angle_rad.raw());
+    LONGS_EQUAL(-c.lateral_accel_m_s2.raw(), mirror.lateral_accel_m_s2.raw());
   }
 }
 
 TEST(CommandBuilder, ActionsBeyondTheRangeAreClampedToTheEnds) {
   for (const int32_t beyond : {3, 100, 2147483647}) {
-    CheckSameCommand(commands.ForAction(2, 0, tracker::CommandSource::kLookup),
-                     commands.ForAction(beyond, 0, tracker::CommandSource::kLookup));
-    CheckSameCommand(commands.ForAction(-2, 0, tracker::CommandSource::kLookup),
-                     commands.ForAction(-beyond, 0, tracker::CommandSource::kLookup));
+    CheckSameCommand(commands.ForAction(2, Angle(), 0, tracker::CommandSource::kLookup),
+                     commands.ForAction(beyond, Angle(), 0, tracker::CommandSource::kLookup));
+    CheckSameCommand(commands.ForAction(-2, Angle(), 0, tracker::CommandSource::kLookup),
+                     commands.ForAction(-beyond, Angle(), 0, tracker::CommandSource::kLookup));
   }
 }
 
 TEST(CommandBuilder, HoldHeadingIsActionZeroAndNeedsNoTable) {
   const tracker::Command hold = tracker::CommandBuilder::HoldHeading(kFlags);
-  CheckSameCommand(commands.ForAction(0, kFlags, tracker::CommandSource::kHoldHeading), hold);
+  CheckSameCommand(commands.ForAction(0, Angle(), kFlags, tracker::CommandSource::kHoldHeading),
+                   hold);
+  // The held heading is the setpoint.
+  const Angle heading = Angle::FromHeadingIndex(-7, 64);
+  CheckSameCommand(commands.ForAction(0, heading, kFlags, tracker::CommandSource::kHoldHeading),
+                   tracker::CommandBuilder::HoldHeading(kFlags, heading));
   LONGS_EQUAL(0, hold.action_steps);
   LONGS_EQUAL(0, hold.heading_change_rad.raw());
   LONGS_EQUAL(0, hold.turn_rate_rad_s.raw());
   LONGS_EQUAL(0, hold.bank_angle_rad.raw());
   // Before Init every action is the hold-heading command.
   const tracker::CommandBuilder empty;
-  CheckSameCommand(hold, empty.ForAction(2, kFlags, tracker::CommandSource::kHoldHeading));
+  CheckSameCommand(hold, empty.ForAction(2, Angle(), kFlags, tracker::CommandSource::kHoldHeading));
 }
 
 TEST(CommandBuilder, TurnTowardTargetTurnsAtMostTheLargestAction) {
@@ -101,8 +120,9 @@ TEST(CommandBuilder, TurnTowardTargetTurnsAtMostTheLargestAction) {
     LONGS_EQUAL(c.action, command.action_steps);
     LONGS_EQUAL(kFlags, command.status);
     CHECK(command.source == tracker::CommandSource::kTurnToTarget);
-    CheckSameCommand(commands.ForAction(c.action, kFlags, tracker::CommandSource::kTurnToTarget),
-                     command);
+    CheckSameCommand(
+        commands.ForAction(c.action, c.heading, kFlags, tracker::CommandSource::kTurnToTarget),
+        command);
   }
   // Offsets beyond int32 (the world's opposite corners) keep the bearing: north-east.
   const tracker::Command far = commands.TurnTowardTarget(

@@ -48,7 +48,8 @@ TEST(CApi, InitValidatesTheBlob) {
   // A failed init leaves no live tracker behind.
   mdptrack_own_state own{0, 0, 0};
   mdptrack_command cmd{};
-  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED, mdptrack_tracker_update(&storage, nullptr, &own, &cmd));
+  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED,
+              mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
   CHECK(cmd.status_flags & MDPTRACK_FLAG_NOT_INITIALISED);
 }
 
@@ -65,18 +66,29 @@ TEST(CApi, UpdateMatchesTheCppObject) {
   config.mode = tracker::ControllerMode::kLookup;
   CHECK(reference.Init(Shared().view, config) == tracker::InitStatus::kOk);
   for (int step = 0; step < 30; ++step) {
-    const mdptrack_observation obs{3000 * step, 1000 * step};
+    const mdptrack_observation obs{3000 * step, 1000 * step, 0};
     const mdptrack_own_state own{3000 * step - 80000, 40000, 65536 / 4};
+    // A light wind from the second half on: both sides see the same one.
+    const mdptrack_wind wind{step >= 15 ? 2000 : 0, step >= 15 ? -1500 : 0};
+    const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
     mdptrack_command cmd{};
     LONGS_EQUAL(MDPTRACK_OK,
-                mdptrack_tracker_update(&storage, step % 4 == 3 ? nullptr : &obs, &own, &cmd));
+                mdptrack_tracker_update(&storage, time_us, step % 4 == 3 ? nullptr : &obs, &own,
+                                        step % 5 == 4 ? nullptr : &wind, &cmd));
     const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm};
-    const auto expect = reference.Update(
-        step % 4 == 3 ? nullptr : &cobs,
-        {own.x_mm, own.y_mm, fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(own.heading_q16))});
+    const tracker::Wind cwind{wind.x_mm_s, wind.y_mm_s};
+    tracker::UpdateInput input;
+    input.time_us = time_us;
+    input.observation = step % 4 == 3 ? nullptr : &cobs;
+    input.own = {own.x_mm, own.y_mm,
+                 fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(own.heading_q16))};
+    input.wind = step % 5 == 4 ? nullptr : &cwind;
+    const auto expect = reference.Update(input);
     LONGS_EQUAL(expect.action_steps, cmd.action_steps);
     LONGS_EQUAL(expect.status, cmd.status_flags);
     LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);
+    LONGS_EQUAL(expect.heading_setpoint.ToRadQ16().raw(), cmd.heading_setpoint_q16);
+    LONGS_EQUAL(expect.lateral_accel_m_s2.raw(), cmd.lateral_accel_q16);
   }
 }
 
@@ -87,18 +99,38 @@ TEST(CApi, FloatBoundaryRejectsNanAndInf) {
   mdptrack_command cmd{};
   const float nan = std::numeric_limits<float>::quiet_NaN();
   const float inf = std::numeric_limits<float>::infinity();
+  const mdptrack_observation_f obs{10.0f, 20.0f, 0.0f};
+  const mdptrack_own_state_f own{-50.0f, 0.0f, 0.5f};
+  const mdptrack_own_state_f bad_x{nan, 0.0f, 0.0f};
+  const mdptrack_own_state_f bad_heading{0.0f, 0.0f, inf};
   LONGS_EQUAL(MDPTRACK_ERR_BAD_INPUT,
-              mdptrack_tracker_update_f(&storage, 1, 0.0f, 0.0f, nan, 0.0f, 0.0f, &cmd));
+              mdptrack_tracker_update_f(&storage, 0, &obs, &bad_x, nullptr, &cmd));
   LONGS_EQUAL(0, cmd.action_steps);
   LONGS_EQUAL(MDPTRACK_ERR_BAD_INPUT,
-              mdptrack_tracker_update_f(&storage, 1, 0.0f, 0.0f, 0.0f, 0.0f, inf, &cmd));
-  LONGS_EQUAL(MDPTRACK_OK,
-              mdptrack_tracker_update_f(&storage, 1, 10.0f, 20.0f, -50.0f, 0.0f, 0.5f, &cmd));
-  LONGS_EQUAL(MDPTRACK_OK,
-              mdptrack_tracker_update_f(&storage, 1, nan, 20.0f, -50.0f, 0.0f, 0.5f, &cmd));
-  CHECK(cmd.status_flags & MDPTRACK_FLAG_OBSERVATION_INVALID);
+              mdptrack_tracker_update_f(&storage, 0, &obs, &bad_heading, nullptr, &cmd));
   LONGS_EQUAL(MDPTRACK_ERR_NULL,
-              mdptrack_tracker_update_f(&storage, 0, 0.0f, 0.0f, 0.0f, 0.0f, 0.0f, nullptr));
+              mdptrack_tracker_update_f(&storage, 0, &obs, nullptr, nullptr, &cmd));
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update_f(&storage, 0, &obs, &own, nullptr, &cmd));
+  LONGS_EQUAL(0,
+              cmd.status_flags & (MDPTRACK_FLAG_OBSERVATION_INVALID | MDPTRACK_FLAG_WIND_INVALID));
+  // A NaN coordinate, or a negative or NaN sigma, makes the observation invalid: ignored.
+  for (const mdptrack_observation_f& bad :
+       {mdptrack_observation_f{nan, 20.0f, 0.0f}, mdptrack_observation_f{10.0f, 20.0f, -1.0f},
+        mdptrack_observation_f{10.0f, 20.0f, nan}}) {
+    LONGS_EQUAL(MDPTRACK_OK,
+                mdptrack_tracker_update_f(&storage, 1000000, &bad, &own, nullptr, &cmd));
+    CHECK(cmd.status_flags & MDPTRACK_FLAG_OBSERVATION_INVALID);
+    CHECK(cmd.status_flags & MDPTRACK_FLAG_NO_OBSERVATION);
+  }
+  // A NaN wind, or one beyond 100 m/s, is ignored and flagged; the observation still counts.
+  for (const mdptrack_wind_f& bad :
+       {mdptrack_wind_f{nan, 0.0f}, mdptrack_wind_f{0.0f, inf}, mdptrack_wind_f{100.5f, 0.0f}}) {
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update_f(&storage, 2000000, &obs, &own, &bad, &cmd));
+    CHECK(cmd.status_flags & MDPTRACK_FLAG_WIND_INVALID);
+    LONGS_EQUAL(0, cmd.status_flags & MDPTRACK_FLAG_NO_OBSERVATION);
+  }
+  LONGS_EQUAL(MDPTRACK_ERR_NULL,
+              mdptrack_tracker_update_f(&storage, 0, &obs, &own, nullptr, nullptr));
 }
 
 // Controllers 2 (corridor) and 3 (rollout) are accepted and run the C++ Tracker's kCorridor and
@@ -132,12 +164,18 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
       // Accelerating at 0.5 m/s^2 for 15 steps, then constant: online mode's rollouts get the
       // acceleration on the ramp.
       const int32_t x_mm = step <= 15 ? 250 * step * step : 56250 + 7500 * (step - 15);
-      const mdptrack_observation obs{x_mm, 0};
+      const mdptrack_observation obs{x_mm, 0, 0};
       const mdptrack_own_state own{x_mm - 50000, 60000, 0};
+      const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
       mdptrack_command cmd{};
-      LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, &obs, &own, &cmd));
+      LONGS_EQUAL(MDPTRACK_OK,
+                  mdptrack_tracker_update(&storage, time_us, &obs, &own, nullptr, &cmd));
       const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm};
-      const auto expect = reference.Update(&cobs, {own.x_mm, own.y_mm, fixed::Angle()});
+      tracker::UpdateInput input;
+      input.time_us = time_us;
+      input.observation = &cobs;
+      input.own = {own.x_mm, own.y_mm, fixed::Angle()};
+      const auto expect = reference.Update(input);
       LONGS_EQUAL(expect.action_steps, cmd.action_steps);
       LONGS_EQUAL(expect.status, cmd.status_flags);
       LONGS_EQUAL(expect.bank_angle_rad.raw(), cmd.bank_angle_q16);

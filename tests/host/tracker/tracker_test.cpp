@@ -13,6 +13,7 @@
 #include <cstring>
 #include <limits>
 
+#include "mdptrack/fixed/trig.hpp"
 #include "mdptrack/tracker/tracker.hpp"
 #include "tracker_test_table.hpp"
 
@@ -32,11 +33,27 @@ constexpr double kPi = 3.14159265358979323846;
 // The corridor mode's arena (30 KB): static, as Tracker::Init asks, shared by the tests in turn.
 tracker::CorridorArena g_corridor;
 
+// One call per decision step, as a caller at the model's rate makes them: call k at time
+// k * step, in still air.
+tracker::Command UpdateAtNextStep(tracker::Tracker* t, uint64_t* calls,
+                                  const mdptrack::estimate::Observation* obs,
+                                  const tracker::OwnState& own) {
+  tracker::UpdateInput input;
+  input.time_us = (*calls)++ * static_cast<uint64_t>(Shared().params.step_ms) * 1000U;
+  input.observation = obs;
+  input.own = own;
+  return t->Update(input);
+}
+
 }  // namespace
 
 TEST_GROUP(TrackerBehaviour) {
   tracker::Tracker* t = nullptr;
+  uint64_t calls = 0;
   void setup() override { t = new tracker::Tracker(); }
+  tracker::Command Feed(const mdptrack::estimate::Observation* obs, const tracker::OwnState& own) {
+    return UpdateAtNextStep(t, &calls, obs, own);
+  }
   void teardown() override { delete t; }
   void InitLookup() {
     auto config = tracker::DefaultConfig(Shared().params);
@@ -46,7 +63,7 @@ TEST_GROUP(TrackerBehaviour) {
 };
 
 TEST(TrackerBehaviour, UninitialisedHoldsHeading) {
-  const auto c = t->Update(nullptr, {0, 0, Angle()});
+  const auto c = Feed(nullptr, {0, 0, Angle()});
   LONGS_EQUAL(0, c.action_steps);
   CHECK(c.status & tracker::kStatusNotInitialised);
   CHECK(c.source == tracker::CommandSource::kHoldHeading);
@@ -67,7 +84,7 @@ TEST(TrackerBehaviour, InitRefusesEmptyTableAndBadConfig) {
 
 TEST(TrackerBehaviour, NoObservationYetHoldsHeading) {
   InitLookup();
-  const auto c = t->Update(nullptr, {0, 0, Angle()});
+  const auto c = Feed(nullptr, {0, 0, Angle()});
   LONGS_EQUAL(0, c.action_steps);
   CHECK(c.status & tracker::kStatusNoTarget);
   CHECK(c.status & tracker::kStatusNoObservation);
@@ -79,7 +96,7 @@ TEST(TrackerBehaviour, LookupCommandIsTheTableActionAtTheGridState) {
   int checked = 0;
   for (int step = 0; step < 20; ++step) {
     const mdptrack::estimate::Observation obs{4000 * step, 0};
-    const auto c = t->Update(&obs, {4000 * step - 50000, 100000, Angle()});
+    const auto c = Feed(&obs, {4000 * step - 50000, 100000, Angle()});
     const auto& info = t->last_step();
     if (!info.grid_state.in_grid) continue;
     LONGS_EQUAL(table::Action(Shared().view, info.grid_state.speed_index, info.grid_state.ix,
@@ -98,15 +115,15 @@ TEST(TrackerBehaviour, OutsideGridTurnsTowardTarget) {
   // Target at the origin, UAV 5 km east heading north: the target is to the left (CCW).
   const mdptrack::estimate::Observation obs{0, 0};
   const tracker::OwnState own{5000000, 0, Angle::QuarterTurn()};
-  auto c = t->Update(&obs, own);
+  auto c = Feed(&obs, own);
   CHECK(c.status & tracker::kStatusOutsideGrid);
   CHECK(c.source == tracker::CommandSource::kTurnToTarget);
   LONGS_EQUAL(2, c.action_steps);
   // Heading south instead: the target is to the right.
-  c = t->Update(&obs, {5000000, 0, -Angle::QuarterTurn()});
+  c = Feed(&obs, {5000000, 0, -Angle::QuarterTurn()});
   LONGS_EQUAL(-2, c.action_steps);
   // Heading straight at it (west): no turn.
-  c = t->Update(&obs, {5000000, 0, Angle::HalfTurn()});
+  c = Feed(&obs, {5000000, 0, Angle::HalfTurn()});
   LONGS_EQUAL(0, c.action_steps);
 }
 
@@ -116,7 +133,7 @@ TEST(TrackerBehaviour, SpeedBeyondTableIsClampedAndFlagged) {
   tracker::Command c{};
   for (int step = 0; step < 6; ++step) {
     const mdptrack::estimate::Observation obs{20000 * step, 0};
-    c = t->Update(&obs, {20000 * step - 30000, 30000, Angle()});
+    c = Feed(&obs, {20000 * step - 30000, 30000, Angle()});
   }
   CHECK(c.status & tracker::kStatusSpeedClamped);
   LONGS_EQUAL(Shared().params.target_speed_count - 1, t->last_step().grid_state.speed_index);
@@ -125,10 +142,10 @@ TEST(TrackerBehaviour, SpeedBeyondTableIsClampedAndFlagged) {
 TEST(TrackerBehaviour, OutOfRangeObservationIsIgnoredAndEstimateKept) {
   InitLookup();
   const mdptrack::estimate::Observation good{1000, 2000};
-  (void)t->Update(&good, {0, 0, Angle()});
+  (void)Feed(&good, {0, 0, Angle()});
   const auto before = t->estimate();
   const mdptrack::estimate::Observation bad{std::numeric_limits<int32_t>::max(), 0};
-  const auto c = t->Update(&bad, {0, 0, Angle()});
+  const auto c = Feed(&bad, {0, 0, Angle()});
   CHECK(c.status & tracker::kStatusObservationInvalid);
   LONGS_EQUAL(before.x_mm, t->estimate().x_mm);
   LONGS_EQUAL(before.y_mm, t->estimate().y_mm);
@@ -137,7 +154,7 @@ TEST(TrackerBehaviour, OutOfRangeObservationIsIgnoredAndEstimateKept) {
 TEST(TrackerBehaviour, CommandUnitsMatchTheAction) {
   InitLookup();
   const mdptrack::estimate::Observation obs{0, 0};
-  const auto c = t->Update(&obs, {5000000, 0, Angle::QuarterTurn()});
+  const auto c = Feed(&obs, {5000000, 0, Angle::QuarterTurn()});
   LONGS_EQUAL(2, c.action_steps);
   const double heading_change = 2.0 * 2.0 * kPi / 64.0;
   const double omega = heading_change / 1.0;
@@ -155,7 +172,7 @@ TEST(TrackerBehaviour, OnlineModeRefinesInsideTheGrid) {
   tracker::Command c{};
   for (int step = 0; step < 10; ++step) {
     const mdptrack::estimate::Observation obs{4000 * step, 0};
-    c = t->Update(&obs, {4000 * step - 50000, 60000, Angle()});
+    c = Feed(&obs, {4000 * step - 50000, 60000, Angle()});
   }
   CHECK(c.source == tracker::CommandSource::kRefine);
   CHECK(c.action_steps >= -2 && c.action_steps <= 2);
@@ -178,7 +195,11 @@ int32_t RampThenCruiseXmm(int32_t step) {
 
 TEST_GROUP(TrackerRefineChoice) {
   tracker::Tracker* t = nullptr;
+  uint64_t calls = 0;
   void setup() override { t = new tracker::Tracker(); }
+  tracker::Command Feed(const mdptrack::estimate::Observation* obs, const tracker::OwnState& own) {
+    return UpdateAtNextStep(t, &calls, obs, own);
+  }
   void teardown() override { delete t; }
   void Init(tracker::ControllerMode mode) {
     auto config = tracker::DefaultConfig(Shared().params);
@@ -193,7 +214,7 @@ TEST_GROUP(TrackerRefineChoice) {
   void Step(int32_t x_mm) {
     reached = false;
     const mdptrack::estimate::Observation obs{x_mm, 0};
-    const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
+    const tracker::Command c = Feed(&obs, {x_mm - 50000, 60000, Angle()});
     const tracker::StepInfo& info = t->last_step();
     if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return;
     reached = true;
@@ -236,7 +257,7 @@ TEST(TrackerRefineChoice, RolloutRanIsClearedOnStepsWithoutRefinement) {
   CHECK(t->last_step().decision.engine() == tracker::DecisionEngine::kRollout);
   const mdptrack::estimate::Observation obs{ConstantSpeedXmm(12), 0};
   // 5 km from the target: far outside the coarse grid.
-  const tracker::Command c = t->Update(&obs, {ConstantSpeedXmm(12) - 5000000, 0, Angle()});
+  const tracker::Command c = Feed(&obs, {ConstantSpeedXmm(12) - 5000000, 0, Angle()});
   CHECK(c.source == tracker::CommandSource::kTurnToTarget);
   CHECK_FALSE(t->last_step().decision.engine() == tracker::DecisionEngine::kRollout);
 }
@@ -397,7 +418,7 @@ TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
       // Variant 0 at constant speed; the others on the ramp, which variant 0 would lead.
       const int32_t x_mm = variant == 0 ? ConstantSpeedXmm(step) : AcceleratingXmm(step);
       const mdptrack::estimate::Observation obs{x_mm, 0};
-      const tracker::Command c = t->Update(&obs, {x_mm - 50000, 60000, Angle()});
+      const tracker::Command c = Feed(&obs, {x_mm - 50000, 60000, Angle()});
       if (c.source == tracker::CommandSource::kHoldHeading) continue;
       ++decided;
       const tracker::StepInfo& info = t->last_step();
@@ -437,7 +458,7 @@ TEST(TrackerRefineChoice, LeadTurnsTheCourseAheadOnACircle) {
         obs.x_mm - static_cast<int32_t>(std::lround(40000.0 * std::cos(course))),
         obs.y_mm - static_cast<int32_t>(std::lround(40000.0 * std::sin(course))),
         Angle::FromRadQ16(Q16::FromRaw(static_cast<int32_t>(std::lround(course * 65536.0))))};
-    static_cast<void>(t->Update(&obs, own));
+    static_cast<void>(Feed(&obs, own));
     if (step < 20) continue;
     const tracker::StepInfo& info = t->last_step();
     CHECK(info.motion.velocity_led);
@@ -545,4 +566,170 @@ TEST(TrackerRefineChoice, InitNamesTheCauseOfEachRefusal) {
     }
   }
   STRCMP_EQUAL("bad_motion_config", tracker::InitStatusName(tracker::InitStatus::kBadMotionConfig));
+}
+
+namespace {
+
+// A closed loop flown twice at once: the windy problem (ground positions, the wind given)
+// and the same problem seen from the air mass (every position shifted by -w t, the target's
+// velocity v - w, still air). The UAV flies through the air at the model's airspeed, turning
+// by the windy Tracker's action at each step; its heading is the same in both.
+struct AirMassPair {
+  tracker::Tracker* windy;
+  tracker::Tracker* still;
+  int32_t steps_equal = 0;
+  int32_t steps_refined = 0;
+  int32_t steps = 0;
+};
+
+void FlyAirMassPair(AirMassPair* pair, int32_t step_count, const tracker::Wind& wind,
+                    int32_t target_vx_mm_s, int32_t target_vy_mm_s) {
+  const int32_t step_ms = Shared().params.step_ms;
+  const int32_t heading_count = Shared().view.heading_count;
+  const int64_t airspeed_mm_s = Shared().params.uav_speed_mm_s;
+  int64_t air_x_mm = -50000;  // The UAV in the air mass's frame, 50 m behind, 60 m left.
+  int64_t air_y_mm = 60000;
+  Angle heading;
+  for (int32_t k = 0; k < step_count; ++k) {
+    const int64_t t_ms = int64_t{k} * step_ms;
+    const auto ground_x = static_cast<int32_t>(target_vx_mm_s * t_ms / 1000);
+    const auto ground_y = static_cast<int32_t>(target_vy_mm_s * t_ms / 1000);
+    const auto drift_x = static_cast<int32_t>(wind.x_mm_s * t_ms / 1000);
+    const auto drift_y = static_cast<int32_t>(wind.y_mm_s * t_ms / 1000);
+    const mdptrack::estimate::Observation ground_obs{ground_x, ground_y};
+    const mdptrack::estimate::Observation air_obs{ground_x - drift_x, ground_y - drift_y};
+    tracker::UpdateInput in_wind;
+    in_wind.time_us = static_cast<uint64_t>(t_ms) * 1000U;
+    in_wind.observation = &ground_obs;
+    in_wind.own = {static_cast<int32_t>(air_x_mm) + drift_x,
+                   static_cast<int32_t>(air_y_mm) + drift_y, heading};
+    in_wind.wind = &wind;
+    tracker::UpdateInput in_air = in_wind;
+    in_air.observation = &air_obs;
+    in_air.own = {static_cast<int32_t>(air_x_mm), static_cast<int32_t>(air_y_mm), heading};
+    in_air.wind = nullptr;
+    const tracker::Command a = pair->windy->Update(in_wind);
+    const tracker::Command b = pair->still->Update(in_air);
+    ++pair->steps;
+    if (a.action_steps == b.action_steps && a.source == b.source) ++pair->steps_equal;
+    if (a.source == tracker::CommandSource::kRefine) ++pair->steps_refined;
+    // Fly the step through the air: the new heading, then one step at the airspeed.
+    heading = heading + Angle::FromHeadingIndex(a.action_steps, heading_count);
+    const mdptrack::fixed::SinCos<30> sc = mdptrack::fixed::SinCosQ30(heading);
+    air_x_mm += airspeed_mm_s * step_ms / 1000 * sc.cos.raw() / (int64_t{1} << 30);
+    air_y_mm += airspeed_mm_s * step_ms / 1000 * sc.sin.raw() / (int64_t{1} << 30);
+  }
+}
+
+}  // namespace
+
+TEST_GROUP(TrackerWind) {
+  tracker::Tracker* windy = nullptr;
+  tracker::Tracker* still = nullptr;
+  void setup() override {
+    windy = new tracker::Tracker();
+    still = new tracker::Tracker();
+  }
+  void teardown() override {
+    delete windy;
+    delete still;
+  }
+  void Init(tracker::ControllerMode mode) {
+    auto config = tracker::DefaultConfig(Shared().params);
+    config.mode = mode;
+    CHECK(windy->Init(Shared().view, config) == tracker::InitStatus::kOk);
+    CHECK(still->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  }
+};
+
+// A zero wind and no wind decide alike, bit for bit, in every field of the command and of the
+// frame the decision saw.
+TEST(TrackerWind, ZeroWindDecidesExactlyAsStillAir) {
+  for (const tracker::ControllerMode mode :
+       {tracker::ControllerMode::kLookup, tracker::ControllerMode::kOnline}) {
+    Init(mode);
+    const tracker::Wind zero{0, 0};
+    for (int32_t k = 0; k < 25; ++k) {
+      const mdptrack::estimate::Observation obs{5000 * k, 1000 * k};
+      tracker::UpdateInput input;
+      input.time_us = static_cast<uint64_t>(k) * 1000000U;
+      input.observation = k % 6 == 5 ? nullptr : &obs;
+      input.own = {5000 * k - 40000, 70000, Angle::FromHeadingIndex(k, 64)};
+      const tracker::Command a = still->Update(input);
+      input.wind = &zero;
+      const tracker::Command b = windy->Update(input);
+      LONGS_EQUAL(a.action_steps, b.action_steps);
+      LONGS_EQUAL(a.heading_change_rad.raw(), b.heading_change_rad.raw());
+      LONGS_EQUAL(a.heading_setpoint.raw_bam32(), b.heading_setpoint.raw_bam32());
+      LONGS_EQUAL(a.status, b.status);
+      CHECK(a.source == b.source);
+      const tracker::StepInfo& sa = still->last_step();
+      const tracker::StepInfo& sb = windy->last_step();
+      LONGS_EQUAL(sa.frame_state.x_m.raw(), sb.frame_state.x_m.raw());
+      LONGS_EQUAL(sa.frame_state.y_m.raw(), sb.frame_state.y_m.raw());
+      LONGS_EQUAL(sa.frame_state.theta.raw_bam32(), sb.frame_state.theta.raw_bam32());
+      LONGS_EQUAL(sa.frame_state.speed_m_s.raw(), sb.frame_state.speed_m_s.raw());
+      LONGS_EQUAL(sa.air.accel_q16, sb.air.accel_q16);
+    }
+  }
+}
+
+// Under a steady wind, with noise-free fixes, the Tracker decides step for step as it does on
+// the windless problem seen from the air mass: the estimator follows the ground motion, the
+// frame and the decision take it relative to the air. The two differ only by the fixed-point
+// roundings of two different position streams (< 1e-4 m, < 1e-4 m/s), far from any decision
+// boundary on this path, so every step must agree.
+TEST(TrackerWind, SteadyWindDecidesAsTheAirMassProblem) {
+  for (const tracker::ControllerMode mode :
+       {tracker::ControllerMode::kLookup, tracker::ControllerMode::kOnline}) {
+    Init(mode);
+    AirMassPair pair{windy, still};
+    // Target 6 m/s east and 2 m/s north over the ground, wind 3 m/s east and 4 m/s south:
+    // through the air it moves at (3, 6) m/s, 6.7 m/s.
+    FlyAirMassPair(&pair, mode == tracker::ControllerMode::kOnline ? 30 : 60, {3000, -4000}, 6000,
+                   2000);
+    LONGS_EQUAL(pair.steps, pair.steps_equal);
+    // The relative motion is what the frame used: 6.7 m/s, not the ground's 6.3 m/s.
+    DOUBLES_EQUAL(6.7082, windy->last_step().air.motion.speed_m_s.raw() / 65536.0, 1e-3);
+    DOUBLES_EQUAL(6.7082, still->last_step().air.motion.speed_m_s.raw() / 65536.0, 1e-3);
+    if (mode == tracker::ControllerMode::kOnline) CHECK(pair.steps_refined >= 25);
+  }
+}
+
+// The wind is what moves the decision: the same ground stream in still air decides otherwise
+// on some steps (so the equality above is not trivial).
+TEST(TrackerWind, TheWindChangesTheDecisions) {
+  Init(tracker::ControllerMode::kLookup);
+  const tracker::Wind wind{3000, -4000};
+  int32_t differ = 0;
+  for (int32_t k = 0; k < 40; ++k) {
+    const mdptrack::estimate::Observation obs{6000 * k, 2000 * k};
+    tracker::UpdateInput input;
+    input.time_us = static_cast<uint64_t>(k) * 1000000U;
+    input.observation = &obs;
+    input.own = {6000 * k - 50000, 2000 * k + 60000, Angle::FromHeadingIndex(3 * k, 64)};
+    const tracker::Command a = still->Update(input);
+    input.wind = &wind;
+    const tracker::Command b = windy->Update(input);
+    if (a.action_steps != b.action_steps) ++differ;
+  }
+  CHECK(differ > 0);
+}
+
+// A wind beyond frame::kMaxWindMmS is ignored (still air) and flagged.
+TEST(TrackerWind, WindOutOfRangeIsIgnoredAndFlagged) {
+  Init(tracker::ControllerMode::kLookup);
+  const tracker::Wind bad{0, -mdptrack::frame::kMaxWindMmS - 1};
+  for (int32_t k = 0; k < 10; ++k) {
+    const mdptrack::estimate::Observation obs{4000 * k, 0};
+    tracker::UpdateInput input;
+    input.time_us = static_cast<uint64_t>(k) * 1000000U;
+    input.observation = &obs;
+    input.own = {4000 * k - 50000, 60000, Angle()};
+    const tracker::Command a = still->Update(input);
+    input.wind = &bad;
+    const tracker::Command b = windy->Update(input);
+    LONGS_EQUAL(a.action_steps, b.action_steps);
+    LONGS_EQUAL(a.status | tracker::kStatusWindInvalid, b.status);
+  }
 }

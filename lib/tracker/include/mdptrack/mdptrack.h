@@ -5,10 +5,10 @@
  * stay valid (normally the flash-resident Table I set), then call mdptrack_tracker_update()
  * once per decision step (ModelParams::step_ms, 1 s for Table I).
  *
- * Units: positions in millimetres (int32), angles in radians Q16.16 (int32, value * 65536),
- * counter-clockwise from world +x. The *_f variants take float metres and radians and check
- * them (NaN, inf, out of range) without using floating-point arithmetic.
- * Every function returns an mdptrack_status; MDPTRACK_OK is 0. */
+ * Units: positions in millimetres (int32), velocities in mm/s, angles in radians Q16.16
+ * (int32, value * 65536), counter-clockwise from world +x, times in microseconds. The *_f variants
+ * take float metres and radians and check them (NaN, inf, out of range) without using
+ * floating-point arithmetic. Every function returns an mdptrack_status; MDPTRACK_OK is 0. */
 #ifndef MDPTRACK_MDPTRACK_H_
 #define MDPTRACK_MDPTRACK_H_
 
@@ -48,13 +48,39 @@ typedef enum mdptrack_controller {
 typedef struct mdptrack_observation {
   int32_t x_mm; /* target position, world frame */
   int32_t y_mm;
+  int32_t sigma_mm; /* the fix's 1-sigma error per axis; 0 = unknown (the configured sigma) */
 } mdptrack_observation;
 
 typedef struct mdptrack_own_state {
   int32_t x_mm; /* UAV position, world frame */
   int32_t y_mm;
-  int32_t heading_q16; /* course over ground, rad Q16, CCW from +x, any value (wrapped) */
+  /* heading through the air (yaw), rad Q16, CCW from +x, any value (wrapped); in still air
+   * the course over ground */
+  int32_t heading_q16;
 } mdptrack_own_state;
+
+typedef struct mdptrack_wind {
+  int32_t x_mm_s; /* the air mass's velocity over the ground, world frame, |.| <= 100 m/s */
+  int32_t y_mm_s;
+} mdptrack_wind;
+
+/* The same three in float metres, m/s and radians (checked without float arithmetic). */
+typedef struct mdptrack_observation_f {
+  float x_m;
+  float y_m;
+  float sigma_m; /* 0 = unknown */
+} mdptrack_observation_f;
+
+typedef struct mdptrack_own_state_f {
+  float x_m;
+  float y_m;
+  float heading_rad;
+} mdptrack_own_state_f;
+
+typedef struct mdptrack_wind_f {
+  float x_m_s;
+  float y_m_s;
+} mdptrack_wind_f;
 
 typedef struct mdptrack_command {
   int32_t action_steps;       /* heading change in steps of 2*pi/heading_count, e.g. -2..2 */
@@ -63,6 +89,10 @@ typedef struct mdptrack_command {
   int32_t bank_angle_q16;     /* rad Q16, positive for a left turn */
   uint32_t status_flags;      /* MDPTRACK_FLAG_* bits */
   uint32_t source;            /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target */
+  /* heading through the air to reach by the end of the step, rad Q16 in [-pi, pi), CCW from
+   * +x: the own heading of the decision plus the heading change */
+  int32_t heading_setpoint_q16;
+  int32_t lateral_accel_q16; /* m/s^2 Q16, airspeed * turn rate, positive to the left */
 } mdptrack_command;
 
 /* Bits of mdptrack_command.status_flags (the same as mdptrack::tracker::StatusFlag). */
@@ -76,6 +106,12 @@ typedef struct mdptrack_command {
 #define MDPTRACK_FLAG_SPEED_CLAMPED 0x0080u
 #define MDPTRACK_FLAG_OUTSIDE_GRID 0x0100u
 #define MDPTRACK_FLAG_REFINE_FALLBACK 0x0200u
+#define MDPTRACK_FLAG_BETWEEN_DECISIONS 0x0400u   /* command in force returned */
+#define MDPTRACK_FLAG_GAP_PREDICTED 0x0800u       /* more than one step since the last call */
+#define MDPTRACK_FLAG_TIME_NOT_INCREASING 0x1000u /* repeated or backward time_us: ignored */
+#define MDPTRACK_FLAG_TARGET_LOST 0x2000u         /* no fix for too long: loitering */
+#define MDPTRACK_FLAG_ABOVE_TABLE_SPEED 0x4000u   /* relative speed above the table: chasing */
+#define MDPTRACK_FLAG_WIND_INVALID 0x8000u        /* wind out of range or not finite: ignored */
 
 /* Validates the table blob (magic, version, geometry, offsets, CRC) and initialises the
  * tracker; controller is an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER).
@@ -84,19 +120,22 @@ typedef struct mdptrack_command {
 mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
                                       size_t table_bytes, int32_t controller);
 
-/* One decision step. observation may be NULL (no fix this step). On MDPTRACK_OK, *command
- * holds the step's command; on an error *command is a defined hold-heading command. */
-mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker,
+/* One call at time_us (monotonic microseconds). observation may be NULL (no fix in this
+ * call), wind may be NULL (still air). On MDPTRACK_OK, *command holds the command; on an
+ * error *command is a defined hold-heading command. */
+mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker, uint64_t time_us,
                                         const mdptrack_observation* observation,
-                                        const mdptrack_own_state* own, mdptrack_command* command);
+                                        const mdptrack_own_state* own, const mdptrack_wind* wind,
+                                        mdptrack_command* command);
 
-/* The same with float metres and radians. has_observation = 0 means no fix this step. An
- * observation that is NaN, inf or out of range is ignored (flagged OBSERVATION_INVALID); an
- * own state that is returns MDPTRACK_ERR_BAD_INPUT with a hold-heading command. */
-mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, int has_observation,
-                                          float obs_x_m, float obs_y_m, float uav_x_m,
-                                          float uav_y_m, float uav_heading_rad,
-                                          mdptrack_command* command);
+/* The same with float metres, m/s and radians. An observation that is NaN, inf or out of
+ * range (or a sigma that is negative) is ignored (flagged OBSERVATION_INVALID); a wind that is
+ * is ignored (flagged WIND_INVALID, still air); an own state that is returns
+ * MDPTRACK_ERR_BAD_INPUT with a hold-heading command. */
+mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, uint64_t time_us,
+                                          const mdptrack_observation_f* observation,
+                                          const mdptrack_own_state_f* own,
+                                          const mdptrack_wind_f* wind, mdptrack_command* command);
 
 #ifdef __cplusplus
 }

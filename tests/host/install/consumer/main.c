@@ -12,7 +12,7 @@ int main(void) {
       mdptrack_tracker_init(&tracker, not_a_table, sizeof not_a_table, MDPTRACK_CONTROLLER_ONLINE);
   const mdptrack_own_state own = {0, 0, 0};
   mdptrack_command command;
-  const mdptrack_status update = mdptrack_tracker_update(&tracker, NULL, &own, &command);
+  const mdptrack_status update = mdptrack_tracker_update(&tracker, 0, NULL, &own, NULL, &command);
   printf("init %d update %d action %d\n", (int)init, (int)update, (int)command.action_steps);
   return (init == MDPTRACK_ERR_TABLE + 1 && update == MDPTRACK_ERR_NOT_INITIALISED &&
           command.action_steps == 0)

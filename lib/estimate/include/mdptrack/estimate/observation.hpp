@@ -15,6 +15,10 @@ inline constexpr int32_t kMaxObservationMm = 1000000000;
 struct Observation {
   int32_t x_mm;  ///< World x, millimetres, |x| <= kMaxObservationMm.
   int32_t y_mm;  ///< World y, millimetres, |y| <= kMaxObservationMm.
+  /// The fix's 1-sigma error per axis, millimetres; 0 = unknown (the estimator uses its
+  /// configured EstimatorConfig::obs_sigma_mm). Carried with the fix; the estimators do not
+  /// read it yet.
+  int32_t sigma_mm = 0;
 };
 
 /// Result of checking or converting an observation.

@@ -21,9 +21,11 @@ namespace mdptrack::frame {
 
 /// The UAV in the world frame.
 struct UavPose {
-  int32_t x_mm;          ///< World x (east), millimetres; any int32.
-  int32_t y_mm;          ///< World y (north), millimetres; any int32.
-  fixed::Angle heading;  ///< Course over ground, CCW from world +x.
+  int32_t x_mm;  ///< World x (east), millimetres; any int32.
+  int32_t y_mm;  ///< World y (north), millimetres; any int32.
+  /// Heading through the air (the direction of the air velocity), CCW from world +x; in still
+  /// air the course over ground.
+  fixed::Angle heading;
 };
 
 /// The target estimate in the world frame (as lib/estimate produces it).
@@ -33,6 +35,44 @@ struct TargetMotion {
   fixed::Angle course;   ///< Direction of the target velocity (held when it is parked).
   fixed::Q16 speed_m_s;  ///< Target speed, m/s (Q16); negative values are treated as 0.
 };
+
+/// The air mass's velocity over the ground, world frame, millimetres per second (the
+/// autopilot's wind estimate). tracker::Wind is this type.
+struct Wind {
+  int32_t x_mm_s;
+  int32_t y_mm_s;
+};
+
+/// Largest accepted |component| of a Wind: 100 m/s, far above any wind a small UAV flies in;
+/// keeps every velocity sum of RelativeToAirMass inside Q16 with margin.
+inline constexpr int32_t kMaxWindMmS = 100000;
+
+/// True when both components lie in [-kMaxWindMmS, kMaxWindMmS].
+[[nodiscard]] bool WindInRange(const Wind& wind);
+
+/// The target's motion relative to the air mass, which the target frame, the table speed and
+/// the refinements use (the UAV flies at its airspeed through the air, so in the air mass's
+/// frame the problem is the windless one of paper Sec. II).
+struct AirRelativeMotion {
+  /// Position unchanged (a common translation of UAV and target does not move the frame);
+  /// course and speed of v - w, v = speed * (cos, sin)(course) of the ground motion.
+  TargetMotion motion;
+  /// The ground acceleration along the ground course, projected on the relative course
+  /// (a * cos(course - relative course)), m/s^2 Q16, rounded to nearest.
+  int32_t accel_q16;
+  /// |v - w| * 1000 is below course_floor_mm_s: the relative course is not trusted and the
+  /// ground course is kept (the frame does not spin on a target drifting with the wind).
+  bool course_kept;
+};
+
+/// The target's motion through the air mass (see AirRelativeMotion). A zero wind returns the
+/// ground motion and acceleration unchanged, bit for bit (no trigonometry runs). `wind` must
+/// pass WindInRange (components are clamped to +-kMaxWindMmS otherwise); course_floor_mm_s
+/// >= 0 (the estimator's hold speed). Error of the relative speed <= 2 LSB of Q16 (the
+/// velocity components' roundings), of the course kAtan2MaxErrorBam32 plus what those LSBs
+/// turn.
+[[nodiscard]] AirRelativeMotion RelativeToAirMass(const TargetMotion& ground, int32_t accel_q16,
+                                                  const Wind& wind, int32_t course_floor_mm_s);
 
 /// The UAV in the target frame, continuous.
 struct TargetFrameState {

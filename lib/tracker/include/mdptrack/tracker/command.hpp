@@ -1,7 +1,8 @@
 #pragma once
 /// The command stage: an action (a heading change in heading steps) becomes the autopilot's
-/// Command (heading change, turn rate, bank angle), plus the two commands that need no
-/// decision: hold heading, and turn toward the target when the UAV is outside the grid.
+/// Command (heading change, heading setpoint, turn rate, lateral acceleration, bank angle), plus
+/// the two commands that need no decision: hold heading, and turn toward the target when the UAV is
+/// outside the grid.
 #include <array>
 #include <cstdint>
 
@@ -13,7 +14,7 @@
 namespace mdptrack::tracker {
 
 /// Bits of Command::status. Several may be set.
-enum StatusFlag : uint16_t {
+enum StatusFlag : uint32_t {
   kStatusNone = 0,
   kStatusNotInitialised = 1U << 0,       ///< Init() has not succeeded: heading held.
   kStatusNoTarget = 1U << 1,             ///< No target estimate yet: heading held.
@@ -25,6 +26,21 @@ enum StatusFlag : uint16_t {
   kStatusSpeedClamped = 1U << 7,         ///< Target speed beyond the table: nearest used.
   kStatusOutsideGrid = 1U << 8,          ///< Outside the coarse grid: turning toward target.
   kStatusRefineFallback = 1U << 9,       ///< Refinement did not run: lookup action used.
+  /// The call fell between two decision instants: its observation was fused and the command
+  /// in force is returned.
+  kStatusBetweenDecisions = 1U << 10,
+  /// More than one decision step passed since the last call: the estimate was predicted
+  /// across the gap.
+  kStatusGapPredicted = 1U << 11,
+  /// time_us was not after the last call's: the estimate is untouched, the command in force
+  /// is returned.
+  kStatusTimeNotIncreasing = 1U << 12,
+  /// No observation for TrackerConfig::lost_after_ms: loitering around the last estimate.
+  kStatusTargetLost = 1U << 13,
+  /// The target's speed relative to the air mass is above the table's top speed: chasing.
+  kStatusAboveTableSpeed = 1U << 14,
+  /// The wind was beyond frame::kMaxWindMmS: ignored (still air assumed).
+  kStatusWindInvalid = 1U << 15,
 };
 
 /// Where the command's action came from.
@@ -47,13 +63,19 @@ struct Command {
   /// Coordinated-turn bank angle atan(u * turn_rate / g), rad Q16, positive for a left
   /// (counter-clockwise) turn; for the autopilot's lateral loop.
   fixed::Q16 bank_angle_rad;
-  uint16_t status;  ///< StatusFlag bits.
+  /// The heading through the air to reach by the end of the step: the own heading of the
+  /// decision plus the heading change (exact BAM32), CCW from world +x.
+  fixed::Angle heading_setpoint;
+  /// Lateral acceleration u * turn_rate, m/s^2 Q16 (rounded), positive to the left.
+  fixed::Q16 lateral_accel_m_s2;
+  uint32_t status;  ///< StatusFlag bits.
   CommandSource source;
 };
 
 /// The kinematics of one action: action_steps, heading change (exact BAM32 heading, rounded to
-/// Q16), turn rate (heading change * 1000 / step_ms, rounded) and bank angle
-/// (atan2(u * turn rate, g), u = uav_speed_mm_s, g = 9.80665 m/s^2), status 0, source
+/// Q16), turn rate (heading change * 1000 / step_ms, rounded), lateral acceleration (u * turn
+/// rate, u = uav_speed_mm_s) and bank angle (atan2(u * turn rate, g), g = 9.80665 m/s^2);
+/// heading_setpoint is the change itself (the setpoint from heading 0), status 0, source
 /// kHoldHeading. A non-positive heading_count counts as 1 and step_ms as 1000, so the result
 /// is defined for any params.
 [[nodiscard]] Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
@@ -67,20 +89,22 @@ class CommandBuilder {
   void Init(const model::ModelParams& params, int32_t heading_count);
 
   /// The command of `action_steps`, clamped to +-MaxActionSteps (every caller's action is in
-  /// range; the clamp only keeps the index valid), with `status` and `source`. Before Init()
-  /// every action is the hold-heading command.
-  [[nodiscard]] Command ForAction(int32_t action_steps, uint16_t status,
+  /// range; the clamp only keeps the index valid), with `status` and `source`; the heading
+  /// setpoint is `heading` plus the change. Before Init() every action is the hold-heading
+  /// command.
+  [[nodiscard]] Command ForAction(int32_t action_steps, fixed::Angle heading, uint32_t status,
                                   CommandSource source) const;
 
   /// Outside the grid: the action nearest the bearing error from `uav` to the target
   /// position (world mm), clamped to +-MaxActionSteps (the largest turn that does not
   /// overshoot the bearing), source kTurnToTarget. Needs Init().
   [[nodiscard]] Command TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
-                                         const frame::UavPose& uav, uint16_t status) const;
+                                         const frame::UavPose& uav, uint32_t status) const;
 
-  /// Action 0, all zero but `status`, source kHoldHeading: the only command that needs no
-  /// table (the same as ForAction(0, ...) of any model, whose action 0 is all zero).
-  [[nodiscard]] static Command HoldHeading(uint16_t status);
+  /// Action 0, all zero but `status` and the heading setpoint (`heading`), source
+  /// kHoldHeading: the only command that needs no table (the same as ForAction(0, heading,
+  /// ...) of any model, whose action 0 changes nothing).
+  [[nodiscard]] static Command HoldHeading(uint32_t status, fixed::Angle heading = {});
 
  private:
   int32_t heading_count_ = 1;

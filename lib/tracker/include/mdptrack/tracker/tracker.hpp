@@ -1,15 +1,19 @@
 #pragma once
-/// The top-level guidance object: observation in, heading command out, once per step. It wires
+/// The top-level guidance object: observation, own state and wind in, heading command out,
+/// once per step. It wires
 /// four owned stages and owns the timing (one Update() per decision step of
 /// ModelParams::step_ms, and what a step without a target or outside the grid does):
 ///   1. motion (estimate::MotionEstimator): the target estimator chosen at Init (Kalman by
 ///      default, or the paper's finite difference) fuses the observation, or predicts through
 ///      a dropout or a refused observation; in online mode the motion trend adds the
 ///      acceleration for the rollouts and the velocity lead (estimate/motion_trend.hpp);
-///   2. frame (lib/frame): the UAV in the target frame, quantised to the grid state;
+///   2. frame (lib/frame): the target's motion relative to the air mass (its ground velocity
+///      minus the wind; the UAV's heading is its heading through the air), the UAV in the
+///      target frame, quantised to the grid state;
 ///   3. decision (ActionDecider): the table lookup at the nearest table speed, refined by the
 ///      mode's engine (lib/refine/README.md);
-///   4. command (CommandBuilder): the action becomes heading change, turn rate and bank angle.
+///   4. command (CommandBuilder): the action becomes heading change, heading setpoint, turn
+///      rate, lateral acceleration and bank angle.
 ///
 /// Defined safe behaviour instead of failure:
 /// - no target estimate yet, or the Tracker not initialised: hold heading (action 0);
@@ -87,9 +91,23 @@ enum class InitStatus : uint8_t {
 
 /// The UAV's own state in the world frame.
 struct OwnState {
-  int32_t x_mm;          ///< World x, millimetres.
-  int32_t y_mm;          ///< World y, millimetres.
-  fixed::Angle heading;  ///< Course over ground, CCW from world +x.
+  int32_t x_mm;  ///< World x, millimetres.
+  int32_t y_mm;  ///< World y, millimetres.
+  /// Heading through the air (yaw), CCW from world +x; in still air it equals the course over
+  /// ground.
+  fixed::Angle heading;
+};
+
+/// The air mass's velocity over the ground, world frame, mm/s (the autopilot's wind estimate);
+/// each component in [-frame::kMaxWindMmS, frame::kMaxWindMmS] (100 m/s).
+using Wind = frame::Wind;
+
+/// What one Update() gets.
+struct UpdateInput {
+  uint64_t time_us = 0;                                ///< Monotonic timestamp, microseconds.
+  const estimate::Observation* observation = nullptr;  ///< nullptr: no fix in this call.
+  OwnState own{};
+  const Wind* wind = nullptr;  ///< nullptr: still air.
 };
 
 /// Diagnostics of the last Update(), one field per stage, for tests, logs and the simulator.
@@ -101,6 +119,9 @@ struct StepInfo {
   /// The motion stage's output: motion.accel_q16 is the acceleration the rollouts get when
   /// they run (0 outside kOnline), motion.velocity_led whether the frame took the led velocity.
   estimate::GroundMotion motion{};
+  /// The motion the frame and the decision used: the ground motion relative to the air mass
+  /// (equal to `motion`'s course, speed and acceleration in still air).
+  frame::AirRelativeMotion air{};
   frame::TargetFrameState frame_state{};
   frame::GridState grid_state{};
   Decision decision{};
@@ -122,9 +143,13 @@ class Tracker {
   [[nodiscard]] InitStatus Init(const table::TableView& table, const TrackerConfig& config,
                                 CorridorArena* corridor = nullptr);
 
-  /// One decision step. `observation` is the target fix of this step, world frame, or
-  /// nullptr when there is none (dropout). Always returns a defined command.
-  [[nodiscard]] Command Update(const estimate::Observation* observation, const OwnState& own);
+  /// One decision step. input.observation is the target fix of this step, world frame, or
+  /// nullptr when there is none (dropout); input.wind the air mass's velocity, or nullptr in
+  /// still air (a zero wind decides exactly as nullptr does; a wind beyond kMaxWindMmS is
+  /// ignored and flagged kStatusWindInvalid). Each call is one decision step of
+  /// ModelParams::step_ms; input.time_us is carried, not yet read. Always returns a defined
+  /// command.
+  [[nodiscard]] Command Update(const UpdateInput& input);
 
   /// Forgets the target (estimator and trend history back to no estimate); keeps table and
   /// config.

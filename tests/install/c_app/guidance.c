@@ -13,9 +13,12 @@ mdptrack_status guidance_init(void) {
 }
 
 /* Call once per decision step (1 s for Table I) from the guidance task, not from an ISR.
- * Positions in mm in the world frame, heading in rad Q16 counter-clockwise from world +x. */
-mdptrack_status guidance_step(const mdptrack_observation* target, const mdptrack_own_state* uav,
+ * time_us: monotonic microseconds. Positions in mm and the wind (the autopilot's estimate of
+ * the air mass's velocity over the ground) in mm/s, world frame; the heading through the air
+ * in rad Q16, counter-clockwise from world +x. */
+mdptrack_status guidance_step(uint64_t time_us, const mdptrack_observation* target,
+                              const mdptrack_own_state* uav, const mdptrack_wind* wind,
                               mdptrack_command* command) {
   /* On any error *command is a defined hold-heading command, so it is always usable. */
-  return mdptrack_tracker_update(&tracker, target, uav, command);
+  return mdptrack_tracker_update(&tracker, time_us, target, uav, wind, command);
 }

@@ -60,10 +60,12 @@ int main() {
   int steps = 0;
   // The target drives east at 5 m/s; the UAV flies north at 18 m/s from 150 m south-west.
   for (int32_t step = 0; step < 40; ++step) {
-    const mdptrack_observation target{5000 * step, 0};
+    const mdptrack_observation target{5000 * step, 0, 0};
     const mdptrack_own_state uav{-150000, -150000 + 18000 * step, 65536 * 16 / 10};
     mdptrack_command cmd;
-    Expect(mdptrack_tracker_update(&storage, &target, &uav, &cmd) == MDPTRACK_OK, "update");
+    const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
+    Expect(mdptrack_tracker_update(&storage, time_us, &target, &uav, nullptr, &cmd) == MDPTRACK_OK,
+           "update");
     const tracker::Command expect = tracker::ActionKinematics(cmd.action_steps, p, 32);
     Expect(cmd.action_steps >= -1 && cmd.action_steps <= 1, "an action of this model");
     Expect(cmd.heading_change_q16 == expect.heading_change_rad.raw(), "its heading change");

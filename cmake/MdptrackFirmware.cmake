@@ -2,10 +2,12 @@
 # Included by MdptrackQemu.cmake; only meaningful when cross compiling with
 # cmake/arm-none-eabi.cmake (which sets MDPTRACK_BOARD and the CPU flags).
 #
-#   board          QEMU machine    linker script         SysTick clock  flash    RAM
-#   netduinoplus2  netduinoplus2   linker/stm32f405.ld   168 MHz        1 MiB    128 KiB
-#   mps2-an385     mps2-an385      linker/mps2-an385.ld   25 MHz        4 MiB    4 MiB
-#   mps2-an500     mps2-an500      linker/mps2-an500.ld   25 MHz        4 MiB    4 MiB
+#   board          QEMU machine    linker script         SysTick clock  flash    RAM      usual MCU
+#   netduinoplus2  netduinoplus2   linker/stm32f405.ld   168 MHz        1 MiB    128 KiB  STM32F405 168 MHz
+#   mps2-an385     mps2-an385      linker/mps2-an385.ld   25 MHz        4 MiB    4 MiB    STM32F103 72 MHz
+#   mps2-an500     mps2-an500      linker/mps2-an500.ld   25 MHz        4 MiB    4 MiB    STM32F7 216 MHz
+# ("usual MCU": the flight-controller MCU of that core and its clock, MDPTRACK_CORE_CLOCK_MHZ,
+# for the benches' time figures; QEMU itself has no clock.)
 # (SysTick clocked from the CPU clock, CLKSOURCE = 1; flash/RAM = the linker script regions
 # for code and for .data/.bss/stack.)
 include_guard(GLOBAL)
@@ -21,18 +23,21 @@ if(MDPTRACK_BOARD STREQUAL "netduinoplus2")
   set(MDPTRACK_QEMU_MACHINE netduinoplus2)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/stm32f405.ld)
   set(MDPTRACK_SYSTICK_HZ 168000000)
+  set(MDPTRACK_CORE_CLOCK_MHZ 168)
   set(MDPTRACK_FLASH_BYTES 1048576)
   set(MDPTRACK_RAM_BYTES 131072)
 elseif(MDPTRACK_BOARD STREQUAL "mps2-an385")
   set(MDPTRACK_QEMU_MACHINE mps2-an385)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/mps2-an385.ld)
   set(MDPTRACK_SYSTICK_HZ 25000000)
+  set(MDPTRACK_CORE_CLOCK_MHZ 72)
   set(MDPTRACK_FLASH_BYTES 4194304)
   set(MDPTRACK_RAM_BYTES 4194304)
 elseif(MDPTRACK_BOARD STREQUAL "mps2-an500")
   set(MDPTRACK_QEMU_MACHINE mps2-an500)
   set(MDPTRACK_LINKER_SCRIPT ${MDPTRACK_LINKER_DIR}/mps2-an500.ld)
   set(MDPTRACK_SYSTICK_HZ 25000000)
+  set(MDPTRACK_CORE_CLOCK_MHZ 216)
   set(MDPTRACK_FLASH_BYTES 4194304)
   set(MDPTRACK_RAM_BYTES 4194304)
 else()

@@ -18,6 +18,13 @@ if(MDPTRACK_PRESET MATCHES "^(host|f405|m3|m7)$")
   set_tests_properties(docs.figures PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docs)
 endif()
 if(MDPTRACK_PRESET STREQUAL "host")
+  # Code examples in the docs are copies of tested files (tests/check_examples); the canary
+  # is a stale copy, which must fail.
+  add_test(NAME docs.examples COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_examples)
+  add_test(NAME docs.examples_canary COMMAND ${Python3_EXECUTABLE}
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_examples --docs ${CMAKE_CURRENT_SOURCE_DIR}/examples/canary_stale.txt)
+  set_tests_properties(docs.examples_canary PROPERTIES WILL_FAIL TRUE)
+  set_tests_properties(docs.examples docs.examples_canary PROPERTIES TIMEOUT 60 LABELS docs)
   add_test(NAME docs.figures_lint COMMAND ${check_figures} --lint)
   # The check can fail: a figure that disagrees with its bench, and one the bench does not
   # print, must each fail; the same figure written right must pass.

@@ -41,7 +41,8 @@ mdptrack_add_firmware(guide_bench
   LIBS mdptrack_table1 mdptrack)
 target_include_directories(guide_bench PRIVATE ${guide_dir} ${guide_dir}/generated)
 target_compile_definitions(guide_bench PRIVATE
-  MDPTRACK_GUIDE_FLASH_BUDGET_BYTES=131072 MDPTRACK_GUIDE_RAM_BUDGET_BYTES=65536)
+  MDPTRACK_GUIDE_FLASH_BUDGET_BYTES=131072 MDPTRACK_GUIDE_RAM_BUDGET_BYTES=65536
+  MDPTRACK_CORE_CLOCK_MHZ=${MDPTRACK_CORE_CLOCK_MHZ})
 mdptrack_add_firmware_bench(guide ELF guide_bench
   STDIN ${PROJECT_SOURCE_DIR}/tests/firmware/guide/paper_requests.txt TIMEOUT 600)
 

@@ -11,6 +11,11 @@
 //   stack_peak_bytes     deepest thread-stack use of one Tracker::Update, by painting the
 //                        free stack before every update (max over all updates)
 //   update_insn_mean, update_insn_max   instructions per Tracker::Update
+//   core_clock_mhz       the usual core clock of a flight-controller MCU with this core
+//                        (board table: STM32F405 168, Cortex-M3 STM32F103 72, Cortex-M7
+//                        STM32F7 216)
+//   update_us_max_at_core_clock  update_insn_max at that clock and one instruction per
+//                        cycle, in microseconds (rounded; flash wait states add to it)
 //   updates_rollout      updates in which the online mode ran the rollouts (all with a target
 //                        inside the grid; the others held heading or turned toward it)
 //   update_insn_max_rollout, update_insn_max_other  update_insn_max split by that
@@ -113,6 +118,11 @@ int main() {
   platform::WriteKeyValue("image_stack_reserved_bytes", image.stack_reserved_bytes);
   platform::WriteKeyValue("stack_peak_bytes", peak);
   update.Write("update_insn_mean", "update_insn_max");
+  constexpr std::uint64_t kCoreClockMhz = MDPTRACK_CORE_CLOCK_MHZ;
+  platform::WriteKeyValue("core_clock_mhz", static_cast<std::int64_t>(kCoreClockMhz));
+  platform::WriteKeyValue("update_us_max_at_core_clock",
+                          static_cast<std::int64_t>((update.max() + kCoreClockMhz / 2U) /
+                                                    kCoreClockMhz));
   platform::WriteKeyValue("updates", update.count());
   platform::WriteKeyValue("runs", runs);
   platform::WriteKeyValue("updates_rollout", updates_rollout);

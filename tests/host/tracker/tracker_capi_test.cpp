@@ -50,9 +50,12 @@ TEST(CApi, VersionMacrosAreTheLibraryVersion) {
 }
 
 // A caller compiled against another ABI version or storage size is refused before anything is
-// written, and the storage stays uninitialised.
+// written: the tracker initialised before stays as it was.
 TEST(CApi, InitRefusesAnotherAbi) {
   const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
+                                                     MDPTRACK_ABI_VERSION, blob.data(),
+                                                     blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
   LONGS_EQUAL(MDPTRACK_ERR_ABI,
               mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
                                         MDPTRACK_ABI_VERSION + 1, blob.data(), blob.size(),
@@ -67,12 +70,12 @@ TEST(CApi, InitRefusesAnotherAbi) {
                                         MDPTRACK_CONTROLLER_CORRIDOR));
   mdptrack_own_state own{0, 0, 0};
   mdptrack_command cmd{};
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
+  // A table error after the ABI check does reset it.
+  LONGS_EQUAL(MDPTRACK_ERR_TABLE_TOO_SMALL,
+              mdptrack_tracker_init(&storage, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
   LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED,
-              mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
-  // The same call with this header's values succeeds: only the mismatch was refused.
-  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
-                                                     MDPTRACK_ABI_VERSION, blob.data(),
-                                                     blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+              mdptrack_tracker_update(&storage, 1000000, nullptr, &own, nullptr, &cmd));
 }
 
 TEST(CApi, CorridorNeedsItsArena) {

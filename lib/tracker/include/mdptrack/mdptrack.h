@@ -182,7 +182,9 @@ typedef struct mdptrack_command {
  *   controller           an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER)
  * Errors, checked in this order: MDPTRACK_ERR_NULL (tracker or blob), MDPTRACK_ERR_ABI,
  * MDPTRACK_ERR_BAD_CONTROLLER, MDPTRACK_ERR_NO_CORRIDOR_ARENA, MDPTRACK_ERR_TABLE_*,
- * MDPTRACK_ERR_TRACKER_CONFIG. After any error the tracker is not initialised. */
+ * MDPTRACK_ERR_TRACKER_CONFIG. The first four leave the storage untouched (a storage of
+ * another size is never written); after a table or configuration error the tracker is not
+ * initialised. */
 mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
                                           mdptrack_corridor_arena* corridor_arena,
                                           size_t corridor_arena_bytes, uint32_t abi_version,

@@ -48,7 +48,8 @@ std::string ArrayBody(std::span<const uint8_t> blob) {
 
 std::string Upper(const std::string& text) {
   std::string out;
-  for (const char c : text) out.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
+  for (const char c : text)
+    out.push_back(static_cast<char>(std::toupper(static_cast<unsigned char>(c))));
   return out;
 }
 
@@ -116,7 +117,8 @@ std::string GenerateTableC(std::span<const uint8_t> blob, const GeneratedNames& 
 std::string GenerateTableH(const GeneratedNames& n) {
   const std::string guard = "MDPTRACK_TABLES_" + Upper(n.stem) + "_H_";
   std::string s = Notice(n);
-  s += "#ifndef " + guard + "\n#define " + guard + "\n\n#include <stddef.h>\n#include <stdint.h>\n\n";
+  s += "#ifndef " + guard + "\n#define " + guard +
+       "\n\n#include <stddef.h>\n#include <stdint.h>\n\n";
   s += "#ifdef __cplusplus\nextern \"C\" {\n#endif\n\n";
   s += "/* The packed table blob (lib/table format), in flash section .tables." + n.stem + ", " +
        std::to_string(table::kBlobAlignBytes) + "-byte aligned; pass both to\n" +

@@ -33,7 +33,8 @@ struct GeneratedNames {
 /// The .c text for C and C++ firmware: notice, the array in section `.tables.<stem>` with
 /// table::kBlobAlignBytes alignment, and `const uint8_t* mdptrack_<stem>_data(void)`,
 /// `size_t mdptrack_<stem>_size(void)`. names.stem must satisfy IsCTableName.
-[[nodiscard]] std::string GenerateTableC(std::span<const uint8_t> blob, const GeneratedNames& names);
+[[nodiscard]] std::string GenerateTableC(std::span<const uint8_t> blob,
+                                         const GeneratedNames& names);
 
 /// The .h text declaring the two accessors of GenerateTableC (extern "C" for C++).
 [[nodiscard]] std::string GenerateTableH(const GeneratedNames& names);

@@ -120,9 +120,9 @@ int main() {
   update.Write("update_insn_mean", "update_insn_max");
   constexpr std::uint64_t kCoreClockMhz = MDPTRACK_CORE_CLOCK_MHZ;
   platform::WriteKeyValue("core_clock_mhz", static_cast<std::int64_t>(kCoreClockMhz));
-  platform::WriteKeyValue("update_us_max_at_core_clock",
-                          static_cast<std::int64_t>((update.max() + kCoreClockMhz / 2U) /
-                                                    kCoreClockMhz));
+  platform::WriteKeyValue(
+      "update_us_max_at_core_clock",
+      static_cast<std::int64_t>((update.max() + kCoreClockMhz / 2U) / kCoreClockMhz));
   platform::WriteKeyValue("updates", update.count());
   platform::WriteKeyValue("runs", runs);
   platform::WriteKeyValue("updates_rollout", updates_rollout);

@@ -1,8 +1,8 @@
 // Reset handler and vector table for the Cortex-M firmware (M3, M4, M7).
 // Reset: enable the FPU when the image is built for one (hard-float ABI), switch thread mode
-// to the thread stack (PSP; exceptions keep the MSP handler stack), copy .data from flash, zero .bss, enable the configurable faults and the MPU
-// guard at the bottom of the thread stack, run C++ static constructors, call main(), exit
-// with main's status.
+// to the thread stack (PSP; exceptions keep the MSP handler stack), copy .data from flash, zero
+// .bss, enable the configurable faults and the MPU guard at the bottom of the thread stack, run C++
+// static constructors, call main(), exit with main's status.
 #include <cstdint>
 
 #include "mdptrack/platform/platform.hpp"

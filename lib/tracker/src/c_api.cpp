@@ -14,8 +14,8 @@ using mdptrack::tracker::Tracker;
 struct Storage {
   Tracker tracker;
 };
-using mdptrack::tracker::CorridorArena;
 using mdptrack::table::TableStatus;
+using mdptrack::tracker::CorridorArena;
 
 static_assert(sizeof(Storage) + 8 <= MDPTRACK_TRACKER_BYTES, "raise MDPTRACK_TRACKER_BYTES");
 static_assert(alignof(Storage) <= 8, "mdptrack_tracker storage is 8-byte aligned");
@@ -158,7 +158,8 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
   auto* object = new (tracker->opaque) Storage();
   tracker->opaque[kMarkerIndex] = kLiveMarker;
   CorridorArena* arena = nullptr;
-  if (controller == MDPTRACK_CONTROLLER_CORRIDOR) arena = new (corridor_arena->opaque) CorridorArena();
+  if (controller == MDPTRACK_CONTROLLER_CORRIDOR)
+    arena = new (corridor_arena->opaque) CorridorArena();
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
   // The C values equal the ControllerMode values (static_asserts above).
   config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);

@@ -102,9 +102,8 @@ TEST(TableCorruption, ABlobAtAnyAddressLoads) {
     std::memcpy(shifted.data() + offset, blob.data(), blob.size());
     TableView view;
     ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk),
-                    static_cast<int>(Load(std::span<const uint8_t>(shifted.data() + offset,
-                                                                   blob.size()),
-                                          &view)));
+                    static_cast<int>(Load(
+                        std::span<const uint8_t>(shifted.data() + offset, blob.size()), &view)));
     LONGS_EQUAL(aligned.run_data_bytes, view.run_data_bytes);
     CHECK(model::ModelHash(view.params) == model::ModelHash(aligned.params));
     ++offsets_loaded;

@@ -39,8 +39,8 @@ TEST(Table1Committed, TheCAccessorsAreTheBlobAtItsAlignment) {
   TableView view;
   ENUMS_EQUAL_INT(
       static_cast<int>(TableStatus::kOk),
-      static_cast<int>(Load(std::span<const uint8_t>(mdptrack_table1_data(), mdptrack_table1_size()),
-                            &view)));
+      static_cast<int>(
+          Load(std::span<const uint8_t>(mdptrack_table1_data(), mdptrack_table1_size()), &view)));
 }
 
 // Every state of every speed: the action is one of the model's, and the table is the mirror

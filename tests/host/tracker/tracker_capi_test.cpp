@@ -4,8 +4,8 @@
 // and 30 KB corridor arena do not fit next to tracker_test.cpp's.
 #include <array>
 #include <cstdint>
-#include <limits>
 #include <cstdio>
+#include <limits>
 #include <memory>
 #include <string_view>
 #include <utility>
@@ -43,8 +43,8 @@ TEST_GROUP(CApi) {
 
 TEST(CApi, VersionMacrosAreTheLibraryVersion) {
   char expect[32];
-  std::snprintf(expect, sizeof expect, "%d.%d.%d", MDPTRACK_VERSION_MAJOR,
-                MDPTRACK_VERSION_MINOR, MDPTRACK_VERSION_PATCH);
+  std::snprintf(expect, sizeof expect, "%d.%d.%d", MDPTRACK_VERSION_MAJOR, MDPTRACK_VERSION_MINOR,
+                MDPTRACK_VERSION_PATCH);
   STRCMP_EQUAL(expect, mdptrack::VersionString());
   CHECK(MDPTRACK_ABI_VERSION >= 1);
 }
@@ -53,17 +53,15 @@ TEST(CApi, VersionMacrosAreTheLibraryVersion) {
 // written: the tracker initialised before stays as it was.
 TEST(CApi, InitRefusesAnotherAbi) {
   const auto& blob = Shared().blob;
-  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
-                                                     MDPTRACK_ABI_VERSION, blob.data(),
-                                                     blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI,
-              mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
-                                        MDPTRACK_ABI_VERSION + 1, blob.data(), blob.size(),
-                                        MDPTRACK_CONTROLLER_LOOKUP));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI,
-              mdptrack_tracker_init_abi(&storage, sizeof storage - 8, nullptr, 0,
-                                        MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
-                                        MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_OK,
+              mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION,
+                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
+                                                          MDPTRACK_ABI_VERSION + 1, blob.data(),
+                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(&storage, sizeof storage - 8, nullptr, 0,
+                                                          MDPTRACK_ABI_VERSION, blob.data(),
+                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
   LONGS_EQUAL(MDPTRACK_ERR_ABI,
               mdptrack_tracker_init_abi(&storage, sizeof storage, &arena, sizeof arena + 8,
                                         MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
@@ -80,9 +78,9 @@ TEST(CApi, InitRefusesAnotherAbi) {
 
 TEST(CApi, CorridorNeedsItsArena) {
   const auto& blob = Shared().blob;
-  LONGS_EQUAL(MDPTRACK_ERR_NO_CORRIDOR_ARENA,
-              mdptrack_tracker_init(&storage, blob.data(), blob.size(),
-                                    MDPTRACK_CONTROLLER_CORRIDOR));
+  LONGS_EQUAL(
+      MDPTRACK_ERR_NO_CORRIDOR_ARENA,
+      mdptrack_tracker_init(&storage, blob.data(), blob.size(), MDPTRACK_CONTROLLER_CORRIDOR));
   LONGS_EQUAL(MDPTRACK_OK,
               mdptrack_tracker_init_corridor(&storage, &arena, blob.data(), blob.size()));
   // The other controllers take no arena: the tracker alone is their storage.
@@ -116,7 +114,7 @@ TEST(CApi, StatusStringsNameEveryStatus) {
   const int past_last = MDPTRACK_ERR_TABLE_BAD_ROW_DATA - MDPTRACK_ERR_TABLE + 1;
   STRCMP_EQUAL("unknown", table::StatusName(static_cast<table::TableStatus>(past_last)));
   for (const int unknown : std::array<int, 4>{-1, 8, static_cast<int>(MDPTRACK_ERR_TABLE),
-                                             MDPTRACK_ERR_TABLE_BAD_ROW_DATA + 1}) {
+                                              MDPTRACK_ERR_TABLE_BAD_ROW_DATA + 1}) {
     STRCMP_EQUAL("unknown", mdptrack_status_str(static_cast<mdptrack_status>(unknown)));
   }
 }

@@ -44,8 +44,8 @@ int main() {
   Expect(p.heading_count == 32 && p.action_count == 3, "32 headings, 3 actions");
   Expect(p.grid_vertices_x == 21 && p.grid_vertices_y == 21, "21 x 21 vertices");
 
-  const mdptrack_status init = mdptrack_tracker_init(&storage, blob.data(), blob.size(),
-                                                     MDPTRACK_CONTROLLER_ONLINE);
+  const mdptrack_status init =
+      mdptrack_tracker_init(&storage, blob.data(), blob.size(), MDPTRACK_CONTROLLER_ONLINE);
   platform::Write("init ");
   platform::WriteLine(mdptrack_status_str(init));
   Expect(init == MDPTRACK_OK, "tracker init");

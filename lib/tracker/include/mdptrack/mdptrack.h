@@ -69,20 +69,20 @@ typedef enum mdptrack_status {
   MDPTRACK_ERR_NO_CORRIDOR_ARENA = 7, /* corridor controller without an arena */
   /* The table blob was refused: MDPTRACK_ERR_TABLE + the lib/table TableStatus code. */
   MDPTRACK_ERR_TABLE = 64,
-  MDPTRACK_ERR_TABLE_TOO_SMALL = 65,        /* shorter than the header */
-  MDPTRACK_ERR_TABLE_BAD_MAGIC = 66,        /* not a table ("MDPT" missing) */
-  MDPTRACK_ERR_TABLE_BAD_VERSION = 67,      /* another table format version */
-  MDPTRACK_ERR_TABLE_BAD_HEADER_SIZE = 68,  /* header size field wrong */
-  MDPTRACK_ERR_TABLE_BAD_TOTAL_SIZE = 69,   /* size differs from table_bytes (truncated) */
-  MDPTRACK_ERR_TABLE_BAD_HEADER_CRC = 70,   /* header CRC-32 mismatch */
-  MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC = 71,  /* payload CRC-32 mismatch (corrupt flash) */
-  MDPTRACK_ERR_TABLE_BAD_MODEL = 72,        /* embedded model parameters invalid */
-  MDPTRACK_ERR_TABLE_BAD_MODEL_HASH = 73,   /* stored hash is not the embedded model's */
-  MDPTRACK_ERR_TABLE_FOREIGN_MODEL = 74,    /* a valid table of another model */
-  MDPTRACK_ERR_TABLE_BAD_GEOMETRY = 75,     /* geometry disagrees with the model */
-  MDPTRACK_ERR_TABLE_BAD_SECTION = 76,      /* a section offset or size out of range */
-  MDPTRACK_ERR_TABLE_BAD_SLICE_MAP = 77,    /* a row bitmap or slice offset invalid */
-  MDPTRACK_ERR_TABLE_BAD_ROW_DATA = 78      /* a run count, run start or action invalid */
+  MDPTRACK_ERR_TABLE_TOO_SMALL = 65,       /* shorter than the header */
+  MDPTRACK_ERR_TABLE_BAD_MAGIC = 66,       /* not a table ("MDPT" missing) */
+  MDPTRACK_ERR_TABLE_BAD_VERSION = 67,     /* another table format version */
+  MDPTRACK_ERR_TABLE_BAD_HEADER_SIZE = 68, /* header size field wrong */
+  MDPTRACK_ERR_TABLE_BAD_TOTAL_SIZE = 69,  /* size differs from table_bytes (truncated) */
+  MDPTRACK_ERR_TABLE_BAD_HEADER_CRC = 70,  /* header CRC-32 mismatch */
+  MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC = 71, /* payload CRC-32 mismatch (corrupt flash) */
+  MDPTRACK_ERR_TABLE_BAD_MODEL = 72,       /* embedded model parameters invalid */
+  MDPTRACK_ERR_TABLE_BAD_MODEL_HASH = 73,  /* stored hash is not the embedded model's */
+  MDPTRACK_ERR_TABLE_FOREIGN_MODEL = 74,   /* a valid table of another model */
+  MDPTRACK_ERR_TABLE_BAD_GEOMETRY = 75,    /* geometry disagrees with the model */
+  MDPTRACK_ERR_TABLE_BAD_SECTION = 76,     /* a section offset or size out of range */
+  MDPTRACK_ERR_TABLE_BAD_SLICE_MAP = 77,   /* a row bitmap or slice offset invalid */
+  MDPTRACK_ERR_TABLE_BAD_ROW_DATA = 78     /* a run count, run start or action invalid */
 } mdptrack_status;
 
 /* A short constant name of a status: "ok", "null_pointer", "abi_mismatch", ...; a table
@@ -192,13 +192,13 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
                                           int32_t controller);
 
 /* Online, lookup and rollout controllers (no arena). */
-#define mdptrack_tracker_init(tracker, table_blob, table_bytes, controller)                    \
+#define mdptrack_tracker_init(tracker, table_blob, table_bytes, controller)                     \
   mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), NULL, 0, MDPTRACK_ABI_VERSION, \
                             (table_blob), (table_bytes), (controller))
 
 /* The corridor controller, with its arena. */
-#define mdptrack_tracker_init_corridor(tracker, corridor_arena, table_blob, table_bytes)    \
-  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), (corridor_arena),          \
+#define mdptrack_tracker_init_corridor(tracker, corridor_arena, table_blob, table_bytes)         \
+  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), (corridor_arena),               \
                             sizeof(mdptrack_corridor_arena), MDPTRACK_ABI_VERSION, (table_blob), \
                             (table_bytes), MDPTRACK_CONTROLLER_CORRIDOR)
 

@@ -5,7 +5,7 @@
 #   host preset (not host-asan: it cross-builds, and its tool would be instrumented):
 #     install.custom_airframe.*  the out-of-tree firmware project custom_airframe/ for another
 #                         airframe (18 m/s, 80 m turn radius, another camera, small grid):
-#                         configure; build (mdptrack_add_policy_table solves and packs with
+#                         clean, configure; build (mdptrack_add_policy_table solves and packs with
 #                         this build's `mdptrack`); rebuild (must not solve again); run (its
 #                         CTest: in QEMU, the guidance uses that airframe's actions);
 #                         bad_configure + bad_build (a config the loader refuses stops the
@@ -51,10 +51,12 @@ if(NOT MDPTRACK_FIRMWARE)
   set(bad_build ${CMAKE_CURRENT_BINARY_DIR}/custom-airframe-bad-build)
   set(expect_build ${CMAKE_CURRENT_SOURCE_DIR}/expect_build.cmake)
   set(t install.custom_airframe)
+  # A fresh build tree each run: the first build must solve, whatever an earlier run left.
+  add_test(NAME ${t}.clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${custom_build})
   add_test(NAME ${t}.configure
     COMMAND ${CMAKE_COMMAND} -S ${custom_dir} -B ${custom_build} ${custom_args})
   add_test(NAME ${t}.build COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${custom_build}
-    "-DREGEX=mdptrack table fast_uav: wrote .*mdptrack table fast_uav: packed 3 speeds"
+    "-DREGEX=mdptrack table fast_uav: .*wrote [^ ]*fast_uav.policy: 3 speeds.*mdptrack table fast_uav: packed 3 speeds"
     -P ${expect_build})
   add_test(NAME ${t}.rebuild COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${custom_build}
     "-DREGEX=mdptrack table fast_uav: model hash 0x[0-9a-f]+ unchanged, not solved again"
@@ -66,9 +68,11 @@ if(NOT MDPTRACK_FIRMWARE)
     COMMAND ${CMAKE_COMMAND} -S ${custom_dir} -B ${bad_build} ${custom_args}
       -DCONFIG=${custom_dir}/configs/bad_airframe.json)
   add_test(NAME ${t}.bad_build COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${bad_build} -DMUST_FAIL=ON
-    "-DREGEX=mdptrack table fast_uav: [^\n]*bad_airframe_airframe.json[^\n]*speed_m_s"
+    "-DREGEX=mdptrack table fast_uav: mdptrack solve:.*bad_airframe_airframe.json:.*speed_m_s.*0.5 outside"
     -P ${expect_build})
-  set_tests_properties(${t}.configure PROPERTIES FIXTURES_SETUP custom_configured)
+  set_tests_properties(${t}.clean PROPERTIES FIXTURES_SETUP custom_clean)
+  set_tests_properties(${t}.configure PROPERTIES FIXTURES_REQUIRED custom_clean
+    FIXTURES_SETUP custom_configured)
   set_tests_properties(${t}.build PROPERTIES FIXTURES_REQUIRED custom_configured
     FIXTURES_SETUP custom_built)
   set_tests_properties(${t}.rebuild PROPERTIES FIXTURES_REQUIRED custom_built
@@ -76,7 +80,7 @@ if(NOT MDPTRACK_FIRMWARE)
   set_tests_properties(${t}.run PROPERTIES FIXTURES_REQUIRED "custom_built;custom_rebuilt")
   set_tests_properties(${t}.bad_configure PROPERTIES FIXTURES_SETUP custom_bad_configured)
   set_tests_properties(${t}.bad_build PROPERTIES FIXTURES_REQUIRED custom_bad_configured)
-  set_tests_properties(${t}.configure ${t}.build ${t}.rebuild ${t}.run ${t}.bad_configure
+  set_tests_properties(${t}.clean ${t}.configure ${t}.build ${t}.rebuild ${t}.run ${t}.bad_configure
     ${t}.bad_build PROPERTIES TIMEOUT 600 LABELS "install")
   return()
 endif()

@@ -58,21 +58,29 @@ int main() {
   int turns_left = 0;
   int turns_right = 0;
   int steps = 0;
-  // The target drives east at 5 m/s; the UAV flies north at 18 m/s from 150 m south-west.
-  for (int32_t step = 0; step < 40; ++step) {
-    const mdptrack_observation target{5000 * step, 0, 0};
-    const mdptrack_own_state uav{-150000, -150000 + 18000 * step, 65536 * 16 / 10};
-    mdptrack_command cmd;
-    const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
-    Expect(mdptrack_tracker_update(&storage, time_us, &target, &uav, nullptr, &cmd) == MDPTRACK_OK,
-           "update");
-    const tracker::Command expect = tracker::ActionKinematics(cmd.action_steps, p, 32);
-    Expect(cmd.action_steps >= -1 && cmd.action_steps <= 1, "an action of this model");
-    Expect(cmd.heading_change_q16 == expect.heading_change_rad.raw(), "its heading change");
-    Expect(cmd.bank_angle_q16 == expect.bank_angle_rad.raw(), "its bank angle");
-    if (cmd.action_steps > 0) ++turns_left;
-    if (cmd.action_steps < 0) ++turns_right;
-    ++steps;
+  // Two chases, each on a fresh tracker: the target drives east at 5 m/s and the UAV flies
+  // north at 18 m/s, first from 150 m west of it (it turns right, toward the target), then
+  // from 150 m east of it (it turns left).
+  for (const int32_t side_mm : {-150000, 150000}) {
+    Expect(mdptrack_tracker_init(&storage, blob.data(), blob.size(), MDPTRACK_CONTROLLER_ONLINE) ==
+               MDPTRACK_OK,
+           "tracker re-init");
+    for (int32_t step = 0; step < 20; ++step) {
+      const mdptrack_observation target{5000 * step, 0, 0};
+      const mdptrack_own_state uav{5000 * step + side_mm, -150000 + 18000 * step, 65536 * 16 / 10};
+      mdptrack_command cmd;
+      const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
+      Expect(
+          mdptrack_tracker_update(&storage, time_us, &target, &uav, nullptr, &cmd) == MDPTRACK_OK,
+          "update");
+      const tracker::Command expect = tracker::ActionKinematics(cmd.action_steps, p, 32);
+      Expect(cmd.action_steps >= -1 && cmd.action_steps <= 1, "an action of this model");
+      Expect(cmd.heading_change_q16 == expect.heading_change_rad.raw(), "its heading change");
+      Expect(cmd.bank_angle_q16 == expect.bank_angle_rad.raw(), "its bank angle");
+      if (cmd.action_steps > 0) ++turns_left;
+      if (cmd.action_steps < 0) ++turns_right;
+      ++steps;
+    }
   }
   platform::Write("steps ");
   platform::WriteInt(steps);

@@ -102,7 +102,33 @@ TEST(SolveCommand, AMissingOutputFolderIsRefusedBeforeTheSolve) {
   LONGS_EQUAL(0, CountEntries(dir.path()));
 }
 
+// --model-hash prints the config's hash and solves nothing (no --out needed, nothing written);
+// a config the loader refuses is exit 2, and without --model-hash --out is still required.
+TEST(SolveCommand, ModelHashPrintsTheHashAndSolvesNothing) {
+  ScratchFolder dir;
+  const std::string config = std::string(MDPTRACK_CONFIGS_DIR) + "/table1.json";
+  LONGS_EQUAL(0, Mdptrack({"solve", "--config", config, "--model-hash"}, dir.path()));
+  LONGS_EQUAL(0, CountEntries(dir.path()));
+  LONGS_EQUAL(2, Mdptrack({"solve", "--config", config}, dir.path()));
+  WriteAll(dir.path() / "bad.json", "{\"name\": 1}");
+  LONGS_EQUAL(2, Mdptrack({"solve", "--config", "bad.json", "--model-hash"}, dir.path()));
+}
+
 TEST_GROUP(PackCommand){};
+
+// --out-c names the accessors after the file's stem: a stem that is no C name is refused
+// before any work, and nothing is written.
+TEST(PackCommand, AnOutCStemThatIsNoCNameIsRefused) {
+  ScratchFolder dir;
+  WriteAll(dir.path() / "v.policy", "the policy bytes");
+  for (const char* out : {"Fast-UAV.c", "1table.c", "my table.c"}) {
+    LONGS_EQUAL(2, Mdptrack({"pack", "--policy", "v.policy", "--out-c", out}, dir.path()));
+    LONGS_EQUAL(1, CountEntries(dir.path()));
+  }
+  LONGS_EQUAL(2, Mdptrack({"pack", "--policy", "v.policy", "--out-c", "t.c", "--out-bin", "t.h"},
+                          dir.path()));
+  LONGS_EQUAL(1, CountEntries(dir.path()));
+}
 
 TEST(PackCommand, OutputsOntoInputsOrEachOtherAreRefused) {
   ScratchFolder dir;

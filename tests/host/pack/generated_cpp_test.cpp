@@ -72,4 +72,44 @@ TEST(GeneratedCpp, OutputIsDeterministic) {
   CHECK(hpp.find("[[nodiscard]] std::span<const uint8_t> SmallBlob();") != std::string::npos);
 }
 
+TEST_GROUP(GeneratedC){};
+
+// The C form: the same notice and bytes, the blob in its own .tables.<stem> section with the
+// generated alignment, and the two accessors declared and defined with C linkage.
+TEST(GeneratedC, SourceAndHeaderCarryTheBlobAndTheAccessors) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const std::string c = GenerateTableC(blob, Names());
+  CHECK_EQUAL(0U, c.find("// GENERATED FILE, DO NOT EDIT. Made by `mdptrack pack --policy"));
+  CHECK(c.find("#include \"small.h\"") != std::string::npos);
+  CHECK(c.find("__attribute__((section(\".tables.small\"), aligned(16), used)) static const "
+               "uint8_t kBlob[" +
+               std::to_string(blob.size()) + "]") != std::string::npos);
+  CHECK(c.find("const uint8_t* mdptrack_small_data(void) { return kBlob; }") != std::string::npos);
+  CHECK(c.find("size_t mdptrack_small_size(void) { return sizeof kBlob; }") != std::string::npos);
+  // Every byte in order, as in the C++ form.
+  size_t at = c.find("= {\n");
+  for (const uint8_t b : blob) {
+    at = c.find("0x", at);
+    CHECK(at != std::string::npos);
+    LONGS_EQUAL(b, std::stoi(c.substr(at + 2, 2), nullptr, 16));
+    at += 4;
+  }
+  CHECK_EQUAL(std::string::npos, c.find("0x", at));
+  const std::string h = GenerateTableH(Names());
+  CHECK(h.find("#ifndef MDPTRACK_TABLES_SMALL_H_") != std::string::npos);
+  CHECK(h.find("extern \"C\" {") != std::string::npos);
+  CHECK(h.find("const uint8_t* mdptrack_small_data(void);") != std::string::npos);
+  CHECK(h.find("size_t mdptrack_small_size(void);") != std::string::npos);
+  STRCMP_EQUAL(c.c_str(), GenerateTableC(SmallBlob(), Names()).c_str());
+}
+
+TEST(GeneratedC, OnlyCNamesNameATable) {
+  for (const char* good : {"a", "table1", "fast_uav", "x_2"}) CHECK(IsCTableName(good));
+  for (const char* bad : {"", "1table", "_t", "Table", "fast-uav", "a b", "a.b"}) {
+    CHECK_FALSE(IsCTableName(bad));
+  }
+  CHECK(IsCTableName(std::string(64, 'a')));
+  CHECK_FALSE(IsCTableName(std::string(65, 'a')));
+}
+
 }  // namespace mdptrack::pack

@@ -27,6 +27,20 @@ GeneratedNames Names() {
   return n;
 }
 
+// The array initialiser of a generated source holds every byte of `blob`, in order, and
+// nothing after it.
+void CheckEveryByteInOrder(const std::string& source, const std::vector<uint8_t>& blob) {
+  size_t at = source.find("= {\n");
+  CHECK(at != std::string::npos);
+  for (const uint8_t b : blob) {
+    at = source.find("0x", at);
+    CHECK(at != std::string::npos);
+    LONGS_EQUAL(b, std::stoi(source.substr(at + 2, 2), nullptr, 16));
+    at += 4;
+  }
+  CHECK_EQUAL(std::string::npos, source.find("0x", at));
+}
+
 }  // namespace
 
 TEST_GROUP(GeneratedCpp){};
@@ -53,15 +67,7 @@ TEST(GeneratedCpp, FirstLineIsTheNoticeWithCommandConfigAndHash) {
 TEST(GeneratedCpp, ArrayHoldsEveryByteInOrder) {
   const std::vector<uint8_t> blob = SmallBlob();
   const std::string cpp = GenerateTableCpp(blob, Names());
-  size_t at = cpp.find("= {\n");
-  CHECK(at != std::string::npos);
-  for (const uint8_t b : blob) {
-    at = cpp.find("0x", at);
-    CHECK(at != std::string::npos);
-    LONGS_EQUAL(b, std::stoi(cpp.substr(at + 2, 2), nullptr, 16));
-    at += 4;
-  }
-  CHECK_EQUAL(std::string::npos, cpp.find("0x", at));
+  CheckEveryByteInOrder(cpp, blob);
 }
 
 TEST(GeneratedCpp, OutputIsDeterministic) {
@@ -86,15 +92,7 @@ TEST(GeneratedC, SourceAndHeaderCarryTheBlobAndTheAccessors) {
                std::to_string(blob.size()) + "]") != std::string::npos);
   CHECK(c.find("const uint8_t* mdptrack_small_data(void) { return kBlob; }") != std::string::npos);
   CHECK(c.find("size_t mdptrack_small_size(void) { return sizeof kBlob; }") != std::string::npos);
-  // Every byte in order, as in the C++ form.
-  size_t at = c.find("= {\n");
-  for (const uint8_t b : blob) {
-    at = c.find("0x", at);
-    CHECK(at != std::string::npos);
-    LONGS_EQUAL(b, std::stoi(c.substr(at + 2, 2), nullptr, 16));
-    at += 4;
-  }
-  CHECK_EQUAL(std::string::npos, c.find("0x", at));
+  CheckEveryByteInOrder(c, blob);  // as in the C++ form
   const std::string h = GenerateTableH(Names());
   CHECK(h.find("#ifndef MDPTRACK_TABLES_SMALL_H_") != std::string::npos);
   CHECK(h.find("extern \"C\" {") != std::string::npos);

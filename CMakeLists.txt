@@ -3,7 +3,7 @@
 #   host presets (host, host-asan): lib/ for the host, host_tools/, CppUTest host tests;
 #   firmware presets (f405, m3, m7): lib/ and firmware/ for Cortex-M, QEMU tests.
 cmake_minimum_required(VERSION 3.25)
-project(mdptrack VERSION 0.1.0 LANGUAGES C CXX ASM)
+project(mdptrack VERSION 0.2.0 LANGUAGES C CXX ASM)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -16,8 +16,10 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(GNUInstallDirs)
 include(MdptrackFlags)
 include(MdptrackBench)
+include(MdptrackPolicyTable)
 
 if(CMAKE_CROSSCOMPILING)
   set(MDPTRACK_FIRMWARE ON)

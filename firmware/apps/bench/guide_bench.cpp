@@ -11,6 +11,11 @@
 //   stack_peak_bytes     deepest thread-stack use of one Tracker::Update, by painting the
 //                        free stack before every update (max over all updates)
 //   update_insn_mean, update_insn_max   instructions per Tracker::Update
+//   core_clock_mhz       the usual core clock of a flight-controller MCU with this core
+//                        (board table: STM32F405 168, Cortex-M3 STM32F103 72, Cortex-M7
+//                        STM32F7 216)
+//   update_us_max_at_core_clock  update_insn_max at that clock and one instruction per
+//                        cycle, in microseconds (rounded; flash wait states add to it)
 //   updates_rollout      updates in which the online mode ran the rollouts (all with a target
 //                        inside the grid; the others held heading or turned toward it)
 //   update_insn_max_rollout, update_insn_max_other  update_insn_max split by that
@@ -62,6 +67,8 @@ int main() {
   std::uint32_t updates_rollout = 0;
   std::uint32_t runs = 1;
   std::uint32_t peak = 0;
+  const std::uint64_t step_us = static_cast<std::uint64_t>(params.step_ms) * 1000U;
+  std::uint64_t steps = 0;  // Lines of this run: the Tracker's clock.
   bool have_t = false;
   std::int64_t last_t_ns = 0;
   // One iteration per input line; the input is finite.
@@ -73,6 +80,7 @@ int main() {
     if (have_t && p.t_ns <= last_t_ns) {
       if (!InitTracker()) return 1;
       ++runs;
+      steps = 0;
     }
     have_t = true;
     last_t_ns = p.t_ns;
@@ -81,8 +89,13 @@ int main() {
         p.uav_x_mm, p.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
     const platform::StackPaint paint = platform::PaintStack(platform::StackPointer());
-    const tracker::Command command =
-        update.Measure([&] { return g_tracker.Update(p.has_obs ? &obs : nullptr, own); });
+    // Each line of a run is one decision step: line k at k * step.
+    tracker::UpdateInput input;
+    input.time_us = steps * step_us;
+    input.observation = p.has_obs ? &obs : nullptr;
+    input.own = own;
+    ++steps;
+    const tracker::Command command = update.Measure([&] { return g_tracker.Update(input); });
     static_cast<void>(command);
     const std::uint32_t used = platform::StackUsedBytes(paint);
     if (used > peak) peak = used;
@@ -105,6 +118,11 @@ int main() {
   platform::WriteKeyValue("image_stack_reserved_bytes", image.stack_reserved_bytes);
   platform::WriteKeyValue("stack_peak_bytes", peak);
   update.Write("update_insn_mean", "update_insn_max");
+  constexpr std::uint64_t kCoreClockMhz = MDPTRACK_CORE_CLOCK_MHZ;
+  platform::WriteKeyValue("core_clock_mhz", static_cast<std::int64_t>(kCoreClockMhz));
+  platform::WriteKeyValue(
+      "update_us_max_at_core_clock",
+      static_cast<std::int64_t>((update.max() + kCoreClockMhz / 2U) / kCoreClockMhz));
   platform::WriteKeyValue("updates", update.count());
   platform::WriteKeyValue("runs", runs);
   platform::WriteKeyValue("updates_rollout", updates_rollout);

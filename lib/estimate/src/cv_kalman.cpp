@@ -29,9 +29,10 @@ CvKalmanFilter::CvKalmanFilter(const EstimatorConfig& config)
     : EstimatorBase(config),
       dt_s_(Q16::FromRatio(config_.step_ms, 1000)),
       dt2_s2_(dt_s_ * dt_s_),
-      r_m2_(Q16::FromRatio(int64_t{config_.obs_sigma_mm} * config_.obs_sigma_mm, 1000000)),
+      r_m2_(VarianceFromSigmaMm(config_.obs_sigma_mm)),
       gate2_(Q16::FromRatio(int64_t{config_.gate_millisigma} * config_.gate_millisigma, 1000000)),
-      maneuver_nis_(Q16::FromRatio(config_.maneuver_nis_milli, 1000)) {
+      maneuver_nis_(Q16::FromRatio(config_.maneuver_nis_milli, 1000)),
+      noise_(config_.obs_sigma_mm, config_.obs_noise_mode) {
   const Q16 a2 =
       Q16::FromRatio(int64_t{config_.accel_sigma_mm_s2} * config_.accel_sigma_mm_s2, 1000000);
   q11_m2_s2_ = a2 * dt2_s2_;
@@ -47,6 +48,8 @@ void CvKalmanFilter::Reset() {
   px_m_ = py_m_ = vx_m_s_ = vy_m_s_ = Q16();
   p00_ = p01_ = p11_ = Q16();
   nis_mean_ = Q16::FromInt(1);
+  noise_.Reset();
+  r_m2_ = noise_.r_m2();
   ResetEstimate();
 }
 
@@ -129,6 +132,7 @@ void CvKalmanFilter::Publish() {
   estimate_.speed_m_s = fixed::HypotQ(vx_m_s_, vy_m_s_);
   PublishCourse(vx_m_s_, vy_m_s_);
   estimate_.maneuver = Maneuvering();
+  estimate_.obs_sigma_mm = SigmaMmFromVariance(r_m2_);
 }
 
 bool CvKalmanFilter::Maneuvering() const {
@@ -137,6 +141,14 @@ bool CvKalmanFilter::Maneuvering() const {
 
 EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
   if (Check(obs) != ObservationStatus::kOk) return EstimateStatus::kRejectedOutOfRange;
+  // R of this fix. A fix with its own sigma is not a sample of the unknown sensor's noise.
+  if (obs.sigma_mm > 0) {
+    noise_.Break();
+    r_m2_ = VarianceFromSigmaMm(obs.sigma_mm);
+  } else {
+    noise_.Observe(obs);
+    r_m2_ = noise_.r_m2();
+  }
   switch (estimate_.quality) {
     case EstimateQuality::kNone:
       Initialise(obs);
@@ -182,6 +194,7 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
 }
 
 EstimateStatus CvKalmanFilter::Predict() {
+  noise_.Break();
   switch (estimate_.quality) {
     case EstimateQuality::kNone:
       return EstimateStatus::kNotInitialised;

@@ -35,6 +35,9 @@ ConfigStatus Validate(const EstimatorConfig& c) {
   if (int64_t{q_scale_1.raw()} * c.maneuver_q_scale > (int64_t{4000} << 16)) {
     return ConfigStatus::kBadManeuver;
   }
+  if (static_cast<uint8_t>(c.obs_noise_mode) > static_cast<uint8_t>(ObsNoiseMode::kFixed)) {
+    return ConfigStatus::kBadObsNoiseMode;
+  }
   return ConfigStatus::kOk;
 }
 
@@ -51,6 +54,7 @@ EstimatorConfig DefaultConfig() {
   c.release_above_speed_mm_s = 2500;
   c.maneuver_nis_milli = 3000;
   c.maneuver_q_scale = 50;
+  c.obs_noise_mode = ObsNoiseMode::kLearned;
   return c;
 }
 

@@ -56,7 +56,8 @@ MmResult MmFromMetres(double value_m) {
 
 ObservationStatus Check(const Observation& obs) {
   const bool ok = obs.x_mm >= -kMaxObservationMm && obs.x_mm <= kMaxObservationMm &&
-                  obs.y_mm >= -kMaxObservationMm && obs.y_mm <= kMaxObservationMm;
+                  obs.y_mm >= -kMaxObservationMm && obs.y_mm <= kMaxObservationMm &&
+                  obs.sigma_mm >= 0 && obs.sigma_mm <= kMaxObservationSigmaMm;
   return ok ? ObservationStatus::kOk : ObservationStatus::kOutOfRange;
 }
 

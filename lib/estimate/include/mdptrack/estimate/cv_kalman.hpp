@@ -9,7 +9,9 @@
 /// cost is three more multiply-divides per step.
 ///
 /// Model (per axis, x and y independent with identical noise, so one covariance serves both):
-///   state (p, v), F = [[1, dT], [0, 1]], H = [1, 0], R = obs_sigma^2,
+///   state (p, v), F = [[1, dT], [0, 1]], H = [1, 0], R = the fix's own sigma^2 when it has
+///   one (Observation::sigma_mm), else the learned noise (observation_noise.hpp: every valid
+///   fix feeds it, before the gate; obs_noise_mode kFixed keeps R = obs_sigma^2),
 ///   Q = accel_sigma^2 * [[dT^4/4, dT^3/2], [dT^3/2, dT^2]] (discrete white acceleration).
 /// Initialisation: the first fix sets the position; the second sets the velocity by finite
 /// difference over the elapsed time T and P = [[R, R/T], [R/T, 2R/T^2]].
@@ -32,6 +34,7 @@
 #include "mdptrack/estimate/estimate_types.hpp"
 #include "mdptrack/estimate/estimator_base.hpp"
 #include "mdptrack/estimate/observation.hpp"
+#include "mdptrack/estimate/observation_noise.hpp"
 #include "mdptrack/fixed/q.hpp"
 
 namespace mdptrack::estimate {
@@ -57,6 +60,8 @@ class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
     fixed::Q16 p11_m2_s2;
   };
   [[nodiscard]] Covariance covariance() const { return {p00_, p01_, p11_}; }
+  /// The learned observation noise (see observation_noise.hpp).
+  [[nodiscard]] const ObservationNoise& observation_noise() const { return noise_; }
 
  private:
   void Initialise(const Observation& obs);
@@ -69,7 +74,7 @@ class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
 
   fixed::Q16 dt_s_;
   fixed::Q16 dt2_s2_;
-  fixed::Q16 r_m2_;
+  fixed::Q16 r_m2_;  // R of the current fix: its own sigma^2, or the learned noise
   fixed::Q16 q00_m2_;
   fixed::Q16 q01_m2_s_;
   fixed::Q16 q11_m2_s2_;
@@ -81,6 +86,7 @@ class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
   fixed::Q16 px_m_, py_m_, vx_m_s_, vy_m_s_;
   fixed::Q16 p00_, p01_, p11_;
   fixed::Q16 nis_mean_;  // running mean NIS per axis (see the class comment)
+  ObservationNoise noise_;
 };
 
 }  // namespace mdptrack::estimate

@@ -11,14 +11,17 @@
 #include <cstdint>
 
 #include "mdptrack/estimate/observation.hpp"
+#include "mdptrack/estimate/observation_noise.hpp"
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/fixed/q.hpp"
 
 namespace mdptrack::estimate {
 
 struct EstimatorConfig {
-  int32_t step_ms;                  ///< Step Delta_T, [10, 10000] ms.
-  int32_t obs_sigma_mm;             ///< Observation noise sigma per axis (Kalman), [100, 100000].
+  int32_t step_ms;  ///< Step Delta_T, [10, 10000] ms.
+  /// Observation noise sigma per axis (Kalman), [100, 100000] mm: the prior of the learned
+  /// noise, the sensor's stated sigma, or the fixed sigma (obs_noise_mode).
+  int32_t obs_sigma_mm;
   int32_t accel_sigma_mm_s2;        ///< White-acceleration sigma (Kalman), [1, 20000] mm/s^2.
   int32_t gate_millisigma;          ///< Kalman gate on the innovation, sigma * 1000, [1000, 20000].
   int32_t gate_distance_mm;         ///< Finite-difference gate on |z - prediction|, [1, 1e8] mm.
@@ -31,6 +34,9 @@ struct EstimatorConfig {
   /// instead of Q. [0, 1000000]; 0 turns the detector off.
   int32_t maneuver_nis_milli;
   int32_t maneuver_q_scale;  ///< Process-noise multiplier while manoeuvring, [1, 1000].
+  /// How obs_sigma_mm is used (estimate/observation_noise.hpp); default kLearned. A fix with
+  /// its own Observation::sigma_mm is fused with that sigma in every mode.
+  ObsNoiseMode obs_noise_mode = ObsNoiseMode::kLearned;
 };
 
 enum class ConfigStatus : uint8_t {
@@ -43,6 +49,7 @@ enum class ConfigStatus : uint8_t {
   kBadStale,
   kBadHold,
   kBadManeuver,
+  kBadObsNoiseMode,
 };
 
 /// Checks every field against the ranges above (which keep every fixed-point product in range),
@@ -51,20 +58,19 @@ enum class ConfigStatus : uint8_t {
 /// kBadManeuver).
 [[nodiscard]] ConfigStatus Validate(const EstimatorConfig& config);
 
-/// 1 s steps, observation sigma 2.236 m (the paper's noise: variance 5 m^2 per axis; a 5 m
-/// sigma made the filter lag the arrowhead's turns by 8-12% RMSE), acceleration sigma 0.5 m/s^2 (a
-/// ground vehicle on a straight road), 8-sigma / 50 m gates, re-initialise after 3 rejections in
-/// a row, stale after 10 missed steps, hold below 1.5 m/s and release at 2.5 m/s, manoeuvre
-/// detector at a mean NIS of 3 with a 50x process noise (sigma 3.5 m/s^2).
-/// Why 8 sigma and the detector: a 90-degree turn at 10.5 m/s (the zigzag) puts the next fix
-/// 15 m off the straight-line prediction. A 4-sigma gate (10 m) rejected it, the filter coasted
-/// on the old course for two steps and then re-initialised from one-step differences (velocity
-/// sigma 3.2 m/s); an 8-sigma gate with a manoeuvre boost follows the turn in a few steps and
-/// keeps 0.5 m/s^2 on straight roads. Measured in closed loop (lib/refine/README.md):
-/// the zigzag's online RMSE is about 70 m with a 4-sigma gate and 61 m with this configuration,
-/// and the straight lines do not change. The hold
-/// thresholds sit above the parked-target speed noise of this filter (per-axis velocity sigma
-/// < 1 m/s), and holding costs little there: for slow targets the optimal path is a
+/// 1 s steps, observation sigma learned from the prior 2.236 m (the paper's noise: variance
+/// 5 m^2 per axis; observation_noise.hpp learns any sigma in [0.1, 100] m), acceleration sigma 0.5
+/// m/s^2 (a ground vehicle on a straight road), 8-sigma / 50 m gates, re-initialise after 3
+/// rejections in a row, stale after 10 missed steps, hold below 1.5 m/s and release at 2.5 m/s,
+/// manoeuvre detector at a mean NIS of 3 with a 50x process noise (sigma 3.5 m/s^2). Why 8 sigma
+/// and the detector: a 90-degree turn at 10.5 m/s (the zigzag) puts the next fix 15 m off the
+/// straight-line prediction. A 4-sigma gate (10 m) rejected it, the filter coasted on the old
+/// course for two steps and then re-initialised from one-step differences (velocity sigma 3.2 m/s);
+/// an 8-sigma gate with a manoeuvre boost follows the turn in a few steps and keeps 0.5 m/s^2 on
+/// straight roads. Measured in closed loop (lib/refine/README.md): the zigzag's online RMSE is
+/// about 70 m with a 4-sigma gate and 61 m with this configuration, and the straight lines do not
+/// change. The hold thresholds sit above the parked-target speed noise of this filter (per-axis
+/// velocity sigma < 1 m/s), and holding costs little there: for slow targets the optimal path is a
 /// near-circular orbit, nearly insensitive to the rotation of the target frame (paper Sec. IV,
 /// Fig. 6a).
 [[nodiscard]] EstimatorConfig DefaultConfig();
@@ -110,6 +116,9 @@ struct TargetEstimate {
   int32_t consecutive_rejections;  ///< Gate rejections in a row.
   uint32_t rejected_total;         ///< All gate rejections since construction (saturating).
   bool maneuver;  ///< Kalman: the manoeuvre detector is on (the next prediction is boosted).
+  /// Kalman: the observation sigma per axis of the last fused or gated fix (the learned
+  /// noise, or the fix's own sigma), mm; the finite difference leaves 0.
+  int32_t obs_sigma_mm;
 };
 
 /// One step without an accepted observation, shared by both estimators: missed_steps + 1

@@ -15,7 +15,14 @@ inline constexpr int32_t kMaxObservationMm = 1000000000;
 struct Observation {
   int32_t x_mm;  ///< World x, millimetres, |x| <= kMaxObservationMm.
   int32_t y_mm;  ///< World y, millimetres, |y| <= kMaxObservationMm.
+  /// 1-sigma noise of this fix per axis, mm, [0, kMaxObservationSigmaMm]; 0 = unknown (the
+  /// estimator uses its learned noise). The Kalman filter clamps a given sigma to
+  /// [100, 100000] mm.
+  int32_t sigma_mm = 0;
 };
+
+/// Largest accepted Observation::sigma_mm: 1e6 mm = 1 km.
+inline constexpr int32_t kMaxObservationSigmaMm = 1000000;
 
 /// Result of checking or converting an observation.
 enum class ObservationStatus : uint8_t {
@@ -36,7 +43,8 @@ struct MmResult {
 /// The same for a double.
 [[nodiscard]] MmResult MmFromMetres(double value_m);
 
-/// Checks an integer observation against kMaxObservationMm.
+/// Checks an integer observation against kMaxObservationMm, and its sigma_mm against
+/// [0, kMaxObservationSigmaMm] (kOutOfRange otherwise).
 [[nodiscard]] ObservationStatus Check(const Observation& obs);
 
 /// A converted observation: obs is valid only when status == kOk.

@@ -2,14 +2,67 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <numbers>
 
 namespace mdptrack::reference {
+namespace {
 
-CvKalmanReference::CvKalmanReference(const estimate::EstimatorConfig& config) : config_(config) {
+using Noise = estimate::ObservationNoise;
+
+double VarianceM2(int32_t sigma_mm) {
+  const double s_m = std::clamp(sigma_mm, Noise::kMinSigmaMm, Noise::kMaxSigmaMm) / 1000.0;
+  return s_m * s_m;
+}
+
+}  // namespace
+
+ObservationNoiseReference::ObservationNoiseReference(int32_t sigma_mm, estimate::ObsNoiseMode mode)
+    : prior_m2_(VarianceM2(sigma_mm)), mode_(mode) {
+  Reset();
+}
+
+void ObservationNoiseReference::Reset() {
+  r_m2_ = prior_m2_;
+  shift_ = mode_ == estimate::ObsNoiseMode::kLearned ? Noise::kFastestShift : Noise::kSlowestShift;
+  balance_ = votes_ = outlier_run_ = fixes_ = 0;
+}
+
+void ObservationNoiseReference::Observe(const Vec2& z_m) {
+  if (fixes_ == 3 && mode_ != estimate::ObsNoiseMode::kFixed) {
+    const Vec2 d = z_m - 3.0 * z_m_[0] + 3.0 * z_m_[1] - z_m_[2];
+    const double x_m2 = (d.x * d.x + d.y * d.y) / 40.0;  // exponential with mean R
+    const double median_m2 = r_m2_ * std::numbers::ln2;
+    if (x_m2 > Noise::kOutlierMedians * median_m2) {
+      outlier_run_ = std::min(outlier_run_ + 1, Noise::kOutlierRun);
+    } else {
+      outlier_run_ = 0;
+    }
+    if (outlier_run_ == 0 || outlier_run_ >= Noise::kOutlierRun) {
+      const bool up = x_m2 > median_m2;
+      const double step = std::ldexp(1.0, -shift_);
+      r_m2_ = up ? r_m2_ * (1.0 + step) : r_m2_ / (1.0 + step);
+      r_m2_ = std::clamp(r_m2_, VarianceM2(Noise::kMinSigmaMm), VarianceM2(Noise::kMaxSigmaMm));
+      balance_ += up ? 1 : -1;
+      if (++votes_ == Noise::kBlockVotes) {
+        const int lean = std::abs(balance_);
+        if (lean >= Noise::kFastBalance) shift_ = std::max(shift_ - 1, Noise::kFastestShift);
+        if (lean <= Noise::kSlowBalance) shift_ = std::min(shift_ + 1, Noise::kSlowestShift);
+        balance_ = votes_ = 0;
+      }
+    }
+  }
+  z_m_[2] = z_m_[1];
+  z_m_[1] = z_m_[0];
+  z_m_[0] = z_m;
+  fixes_ = std::min(fixes_ + 1, 3);
+}
+
+CvKalmanReference::CvKalmanReference(const estimate::EstimatorConfig& config)
+    : config_(config), noise_(config.obs_sigma_mm, config.obs_noise_mode) {
   dt_s_ = config.step_ms / 1000.0;
-  const double sigma_m = config.obs_sigma_mm / 1000.0;
   const double accel_m_s2 = config.accel_sigma_mm_s2 / 1000.0;
-  r_m2_ = sigma_m * sigma_m;
+  r_m2_ = noise_.r_m2();
   q11_ = accel_m_s2 * accel_m_s2 * dt_s_ * dt_s_;
   q01_ = q11_ * dt_s_ / 2.0;
   q00_ = q11_ * dt_s_ * dt_s_ / 4.0;
@@ -67,13 +120,21 @@ TargetEstimateReference CvKalmanReference::Publish() {
   return out;
 }
 
-TargetEstimateReference CvKalmanReference::Step(const std::optional<Vec2>& obs_m) {
+TargetEstimateReference CvKalmanReference::Step(const std::optional<Vec2>& obs_m, double sigma_m) {
   if (!obs_m) {
+    noise_.Break();
     if (quality_ == Quality::kTracking) PredictState();
     if (quality_ == Quality::kTracking || quality_ == Quality::kPositionOnly) CountMissed();
     return Publish();
   }
   const Vec2 z = *obs_m;
+  if (sigma_m > 0.0) {
+    noise_.Break();
+    r_m2_ = VarianceM2(static_cast<int32_t>(std::lround(sigma_m * 1000.0)));
+  } else {
+    noise_.Observe(z);
+    r_m2_ = noise_.r_m2();
+  }
   switch (quality_) {
     case Quality::kNone:
     case Quality::kStale:

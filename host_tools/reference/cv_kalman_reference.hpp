@@ -11,6 +11,31 @@
 
 namespace mdptrack::reference {
 
+/// The double twin of estimate::ObservationNoise: the same probe (third difference of four
+/// consecutive fixes), votes, step schedule, outlier rule and bounds, without rounding.
+class ObservationNoiseReference {
+ public:
+  ObservationNoiseReference(int32_t sigma_mm, estimate::ObsNoiseMode mode);
+  /// Feeds a fix [m] with no sigma of its own.
+  void Observe(const Vec2& z_m);
+  /// A step without such a fix: the probe chain restarts.
+  void Break() { fixes_ = 0; }
+  void Reset();
+  /// Per-axis variance, m^2.
+  [[nodiscard]] double r_m2() const { return r_m2_; }
+
+ private:
+  double prior_m2_;
+  estimate::ObsNoiseMode mode_;
+  double r_m2_ = 0.0;
+  int shift_ = 1;
+  int balance_ = 0;
+  int votes_ = 0;
+  int outlier_run_ = 0;
+  int fixes_ = 0;
+  Vec2 z_m_[3] = {};
+};
+
 /// The twin of estimate::TargetEstimate: what the estimator publishes, in double.
 struct TargetEstimateReference {
   bool valid = false;  ///< False until the first observation.
@@ -27,7 +52,10 @@ class CvKalmanReference {
 
   /// One decision step: fuse the observation, or predict when there is none.
   /// @param[in] obs_m [m] the observed world position, nullopt on a dropout.
-  TargetEstimateReference Step(const std::optional<Vec2>& obs_m);
+  /// @param[in] sigma_m [m] the fix's own noise sigma per axis, 0 = unknown (learned noise).
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m, double sigma_m = 0.0);
+  /// The learned per-axis noise variance, m^2.
+  [[nodiscard]] double learned_r_m2() const { return noise_.r_m2(); }
 
  private:
   enum class Quality { kNone, kPositionOnly, kTracking, kStale };
@@ -43,6 +71,7 @@ class CvKalmanReference {
   Vec2 p_m_{}, v_m_s_{};
   double p00_ = 0.0, p01_ = 0.0, p11_ = 0.0;
   double nis_mean_ = 1.0;  ///< The manoeuvre detector's running mean NIS per axis.
+  ObservationNoiseReference noise_;
   int missed_ = 0;
   int rejections_ = 0;
   bool held_ = true;

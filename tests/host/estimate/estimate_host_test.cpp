@@ -226,7 +226,10 @@ TEST(KalmanHost, MatchesEigenDoubleFilterOnNoisyTracksWithDropouts) {
   std::mt19937_64 rng(33);
   std::normal_distribution<double> noise(0.0, 5.0);
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const estimate::EstimatorConfig c = estimate::DefaultConfig();
+  // The Eigen filter keeps R fixed; the learned noise is compared with its double twin in
+  // tests/host/reference.
+  estimate::EstimatorConfig c = estimate::DefaultConfig();
+  c.obs_noise_mode = estimate::ObsNoiseMode::kFixed;
   double max_pos_err_mm = 0.0;
   double max_vel_err_m_s = 0.0;
   double max_p00_rel = 0.0;

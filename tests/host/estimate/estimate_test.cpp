@@ -3,6 +3,7 @@
 // the fixed-point Kalman filter on dropouts, gating, re-initialisation, stale marking, heading
 // hold and bad input. Host-only (the Eigen reference filter, the long double rounding
 // reference): estimate_host_test.cpp.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -113,6 +114,11 @@ TEST(Config, ValidationRefusesEachBadField) {
   c.obs_sigma_mm = -5;
   const estimate::CvKalmanFilter kf(c);  // falls back to the defaults and says so
   CHECK(kf.config_status() == estimate::ConfigStatus::kBadObsSigma);
+  c = estimate::DefaultConfig();
+  c.obs_noise_mode = static_cast<estimate::ObsNoiseMode>(3);
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadObsNoiseMode);
+  c.obs_noise_mode = estimate::ObsNoiseMode::kFixed;
+  CHECK(estimate::Validate(c) == estimate::ConfigStatus::kOk);
 }
 
 TEST_GROUP(FiniteDifference){};
@@ -354,4 +360,193 @@ TEST(Kalman, ExtremeButValidObservationsStayDefined) {
     (void)fd.Predict();
   }
   CHECK(kf.estimate().quality == estimate::EstimateQuality::kStale);
+}
+
+TEST_GROUP(ObservationNoise){};
+
+namespace {
+
+// The learned sigma (mm) over a run of `steps` fixes of a target parked at the origin
+// (speed 0) or driving a gentle curve at speed_m_s, with Gaussian noise sigma_m per axis;
+// every `dropout_every`-th step (0: none) has no fix. Reports the last value and the worst
+// relative error over the last `judged` steps.
+struct NoiseRun {
+  int32_t last_sigma_mm = 0;
+  double worst_relative_error = 0.0;  ///< Over the judged steps.
+  double mean_relative_error = 0.0;   ///< |mean of the judged sigmas / truth - 1|.
+  int32_t max_sigma_mm = 0;
+};
+NoiseRun RunNoise(const estimate::EstimatorConfig& c, double sigma_m, double speed_m_s,
+                  int32_t steps, int32_t judged, int32_t dropout_every, uint64_t seed) {
+  estimate::CvKalmanFilter kf(c);
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> normal(0.0, sigma_m);
+  auto noise = [&] { return normal(rng); };
+  NoiseRun run;
+  double mean_mm = 0.0;
+  for (int32_t k = 0; k < steps; ++k) {
+    // A 400 m radius curve: turn rate speed / 400 rad/s.
+    const double a = speed_m_s * k / 400.0;
+    const estimate::Observation obs =
+        NoisyObservation(400.0 * std::sin(a), 400.0 * (1.0 - std::cos(a)), noise);
+    if (dropout_every > 0 && k % dropout_every == dropout_every - 1) {
+      static_cast<void>(kf.Predict());
+    } else {
+      static_cast<void>(kf.Step(obs));
+    }
+    const int32_t s_mm = kf.observation_noise().sigma_mm();
+    run.max_sigma_mm = std::max(run.max_sigma_mm, s_mm);
+    if (k >= steps - judged) {
+      const double rel = std::abs(s_mm / (1000.0 * sigma_m) - 1.0);
+      run.worst_relative_error = std::max(run.worst_relative_error, rel);
+      mean_mm += s_mm / static_cast<double>(judged);
+    }
+    run.last_sigma_mm = s_mm;
+  }
+  run.mean_relative_error = std::abs(mean_mm / (1000.0 * sigma_m) - 1.0);
+  return run;
+}
+
+}  // namespace
+
+// From the default prior (2.236 m, unknown sensor), on a parked and on a moving target, for
+// every sigma from 1 to 20 m: the mean over the last 100 of 300 steps within 20% of the truth
+// (the requirement; measured: 18% at worst, the learner's spread in sigma is about 7% after
+// 300 steps), and every one of those steps within 30% (measured: 22% at worst). Three seeds per
+// case, so a lucky seed cannot pass a broken learner.
+TEST(ObservationNoise, ConvergesWithin20PercentParkedAndMoving) {
+  const estimate::EstimatorConfig c = estimate::DefaultConfig();
+  int32_t cases = 0;
+  double worst = 0.0;
+  double worst_step = 0.0;
+  for (const double sigma_m : {1.0, 2.236, 5.0, 10.0, 20.0}) {
+    for (const double speed_m_s : {0.0, 12.0}) {
+      for (uint64_t seed = 1; seed <= 3; ++seed) {
+        const NoiseRun run = RunNoise(c, sigma_m, speed_m_s, 300, 100, 0, seed);
+        CHECK_TEXT(run.mean_relative_error < 0.2, "learned sigma off by more than 20%");
+        CHECK_TEXT(run.worst_relative_error < 0.3, "learned sigma strays by more than 30%");
+        worst = std::max(worst, run.mean_relative_error);
+        worst_step = std::max(worst_step, run.worst_relative_error);
+        ++cases;
+      }
+    }
+  }
+  std::printf("\nobservation noise, last 100 steps: mean off by %.3f, a step by %.3f at most\n",
+              worst, worst_step);
+  LONGS_EQUAL(30, cases);
+}
+
+// Every fifth step without a fix (each dropout restarts the probe chain: one vote per five
+// steps is left): still within 20% at the end of 600 steps, for a small and a large sigma.
+TEST(ObservationNoise, ConvergesThroughDropouts) {
+  const estimate::EstimatorConfig c = estimate::DefaultConfig();
+  for (const double sigma_m : {1.0, 20.0}) {
+    const NoiseRun run = RunNoise(c, sigma_m, 12.0, 600, 100, 5, 4);
+    CHECK(run.mean_relative_error < 0.2);
+    CHECK(run.worst_relative_error < 0.3);
+  }
+  // Dropouts every other step leave no four consecutive fixes: nothing is learned, the prior
+  // stays.
+  const NoiseRun none = RunNoise(c, 10.0, 12.0, 200, 200, 2, 5);
+  LONGS_EQUAL(2236, none.last_sigma_mm);
+}
+
+// A burst of 10 fixes 50-500 m off (a wrong detection) after convergence: the learned sigma
+// moves by a few steps at most (each probe votes once; five outlier probes in a row vote up
+// at the slowest rate), stays below twice the truth, and is back within 20% 100 steps later.
+// The gate rejects the burst; the filter re-initialises on it and recovers.
+TEST(ObservationNoise, BurstOfOutliersDoesNotBlowUp) {
+  estimate::CvKalmanFilter kf(estimate::DefaultConfig());
+  std::mt19937_64 rng(6);
+  std::normal_distribution<double> normal(0.0, 2.236);
+  std::uniform_real_distribution<double> jump(50.0, 500.0);
+  auto noise = [&] { return normal(rng); };
+  int32_t max_during_mm = 0;
+  for (int32_t k = 0; k < 400; ++k) {
+    const bool outlier = k >= 200 && k < 210;
+    const double off_m = outlier ? jump(rng) : 0.0;
+    static_cast<void>(kf.Step(NoisyObservation(5.0 * k + off_m, -off_m, noise)));
+    if (k >= 200) max_during_mm = std::max(max_during_mm, kf.observation_noise().sigma_mm());
+    if (k == 199 || k == 399) {
+      CHECK(std::abs(kf.observation_noise().sigma_mm() / 2236.0 - 1.0) < 0.2);
+    }
+  }
+  CHECK(max_during_mm < 2 * 2236);
+}
+
+// The bounds hold for a sensor far outside them: a noise-free stream goes to the floor
+// (0.1 m), a 300 m noise to the ceiling (100 m), never beyond.
+TEST(ObservationNoise, StaysWithinItsBounds) {
+  const estimate::EstimatorConfig c = estimate::DefaultConfig();
+  const NoiseRun quiet = RunNoise(c, 1e-9, 12.0, 300, 1, 0, 7);
+  LONGS_EQUAL(estimate::ObservationNoise::kMinSigmaMm, quiet.last_sigma_mm);
+  const NoiseRun loud = RunNoise(c, 300.0, 0.0, 300, 1, 0, 8);
+  LONGS_EQUAL(estimate::ObservationNoise::kMaxSigmaMm, loud.last_sigma_mm);
+  CHECK(loud.max_sigma_mm <= estimate::ObservationNoise::kMaxSigmaMm);
+}
+
+// A configured sigma is used: kFixed keeps it whatever the fixes say; kStated starts there
+// and keeps it while the fixes agree (learning from the slowest rate); kLearned from the
+// same prior moves at the fastest rate at first.
+TEST(ObservationNoise, TheConfiguredSigmaIsUsed) {
+  estimate::EstimatorConfig c = estimate::DefaultConfig();
+  c.obs_sigma_mm = 10000;
+  c.obs_noise_mode = estimate::ObsNoiseMode::kFixed;
+  const NoiseRun fixed = RunNoise(c, 1.0, 12.0, 100, 100, 0, 9);
+  LONGS_EQUAL(10000, fixed.last_sigma_mm);
+  LONGS_EQUAL(10000, fixed.max_sigma_mm);
+  c.obs_noise_mode = estimate::ObsNoiseMode::kStated;
+  const NoiseRun stated = RunNoise(c, 10.0, 12.0, 300, 300, 0, 10);
+  CHECK(stated.mean_relative_error < 0.1);  // starts right, slowest steps: stays close
+  CHECK(stated.worst_relative_error < 0.2);
+  const estimate::CvKalmanFilter kf(c);
+  LONGS_EQUAL(7, kf.observation_noise().shift());
+  c.obs_noise_mode = estimate::ObsNoiseMode::kLearned;
+  const estimate::CvKalmanFilter learned(c);
+  LONGS_EQUAL(1, learned.observation_noise().shift());
+  // A wrong stated sigma (10 m for a 1 m sensor) is still left: within 20% after 300 steps.
+  c.obs_noise_mode = estimate::ObsNoiseMode::kStated;
+  const NoiseRun wrong = RunNoise(c, 1.0, 12.0, 300, 50, 0, 11);
+  CHECK(wrong.mean_relative_error < 0.2);
+}
+
+// A fix with its own sigma is fused with it (a 50 m sigma barely moves the estimate, a 0.1 m
+// sigma pulls it almost onto the fix), published as the sigma in use, and leaves the learned
+// noise alone.
+TEST(ObservationNoise, PerObservationSigmaIsUsed) {
+  struct Result {
+    estimate::TargetEstimate estimate;
+    double residual_m;  // |fix - estimate| after the last step
+  };
+  auto run = [](int32_t last_sigma_mm) {
+    estimate::CvKalmanFilter kf(estimate::DefaultConfig());
+    std::mt19937_64 rng(12);
+    std::normal_distribution<double> normal(0.0, 2.236);
+    auto noise = [&] { return normal(rng); };
+    for (int32_t k = 0; k < 60; ++k)
+      static_cast<void>(kf.Step(NoisyObservation(5.0 * k, 0, noise)));
+    const int32_t learned_mm = kf.observation_noise().sigma_mm();
+    // 5 m off the straight line at step 60: inside the gate for every sigma.
+    estimate::Observation obs = NoisyObservation(300.0, 5.0, noise);
+    obs.sigma_mm = last_sigma_mm;
+    CHECK(kf.Step(obs) == estimate::EstimateStatus::kUpdated);
+    if (last_sigma_mm > 0) LONGS_EQUAL(learned_mm, kf.observation_noise().sigma_mm());
+    const estimate::TargetEstimate e = kf.estimate();
+    return Result{e, std::hypot(obs.x_mm - e.x_mm, obs.y_mm - e.y_mm) / 1000.0};
+  };
+  const Result loose = run(50000);
+  const Result tight = run(100);
+  const Result unknown = run(0);
+  LONGS_EQUAL(50000, loose.estimate.obs_sigma_mm);
+  LONGS_EQUAL(100, tight.estimate.obs_sigma_mm);
+  CHECK(tight.residual_m < 0.1);  // weight P00 / (P00 + 0.01 m^2) > 0.99 of a < 10 m innovation
+  CHECK(tight.residual_m < unknown.residual_m && unknown.residual_m < loose.residual_m);
+  // A negative or oversized sigma is refused like an out-of-range coordinate.
+  estimate::CvKalmanFilter kf(estimate::DefaultConfig());
+  CHECK(kf.Step({0, 0, -1}) == estimate::EstimateStatus::kRejectedOutOfRange);
+  CHECK(kf.Step({0, 0, estimate::kMaxObservationSigmaMm + 1}) ==
+        estimate::EstimateStatus::kRejectedOutOfRange);
+  CHECK(kf.estimate().quality == estimate::EstimateQuality::kNone);
+  CHECK(estimate::Check({0, 0, estimate::kMaxObservationSigmaMm}) ==
+        estimate::ObservationStatus::kOk);
 }

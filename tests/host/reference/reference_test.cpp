@@ -58,52 +58,85 @@ TEST(FrameReference, NearestStateInTheTargetFrame) {
 TEST_GROUP(CvKalmanReference){};
 
 // The twin against lib/estimate's filter, open loop: the same observations (whole millimetres,
-// as the Tracker sees them), with dropouts and one outlier. The fixed-point filter publishes
-// whole millimetres (0.7 mm at most in 2-D) and Q16 velocities; its own rounding adds less:
+// as the Tracker sees them), with dropouts and one outlier, at the paper's noise and at 10 m
+// with the noise learned from the default prior. The fixed-point filter publishes whole
+// millimetres (0.7 mm at most in 2-D) and Q16 velocities; its own rounding adds less:
 // measured 0.7 mm and < 0.1 mm/s over 300 steps. The bounds, 5 mm and 5 mm/s, are far below
-// the 2.2 m observation noise, and the gate and the heading hold must decide alike.
+// the observation noise, and the gate and the heading hold must decide alike. The learned
+// noise votes on exact millimetre probes in both; the Q16 variance rounds each step by at
+// most half an LSB (1.5e-5 m^2 relative to R >= 0.01 m^2), so a vote differs only for a probe
+// within that of the median: the learned variances must agree within 0.1%.
 TEST(CvKalmanReference, FollowsTheFixedPointFilterOpenLoop) {
-  estimate::EstimatorConfig config = estimate::DefaultConfig();
-  estimate::CvKalmanFilter fixed(config);
-  CvKalmanReference twin(config);
-  std::mt19937_64 rng(7);
-  std::normal_distribution<double> noise_m(0.0, 2.236);
   int32_t compared = 0;
-  double worst_position_m = 0.0;
-  double worst_velocity_m_s = 0.0;
-  for (int32_t k = 0; k < 300; ++k) {
-    // A target at 6 m/s turning slowly, parked for the last 60 steps.
-    const double t_s = k < 240 ? k : 240.0;
-    const Vec2 truth{6.0 * 40.0 * std::sin(t_s / 40.0), 6.0 * 40.0 * (1.0 - std::cos(t_s / 40.0))};
-    const bool dropout = k % 37 == 5 || k % 37 == 6;
-    std::optional<Vec2> obs_m;
-    if (!dropout) {
-      const double outlier_m = k == 100 ? 80.0 : 0.0;
-      const estimate::Observation obs{
-          static_cast<int32_t>(std::lround((truth.x + noise_m(rng) + outlier_m) * 1000.0)),
-          static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
-      obs_m = Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0};
-      static_cast<void>(fixed.Step(obs));
-    } else {
-      static_cast<void>(fixed.Predict());
+  for (const double sigma_m : {2.236, 10.0}) {
+    estimate::EstimatorConfig config = estimate::DefaultConfig();
+    estimate::CvKalmanFilter fixed(config);
+    CvKalmanReference twin(config);
+    std::mt19937_64 rng(7);
+    std::normal_distribution<double> noise_m(0.0, sigma_m);
+    double worst_position_m = 0.0;
+    double worst_velocity_m_s = 0.0;
+    double worst_r = 0.0;
+    for (int32_t k = 0; k < 300; ++k) {
+      // A target at 6 m/s turning slowly, parked for the last 60 steps.
+      const double t_s = k < 240 ? k : 240.0;
+      const Vec2 truth{6.0 * 40.0 * std::sin(t_s / 40.0),
+                       6.0 * 40.0 * (1.0 - std::cos(t_s / 40.0))};
+      const bool dropout = k % 37 == 5 || k % 37 == 6;
+      std::optional<Vec2> obs_m;
+      if (!dropout) {
+        const double outlier_m = k == 100 ? 8.0 * 5.0 * sigma_m : 0.0;
+        const estimate::Observation obs{
+            static_cast<int32_t>(std::lround((truth.x + noise_m(rng) + outlier_m) * 1000.0)),
+            static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
+        obs_m = Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0};
+        static_cast<void>(fixed.Step(obs));
+      } else {
+        static_cast<void>(fixed.Predict());
+      }
+      const TargetEstimateReference e = twin.Step(obs_m);
+      const estimate::TargetEstimate& f = fixed.estimate();
+      CHECK(e.valid);
+      const double position_error_m =
+          std::hypot(f.x_mm / 1000.0 - e.position_m.x, f.y_mm / 1000.0 - e.position_m.y);
+      const double velocity_error_m_s = std::hypot(f.vx_m_s.raw() / 65536.0 - e.velocity_m_s.x,
+                                                   f.vy_m_s.raw() / 65536.0 - e.velocity_m_s.y);
+      const double r_error =
+          std::abs(fixed.observation_noise().r_m2().raw() / 65536.0 / twin.learned_r_m2() - 1.0);
+      CHECK(position_error_m < 0.005);
+      CHECK(velocity_error_m_s < 0.005);
+      CHECK(r_error < 0.001);
+      CHECK_EQUAL(f.course_held, e.course_held);
+      worst_position_m = std::max(worst_position_m, position_error_m);
+      worst_velocity_m_s = std::max(worst_velocity_m_s, velocity_error_m_s);
+      worst_r = std::max(worst_r, r_error);
+      ++compared;
     }
-    const TargetEstimateReference e = twin.Step(obs_m);
-    const estimate::TargetEstimate& f = fixed.estimate();
-    CHECK(e.valid);
-    const double position_error_m =
-        std::hypot(f.x_mm / 1000.0 - e.position_m.x, f.y_mm / 1000.0 - e.position_m.y);
-    const double velocity_error_m_s = std::hypot(f.vx_m_s.raw() / 65536.0 - e.velocity_m_s.x,
-                                                 f.vy_m_s.raw() / 65536.0 - e.velocity_m_s.y);
-    CHECK(position_error_m < 0.005);
-    CHECK(velocity_error_m_s < 0.005);
-    CHECK_EQUAL(f.course_held, e.course_held);
-    worst_position_m = std::max(worst_position_m, position_error_m);
-    worst_velocity_m_s = std::max(worst_velocity_m_s, velocity_error_m_s);
-    ++compared;
+    // The learner moved: a twin that ignored it would not have been compared.
+    CHECK(std::abs(std::sqrt(twin.learned_r_m2()) / sigma_m - 1.0) < 0.3);
+    std::printf(
+        "\nkalman twin, sigma %.1f m, worst over 300 steps: position %.4f m, velocity %.4f m/s, "
+        "learned R %.2e\n",
+        sigma_m, worst_position_m, worst_velocity_m_s, worst_r);
   }
-  std::printf("\nkalman twin, worst over %d steps: position %.4f m, velocity %.4f m/s\n",
-              static_cast<int>(compared), worst_position_m, worst_velocity_m_s);
-  LONGS_EQUAL(300, compared);
+  LONGS_EQUAL(600, compared);
+}
+
+// A fix with its own sigma: the twin fuses it with that sigma as the filter does.
+TEST(CvKalmanReference, UsesTheFixsOwnSigma) {
+  estimate::CvKalmanFilter fixed(estimate::DefaultConfig());
+  CvKalmanReference twin(estimate::DefaultConfig());
+  for (int32_t k = 0; k < 40; ++k) {
+    const int32_t sigma_mm = k % 3 == 0 ? 0 : 500 * (k % 7 + 1);
+    const estimate::Observation obs{4000 * k + (k % 5) * 700, (k % 4) * 900, sigma_mm};
+    static_cast<void>(fixed.Step(obs));
+    const TargetEstimateReference e =
+        twin.Step(Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0}, sigma_mm / 1000.0);
+    LONGS_EQUAL(sigma_mm > 0 ? sigma_mm : fixed.observation_noise().sigma_mm(),
+                fixed.estimate().obs_sigma_mm);
+    const estimate::TargetEstimate& f = fixed.estimate();
+    CHECK(std::hypot(f.x_mm / 1000.0 - e.position_m.x, f.y_mm / 1000.0 - e.position_m.y) < 0.005);
+  }
 }
 
 TEST_GROUP(MotionTrendReference){};

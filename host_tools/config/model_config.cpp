@@ -128,7 +128,7 @@ int32_t VertexCount(const JsonSection& s, const char* key, double extent_m, doub
 }
 
 model::ModelParams Parse(const json& config, const std::filesystem::path& base_dir,
-                         const std::string& origin) {
+                         const std::string& origin, SensorNoise* noise = nullptr) {
   const JsonSection top(config, origin);
   top.AllowOnly({"airframe", "sensor", "grid", "mdp"});
   model::ModelParams p{};
@@ -154,7 +154,13 @@ model::ModelParams Parse(const json& config, const std::filesystem::path& base_d
 
   const SubConfig sensor_doc = LoadSub(top, "sensor", base_dir);
   const JsonSection sensor(sensor_doc.document, sensor_doc.origin);
-  sensor.AllowOnly({"c_max_m", "fov_deg", "resolution_px", "target_size_m", "min_target_px"});
+  sensor.AllowOnly(
+      {"c_max_m", "fov_deg", "resolution_px", "target_size_m", "min_target_px", "obs_sigma_m"});
+  if (sensor.Has("obs_sigma_m")) {
+    // The estimator's range of a stated sigma (estimate::ObservationNoise bounds).
+    const double sigma_m = sensor.Number("obs_sigma_m", 0.1, 100.0, false, false);
+    if (noise != nullptr) noise->obs_sigma_mm = RoundScaled(sensor, "obs_sigma_m", sigma_m, 1e3);
+  }
   double c_max_m = 0.0;
   if (sensor.Has("c_max_m")) {
     for (const char* k : {"fov_deg", "resolution_px", "target_size_m", "min_target_px"}) {
@@ -302,6 +308,37 @@ std::optional<model::ModelParams> ParseModelConfig(const nlohmann::json& config,
     if (error != nullptr) *error = e.what();
     return std::nullopt;
   }
+}
+
+std::optional<ModelConfig> LoadConfig(const std::filesystem::path& path, std::string* error) {
+  try {
+    const json config = ReadJsonFile(path);
+    ModelConfig out;
+    out.params = Parse(config, path.parent_path(), path.string(), &out.sensor_noise);
+    return out;
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = e.what();
+    return std::nullopt;
+  }
+}
+
+std::optional<ModelConfig> ParseConfig(const nlohmann::json& config,
+                                       const std::filesystem::path& base_dir,
+                                       const std::string& origin, std::string* error) {
+  try {
+    ModelConfig out;
+    out.params = Parse(config, base_dir, origin, &out.sensor_noise);
+    return out;
+  } catch (const std::exception& e) {
+    if (error != nullptr) *error = e.what();
+    return std::nullopt;
+  }
+}
+
+void ApplySensorNoise(const SensorNoise& noise, estimate::EstimatorConfig* config) {
+  if (noise.obs_sigma_mm <= 0) return;
+  config->obs_sigma_mm = noise.obs_sigma_mm;
+  config->obs_noise_mode = estimate::ObsNoiseMode::kStated;
 }
 
 std::optional<model::ModelParams> LoadModelConfig(const std::filesystem::path& path,

@@ -15,7 +15,10 @@
 ///           "max_bank_deg" (phi, 0 < phi < 90; R = u^2 / (g tan phi), g = 9.80665 m/s^2).
 /// sensor:   "c_max_m" (C_max), or all of "fov_deg" (alpha_f, 0 < alpha_f < 180),
 ///           "resolution_px" (P), "target_size_m" (t_act), "min_target_px" (t_pix), giving
-///           eq. (7): C_max = P / (2 tan(alpha_f / 2)) * t_act / t_pix.
+///           eq. (7): C_max = P / (2 tan(alpha_f / 2)) * t_act / t_pix. Optional
+///           "obs_sigma_m": the sensor's position noise, 1 sigma per axis, in [0.1, 100] m
+///           (absent: unknown, the estimator learns it from its default prior). Not part of
+///           the model (nor of its hash): it configures the Tracker's estimator.
 /// grid:     "cell_m" (g_w = g_h) and "extent_m" (square) or "extent_x_m" + "extent_y_m".
 ///           Vertex count per axis n = 2 * floor(extent / (2 * cell)) + 1: the largest odd
 ///           count whose span (n - 1) * cell fits in the extent, centred on the target
@@ -39,9 +42,33 @@
 
 #include <nlohmann/json.hpp>
 
+#include "mdptrack/estimate/estimate_types.hpp"
 #include "mdptrack/model/model_params.hpp"
 
 namespace mdptrack::config {
+
+/// What a sensor config says about its noise.
+struct SensorNoise {
+  int32_t obs_sigma_mm = 0;  ///< "obs_sigma_m" rounded to mm; 0 = not given (unknown).
+};
+
+/// A whole config: the model and the sensor's noise.
+struct ModelConfig {
+  model::ModelParams params{};
+  SensorNoise sensor_noise{};
+};
+
+/// Loads a top-level config file with its sensor noise (LoadModelConfig's checks).
+[[nodiscard]] std::optional<ModelConfig> LoadConfig(const std::filesystem::path& path,
+                                                    std::string* error);
+/// The same from a parsed document (ParseModelConfig's arguments).
+[[nodiscard]] std::optional<ModelConfig> ParseConfig(const nlohmann::json& config,
+                                                     const std::filesystem::path& base_dir,
+                                                     const std::string& origin, std::string* error);
+
+/// A stated sensor sigma becomes the estimator's obs_sigma_mm with ObsNoiseMode::kStated;
+/// without one the estimator config is left as it is (the learned default).
+void ApplySensorNoise(const SensorNoise& noise, estimate::EstimatorConfig* config);
 
 /// Standard gravity used for R = u^2 / (g tan phi), m/s^2.
 inline constexpr double kGravity_m_s2 = 9.80665;

@@ -5,9 +5,12 @@
 #include <memory>
 
 #include "config/default_paths.hpp"
+#include "config/model_config.hpp"
 #include "guide/session.hpp"
 #include "io/output_file.hpp"
+#include "mdptrack/table/policy_table.hpp"
 #include "sim/batch.hpp"
+#include "sim/lib_tracker.hpp"
 #include "sim/registry.hpp"
 
 namespace mdptrack::guide {
@@ -33,6 +36,27 @@ int RunGuide(const GuideOptions& o) {
   ctx.tables_path = o.tables.empty() ? config::DefaultTablePath() : std::filesystem::path(o.tables);
   ctx.config_path =
       o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
+  // The config: the model every controller flies and the sensor's stated noise. The table
+  // must be of that model (its hash), or the decisions would be for another airframe.
+  std::string config_error;
+  const std::optional<config::ModelConfig> cfg = config::LoadConfig(ctx.config_path, &config_error);
+  if (!cfg) {
+    std::cerr << "guide: " << config_error << "\n";
+    return 2;
+  }
+  ctx.sensor_noise = cfg->sensor_noise;
+  {
+    std::string table_error;
+    const std::vector<uint8_t> blob = sim::ReadTableBlob(ctx.tables_path.string(), &table_error);
+    table::TableView view;
+    if (!blob.empty() && table::Load(blob, &view) == table::TableStatus::kOk &&
+        view.model_hash != model::ModelHash(cfg->params)) {
+      std::cerr << "guide: the table " << ctx.tables_path.string()
+                << " was made for another model than the config " << ctx.config_path.string()
+                << "\n";
+      return 2;
+    }
+  }
   const std::string policy_path = o.policy.empty() ? sim::DefaultPolicyPath().string() : o.policy;
   std::string policy_error = "no policy file (pass --policy FILE from `mdptrack solve`)";
   if (!policy_path.empty()) {
@@ -54,7 +78,12 @@ int RunGuide(const GuideOptions& o) {
     return 2;
   }
   sim::ControllerSetup setup;
-  setup.airframe = sim::BatchAirframe(ctx);
+  setup.airframe = sim::AirframeFromModel(cfg->params);
+  // The baselines' filters take the stated noise; without one they keep the paper's 5 m^2.
+  if (ctx.sensor_noise.obs_sigma_mm > 0) {
+    const double sigma_m = ctx.sensor_noise.obs_sigma_mm / 1000.0;
+    setup.noise_variance_m2 = sigma_m * sigma_m;
+  }
   GuideSession session(std::move(controller), setup);
   std::ios::sync_with_stdio(false);
   session.Run(std::cin, std::cout);
@@ -74,7 +103,9 @@ void RegisterGuideCommand(CLI::App& app) {
       ->check(CLI::IsMember({"online", "lookup", "rafi", "heuristic", "lgvf", "l1"}))
       ->capture_default_str();
   sub->add_option("--tables", opt->tables, "packed table set (default: committed Table I)");
-  sub->add_option("--config", opt->config, "model config (default: committed Table I)");
+  sub->add_option("--config", opt->config,
+                  "model config: the airframe of every controller and the sensor's obs_sigma_m "
+                  "(default: committed Table I; the table must be of its model)");
   sub->add_option("--policy", opt->policy,
                   "policy file from `mdptrack solve`, for the double reference lookup");
   sub->add_flag("--reference", opt->reference,

@@ -8,13 +8,16 @@
 namespace mdptrack::reference {
 
 TrackerReference::TrackerReference(const model::ModelParams& params, TrackerReferenceMode mode,
-                                   reference::LookupCallback lookup)
+                                   reference::LookupCallback lookup,
+                                   const estimate::EstimatorConfig* estimator)
     : params_(params),
       mode_(mode),
       lookup_(std::move(lookup)),
       config_(tracker::DefaultConfig(params)),
-      estimator_(config_.estimator_config),
-      trend_(TrendConfigOf(config_)) {}
+      estimator_(estimator != nullptr ? *estimator : config_.estimator_config),
+      trend_(TrendConfigOf(config_)) {
+  if (estimator != nullptr) config_.estimator_config = *estimator;
+}
 
 void TrackerReference::Reset() {
   estimator_ = CvKalmanReference(config_.estimator_config);
@@ -22,8 +25,8 @@ void TrackerReference::Reset() {
 }
 
 int32_t TrackerReference::Update(const std::optional<Vec2>& obs_m, Vec2 uav_m,
-                                 double uav_heading_rad) {
-  const TargetEstimateReference e = estimator_.Step(obs_m);
+                                 double uav_heading_rad, double obs_sigma_m) {
+  const TargetEstimateReference e = estimator_.Step(obs_m, obs_sigma_m);
   if (!e.valid) return 0;
   MotionReference motion;
   motion.speed_m_s = e.speed_m_s;

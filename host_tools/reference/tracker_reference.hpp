@@ -31,16 +31,19 @@ class TrackerReference {
  public:
   /// params must pass model::Validate; `lookup` answers the table action of a grid state
   /// (speed index, ix, iy, heading) and must stay valid while the twin runs.
+  /// `estimator`: the estimator config (the Tracker's default when nullptr).
   TrackerReference(const model::ModelParams& params, TrackerReferenceMode mode,
-                   reference::LookupCallback lookup);
+                   reference::LookupCallback lookup,
+                   const estimate::EstimatorConfig* estimator = nullptr);
   /// Forgets the target (estimate and trend).
   void Reset();
   /// One decision step: the action in heading steps, in [-MaxActionSteps, MaxActionSteps];
   /// 0 (fly straight) before the first observation.
   /// @param[in] obs_m [m] the target's observed world position, nullopt on a dropout.
   /// @param[in] uav_m [m], uav_heading_rad [rad, CCW from +x, any value] own state.
-  [[nodiscard]] int32_t Update(const std::optional<Vec2>& obs_m, Vec2 uav_m,
-                               double uav_heading_rad);
+  /// @param[in] obs_sigma_m [m] the fix's own noise sigma per axis, 0 = unknown.
+  [[nodiscard]] int32_t Update(const std::optional<Vec2>& obs_m, Vec2 uav_m, double uav_heading_rad,
+                               double obs_sigma_m = 0.0);
 
  private:
   model::ModelParams params_;

@@ -3,9 +3,17 @@
 # the `mdptrack sim` command.
 target_sources(mdptrack_tools PRIVATE
   scenario.cpp baseline_estimator.cpp baselines.cpp policy.cpp reference_tracker.cpp oracle.cpp
-  metrics.cpp runner.cpp registry.cpp batch.cpp output.cpp sim_command.cpp lib_tracker.cpp)
+  metrics.cpp runner.cpp registry.cpp batch.cpp noise_sweep.cpp output.cpp sim_command.cpp
+  lib_tracker.cpp)
 
 # `cmake --build --preset host --target bench`: the paper's set (Table II, Figs. 6-10 in
 # sim_paper/, oracle convergence), headline lines `rmse_*`, `gap_closed_*`.
 mdptrack_add_bench(sim_paper COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --out sim_paper
+  DEPENDS mdptrack_cli)
+
+# The noise sweep: every controller on the six scenarios at sigma 1, 2.24, 5, 10, 20 m over
+# seeds 1-20, the lib/ Tracker with nothing told about the noise, the baselines on their
+# better estimator; keys `rmse_<controller>_<scenario>_sigma<s>_m`, `best_baseline_*`,
+# `online_minus_best_baseline_*`.
+mdptrack_add_bench(sim_noise COMMAND $<TARGET_FILE:mdptrack_cli> sim --noise-sweep --seeds 20
   DEPENDS mdptrack_cli)

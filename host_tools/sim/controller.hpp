@@ -22,6 +22,7 @@ struct StepInput {
   std::optional<Vec2> obs_m;     ///< Noisy target position; nullopt on a dropout.
   Vec2 uav_position_m;           ///< Own position, world frame.
   double uav_heading_rad = 0.0;  ///< Own heading, CCW from +x.
+  double obs_sigma_m = 0.0;      ///< The fix's own noise sigma per axis, m; 0 = unknown.
 };
 
 /// What a controller is told before a run.

@@ -20,8 +20,8 @@ std::vector<uint8_t> ReadTableBlob(const std::string& path, std::string* why) {
 }
 
 LibTrackerController::LibTrackerController(std::string name, tracker::ControllerMode mode,
-                                           std::vector<uint8_t> blob)
-    : name_(std::move(name)), mode_(mode), blob_(std::move(blob)) {
+                                           std::vector<uint8_t> blob, config::SensorNoise noise)
+    : name_(std::move(name)), mode_(mode), blob_(std::move(blob)), noise_(noise) {
   const table::TableStatus status = table::Load(blob_, &view_);
   if (status != table::TableStatus::kOk) {
     error_ = std::string("table refused: ") + table::StatusName(status);
@@ -34,6 +34,7 @@ void LibTrackerController::Reset(const ControllerSetup& setup) {
   tracker_ = std::make_unique<tracker::Tracker>();
   tracker::TrackerConfig config = tracker::DefaultConfig(view_.params);
   config.mode = mode_;
+  config::ApplySensorNoise(noise_, &config.estimator_config);
   const tracker::InitStatus status = tracker_->Init(view_, config);
   if (status != tracker::InitStatus::kOk) {
     error_ = std::string("tracker init: ") + tracker::InitStatusName(status);
@@ -58,6 +59,9 @@ double LibTrackerController::Decide(const StepInput& in) {
     const auto r = estimate::ObservationFromMetres(in.obs_m->x, in.obs_m->y);
     if (r.status == estimate::ObservationStatus::kOk) {
       obs = r.obs;
+      // A sigma the sensor gives per fix, checked like the coordinates (mm, rounded).
+      const auto sigma = estimate::MmFromMetres(in.obs_sigma_m);
+      if (sigma.status == estimate::ObservationStatus::kOk && sigma.mm > 0) obs.sigma_mm = sigma.mm;
       obs_ptr = &obs;
     }
   }

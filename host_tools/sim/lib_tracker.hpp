@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "config/model_config.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "mdptrack/tracker/tracker.hpp"
 #include "sim/controller.hpp"
@@ -19,7 +20,9 @@ class LibTrackerController final : public Controller {
  public:
   /// Loads and validates the blob; `*error` says why when the controller cannot run (then
   /// ok() is false).
-  LibTrackerController(std::string name, tracker::ControllerMode mode, std::vector<uint8_t> blob);
+  /// `noise`: the sensor's stated noise (config::ApplySensorNoise), or none.
+  LibTrackerController(std::string name, tracker::ControllerMode mode, std::vector<uint8_t> blob,
+                       config::SensorNoise noise = {});
   [[nodiscard]] bool ok() const { return error_.empty(); }
   [[nodiscard]] const std::string& error() const { return error_; }
   [[nodiscard]] std::string Name() const override { return name_; }
@@ -30,6 +33,7 @@ class LibTrackerController final : public Controller {
   std::string name_;
   tracker::ControllerMode mode_;
   std::vector<uint8_t> blob_;
+  config::SensorNoise noise_;
   table::TableView view_{};
   std::unique_ptr<tracker::Tracker> tracker_;
   std::string error_;

@@ -7,6 +7,12 @@ namespace mdptrack::sim {
 namespace {
 
 /// The table action of a grid state, from the policy.
+estimate::EstimatorConfig EstimatorWith(const DoublePolicy& policy, config::SensorNoise noise) {
+  estimate::EstimatorConfig c = tracker::DefaultConfig(policy.params).estimator_config;
+  config::ApplySensorNoise(noise, &c);
+  return c;
+}
+
 reference::LookupCallback PolicyLookup(const DoublePolicy& policy) {
   return [&policy](int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
     return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
@@ -18,16 +24,18 @@ reference::LookupCallback PolicyLookup(const DoublePolicy& policy) {
 
 ReferenceTrackerController::ReferenceTrackerController(std::shared_ptr<const DoublePolicy> policy,
                                                        std::string name,
-                                                       reference::TrackerReferenceMode mode)
-    : policy_(std::move(policy)),
-      name_(std::move(name)),
-      twin_(policy_->params, mode, PolicyLookup(*policy_)) {}
+                                                       reference::TrackerReferenceMode mode,
+                                                       config::SensorNoise noise)
+    : policy_(std::move(policy)), name_(std::move(name)), twin_([&] {
+        const estimate::EstimatorConfig c = EstimatorWith(*policy_, noise);
+        return reference::TrackerReference(policy_->params, mode, PolicyLookup(*policy_), &c);
+      }()) {}
 
 void ReferenceTrackerController::Reset(const ControllerSetup&) { twin_.Reset(); }
 
 double ReferenceTrackerController::Decide(const StepInput& in) {
   const double step_rad = 2.0 * std::numbers::pi / policy_->params.heading_count;
-  return twin_.Update(in.obs_m, in.uav_position_m, in.uav_heading_rad) * step_rad;
+  return twin_.Update(in.obs_m, in.uav_position_m, in.uav_heading_rad, in.obs_sigma_m) * step_rad;
 }
 
 }  // namespace mdptrack::sim

@@ -6,6 +6,7 @@
 #include <memory>
 #include <string>
 
+#include "config/model_config.hpp"
 #include "reference/tracker_reference.hpp"
 #include "sim/controller.hpp"
 #include "sim/policy.hpp"
@@ -15,8 +16,9 @@ namespace mdptrack::sim {
 class ReferenceTrackerController final : public Controller {
  public:
   /// policy must pass CheckPolicy; mode: the Tracker mode the twin follows.
+  /// `noise`: the sensor's stated noise (config::ApplySensorNoise), or none.
   ReferenceTrackerController(std::shared_ptr<const DoublePolicy> policy, std::string name,
-                             reference::TrackerReferenceMode mode);
+                             reference::TrackerReferenceMode mode, config::SensorNoise noise = {});
   [[nodiscard]] std::string Name() const override { return name_; }
   void Reset(const ControllerSetup& setup) override;
   [[nodiscard]] double Decide(const StepInput& in) override;

@@ -15,17 +15,17 @@ ControllerFactory Simple() {
 /// The lib/ Tracker's double twin on ctx.policy: `lookup` (the twin of `lookup-fx`) and
 /// `online-ref` (the twin of `online`).
 ControllerFactory ReferenceTracker(const char* name, reference::TrackerReferenceMode mode) {
-  return
-      [name, mode](const ControllerContext& ctx, std::string* why) -> std::unique_ptr<Controller> {
-        if (!ctx.policy) {
-          if (why) {
-            *why = std::string(name) +
-                   " needs a policy (--policy FILE from `mdptrack solve`, or the committed table)";
-          }
-          return nullptr;
-        }
-        return std::make_unique<ReferenceTrackerController>(ctx.policy, name, mode);
-      };
+  return [name, mode](const ControllerContext& ctx,
+                      std::string* why) -> std::unique_ptr<Controller> {
+    if (!ctx.policy) {
+      if (why) {
+        *why = std::string(name) +
+               " needs a policy (--policy FILE from `mdptrack solve`, or the committed table)";
+      }
+      return nullptr;
+    }
+    return std::make_unique<ReferenceTrackerController>(ctx.policy, name, mode, ctx.sensor_noise);
+  };
 }
 
 void RegisterBuiltinControllers(ControllerRegistry& reg) {
@@ -58,7 +58,8 @@ ControllerFactory LibTracker(const char* name, tracker::ControllerMode mode) {
           if (why) *why = error;
           return nullptr;
         }
-        auto controller = std::make_unique<LibTrackerController>(name, mode, std::move(blob));
+        auto controller =
+            std::make_unique<LibTrackerController>(name, mode, std::move(blob), ctx.sensor_noise);
         if (!controller->ok()) {
           if (why) *why = controller->error();
           return nullptr;
@@ -123,8 +124,37 @@ ControllerRegistry BuildDefaultRegistry() {
 // test's leak accounting.
 const ControllerRegistry kDefaultRegistry = BuildDefaultRegistry();
 const std::vector<std::string> kBaselineNames = {"rafi", "heuristic", "lgvf", "l1"};
+const std::vector<BaselineVariant> kBaselineVariants = {
+    {"rafi", "rafi-kf"}, {"heuristic", "heuristic-kf"}, {"lgvf", "lgvf-fd"}, {"l1", "l1-fd"}};
+
+template <typename T>
+ControllerFactory WithEstimator(BaselineEstimatorKind kind) {
+  return [kind](const ControllerContext&, std::string*) { return std::make_unique<T>(kind); };
+}
+
+ControllerRegistry BuildVariantRegistry() {
+  ControllerRegistry r = BuildDefaultRegistry();
+  constexpr auto kKalman = BaselineEstimatorKind::kKalman;
+  constexpr auto kFd = BaselineEstimatorKind::kFiniteDifference;
+  r.Add({"rafi-kf", ControllerRole::kBaseline, "rafi on the Kalman filter tuned to the noise",
+         WithEstimator<RafiController>(kKalman)});
+  r.Add({"heuristic-kf", ControllerRole::kBaseline,
+         "heuristic on the Kalman filter tuned to the noise",
+         WithEstimator<HeuristicController>(kKalman)});
+  r.Add({"lgvf-fd", ControllerRole::kBaseline, "lgvf on the finite difference",
+         WithEstimator<LgvfController>(kFd)});
+  r.Add({"l1-fd", ControllerRole::kBaseline, "l1 on the finite difference",
+         WithEstimator<L1Controller>(kFd)});
+  return r;
+}
+
+const ControllerRegistry kVariantRegistry = BuildVariantRegistry();
 
 }  // namespace
+
+const std::vector<BaselineVariant>& BaselineVariants() { return kBaselineVariants; }
+
+const ControllerRegistry& RegistryWithBaselineVariants() { return kVariantRegistry; }
 
 const ControllerRegistry& DefaultRegistry() { return kDefaultRegistry; }
 

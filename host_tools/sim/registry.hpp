@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "config/model_config.hpp"
 #include "sim/controller.hpp"
 #include "sim/oracle.hpp"
 #include "sim/policy.hpp"
@@ -24,6 +25,9 @@ struct ControllerContext {
   std::shared_ptr<const DoublePolicy> policy;  ///< Null when no policy file was found.
   std::filesystem::path tables_path;           ///< Packed table set (lib/table format).
   std::filesystem::path config_path;           ///< Model config JSON.
+  /// The sensor's stated noise from that config (obs_sigma_m); the lib/ Tracker and its
+  /// twin take it (config::ApplySensorNoise). Not given: learned from the default prior.
+  config::SensorNoise sensor_noise;
   OracleOptions oracle;
 };
 
@@ -62,5 +66,18 @@ class ControllerRegistry {
 
 /// The baselines of gap_closed: rafi, heuristic, lgvf, l1.
 [[nodiscard]] const std::vector<std::string>& BaselineNames();
+
+/// A baseline flown with its other estimator: rafi and heuristic (finite difference by
+/// default) as "rafi-kf" and "heuristic-kf" with the Kalman filter, lgvf and l1 (Kalman by
+/// default) as "lgvf-fd" and "l1-fd" with the finite difference.
+struct BaselineVariant {
+  std::string baseline;
+  std::string variant;
+};
+[[nodiscard]] const std::vector<BaselineVariant>& BaselineVariants();
+
+/// DefaultRegistry() plus the BaselineVariants() (for the noise sweep, which gives every
+/// baseline the better of its two estimators at each noise level).
+[[nodiscard]] const ControllerRegistry& RegistryWithBaselineVariants();
 
 }  // namespace mdptrack::sim

@@ -13,6 +13,7 @@
 #include "config/default_paths.hpp"
 #include "io/output_file.hpp"
 #include "sim/batch.hpp"
+#include "sim/noise_sweep.hpp"
 #include "sim/output.hpp"
 
 namespace mdptrack::sim {
@@ -37,8 +38,11 @@ struct SimOptions {
   std::string out;
   int32_t jobs = 2;
   bool paper = false;
-  bool seeds_given = false;  ///< --seeds was on the command line (else --paper uses 20).
+  bool seeds_given = false;      ///< --seeds was on the command line (else --paper uses 20).
+  bool scenarios_given = false;  ///< --scenario was on the command line.
   bool oracle_check = false;
+  bool noise_sweep = false;
+  std::vector<double> sweep_sigmas_m = {1.0, 2.24, 5.0, 10.0, 20.0};
 };
 
 const std::vector<std::string> kPaperPaths = {"cycloid", "arrowhead", "zigzag"};
@@ -126,6 +130,37 @@ void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchR
   }
 }
 
+const std::vector<std::string> kSixScenarios = {"straight1.3", "straight4.0", "straight11.0",
+                                                "cycloid",     "arrowhead",   "zigzag"};
+
+int RunSweep(const SimOptions& o, const ControllerContext& ctx) {
+  NoiseSweepOptions s;
+  s.sigmas_m = o.sweep_sigmas_m;
+  s.batch.scenarios = o.scenarios;
+  s.batch.controllers = o.controllers;
+  s.batch.seeds = o.seeds;
+  s.batch.max_steps = o.max_steps;
+  s.batch.first_seed = o.first_seed;
+  s.batch.observation = {0.0, o.dropout_probability, o.dropout_burst_steps};
+  s.batch.context = ctx;
+  s.batch.jobs = o.jobs;
+  const auto t0 = std::chrono::steady_clock::now();
+  const NoiseSweepResult r = RunNoiseSweep(s);
+  if (!r.error.empty()) {
+    std::cerr << "sim: " << r.error << "\n";
+    return 2;
+  }
+  std::printf(
+      "# noise sweep: %d seed(s) from %llu, dropout p %.3f burst %d; baselines on the better of "
+      "the Kalman filter tuned to the true noise and the finite difference\n",
+      o.seeds, static_cast<unsigned long long>(o.first_seed), o.dropout_probability,
+      o.dropout_burst_steps);
+  std::fputs(FormatNoiseSweep(r).c_str(), stdout);
+  std::printf("sim_wall_s: %.2f\n",
+              std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count());
+  return io::FlushStandardOutput("sim") ? 0 : 1;
+}
+
 int RunSim(const SimOptions& opt_in) {
   SimOptions o = opt_in;
   ControllerContext ctx;
@@ -142,6 +177,17 @@ int RunSim(const SimOptions& opt_in) {
   ctx.tables_path = o.tables.empty() ? config::DefaultTablePath() : std::filesystem::path(o.tables);
   ctx.config_path =
       o.config.empty() ? config::DefaultConfigPath() : std::filesystem::path(o.config);
+  {
+    // The sensor's stated noise ("obs_sigma_m") goes to the lib/ Tracker and its twin.
+    std::string error;
+    const auto loaded = config::LoadConfig(ctx.config_path, &error);
+    if (loaded) {
+      ctx.sensor_noise = loaded->sensor_noise;
+    } else if (!o.config.empty()) {
+      std::cerr << "sim: " << error << "\n";
+      return 2;
+    }
+  }
   ctx.oracle = {o.horizon, o.beam, o.merge_cell_m, o.tail};
   if (o.paper) {
     // 100 seeds: the best baseline's RMSE alone moves by 5-25 m between 20-seed sets (rafi on
@@ -149,8 +195,15 @@ int RunSim(const SimOptions& opt_in) {
     // figures by 0.1; over 100 seeds a 200-seed set's figures agree within 0.04
     // (lib/refine/README.md has the study).
     if (!o.seeds_given) o.seeds = 100;
-    o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
+    o.scenarios = kSixScenarios;
     if (o.out.empty()) o.out = "mdptrack_paper";
+  }
+  if (o.noise_sweep) {
+    if (!o.scenarios_given) o.scenarios = kSixScenarios;
+    if (!o.out.empty()) {
+      std::cerr << "sim: --noise-sweep prints keys only (no --out)\n";
+      return 2;
+    }
   }
   if (!o.out.empty()) {
     // The output folder is made and checked before the batch runs, not after.
@@ -161,6 +214,7 @@ int RunSim(const SimOptions& opt_in) {
     }
   }
   if (o.controllers.empty()) o.controllers = AvailableControllers(ctx, true);
+  if (o.noise_sweep) return RunSweep(o, ctx);
   BatchOptions b;
   b.scenarios = o.scenarios;
   b.controllers = o.controllers;
@@ -261,8 +315,16 @@ void RegisterSimCommand(CLI::App& app) {
       "plots (default --out mdptrack_paper), oracle convergence check");
   sub->add_flag("--oracle-check", opt->oracle_check,
                 "print oracle RMSE change for a 1.5x horizon and a 2x beam");
+  sub->add_flag("--noise-sweep", opt->noise_sweep,
+                "every controller on each scenario (default: the six of --paper) at each "
+                "--sweep-sigma; baselines on their better estimator; prints "
+                "rmse_<controller>_<scenario>_sigma<s>_m (--noise-var is ignored)");
+  sub->add_option("--sweep-sigma", opt->sweep_sigmas_m, "noise sigmas of --noise-sweep, m")
+      ->check(CLI::Range(0.0, 1000.0))
+      ->capture_default_str();
   sub->callback([opt, sub] {
     opt->seeds_given = sub->count("--seeds") > 0;
+    opt->scenarios_given = sub->count("--scenario") > 0;
     const int rc = RunSim(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

@@ -180,9 +180,14 @@ TEST_GROUP(TrackerRefineChoice) {
   tracker::Tracker* t = nullptr;
   void setup() override { t = new tracker::Tracker(); }
   void teardown() override { delete t; }
-  void Init(tracker::ControllerMode mode) {
+  // noise: how the estimator sets its observation noise. The lag tests fix it at the paper's
+  // 2.236 m: on their noise-free fixes the learned noise would fall to its 0.1 m floor, where
+  // the filter hardly lags.
+  void Init(tracker::ControllerMode mode,
+            mdptrack::estimate::ObsNoiseMode noise = mdptrack::estimate::ObsNoiseMode::kLearned) {
     auto config = tracker::DefaultConfig(Shared().params);
     config.mode = mode;
+    config.estimator_config.obs_noise_mode = noise;
     CHECK(t->Init(Shared().view, config, &g_corridor) == tracker::InitStatus::kOk);
   }
   // One step: the target at (x_mm, 0), the UAV 50 m behind it and 60 m to its left, flying +x
@@ -352,7 +357,7 @@ TEST(TrackerRefineChoice, ResetTargetClearsTheSpeedHistory) {
 // Online mode's velocity lead (TrackerConfig::motion_trend.velocity_lead_steps): the frame takes v
 // + L dv / W when the velocity vector changed by more than the band over the window.
 TEST(TrackerRefineChoice, DefaultLeadIsTheKalmanLagOnARamp) {
-  Init(tracker::ControllerMode::kOnline);
+  Init(tracker::ControllerMode::kOnline, mdptrack::estimate::ObsNoiseMode::kFixed);
   LONGS_EQUAL(3, t->config().motion_trend.velocity_lead_steps);  // The documented default.
   // 0.5 m/s^2 from rest, noise-free: true speed 0.5 * step m/s. Once the filter has settled
   // (step 20 on), its speed trails by lag * a; the default lead is that lag, rounded.
@@ -418,7 +423,7 @@ TEST(TrackerRefineChoice, NoLeadAtConstantVelocityInLookupModeOrWhenDisabled) {
 }
 
 TEST(TrackerRefineChoice, LeadTurnsTheCourseAheadOnACircle) {
-  Init(tracker::ControllerMode::kOnline);
+  Init(tracker::ControllerMode::kOnline, mdptrack::estimate::ObsNoiseMode::kFixed);
   // 8 m/s on a circle of radius 160 m (0.05 rad per step; 3.2 m/s of velocity change per
   // 8 steps, above the band). The filter's course trails the true one; the led one less so.
   constexpr double kRadiusM = 160.0;

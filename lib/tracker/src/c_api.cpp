@@ -74,6 +74,12 @@ extern "C" {
 
 mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
                                       size_t table_bytes, int32_t controller) {
+  return mdptrack_tracker_init_sensor(tracker, table_blob, table_bytes, controller, 0);
+}
+
+mdptrack_status mdptrack_tracker_init_sensor(mdptrack_tracker* tracker, const uint8_t* table_blob,
+                                             size_t table_bytes, int32_t controller,
+                                             int32_t obs_sigma_mm) {
   if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
   if (controller < MDPTRACK_CONTROLLER_ONLINE || controller > MDPTRACK_CONTROLLER_ROLLOUT) {
     return MDPTRACK_ERR_BAD_CONTROLLER;
@@ -92,6 +98,11 @@ mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* 
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
   // The C values equal the ControllerMode values (static_asserts above).
   config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
+  // A stated sigma: the estimator's start (Validate refuses one outside [100, 100000] mm).
+  if (obs_sigma_mm != 0) {
+    config.estimator_config.obs_sigma_mm = obs_sigma_mm;
+    config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
+  }
   // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
   // it on the C++ side): with the default config only the table's model can be refused.
   if (object->tracker.Init(view, config, &object->corridor) != mdptrack::tracker::InitStatus::kOk) {

@@ -513,30 +513,42 @@ TEST(ObservationNoise, TheConfiguredSigmaIsUsed) {
 // A fix with its own sigma is fused with it (a 50 m sigma barely moves the estimate, a 0.1 m
 // sigma pulls it almost onto the fix), published as the sigma in use, and leaves the learned
 // noise alone.
+namespace {
+
+struct SigmaResult {
+  estimate::TargetEstimate estimate{};
+  double residual_m = 0.0;   // |fix - estimate| after the last step
+  bool updated = false;      // the last fix was fused
+  bool learned_kept = true;  // the learned noise did not move on a fix with its own sigma
+};
+
+// 60 noisy fixes of a target driving +x at 5 m/s, then one 5 m off the line (inside the gate
+// for every sigma here) with its own sigma last_sigma_mm (0: unknown).
+SigmaResult RunWithLastSigma(int32_t last_sigma_mm) {
+  estimate::CvKalmanFilter kf(estimate::DefaultConfig());
+  std::mt19937_64 rng(12);
+  std::normal_distribution<double> normal(0.0, 2.236);
+  auto noise = [&] { return normal(rng); };
+  for (int32_t k = 0; k < 60; ++k) static_cast<void>(kf.Step(NoisyObservation(5.0 * k, 0, noise)));
+  const int32_t learned_mm = kf.observation_noise().sigma_mm();
+  estimate::Observation obs = NoisyObservation(300.0, 5.0, noise);
+  obs.sigma_mm = last_sigma_mm;
+  SigmaResult r;
+  r.updated = kf.Step(obs) == estimate::EstimateStatus::kUpdated;
+  r.learned_kept = kf.observation_noise().sigma_mm() == learned_mm;
+  r.estimate = kf.estimate();
+  r.residual_m = std::hypot(obs.x_mm - r.estimate.x_mm, obs.y_mm - r.estimate.y_mm) / 1000.0;
+  return r;
+}
+
+}  // namespace
+
 TEST(ObservationNoise, PerObservationSigmaIsUsed) {
-  struct Result {
-    estimate::TargetEstimate estimate;
-    double residual_m;  // |fix - estimate| after the last step
-  };
-  auto run = [](int32_t last_sigma_mm) {
-    estimate::CvKalmanFilter kf(estimate::DefaultConfig());
-    std::mt19937_64 rng(12);
-    std::normal_distribution<double> normal(0.0, 2.236);
-    auto noise = [&] { return normal(rng); };
-    for (int32_t k = 0; k < 60; ++k)
-      static_cast<void>(kf.Step(NoisyObservation(5.0 * k, 0, noise)));
-    const int32_t learned_mm = kf.observation_noise().sigma_mm();
-    // 5 m off the straight line at step 60: inside the gate for every sigma.
-    estimate::Observation obs = NoisyObservation(300.0, 5.0, noise);
-    obs.sigma_mm = last_sigma_mm;
-    CHECK(kf.Step(obs) == estimate::EstimateStatus::kUpdated);
-    if (last_sigma_mm > 0) LONGS_EQUAL(learned_mm, kf.observation_noise().sigma_mm());
-    const estimate::TargetEstimate e = kf.estimate();
-    return Result{e, std::hypot(obs.x_mm - e.x_mm, obs.y_mm - e.y_mm) / 1000.0};
-  };
-  const Result loose = run(50000);
-  const Result tight = run(100);
-  const Result unknown = run(0);
+  const SigmaResult loose = RunWithLastSigma(50000);
+  const SigmaResult tight = RunWithLastSigma(100);
+  const SigmaResult unknown = RunWithLastSigma(0);
+  CHECK(loose.updated && tight.updated && unknown.updated);
+  CHECK(loose.learned_kept && tight.learned_kept);
   LONGS_EQUAL(50000, loose.estimate.obs_sigma_mm);
   LONGS_EQUAL(100, tight.estimate.obs_sigma_mm);
   CHECK(tight.residual_m < 0.1);  // weight P00 / (P00 + 0.01 m^2) > 0.99 of a < 10 m innovation

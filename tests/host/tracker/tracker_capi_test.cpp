@@ -196,3 +196,54 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
     }
   }
 }
+
+// mdptrack_tracker_init_sensor: the stated sigma reaches the estimator (the commands equal
+// those of a C++ Tracker whose estimator states the same sigma, and differ from those of the
+// default init on the same noisy fixes), per-fix sigmas pass through, and a sigma outside
+// [100, 100000] mm is refused.
+TEST(CApi, InitSensorStatesTheObservationNoise) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
+              mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                           MDPTRACK_CONTROLLER_LOOKUP, 99));
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
+              mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                           MDPTRACK_CONTROLLER_LOOKUP, -1));
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                                        MDPTRACK_CONTROLLER_LOOKUP, 20000));
+  const std::unique_ptr<tracker::Tracker> stated_owner = std::make_unique<tracker::Tracker>();
+  const std::unique_ptr<tracker::Tracker> default_owner = std::make_unique<tracker::Tracker>();
+  auto config = tracker::DefaultConfig(Shared().params);
+  config.mode = tracker::ControllerMode::kLookup;
+  CHECK(default_owner->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  config.estimator_config.obs_sigma_mm = 20000;
+  config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
+  CHECK(stated_owner->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  int32_t differ = 0;
+  uint32_t lcg = 1;
+  for (int step = 0; step < 40; ++step) {
+    // A 20 m-ish noise (a uniform of +-35 m from an LCG: portable and deterministic); every
+    // fifth fix states its own sigma.
+    lcg = lcg * 1664525U + 1013904223U;
+    const int32_t nx = static_cast<int32_t>(lcg >> 16) % 70001 - 35000;
+    lcg = lcg * 1664525U + 1013904223U;
+    const int32_t ny = static_cast<int32_t>(lcg >> 16) % 70001 - 35000;
+    const mdptrack_observation obs{5000 * step + nx, ny, step % 5 == 0 ? 15000 : 0};
+    const mdptrack_own_state own{5000 * step - 90000, 50000, 0};
+    const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
+    mdptrack_command cmd{};
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, time_us, &obs, &own, nullptr, &cmd));
+    const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm, obs.sigma_mm};
+    tracker::UpdateInput input;
+    input.time_us = time_us;
+    input.observation = &cobs;
+    input.own = {own.x_mm, own.y_mm, fixed::Angle()};
+    const auto expect = stated_owner->Update(input);
+    static_cast<void>(default_owner->Update(input));
+    LONGS_EQUAL(expect.action_steps, cmd.action_steps);
+    LONGS_EQUAL(expect.status, cmd.status_flags);
+    if (step % 5 == 0) LONGS_EQUAL(15000, stated_owner->estimate().obs_sigma_mm);
+    if (stated_owner->estimate().x_mm != default_owner->estimate().x_mm) ++differ;
+  }
+  CHECK(differ > 20);  // the stated 20 m filters harder than the 2.236 m prior at first
+}

@@ -120,6 +120,14 @@ typedef struct mdptrack_command {
 mdptrack_status mdptrack_tracker_init(mdptrack_tracker* tracker, const uint8_t* table_blob,
                                       size_t table_bytes, int32_t controller);
 
+/* The same for a sensor whose position noise is known: obs_sigma_mm is its 1-sigma error per
+ * axis in [100, 100000] mm (the estimator starts from it and still follows a wrong one), or
+ * 0 = unknown (as mdptrack_tracker_init: the noise is learned from a 2.236 m prior). Another
+ * value returns MDPTRACK_ERR_TRACKER_CONFIG. */
+mdptrack_status mdptrack_tracker_init_sensor(mdptrack_tracker* tracker, const uint8_t* table_blob,
+                                             size_t table_bytes, int32_t controller,
+                                             int32_t obs_sigma_mm);
+
 /* One call at time_us (monotonic microseconds). observation may be NULL (no fix in this
  * call), wind may be NULL (still air). On MDPTRACK_OK, *command holds the command; on an
  * error *command is a defined hold-heading command. */

@@ -17,7 +17,20 @@ foreach(fault 1 2)
     LIBS mdptrack_table1 mdptrack)
   target_compile_definitions(guide_fault_${fault} PRIVATE MDPTRACK_GUIDE_INJECT_FAULT=${fault})
 endforeach()
+# The sensor's observation sigma is a build-time setting of the image (a flight controller
+# flies one sensor): 0 (default) = unknown, the Tracker learns it from its 2.236 m prior; a
+# value in [100, 100000] mm is the sensor's stated sigma (the config's obs_sigma_m * 1000).
+set(MDPTRACK_GUIDE_OBS_SIGMA_MM 0 CACHE STRING
+  "guide images: the sensor's stated observation sigma per axis, mm (0: learned)")
+if(NOT MDPTRACK_GUIDE_OBS_SIGMA_MM MATCHES "^[0-9]+$" OR
+   (NOT MDPTRACK_GUIDE_OBS_SIGMA_MM EQUAL 0 AND
+    (MDPTRACK_GUIDE_OBS_SIGMA_MM LESS 100 OR MDPTRACK_GUIDE_OBS_SIGMA_MM GREATER 100000)))
+  message(FATAL_ERROR "MDPTRACK_GUIDE_OBS_SIGMA_MM=${MDPTRACK_GUIDE_OBS_SIGMA_MM}: give 0 "
+    "(learned) or a sigma in [100, 100000] mm")
+endif()
 foreach(image guide guide_lookup guide_fault_1 guide_fault_2)
   target_include_directories(${image} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${CMAKE_CURRENT_SOURCE_DIR}/generated)
+  target_compile_definitions(${image} PRIVATE
+    MDPTRACK_GUIDE_OBS_SIGMA_MM=${MDPTRACK_GUIDE_OBS_SIGMA_MM})
 endforeach()

@@ -91,6 +91,11 @@ const char* BootFault() {
       return "golden_decision_mismatch";
   }
   tracker::TrackerConfig config = tracker::DefaultConfig(params);
+  // The sensor's stated sigma, a build setting (firmware/apps/guide/CMakeLists.txt); 0: learned.
+  if (MDPTRACK_GUIDE_OBS_SIGMA_MM > 0) {
+    config.estimator_config.obs_sigma_mm = MDPTRACK_GUIDE_OBS_SIGMA_MM;
+    config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
+  }
 #ifdef MDPTRACK_GUIDE_LOOKUP
   config.mode = tracker::ControllerMode::kLookup;
 #else

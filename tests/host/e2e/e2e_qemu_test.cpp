@@ -207,6 +207,22 @@ TEST(E2eQemu, DropoutsBitExact) {
                             "cycloid-dropouts", obs, *made.scenario, setup, elf, nullptr));
 }
 
+// The learned observation noise on the MCU: the zigzag at sigma 10 m (the Tracker learns it
+// from its 2.236 m prior, nothing told), QEMU and host bit for bit.
+TEST(E2eQemu, LearnedNoiseBitExact) {
+  const std::string elf = GuideElf();
+  const sim::CsvTrackResult made = sim::MakeScenario("zigzag");
+  CHECK(made.scenario.has_value());
+  sim::ObservationModel model;
+  model.noise_variance_m2 = 100.0;
+  const std::vector<std::optional<sim::Vec2>> obs = sim::Observe(made.scenario->track, model, 5);
+  sim::ControllerSetup setup;
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  setup.noise_variance_m2 = model.noise_variance_m2;
+  static_cast<void>(RunBoth("online", mdptrack::tracker::ControllerMode::kOnline, "zigzag-sigma10",
+                            obs, *made.scenario, setup, elf, nullptr));
+}
+
 // The RMSE criterion on the host alone (QEMU is bit-identical to it, above): the
 // host-built lib/ Tracker's RMSE within 1% of the simulator's double pipeline for the same
 // controller. Registered as host.e2e_reference (disabled while the known gap stands).

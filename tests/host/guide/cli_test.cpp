@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "config/default_paths.hpp"
 #include "guide/session.hpp"
 #include "sim/baselines.hpp"
 #include "sim/policy.hpp"
@@ -141,4 +142,57 @@ TEST(GuideCli, BadOptionsFailBeforeReading) {
   const Piped eof = PipeThrough("--controller rafi", path);
   LONGS_EQUAL(0, eof.status);  // EOF at once: clean exit
   CHECK(eof.lines.empty());
+}
+
+// --config is read: a sensor with a bad obs_sigma_m or a config of another model than the
+// table is refused (exit 2, nothing answered); a stated sigma is used (the online replies to
+// a noisy stream differ from those with the sigma learned from the default prior).
+TEST(GuideCli, ConfigIsReadSensorSigmaUsedBadOnesRefused) {
+  const auto dir = std::filesystem::temp_directory_path() / "mdptrack_guide_cli_config";
+  std::filesystem::create_directories(dir);
+  const std::filesystem::path configs = config::SourceDir() / "tables" / "configs";
+  auto write_config = [&](const std::string& name, const std::string& sensor,
+                          const std::string& airframe) {
+    const auto p = dir / name;
+    std::ofstream(p) << "{\"airframe\": " << airframe << ", \"sensor\": " << sensor
+                     << ", \"grid\": \"" << (configs / "grids/table1_grid.json").string()
+                     << "\", \"mdp\": {\"step_s\": 1.0, \"heading_count\": 64, \"action_count\": 5,"
+                     << " \"discount\": 0.95, \"heading_keep_p\": 0.8, \"distance_epsilon_m\": "
+                     << "0.0001, \"target_speeds_m_s\": [0,1,2,3,4,5,6,7,8,9,10,11,12]}}";
+    return p;
+  };
+  const std::string table1_uav = "{\"speed_m_s\": 12.0, \"min_turn_radius_m\": 60.0}";
+  const auto stated =
+      write_config("stated.json", "{\"c_max_m\": 300.0, \"obs_sigma_m\": 20.0}", table1_uav);
+  const auto bad =
+      write_config("bad.json", "{\"c_max_m\": 300.0, \"obs_sigma_m\": -3}", table1_uav);
+  const auto other = write_config("other.json", "{\"c_max_m\": 300.0}",
+                                  "{\"speed_m_s\": 14.0, \"min_turn_radius_m\": 60.0}");
+  // 80 steps of a 4 m/s target seen with 20 m noise, the UAV flying straight past it.
+  const auto input = dir / "input.csv";
+  {
+    const sim::Scenario sc = sim::StraightScenario(4.0, 80);
+    const auto obs = sim::Observe(sc.track, {400.0, 0.0, 1}, 3);
+    std::ofstream os(input);
+    os.precision(17);
+    sim::UavState uav = sc.uav_start;
+    for (size_t k = 0; k < sc.track.size(); ++k) {
+      os << sc.track[k].t_s << ',' << obs[k]->x << ',' << obs[k]->y << ',' << uav.position_m.x
+         << ',' << uav.position_m.y << ',' << uav.heading_rad << '\n';
+      uav = sim::StepUav(uav, 0.0, sim::AirframeFromModel(model::Table1Params()));
+    }
+  }
+  const Piped refused = PipeThrough("--config '" + bad.string() + "'", input);
+  LONGS_EQUAL(2, refused.status);
+  CHECK(refused.lines.empty());
+  const Piped mismatch = PipeThrough("--config '" + other.string() + "'", input);
+  LONGS_EQUAL(2, mismatch.status);
+  CHECK(mismatch.lines.empty());
+  const Piped learned = PipeThrough("", input);
+  const Piped told = PipeThrough("--config '" + stated.string() + "'", input);
+  LONGS_EQUAL(0, learned.status);
+  LONGS_EQUAL(0, told.status);
+  LONGS_EQUAL(learned.lines.size(), told.lines.size());
+  CHECK(learned.lines != told.lines);
+  std::filesystem::remove_all(dir);
 }

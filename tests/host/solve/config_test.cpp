@@ -225,3 +225,35 @@ TEST(Config, FileErrorsNameTheFile) {
   CHECK_TRUE_TEXT(error.find("missing.json") != std::string::npos, error.c_str());
   std::filesystem::remove_all(dir);
 }
+
+// The sensor's optional obs_sigma_m: absent = unknown (0, the estimator config untouched),
+// given = rounded to the mm and stated to the estimator; outside [0.1, 100] m or not a number
+// is an error naming the field. It is not part of the model: the hash does not change.
+TEST(Config, SensorObservationSigma) {
+  std::string error;
+  const auto plain = mdptrack::config::ParseConfig(Table1Inline(), ".", "t", &error);
+  CHECK_TRUE_TEXT(plain.has_value(), error.c_str());
+  LONGS_EQUAL(0, plain->sensor_noise.obs_sigma_mm);
+  mdptrack::estimate::EstimatorConfig e = mdptrack::estimate::DefaultConfig();
+  mdptrack::config::ApplySensorNoise(plain->sensor_noise, &e);
+  CHECK(e.obs_noise_mode == mdptrack::estimate::ObsNoiseMode::kLearned);
+  LONGS_EQUAL(mdptrack::estimate::DefaultConfig().obs_sigma_mm, e.obs_sigma_mm);
+
+  json c = Table1Inline();
+  c["sensor"]["obs_sigma_m"] = 7.5004;
+  const auto stated = mdptrack::config::ParseConfig(c, ".", "t", &error);
+  CHECK_TRUE_TEXT(stated.has_value(), error.c_str());
+  LONGS_EQUAL(7500, stated->sensor_noise.obs_sigma_mm);
+  CHECK(SameParams(plain->params, stated->params));
+  mdptrack::config::ApplySensorNoise(stated->sensor_noise, &e);
+  CHECK(e.obs_noise_mode == mdptrack::estimate::ObsNoiseMode::kStated);
+  LONGS_EQUAL(7500, e.obs_sigma_mm);
+  CHECK(mdptrack::estimate::Validate(e) == mdptrack::estimate::ConfigStatus::kOk);
+
+  for (const double bad : {0.0, 0.09, 100.5, -1.0}) {
+    c["sensor"]["obs_sigma_m"] = bad;
+    ExpectError(c, {"test.json", "obs_sigma_m", "outside"});
+  }
+  c["sensor"]["obs_sigma_m"] = "ten";
+  ExpectError(c, {"obs_sigma_m", "expected a number"});
+}

@@ -21,9 +21,11 @@ set(table_sources
 set(pack_sources ${src}/host_tools/pack/encoder.cpp ${src}/host_tools/pack/synthetic_policy.cpp)
 file(GLOB_RECURSE fuzz_headers ${src}/lib/*.hpp ${src}/host_tools/*.hpp
   ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
-set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined
-  -fno-sanitize-recover=all -I${src}/lib/model/include -I${src}/lib/table/include
-  -I${src}/host_tools -I${CMAKE_CURRENT_SOURCE_DIR})
+set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
+foreach(module fixed model table frame estimate refine tracker)
+  list(APPEND fuzz_flags -I${src}/lib/${module}/include)
+endforeach()
+list(APPEND fuzz_flags -I${src}/host_tools -I${CMAKE_CURRENT_SOURCE_DIR})
 
 # Seed corpora: the committed table, a small table, truncations and corruptions (the table
 # targets); a small .policy file and its truncations; CSV tracks; the committed configs.

@@ -133,7 +133,7 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
                                           mdptrack_corridor_arena* corridor_arena,
                                           size_t corridor_arena_bytes, uint32_t abi_version,
                                           const uint8_t* table_blob, size_t table_bytes,
-                                          int32_t controller) {
+                                          int32_t controller, int32_t obs_sigma_mm) {
   if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
   // Storage of another size or layout than this library's would be written out of bounds.
   if (abi_version != MDPTRACK_ABI_VERSION || tracker_bytes != sizeof(mdptrack_tracker) ||
@@ -146,25 +146,41 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
   if (controller == MDPTRACK_CONTROLLER_CORRIDOR && corridor_arena == nullptr) {
     return MDPTRACK_ERR_NO_CORRIDOR_ARENA;
   }
-  Storage* live = Live(tracker);
-  if (live != nullptr) live->~Storage();
-  tracker->opaque[kMarkerIndex] = 0;
+  // Everything that can refuse runs before the storage is touched, so a refused re-init
+  // leaves a working tracker as it was: the table is loaded into a local view, and (except
+  // for the corridor, whose arena the live tracker may be using) the configuration is tried on
+  // a Tracker on the stack (about 2 KiB, once per init).
   mdptrack::table::TableView view;
   const TableStatus table_status =
       mdptrack::table::Load(std::span<const uint8_t>(table_blob, table_bytes), &view);
   if (table_status != TableStatus::kOk) {
     return static_cast<mdptrack_status>(MDPTRACK_ERR_TABLE + static_cast<int>(table_status));
   }
-  auto* object = new (tracker->opaque) Storage();
-  tracker->opaque[kMarkerIndex] = kLiveMarker;
-  CorridorArena* arena = nullptr;
-  if (controller == MDPTRACK_CONTROLLER_CORRIDOR)
-    arena = new (corridor_arena->opaque) CorridorArena();
   mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
   // The C values equal the ControllerMode values (static_asserts above).
   config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
+  // A stated sigma: the estimator's start (Validate refuses one outside [100, 100000] mm).
+  if (obs_sigma_mm != 0) {
+    config.estimator_config.obs_sigma_mm = obs_sigma_mm;
+    config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
+  }
   // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
-  // it on the C++ side): with the default config only the table's model can be refused.
+  // it on the C++ side).
+  if (controller != MDPTRACK_CONTROLLER_CORRIDOR) {
+    Tracker trial;
+    if (trial.Init(view, config) != mdptrack::tracker::InitStatus::kOk) {
+      return MDPTRACK_ERR_TRACKER_CONFIG;
+    }
+  }
+  Storage* live = Live(tracker);
+  if (live != nullptr) live->~Storage();
+  tracker->opaque[kMarkerIndex] = 0;
+  auto* object = new (tracker->opaque) Storage();
+  tracker->opaque[kMarkerIndex] = kLiveMarker;
+  CorridorArena* arena = nullptr;
+  if (controller == MDPTRACK_CONTROLLER_CORRIDOR) {
+    arena = new (corridor_arena->opaque) CorridorArena();
+  }
   if (object->tracker.Init(view, config, arena) != mdptrack::tracker::InitStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }

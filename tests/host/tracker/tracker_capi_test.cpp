@@ -55,17 +55,17 @@ TEST(CApi, InitRefusesAnotherAbi) {
   const auto& blob = Shared().blob;
   LONGS_EQUAL(MDPTRACK_OK,
               mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION,
-                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
   LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
                                                           MDPTRACK_ABI_VERSION + 1, blob.data(),
-                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
   LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(&storage, sizeof storage - 8, nullptr, 0,
                                                           MDPTRACK_ABI_VERSION, blob.data(),
-                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
   LONGS_EQUAL(MDPTRACK_ERR_ABI,
               mdptrack_tracker_init_abi(&storage, sizeof storage, &arena, sizeof arena + 8,
                                         MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
-                                        MDPTRACK_CONTROLLER_CORRIDOR));
+                                        MDPTRACK_CONTROLLER_CORRIDOR, 0));
   mdptrack_own_state own{0, 0, 0};
   mdptrack_command cmd{};
   LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
@@ -282,4 +282,107 @@ TEST(CApi, RefinementControllersMatchTheCppModes) {
       CHECK(accel_steps > 0 && accel_steps < rollout_steps);
     }
   }
+}
+
+// mdptrack_tracker_init_sensor: the stated sigma reaches the estimator (the commands equal
+// those of a C++ Tracker whose estimator states the same sigma, and differ from those of the
+// default init on the same noisy fixes), per-fix sigmas pass through, and a sigma outside
+// [100, 100000] mm is refused.
+TEST(CApi, InitSensorStatesTheObservationNoise) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
+              mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                           MDPTRACK_CONTROLLER_LOOKUP, 99));
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
+              mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                           MDPTRACK_CONTROLLER_LOOKUP, -1));
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                                        MDPTRACK_CONTROLLER_LOOKUP, 20000));
+  const std::unique_ptr<tracker::Tracker> stated_owner = std::make_unique<tracker::Tracker>();
+  const std::unique_ptr<tracker::Tracker> default_owner = std::make_unique<tracker::Tracker>();
+  auto config = tracker::DefaultConfig(Shared().params);
+  config.mode = tracker::ControllerMode::kLookup;
+  CHECK(default_owner->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  config.estimator_config.obs_sigma_mm = 20000;
+  config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
+  CHECK(stated_owner->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  int32_t differ = 0;
+  uint32_t lcg = 1;
+  for (int step = 0; step < 40; ++step) {
+    // A 20 m-ish noise (a uniform of +-35 m from an LCG: portable and deterministic); every
+    // fifth fix states its own sigma.
+    lcg = lcg * 1664525U + 1013904223U;
+    const int32_t nx = static_cast<int32_t>(lcg >> 16) % 70001 - 35000;
+    lcg = lcg * 1664525U + 1013904223U;
+    const int32_t ny = static_cast<int32_t>(lcg >> 16) % 70001 - 35000;
+    const mdptrack_observation obs{5000 * step + nx, ny, step % 5 == 0 ? 15000 : 0};
+    const mdptrack_own_state own{5000 * step - 90000, 50000, 0};
+    const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
+    mdptrack_command cmd{};
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, time_us, &obs, &own, nullptr, &cmd));
+    const mdptrack::estimate::Observation cobs{obs.x_mm, obs.y_mm, obs.sigma_mm};
+    tracker::UpdateInput input;
+    input.time_us = time_us;
+    input.observation = &cobs;
+    input.own = {own.x_mm, own.y_mm, fixed::Angle()};
+    const auto expect = stated_owner->Update(input);
+    static_cast<void>(default_owner->Update(input));
+    LONGS_EQUAL(expect.action_steps, cmd.action_steps);
+    LONGS_EQUAL(expect.status, cmd.status_flags);
+    if (step % 5 == 0) LONGS_EQUAL(15000, stated_owner->estimate().obs_sigma_mm);
+    if (stated_owner->estimate().x_mm != default_owner->estimate().x_mm) ++differ;
+  }
+  CHECK(differ > 20);  // the stated 20 m filters harder than the 2.236 m prior at first
+}
+
+namespace {
+
+/// Steps `a` and `b` with the same inputs from `first` to `last`; every command must be equal.
+void StepBothAndCompare(mdptrack_tracker* a, mdptrack_tracker* b, int first, int last) {
+  for (int step = first; step <= last; ++step) {
+    const mdptrack_observation obs{3000 * step, 1000 * step, 0};
+    const mdptrack_own_state own{3000 * step - 80000, 40000, 65536 / 4};
+    const uint64_t time_us = static_cast<uint64_t>(step) * 1000000U;
+    mdptrack_command ca{};
+    mdptrack_command cb{};
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(a, time_us, &obs, &own, nullptr, &ca));
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(b, time_us, &obs, &own, nullptr, &cb));
+    LONGS_EQUAL(cb.action_steps, ca.action_steps);
+    LONGS_EQUAL(cb.status_flags, ca.status_flags);
+    LONGS_EQUAL(cb.heading_setpoint_q16, ca.heading_setpoint_q16);
+  }
+}
+
+}  // namespace
+
+// A refused re-init leaves the working tracker as it was: after a corrupt table, an unknown
+// controller, a corridor without its arena and another ABI, its commands equal, step for step,
+// those of a twin that was never re-initialised (its estimate and decision clock were kept).
+TEST(CApi, ARefusedReinitLeavesTheWorkingTrackerAsItWas) {
+  const auto& blob = Shared().blob;
+  static mdptrack_tracker twin;
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_OK,
+              mdptrack_tracker_init(&twin, blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
+  StepBothAndCompare(&storage, &twin, 0, 5);
+  std::vector<uint8_t> corrupt(blob.begin(), blob.end());
+  corrupt[corrupt.size() / 2] = static_cast<uint8_t>(corrupt[corrupt.size() / 2] ^ 0x01);
+  LONGS_EQUAL(MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC,
+              mdptrack_tracker_init(&storage, corrupt.data(), corrupt.size(),
+                                    MDPTRACK_CONTROLLER_ONLINE));
+  StepBothAndCompare(&storage, &twin, 6, 8);
+  LONGS_EQUAL(MDPTRACK_ERR_BAD_CONTROLLER,
+              mdptrack_tracker_init(&storage, blob.data(), blob.size(), 7));
+  LONGS_EQUAL(MDPTRACK_ERR_NO_CORRIDOR_ARENA,
+              mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                    MDPTRACK_CONTROLLER_CORRIDOR));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI,
+              mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
+                                        MDPTRACK_ABI_VERSION + 1, blob.data(), blob.size(),
+                                        MDPTRACK_CONTROLLER_ONLINE, 0));
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
+              mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
+                                           MDPTRACK_CONTROLLER_ONLINE, 5));  // sigma 5 mm
+  StepBothAndCompare(&storage, &twin, 9, 20);
 }

@@ -180,27 +180,37 @@ typedef struct mdptrack_command {
  *   abi_version          MDPTRACK_ABI_VERSION as the caller compiled it
  *   table_blob, table_bytes  the packed table (flash); refusals are MDPTRACK_ERR_TABLE_*
  *   controller           an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER)
+ *   obs_sigma_mm         the sensor's 1-sigma position error per axis in [100, 100000] mm,
+ *                        when it is known (the estimator starts from it and still follows a
+ *                        wrong one), or 0 = unknown (the noise is learned from a 2.236 m
+ *                        prior); another value is MDPTRACK_ERR_TRACKER_CONFIG
  * Errors, checked in this order: MDPTRACK_ERR_NULL (tracker or blob), MDPTRACK_ERR_ABI,
  * MDPTRACK_ERR_BAD_CONTROLLER, MDPTRACK_ERR_NO_CORRIDOR_ARENA, MDPTRACK_ERR_TABLE_*,
- * MDPTRACK_ERR_TRACKER_CONFIG. The first four leave the storage untouched (a storage of
- * another size is never written); after a table or configuration error the tracker is not
- * initialised. */
+ * MDPTRACK_ERR_TRACKER_CONFIG. Every refusal leaves the storage untouched, so a tracker that
+ * was working keeps working as it was (a storage of another size is never written); the one
+ * exception is a corridor configuration refused after a valid table, which leaves the tracker
+ * not initialised. */
 mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
                                           mdptrack_corridor_arena* corridor_arena,
                                           size_t corridor_arena_bytes, uint32_t abi_version,
                                           const uint8_t* table_blob, size_t table_bytes,
-                                          int32_t controller);
+                                          int32_t controller, int32_t obs_sigma_mm);
 
-/* Online, lookup and rollout controllers (no arena). */
+/* Online, lookup and rollout controllers (no arena); the observation noise is learned. */
 #define mdptrack_tracker_init(tracker, table_blob, table_bytes, controller)                     \
   mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), NULL, 0, MDPTRACK_ABI_VERSION, \
-                            (table_blob), (table_bytes), (controller))
+                            (table_blob), (table_bytes), (controller), 0)
+
+/* The same for a sensor whose position noise is known (obs_sigma_mm as above). */
+#define mdptrack_tracker_init_sensor(tracker, table_blob, table_bytes, controller, obs_sigma_mm) \
+  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), NULL, 0, MDPTRACK_ABI_VERSION,  \
+                            (table_blob), (table_bytes), (controller), (obs_sigma_mm))
 
 /* The corridor controller, with its arena. */
 #define mdptrack_tracker_init_corridor(tracker, corridor_arena, table_blob, table_bytes)         \
   mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), (corridor_arena),               \
                             sizeof(mdptrack_corridor_arena), MDPTRACK_ABI_VERSION, (table_blob), \
-                            (table_bytes), MDPTRACK_CONTROLLER_CORRIDOR)
+                            (table_bytes), MDPTRACK_CONTROLLER_CORRIDOR, 0)
 
 /* One call at time_us (monotonic microseconds). observation may be NULL (no fix in this
  * call), wind may be NULL (still air). On MDPTRACK_OK, *command holds the command; on an

@@ -3,9 +3,17 @@
 # the `mdptrack sim` command.
 target_sources(mdptrack_tools PRIVATE
   scenario.cpp baseline_estimator.cpp baselines.cpp policy.cpp reference_tracker.cpp oracle.cpp
-  metrics.cpp runner.cpp registry.cpp batch.cpp output.cpp sim_command.cpp lib_tracker.cpp)
+  metrics.cpp runner.cpp registry.cpp batch.cpp output.cpp sim_command.cpp lib_tracker.cpp wind.cpp
+  progress.cpp)
 
 # `cmake --build --preset host --target bench`: the paper's set (Table II, Figs. 6-10 in
 # sim_paper/, oracle convergence), headline lines `rmse_*`, `gap_closed_*`.
 mdptrack_add_bench(sim_paper COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --out sim_paper
   DEPENDS mdptrack_cli)
+
+# `bench_sim_wind`: the paper's set in a 6 m/s wind from the north with 1 m/s gusts, the same
+# `rmse_*` and `gap_closed_*` lines. 10 seeds, not 100: with gusts every seed has its own air
+# mass, so the oracle (about 20 s of beam search per path) runs once per seed instead of once
+# per path; 100 seeds would take over an hour on two cores.
+mdptrack_add_bench(sim_wind COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --wind 6 --gust 1
+  --seeds 10 --out sim_wind DEPENDS mdptrack_cli)

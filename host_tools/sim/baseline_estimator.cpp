@@ -60,25 +60,50 @@ BaselineEstimate BaselineKalman::Update(double t_s, const std::optional<Vec2>& o
   return {true, {x_[0], x_[1]}, {x_[2], x_[3]}};
 }
 
-void BaselineFiniteDifference::Reset() { have_ = false; }
+void BaselineFiniteDifference::Reset() {
+  have_ = false;
+  bin_sum_m_ = {};
+  bin_t_sum_s_ = 0.0;
+  bin_count_ = 0;
+}
 
-BaselineEstimate BaselineFiniteDifference::Update(double t_s, const std::optional<Vec2>& obs_m) {
-  if (!have_) {
-    if (!obs_m) return {};
-    have_ = true;
-    t_s_ = t_s;
-    pos_m_ = *obs_m;
-    vel_m_s_ = {};
-    return {true, pos_m_, vel_m_s_};
-  }
-  const double dt = t_s - t_s_;
+BaselineEstimate BaselineFiniteDifference::Update(double t_s, const std::optional<Vec2>& obs_m,
+                                                  bool closes_step) {
   if (obs_m) {
-    if (dt > 0.0) vel_m_s_ = (1.0 / dt) * (*obs_m - pos_m_);
-    pos_m_ = *obs_m;
-  } else if (dt > 0.0) {
-    pos_m_ = pos_m_ + dt * vel_m_s_;
+    bin_sum_m_ = bin_sum_m_ + *obs_m;
+    bin_t_sum_s_ += t_s;
+    ++bin_count_;
   }
-  t_s_ = std::max(t_s_, t_s);
+  if (!closes_step) return {have_, pos_m_, vel_m_s_};
+  // The step's observations as one: their mean at their mean time (the observation itself
+  // at one observation per step).
+  std::optional<Vec2> mean_m;
+  double mean_t_s = t_s;
+  if (bin_count_ > 0) {
+    const double n = static_cast<double>(bin_count_);
+    mean_m = bin_count_ == 1 ? bin_sum_m_ : (1.0 / n) * bin_sum_m_;
+    mean_t_s = bin_count_ == 1 ? bin_t_sum_s_ : bin_t_sum_s_ / n;
+  }
+  bin_sum_m_ = {};
+  bin_t_sum_s_ = 0.0;
+  bin_count_ = 0;
+  if (!have_) {
+    if (!mean_m) return {};
+    have_ = true;
+    t_s_ = mean_t_s;
+    pos_m_ = *mean_m;
+    vel_m_s_ = {};
+  } else {
+    const double dt = mean_t_s - t_s_;
+    if (mean_m) {
+      if (dt > 0.0) vel_m_s_ = (1.0 / dt) * (*mean_m - pos_m_);
+      pos_m_ = *mean_m;
+    } else if (dt > 0.0) {
+      pos_m_ = pos_m_ + dt * vel_m_s_;
+    }
+    t_s_ = std::max(t_s_, mean_t_s);
+  }
+  if (t_s > t_s_) return {true, pos_m_ + (t_s - t_s_) * vel_m_s_, vel_m_s_};
   return {true, pos_m_, vel_m_s_};
 }
 
@@ -90,8 +115,10 @@ void BaselineEstimator::Reset() {
   fd_.Reset();
 }
 
-BaselineEstimate BaselineEstimator::Update(double t_s, const std::optional<Vec2>& obs_m) {
-  return kind_ == BaselineEstimatorKind::kKalman ? kf_.Update(t_s, obs_m) : fd_.Update(t_s, obs_m);
+BaselineEstimate BaselineEstimator::Update(double t_s, const std::optional<Vec2>& obs_m,
+                                           bool closes_step) {
+  return kind_ == BaselineEstimatorKind::kKalman ? kf_.Update(t_s, obs_m)
+                                                 : fd_.Update(t_s, obs_m, closes_step);
 }
 
 }  // namespace mdptrack::sim

@@ -42,18 +42,25 @@ class BaselineKalman {
   std::array<std::array<double, 4>, 4> p_{};
 };
 
-/// The paper's estimator: velocity from the last two observations (dropouts hold the last
-/// velocity and dead-reckon the position).
+/// The paper's estimator: velocity from the last two decision steps' observations (dropouts
+/// hold the last velocity and dead-reckon the position). With several observations per step
+/// (`--obs-rate`), each step's observations count as one, their mean at their mean time, and
+/// the position is extrapolated from there to the decision instant.
 class BaselineFiniteDifference {
  public:
   void Reset();
-  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+  /// Folds in one observation; `closes_step` (a decision instant) ends the step's set and
+  /// updates the estimate, which is returned (between decisions: the last one).
+  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m, bool closes_step = true);
 
  private:
   bool have_ = false;
   double t_s_ = 0.0;
   Vec2 pos_m_;
   Vec2 vel_m_s_;
+  Vec2 bin_sum_m_;  ///< Observations of the current step.
+  double bin_t_sum_s_ = 0.0;
+  int32_t bin_count_ = 0;
 };
 
 /// Either estimator behind one call.
@@ -61,7 +68,8 @@ class BaselineEstimator {
  public:
   BaselineEstimator(BaselineEstimatorKind kind, double noise_variance_m2);
   void Reset();
-  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m);
+  /// The Kalman filter folds in every observation; the finite difference see above.
+  BaselineEstimate Update(double t_s, const std::optional<Vec2>& obs_m, bool closes_step = true);
   [[nodiscard]] BaselineEstimatorKind kind() const { return kind_; }
 
   /// Process noise of the Kalman filter (m^2/s^3); tuned on the paper paths (see report).

@@ -8,10 +8,16 @@
 namespace mdptrack::sim {
 namespace {
 
-/// The estimate, or the UAV's own position if nothing has been observed yet (fly straight).
+/// The target estimate after this observation; invalid between decision instants (the call
+/// only fuses) and before the first observation (fly straight).
 BaselineEstimate Estimate(BaselineEstimator& est, const StepInput& in) {
-  return est.Update(in.t_s, in.obs_m);
+  BaselineEstimate e = est.Update(in.t_s, in.obs_m, in.decision);
+  if (!in.decision) e.valid = false;
+  return e;
 }
+
+/// The wind estimate, zero in still air.
+Vec2 WindOf(const StepInput& in) { return in.wind_m_s.value_or(Vec2{}); }
 
 }  // namespace
 
@@ -26,7 +32,9 @@ double RafiController::Decide(const StepInput& in) {
   const BaselineEstimate e = Estimate(est_, in);
   if (!e.valid) return 0.0;
   const Airframe& a = setup_.airframe;
-  const Vec2 predicted = e.position_m + a.step_s * e.velocity_m_s;
+  // In the air mass's frame the UAV flies the still-air plant and the target moves at its
+  // velocity relative to the air.
+  const Vec2 predicted = e.position_m + a.step_s * (e.velocity_m_s - WindOf(in));
   const Vec2 to_target = predicted - in.uav_position_m;
   const double d = Norm(to_target);
   if (d <= a.min_turn_radius_m) return 0.0;
@@ -48,7 +56,8 @@ double HeuristicController::Decide(const StepInput& in) {
   const BaselineEstimate e = Estimate(est_, in);
   if (!e.valid) return 0.0;
   const Airframe& a = setup_.airframe;
-  const Vec2 predicted = e.position_m + a.step_s * e.velocity_m_s;
+  // Air-mass frame, as rafi.
+  const Vec2 predicted = e.position_m + a.step_s * (e.velocity_m_s - WindOf(in));
   double best_change = 0.0;
   double best_err = std::numeric_limits<double>::infinity();
   // Ties go to the smaller turn: actions are visited 0, -1, +1, -2, +2, ...
@@ -78,7 +87,11 @@ double LgvfController::Decide(const StepInput& in) {
   const Airframe& a = setup_.airframe;
   // Evaluate the field half a step ahead: the heading is held for the whole step.
   const double lead_s = 0.5 * a.step_s;
-  const Vec2 target = e.position_m + lead_s * e.velocity_m_s;
+  // Air-mass frame: the field is flown with the target's velocity relative to the air, so
+  // the commanded air velocity plus the wind is the field's ground velocity (Frew, Lawrence
+  // & Morris 2008, the wind term).
+  const Vec2 vt = e.velocity_m_s - WindOf(in);
+  const Vec2 target = e.position_m + lead_s * vt;
   const Vec2 uav =
       in.uav_position_m + (a.uav_speed_m_s * lead_s) * UnitFromAngle(in.uav_heading_rad);
   const Vec2 r = uav - target;
@@ -89,8 +102,7 @@ double LgvfController::Decide(const StepInput& in) {
                    k * (r.y * (rho * rho - rd * rd) - r.x * (2.0 * rho * rd))};
   const double fn = Norm(field);
   const Vec2 dir = fn > 0.0 ? (1.0 / fn) * field : Vec2{-r.x / rho, -r.y / rho};
-  // Ground velocity alpha * dir + v_t with |.| = u: alpha = -dir.v + sqrt((dir.v)^2 - |v|^2 + u^2).
-  const Vec2 vt = e.velocity_m_s;
+  // Air velocity alpha * dir + v_t with |.| = u: alpha = -dir.v + sqrt((dir.v)^2 - |v|^2 + u^2).
   const double dv = Dot(dir, vt);
   const double disc = dv * dv - Dot(vt, vt) + a.uav_speed_m_s * a.uav_speed_m_s;
   const double alpha = std::max(0.0, -dv + std::sqrt(std::max(0.0, disc)));
@@ -113,7 +125,10 @@ double L1Controller::Decide(const StepInput& in) {
   const Airframe& a = setup_.airframe;
   constexpr double kDirection = 1.0;  // counter-clockwise loiter
   const Vec2 rel_pos = in.uav_position_m - e.position_m;
-  const Vec2 rel_vel = a.uav_speed_m_s * UnitFromAngle(in.uav_heading_rad) - e.velocity_m_s;
+  // Ground-speed based, as the autopilots' L1 flies in wind: the UAV's ground velocity (air
+  // velocity plus the wind) relative to the target.
+  const Vec2 rel_vel =
+      a.uav_speed_m_s * UnitFromAngle(in.uav_heading_rad) + WindOf(in) - e.velocity_m_s;
   const double speed = std::max(Norm(rel_vel), 0.1);
   const double range = std::max(Norm(rel_pos), 1e-6);
   const Vec2 out_unit = (1.0 / range) * rel_pos;  // from the target to the UAV
@@ -141,6 +156,56 @@ double L1Controller::Decide(const StepInput& in) {
   const double acc = capture ? acc_capture : acc_circle;
   const double turn = acc / a.uav_speed_m_s * a.step_s;
   return QuantiseHeadingChange(turn, a);
+}
+
+NpfgController::NpfgController(BaselineEstimatorKind estimator, double track_error_time_s)
+    : est_(estimator, 5.0), track_error_time_s_(track_error_time_s) {}
+
+void NpfgController::Reset(const ControllerSetup& setup) {
+  setup_ = setup;
+  est_ = BaselineEstimator(est_.kind(), setup.noise_variance_m2);
+}
+
+double NpfgController::Decide(const StepInput& in) {
+  const BaselineEstimate e = Estimate(est_, in);
+  if (!e.valid) return 0.0;
+  const Airframe& a = setup_.airframe;
+  const double u = a.uav_speed_m_s;
+  // The target's frame: the path is the R_min circle (counter-clockwise) around the target,
+  // and the air mass moves over it at the wind minus the target's velocity.
+  const Vec2 flow = WindOf(in) - e.velocity_m_s;
+  // Evaluate half a step ahead, as lgvf: the heading is held for the whole step.
+  const double lead_s = 0.5 * a.step_s;
+  const Vec2 rel = in.uav_position_m + (lead_s * u) * UnitFromAngle(in.uav_heading_rad) +
+                   lead_s * flow - e.position_m;
+  const double range = std::max(Norm(rel), 1e-6);
+  const Vec2 out_unit = (1.0 / range) * rel;
+  const Vec2 tangent{-out_unit.y, out_unit.x};
+  const double track_error_m = range - a.min_turn_radius_m;  // > 0 outside the circle
+  const Vec2 to_path = track_error_m > 0.0 ? -1.0 * out_unit : out_unit;
+  // Track-error boundary from the ground speed along the path, so the approach is as steep
+  // as the speed allows; bearing: along the tangent on the path, straight at the path beyond
+  // the boundary, blended by the square of the remaining normalised distance.
+  const Vec2 ground = u * UnitFromAngle(in.uav_heading_rad) + flow;
+  const double boundary_m = std::max(track_error_time_s_ * std::max(Norm(ground), 1.0), 1.0);
+  const double normalised = std::min(std::abs(track_error_m) / boundary_m, 1.0);
+  const double look_ahead_rad = 0.5 * std::numbers::pi * (normalised - 1.0) * (normalised - 1.0);
+  const Vec2 bearing = std::cos(look_ahead_rad) * to_path + std::sin(look_ahead_rad) * tangent;
+  // The air velocity whose sum with the flow lies along the bearing: cancel the flow across
+  // the bearing, the rest of the airspeed along it. When the flow across the bearing exceeds
+  // the airspeed no heading reaches the bearing; head straight against the cross flow, the
+  // least drift away from it (the run-away prevention of the method).
+  const Vec2 normal{-bearing.y, bearing.x};
+  const double cross_flow = Dot(flow, normal);
+  Vec2 air;
+  if (std::abs(cross_flow) < u) {
+    const double across = -cross_flow / u;
+    air = std::sqrt(1.0 - across * across) * bearing + across * normal;
+  } else {
+    air = (cross_flow > 0.0 ? -1.0 : 1.0) * normal;
+  }
+  const double desired = std::atan2(air.y, air.x);
+  return QuantiseHeadingChange(WrapPi(desired - in.uav_heading_rad), a);
 }
 
 }  // namespace mdptrack::sim

@@ -1,6 +1,10 @@
 #pragma once
 /// The comparison guidance laws of the paper and of common autopilots, in double precision.
-/// Each answers with one of the airframe's actions. Each law's default estimator is the
+/// Each answers with one of the airframe's actions, at decision instants (between them a
+/// call only fuses its observation). Each is wind-aware at its best when it gets a wind
+/// estimate: rafi, heuristic and lgvf plan in the air mass's frame (the target's velocity
+/// relative to the air), l1 on ground velocities as the autopilots' L1 does, npfg solves for
+/// the air heading that makes good its bearing over the ground. Each law's default estimator is the
 /// better of the two (BaselineEstimatorKind) on the three paper paths, 5 seeds, mean RMSE:
 ///   rafi       finite difference 347 m vs Kalman 395 m (sum over the three paths);
 ///   heuristic  finite difference 349 m vs Kalman 363 m;
@@ -77,6 +81,28 @@ class L1Controller final : public Controller {
   BaselineEstimator est_;
   double period_s_;
   double damping_;
+};
+
+/// Nonlinear path following guidance (the idea of Stastny & Siegwart 2019, PX4's NPFG) on
+/// the counter-clockwise R_min circle around the moving target, in the target's frame: a
+/// bearing that blends the circle's tangent with the direction to the circle by the track
+/// error over a boundary proportional to the ground speed, then the air heading whose air
+/// velocity plus the flow (wind minus target velocity) lies along that bearing; when the
+/// cross flow exceeds the airspeed, it heads against the cross flow. Evaluated half a step
+/// ahead, answered with the nearest action.
+class NpfgController final : public Controller {
+ public:
+  /// track_error_time_s: the track-error boundary is this many seconds of ground speed.
+  explicit NpfgController(BaselineEstimatorKind estimator = BaselineEstimatorKind::kKalman,
+                          double track_error_time_s = 5.0);
+  [[nodiscard]] std::string Name() const override { return "npfg"; }
+  void Reset(const ControllerSetup& setup) override;
+  [[nodiscard]] double Decide(const StepInput& in) override;
+
+ private:
+  ControllerSetup setup_;
+  BaselineEstimator est_;
+  double track_error_time_s_;
 };
 
 }  // namespace mdptrack::sim

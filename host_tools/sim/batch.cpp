@@ -8,6 +8,8 @@
 #include <sstream>
 #include <thread>
 
+#include "sim/progress.hpp"
+
 namespace mdptrack::sim {
 namespace {
 
@@ -67,15 +69,14 @@ BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& regi
   setup.airframe = BatchAirframe(options.context);
   setup.noise_variance_m2 = options.observation.noise_variance_m2;
 
-  // Observation streams, shared by all controllers.
-  std::vector<std::vector<std::vector<std::optional<Vec2>>>> obs(out.scenarios.size());
-  for (size_t s = 0; s < out.scenarios.size(); ++s) {
-    for (int32_t i = 0; i < seeds; ++i) {
-      const uint64_t seed =
-          (options.first_seed + static_cast<uint64_t>(i)) ^ NameHash(out.scenarios[s].name);
-      obs[s].push_back(Observe(out.scenarios[s].track, options.observation, seed));
-    }
-  }
+  // The streams of (scenario, seed): its observations and its wind, the same for every
+  // controller; made in the worker (cheap next to any controller) rather than held for all.
+  auto obs_seed = [&](size_t scenario, int32_t i) {
+    return (options.first_seed + static_cast<uint64_t>(i)) ^ NameHash(out.scenarios[scenario].name);
+  };
+  // The wind's own stream: the observation noise is the same with and without gusts.
+  constexpr uint64_t kWindStream = 0x9e3779b97f4a7c15ULL;
+  const bool oracle_per_seed = options.wind.gust_sigma_m_s > 0.0;
   struct Job {
     size_t cell;
     size_t scenario;
@@ -88,7 +89,7 @@ BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& regi
       cell.scenario = out.scenarios[s].name;
       cell.controller = name;
       cell.role = registry.Find(name)->role;
-      const int32_t runs = cell.role == ControllerRole::kOracle ? 1 : seeds;
+      const int32_t runs = cell.role == ControllerRole::kOracle && !oracle_per_seed ? 1 : seeds;
       cell.per_seed.resize(static_cast<size_t>(runs));
       for (int32_t i = 0; i < runs; ++i) jobs.push_back({out.cells.size(), s, i});
       out.cells.push_back(std::move(cell));
@@ -98,16 +99,23 @@ BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& regi
   for (size_t c = 0; c < out.cells.size(); ++c) us[c].resize(out.cells[c].per_seed.size());
   std::atomic<size_t> next{0};
   std::mutex mu;
+  Progress progress("batch", jobs.size(), options.progress);
   auto worker = [&] {
     while (true) {
       const size_t j = next.fetch_add(1);
       if (j >= jobs.size()) return;
       const Job& job = jobs[j];
       CellResult& cell = out.cells[job.cell];
+      const Scenario& scenario = out.scenarios[job.scenario];
+      const uint64_t seed = obs_seed(job.scenario, job.seed);
+      const std::vector<ObservationSample> stream =
+          ObserveStream(scenario.track, options.observation, seed, options.observations_per_step,
+                        setup.airframe.step_s);
+      const WindSeries wind(options.wind,
+                            static_cast<double>(scenario.track.size()) * setup.airframe.step_s,
+                            seed ^ kWindStream);
       auto controller = registry.Make(cell.controller, options.context, nullptr);
-      RunResult r =
-          RunClosedLoop(out.scenarios[job.scenario],
-                        obs[job.scenario][static_cast<size_t>(job.seed)], *controller, setup);
+      RunResult r = RunClosedLoop(scenario, stream, *controller, setup, wind);
       const auto i = static_cast<size_t>(job.seed);
       cell.per_seed[i] = r.metrics;
       us[job.cell][i] = r.compute_us_per_step;
@@ -115,6 +123,7 @@ BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& regi
         const std::lock_guard<std::mutex> lock(mu);
         cell.first_run = std::move(r);
       }
+      progress.Advance();
     }
   };
   const int32_t threads = std::clamp(options.jobs, 1, 64);

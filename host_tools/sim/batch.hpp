@@ -18,9 +18,12 @@ struct BatchOptions {
   int32_t seeds = 5;                     ///< Runs per (scenario, controller), >= 1.
   uint64_t first_seed = 1;
   ObservationModel observation;
+  int32_t observations_per_step = 1;  ///< `--obs-rate` times step_s, 1..kMaxObservationsPerStep.
+  WindOptions wind;                   ///< Steady wind and gusts (still air by default).
   ControllerContext context;
   int32_t jobs = 2;            ///< Worker threads.
   bool keep_first_run = true;  ///< Keep seed 0's steps (for CSV tracks and plots).
+  bool progress = false;       ///< Show progress on stderr when it is a terminal.
 };
 
 /// One (scenario, controller) cell.
@@ -47,8 +50,9 @@ struct BatchResult {
 /// The airframe every run uses: from the policy's model if there is one, else Table I.
 [[nodiscard]] Airframe BatchAirframe(const ControllerContext& ctx);
 
-/// Runs everything. Every controller sees the same observation stream per (scenario, seed);
-/// the oracle ignores observations, so it runs once per scenario (std 0).
+/// Runs everything. Every controller sees the same observation stream and flies through the
+/// same wind per (scenario, seed); the oracle ignores observations, so in still air and in a
+/// steady wind it runs once per scenario (std 0), with gusts once per seed.
 [[nodiscard]] BatchResult RunBatch(const BatchOptions& options,
                                    const ControllerRegistry& registry = DefaultRegistry());
 

@@ -42,6 +42,7 @@ void LibTrackerController::Reset(const ControllerSetup& setup) {
 
 double LibTrackerController::Decide(const StepInput& in) {
   if (!ok() || !tracker_) return 0.0;
+  if (!in.decision) return 0.0;  // One Update per decision step: the Tracker's own rate.
   const auto x = estimate::MmFromMetres(in.uav_position_m.x);
   const auto y = estimate::MmFromMetres(in.uav_position_m.y);
   if (x.status != estimate::ObservationStatus::kOk ||

@@ -51,6 +51,8 @@ void OracleController::Reset(const ControllerSetup& setup) {
 
 double OracleController::Decide(const StepInput& in) {
   const Airframe& a = setup_.airframe;
+  // Between decision instants nothing is flown: the plan in force stands.
+  if (!in.decision) return plan_.empty() ? 0.0 : plan_.front() * a.heading_step_rad;
   if (setup_.truth == nullptr || setup_.truth->empty()) return 0.0;
   const std::vector<TargetSample>& truth = *setup_.truth;
   const auto k = static_cast<int64_t>(std::llround(in.t_s / a.step_s));
@@ -69,12 +71,22 @@ double OracleController::Decide(const StepInput& in) {
   for (int32_t h = 0; h < heading_count; ++h) {
     dir[static_cast<size_t>(h)] = UnitFromAngle(in.uav_heading_rad + h * a.heading_step_rad);
   }
+  // The air mass's displacement over step j (1-based) from now, for the plan and its tail:
+  // the oracle knows the true wind.
+  const size_t reach = static_cast<size_t>(depth + options_.tail_steps) + 1;
+  std::vector<Vec2> drift(reach);
+  if (setup_.wind_truth != nullptr) {
+    for (size_t j = 1; j < reach; ++j) {
+      const double t0 = in.t_s + static_cast<double>(j - 1) * a.step_s;
+      drift[j] = setup_.wind_truth->Displacement(t0, t0 + a.step_s);
+    }
+  }
   auto fly = [&](Node& c, int32_t act, int64_t j) {
     c.heading += act;
     int32_t h = c.heading % heading_count;
     if (h < 0) h += heading_count;
-    c.x += hop * dir[static_cast<size_t>(h)].x;
-    c.y += hop * dir[static_cast<size_t>(h)].y;
+    c.x += hop * dir[static_cast<size_t>(h)].x + drift[static_cast<size_t>(j)].x;
+    c.y += hop * dir[static_cast<size_t>(h)].y + drift[static_cast<size_t>(j)].y;
     const Vec2 target = truth[static_cast<size_t>(k + j)].position_m;
     const double dx = c.x - target.x;
     const double dy = c.y - target.y;
@@ -113,8 +125,10 @@ double OracleController::Decide(const StepInput& in) {
       c.heading += act;
       h = c.heading % heading_count;
       if (h < 0) h += heading_count;
-      c.x += hop * dir[static_cast<size_t>(h)].x;
-      c.y += hop * dir[static_cast<size_t>(h)].y;
+      const Vec2 carried =
+          drift[static_cast<size_t>(std::min<int64_t>(j + i, static_cast<int64_t>(reach) - 1))];
+      c.x += hop * dir[static_cast<size_t>(h)].x + carried.x;
+      c.y += hop * dir[static_cast<size_t>(h)].y + carried.y;
       const double dx = c.x - truth[t].position_m.x;
       const double dy = c.y - truth[t].position_m.y;
       c.cost += dx * dx + dy * dy;

@@ -26,6 +26,7 @@ ReferenceTrackerController::ReferenceTrackerController(std::shared_ptr<const Dou
 void ReferenceTrackerController::Reset(const ControllerSetup&) { twin_.Reset(); }
 
 double ReferenceTrackerController::Decide(const StepInput& in) {
+  if (!in.decision) return 0.0;  // The twin takes one update per decision step.
   const double step_rad = 2.0 * std::numbers::pi / policy_->params.heading_count;
   return twin_.Update(in.obs_m, in.uav_position_m, in.uav_heading_rad) * step_rad;
 }

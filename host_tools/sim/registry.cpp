@@ -40,6 +40,9 @@ void RegisterBuiltinControllers(ControllerRegistry& reg) {
            Simple<LgvfController>()});
   reg.Add({"l1", ControllerRole::kBaseline, "L1 loiter around the moving target",
            Simple<L1Controller>()});
+  reg.Add({"npfg", ControllerRole::kBaseline,
+           "nonlinear path following guidance (PX4 NPFG idea) on the orbit around the target",
+           Simple<NpfgController>()});
   reg.Add({"oracle", ControllerRole::kOracle, "beam search on the true future (floor)",
            [](const ControllerContext& ctx, std::string*) -> std::unique_ptr<Controller> {
              return std::make_unique<OracleController>(ctx.oracle);
@@ -122,7 +125,7 @@ ControllerRegistry BuildDefaultRegistry() {
 // Built during static initialisation, before main: no lazy allocation shows up inside a
 // test's leak accounting.
 const ControllerRegistry kDefaultRegistry = BuildDefaultRegistry();
-const std::vector<std::string> kBaselineNames = {"rafi", "heuristic", "lgvf", "l1"};
+const std::vector<std::string> kBaselineNames = {"rafi", "heuristic", "lgvf", "l1", "npfg"};
 
 }  // namespace
 

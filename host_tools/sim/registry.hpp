@@ -57,10 +57,10 @@ class ControllerRegistry {
 };
 
 /// The registry with every controller of this build: lookup (double reference), rafi,
-/// heuristic, lgvf, l1, oracle, and whatever RegisterLibControllers adds.
+/// heuristic, lgvf, l1, npfg, oracle, and whatever RegisterLibControllers adds.
 [[nodiscard]] const ControllerRegistry& DefaultRegistry();
 
-/// The baselines of gap_closed: rafi, heuristic, lgvf, l1.
+/// The baselines of gap_closed: rafi, heuristic, lgvf, l1, npfg.
 [[nodiscard]] const std::vector<std::string>& BaselineNames();
 
 }  // namespace mdptrack::sim

@@ -263,26 +263,66 @@ CsvTrackResult MakeScenario(const std::string& name) {
 
 std::vector<std::optional<Vec2>> Observe(const std::vector<TargetSample>& track,
                                          const ObservationModel& model, uint64_t seed) {
+  std::vector<std::optional<Vec2>> out;
+  out.reserve(track.size());
+  for (auto& sample : ObserveStream(track, model, seed, 1, 1.0)) out.push_back(sample.obs_m);
+  return out;
+}
+
+Vec2 TargetPositionAt(const std::vector<TargetSample>& track, double t_s, double step_s) {
+  if (track.empty()) return {};
+  const double pos = t_s / step_s;
+  if (pos <= 0.0) return track.front().position_m;
+  const auto k = static_cast<size_t>(pos);
+  if (k + 1 >= track.size()) return track.back().position_m;
+  const double f = pos - static_cast<double>(k);
+  if (f == 0.0) return track[k].position_m;
+  const TargetSample& a = track[k];
+  const TargetSample& b = track[k + 1];
+  const double f2 = f * f;
+  const double f3 = f2 * f;
+  const double h00 = 2.0 * f3 - 3.0 * f2 + 1.0;
+  const double h10 = f3 - 2.0 * f2 + f;
+  const double h01 = -2.0 * f3 + 3.0 * f2;
+  const double h11 = f3 - f2;
+  return h00 * a.position_m + (h10 * step_s) * a.velocity_m_s + h01 * b.position_m +
+         (h11 * step_s) * b.velocity_m_s;
+}
+
+std::vector<ObservationSample> ObserveStream(const std::vector<TargetSample>& track,
+                                             const ObservationModel& model, uint64_t seed,
+                                             int32_t per_step, double step_s) {
+  const int32_t n = std::clamp(per_step, 1, kMaxObservationsPerStep);
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, std::sqrt(std::max(0.0, model.noise_variance_m2)));
   std::uniform_real_distribution<double> unit(0.0, 1.0);
-  std::vector<std::optional<Vec2>> out;
-  out.reserve(track.size());
+  std::vector<ObservationSample> out;
+  out.reserve(track.size() * static_cast<size_t>(n));
   int32_t dropout_left = 0;
   for (size_t k = 0; k < track.size(); ++k) {
-    // Draw noise and the dropout coin at every step so a stream's noise does not depend on
-    // the dropout settings.
-    const Vec2 n{noise(rng), noise(rng)};
-    const double coin = unit(rng);
-    if (k > 0 && dropout_left == 0 && coin < model.dropout_probability) {
-      dropout_left = std::max(1, model.dropout_burst_steps);
+    bool dropped = false;
+    for (int32_t j = 0; j < n; ++j) {
+      // Draw noise and the dropout coin for every observation so a stream's noise does not
+      // depend on the dropout settings.
+      const Vec2 e{noise(rng), noise(rng)};
+      const double coin = unit(rng);
+      ObservationSample o;
+      o.step = k;
+      o.decision = j == 0;
+      o.t_s = j == 0 ? track[k].t_s : track[k].t_s + step_s * j / n;
+      if (j == 0) {
+        if (k > 0 && dropout_left == 0 && coin < model.dropout_probability) {
+          dropout_left = std::max(1, model.dropout_burst_steps);
+        }
+        dropped = k > 0 && dropout_left > 0;
+        if (dropped) --dropout_left;
+      }
+      if (!dropped) {
+        const Vec2 truth = j == 0 ? track[k].position_m : TargetPositionAt(track, o.t_s, step_s);
+        o.obs_m = truth + e;
+      }
+      out.push_back(o);
     }
-    if (k > 0 && dropout_left > 0) {
-      --dropout_left;
-      out.emplace_back(std::nullopt);
-      continue;
-    }
-    out.emplace_back(track[k].position_m + n);
   }
   return out;
 }

@@ -82,4 +82,29 @@ struct ObservationModel {
                                                        const ObservationModel& model,
                                                        uint64_t seed);
 
+/// The largest number of observations per decision step (`--obs-rate` up to 100 Hz at 1 s).
+inline constexpr int32_t kMaxObservationsPerStep = 100;
+
+/// One observation of a stream: its time, the fix (nullopt: a dropout), and where it falls.
+struct ObservationSample {
+  double t_s = 0.0;
+  std::optional<Vec2> obs_m;
+  size_t step = 0;        ///< Decision step k: t in [k * step_s, (k + 1) * step_s).
+  bool decision = false;  ///< t == k * step_s: a decision instant.
+};
+
+/// The target's true position at any t_s inside the track: cubic Hermite interpolation of the
+/// samples' positions and velocities (exact at the samples), held beyond the ends.
+[[nodiscard]] Vec2 TargetPositionAt(const std::vector<TargetSample>& track, double t_s,
+                                    double step_s);
+
+/// `per_step` (1..kMaxObservationsPerStep) observations per decision step, at
+/// t = k * step_s + j * step_s / per_step, each with its own noise draw; dropout bursts start
+/// only at decision instants and last whole steps. With per_step == 1 the stream is Observe's,
+/// draw for draw.
+[[nodiscard]] std::vector<ObservationSample> ObserveStream(const std::vector<TargetSample>& track,
+                                                           const ObservationModel& model,
+                                                           uint64_t seed, int32_t per_step,
+                                                           double step_s);
+
 }  // namespace mdptrack::sim

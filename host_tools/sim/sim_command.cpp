@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <atomic>
+#include <charconv>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -14,6 +15,8 @@
 #include "io/output_file.hpp"
 #include "sim/batch.hpp"
 #include "sim/output.hpp"
+#include "sim/progress.hpp"
+#include "sim/wind.hpp"
 
 namespace mdptrack::sim {
 namespace {
@@ -39,7 +42,55 @@ struct SimOptions {
   bool paper = false;
   bool seeds_given = false;  ///< --seeds was on the command line (else --paper uses 20).
   bool oracle_check = false;
+  std::string wind;      ///< `SPEED[,FROM_DEG]`, empty: none.
+  std::string gust;      ///< Gust sigma, m/s, empty: none.
+  std::string obs_rate;  ///< Observations per second, empty: one per decision step.
 };
+
+/// `--wind`, `--gust` and `--obs-rate` as batch settings; false with *why on a bad value.
+bool ApplyAirAndRate(const SimOptions& o, double step_s, BatchOptions* b, std::string* why) {
+  if (!o.wind.empty()) {
+    const std::optional<WindOptions> w = ParseWindOption(o.wind, why);
+    if (!w) return false;
+    b->wind.speed_m_s = w->speed_m_s;
+    b->wind.from_deg = w->from_deg;
+  }
+  if (!o.gust.empty()) {
+    double sigma = 0.0;
+    const auto [ptr, ec] = std::from_chars(o.gust.data(), o.gust.data() + o.gust.size(), sigma);
+    if (ec != std::errc() || ptr != o.gust.data() + o.gust.size() || !std::isfinite(sigma)) {
+      *why = "--gust: '" + o.gust + "' is not a number (gust sigma, m/s)";
+      return false;
+    }
+    if (sigma < 0.0 || sigma > kMaxWindSpeedMS) {
+      *why = "--gust: sigma must be in [0, 30] m/s";
+      return false;
+    }
+    b->wind.gust_sigma_m_s = sigma;
+  }
+  if (!o.obs_rate.empty()) {
+    double hz = 0.0;
+    const auto [ptr, ec] =
+        std::from_chars(o.obs_rate.data(), o.obs_rate.data() + o.obs_rate.size(), hz);
+    if (ec != std::errc() || ptr != o.obs_rate.data() + o.obs_rate.size() || !std::isfinite(hz)) {
+      *why = "--obs-rate: '" + o.obs_rate + "' is not a number (observations per second)";
+      return false;
+    }
+    const double per_step = hz * step_s;
+    const double whole = std::round(per_step);
+    if (!(hz > 0.0) || std::abs(per_step - whole) > 1e-9 || whole < 1.0 ||
+        whole > kMaxObservationsPerStep) {
+      *why = "--obs-rate: must be a whole number of observations per decision step (" +
+             std::to_string(static_cast<int>(std::lround(1.0 / step_s))) + ".." +
+             std::to_string(static_cast<int>(std::lround(kMaxObservationsPerStep / step_s))) +
+             " Hz in steps of " + std::to_string(static_cast<int>(std::lround(1.0 / step_s))) +
+             " Hz)";
+      return false;
+    }
+    b->observations_per_step = static_cast<int32_t>(whole);
+  }
+  return true;
+}
 
 const std::vector<std::string> kPaperPaths = {"cycloid", "arrowhead", "zigzag"};
 
@@ -70,7 +121,8 @@ std::string Primary(const std::vector<std::string>& names) {
 /// RMSE of the oracle with a longer horizon and a wider beam, relative to the default. The
 /// default's RMSE comes from the main batch when it ran the oracle there (`main`); the
 /// variant runs are spread over `o.jobs` threads.
-void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchResult& main) {
+void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchResult& main,
+                 const BatchOptions& batch) {
   struct Variant {
     std::string scenario;
     int32_t horizon;
@@ -84,13 +136,16 @@ void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchR
     runs.push_back({s, o.horizon, 2 * o.beam});
   }
   std::atomic<size_t> next{0};
+  Progress progress("oracle check", runs.size(), true);
   auto worker = [&] {
     while (true) {
       const size_t j = next.fetch_add(1);
       if (j >= runs.size()) return;
       Variant& v = runs[j];
       const CellResult* have = main.Find(v.scenario, "oracle");
-      if (v.horizon == o.horizon && v.beam == o.beam && have != nullptr) {
+      // With gusts the main batch's oracle is a mean over every seed; the variants fly one.
+      if (v.horizon == o.horizon && v.beam == o.beam && have != nullptr &&
+          batch.wind.gust_sigma_m_s == 0.0) {
         v.rmse_m = have->rmse_m.mean;
         continue;
       }
@@ -103,8 +158,11 @@ void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchR
       b.context = ctx;
       b.context.oracle.horizon_steps = v.horizon;
       b.context.oracle.beam_width = v.beam;
+      b.wind = batch.wind;
+      b.first_seed = batch.first_seed;
       b.keep_first_run = false;
       v.rmse_m = RunBatch(b).cells.front().rmse_m.mean;
+      progress.Advance();
     }
   };
   std::vector<std::thread> pool;
@@ -129,6 +187,7 @@ void OracleCheck(const SimOptions& o, const ControllerContext& ctx, const BatchR
 int RunSim(const SimOptions& opt_in) {
   SimOptions o = opt_in;
   ControllerContext ctx;
+  BatchOptions b;
   const std::string policy_path = o.policy.empty() ? DefaultPolicyPath().string() : o.policy;
   if (!policy_path.empty()) {
     PolicyLoadResult p = LoadPolicy(policy_path);
@@ -152,6 +211,13 @@ int RunSim(const SimOptions& opt_in) {
     o.scenarios = {"straight1.3", "straight4.0", "straight11.0", "cycloid", "arrowhead", "zigzag"};
     if (o.out.empty()) o.out = "mdptrack_paper";
   }
+  {
+    std::string why;
+    if (!ApplyAirAndRate(o, BatchAirframe(ctx).step_s, &b, &why)) {
+      std::cerr << "sim: " << why << "\n";
+      return 2;
+    }
+  }
   if (!o.out.empty()) {
     // The output folder is made and checked before the batch runs, not after.
     std::string error;
@@ -161,7 +227,6 @@ int RunSim(const SimOptions& opt_in) {
     }
   }
   if (o.controllers.empty()) o.controllers = AvailableControllers(ctx, true);
-  BatchOptions b;
   b.scenarios = o.scenarios;
   b.controllers = o.controllers;
   b.seeds = o.seeds;
@@ -171,6 +236,7 @@ int RunSim(const SimOptions& opt_in) {
   b.context = ctx;
   b.jobs = o.jobs;
   b.keep_first_run = !o.out.empty();
+  b.progress = true;
   const auto t0 = std::chrono::steady_clock::now();
   const BatchResult r = RunBatch(b);
   if (!r.error.empty()) {
@@ -183,6 +249,13 @@ int RunSim(const SimOptions& opt_in) {
       "# Table II analogue: %d seed(s), noise variance %.2f m^2/axis, dropout p %.3f "
       "burst %d, oracle H=%d beam=%d\n",
       o.seeds, o.noise_var_m2, o.dropout_probability, o.dropout_burst_steps, o.horizon, o.beam);
+  if (b.wind.Any() || b.observations_per_step != 1) {
+    std::printf(
+        "# wind %.2f m/s from %.1f deg, gust sigma %.2f m/s (tau %.0f s), %d observation(s)"
+        " per decision step\n",
+        b.wind.speed_m_s, b.wind.from_deg, b.wind.gust_sigma_m_s, kGustTimeConstantS,
+        b.observations_per_step);
+  }
   std::fputs(FormatTable(r).c_str(), stdout);
   std::vector<std::string> headline;
   for (const auto& s : kPaperPaths) {
@@ -192,7 +265,7 @@ int RunSim(const SimOptions& opt_in) {
   }
   std::fputs(FormatHeadlines(r, headline).c_str(), stdout);
   std::printf("sim_wall_s: %.2f\n", wall_s);
-  if (o.paper || o.oracle_check) OracleCheck(o, ctx, r);
+  if (o.paper || o.oracle_check) OracleCheck(o, ctx, r, b);
   if (!o.out.empty()) {
     std::string log;
     const WrittenOutputs written = WriteOutputs(r, o.out, Primary(o.controllers), &log);
@@ -259,6 +332,14 @@ void RegisterSimCommand(CLI::App& app) {
       "--paper", opt->paper,
       "the paper's set: Figs. 6-10 scenarios, every controller, 100 seeds unless --seeds, "
       "plots (default --out mdptrack_paper), oracle convergence check");
+  sub->add_option("--wind", opt->wind,
+                  "steady wind SPEED[,FROM_DEG]: m/s, and the direction it comes from, degrees "
+                  "clockwise from north (meteorological; default 0, from the north)");
+  sub->add_option("--gust", opt->gust,
+                  "gust sigma per axis, m/s (Ornstein-Uhlenbeck, time constant 10 s)");
+  sub->add_option("--obs-rate", opt->obs_rate,
+                  "observations per second (a whole number per decision step; default one per "
+                  "step); the controllers are called at each");
   sub->add_flag("--oracle-check", opt->oracle_check,
                 "print oracle RMSE change for a 1.5x horizon and a 2x beam");
   sub->callback([opt, sub] {

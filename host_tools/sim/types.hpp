@@ -24,7 +24,7 @@ using reference::WrapPi;
 /// The UAV's state in the world frame.
 struct UavState {
   Vec2 position_m;
-  double heading_rad = 0.0;  ///< CCW from +x, any real value (not wrapped).
+  double heading_rad = 0.0;  ///< Heading through the air (yaw), CCW from +x, not wrapped.
 };
 
 /// The airframe as the simulator and every controller see it, in doubles, derived from the
@@ -50,12 +50,17 @@ struct Airframe {
   return a;
 }
 
-/// The paper's transition: apply the heading change, then fly straight for one step.
+/// The paper's transition: apply the heading change, then fly straight through the air for
+/// one step. In wind the air mass carries the UAV by `wind_displacement_m` over the step
+/// (WindSeries::Displacement), so its ground velocity is its air velocity plus the wind.
 [[nodiscard]] inline UavState StepUav(const UavState& s, double heading_change_rad,
-                                      const Airframe& a) {
+                                      const Airframe& a, Vec2 wind_displacement_m = {}) {
   UavState next;
   next.heading_rad = s.heading_rad + heading_change_rad;
   next.position_m = s.position_m + (a.uav_speed_m_s * a.step_s) * UnitFromAngle(next.heading_rad);
+  if (wind_displacement_m.x != 0.0 || wind_displacement_m.y != 0.0) {
+    next.position_m = next.position_m + wind_displacement_m;
+  }
   return next;
 }
 

@@ -5,3 +5,7 @@ mdptrack_add_host_test(sim SOURCES scenario_test.cpp metrics_test.cpp controller
 if(NOT MDPTRACK_SANITIZE)
   mdptrack_add_host_test(sim_full SOURCES table2_full_test.cpp LIBS mdptrack_tools)
 endif()
+# The air mass, the observation rate, npfg and the sim command's refusals (runs the binary).
+mdptrack_add_host_test(sim_wind SOURCES wind_test.cpp LIBS mdptrack_tools)
+add_dependencies(sim_wind_test mdptrack_cli)
+target_compile_definitions(sim_wind_test PRIVATE MDPTRACK_CLI_PATH="$<TARGET_FILE:mdptrack_cli>")

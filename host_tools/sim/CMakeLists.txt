@@ -13,7 +13,7 @@ mdptrack_add_bench(sim_paper COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --o
 
 # `bench_sim_wind`: the paper's set in a 6 m/s wind from the north with 1 m/s gusts, the same
 # `rmse_*` and `gap_closed_*` lines. 10 seeds, not 100: with gusts every seed has its own air
-# mass, so the oracle (about 20 s of beam search per path) runs once per seed instead of once
-# per path; 100 seeds would take over an hour on two cores.
+# mass, so the oracle (seconds of beam search per run) runs once per seed instead of once per
+# path; 10 seeds take a few minutes on two cores, 100 about twenty.
 mdptrack_add_bench(sim_wind COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --wind 6 --gust 1
   --seeds 10 --out sim_wind DEPENDS mdptrack_cli)

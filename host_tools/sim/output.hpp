@@ -12,7 +12,8 @@
 namespace mdptrack::sim {
 
 /// Writes the per-step CSV of one run: t_s,target_x_m,target_y_m,obs_x_m,obs_y_m,uav_x_m,
-/// uav_y_m,uav_heading_rad,distance_m,heading_change_rad (obs empty on a dropout).
+/// uav_y_m,uav_heading_rad,distance_m,heading_change_rad,wind_x_m_s,wind_y_m_s (obs empty on a
+/// dropout; the wind is the true wind at t_s, 0 in still air).
 [[nodiscard]] bool WriteTrackCsv(std::ostream& out, const RunResult& run);
 
 /// WriteTrackCsv into the file `path`, whole or not at all (io::WriteFileAtomically).
@@ -30,7 +31,9 @@ struct WrittenOutputs {
 };
 
 /// Writes track_<scenario>_<controller>.csv for every cell's first run, table2.csv, and the
-/// gnuplot scripts; runs gnuplot (pngcairo, else png) when it is installed. Figures:
+/// gnuplot scripts; runs gnuplot (pngcairo, else png) when it is installed. Track figures lay
+/// their panels out in rows at equal aspect (one scale for x and y in each panel), with the
+/// title and key above each plot area, and in wind an arrow along the run's mean wind. Figures:
 /// fig6.png (straight targets, `primary`), fig7/8/9.png (cycloid, arrowhead, zigzag with
 /// `primary`), fig10.png (rafi and heuristic on the three paths), distance_<scenario>.png
 /// (distance over time, every controller). Figures whose scenarios were not run are skipped.

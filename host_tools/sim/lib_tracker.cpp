@@ -1,5 +1,6 @@
 #include "sim/lib_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <iterator>
@@ -32,7 +33,6 @@ void LibTrackerController::Reset(const ControllerSetup& setup) {
   static_cast<void>(setup);  // The model, step and speeds come from the table itself.
   if (!ok()) return;
   tracker_ = std::make_unique<tracker::Tracker>();
-  steps_ = 0;
   tracker::TrackerConfig config = tracker::DefaultConfig(view_.params);
   config.mode = mode_;
   const tracker::InitStatus status = tracker_->Init(view_, config);
@@ -63,12 +63,21 @@ double LibTrackerController::Decide(const StepInput& in) {
       obs_ptr = &obs;
     }
   }
-  // The simulator's steps are the model's decision steps: step k is at k * step_ms.
+  // The observation's own timestamp (the stream's steps are the model's decision steps).
   tracker::UpdateInput input;
-  input.time_us = steps_ * static_cast<uint64_t>(view_.params.step_ms) * 1000U;
+  input.time_us = static_cast<uint64_t>(std::llround(std::max(0.0, in.t_s) * 1e6));
   input.observation = obs_ptr;
   input.own = own;
-  ++steps_;
+  tracker::Wind wind{};
+  if (in.wind_m_s && std::isfinite(in.wind_m_s->x) && std::isfinite(in.wind_m_s->y)) {
+    // Clamped far beyond the Tracker's own limit (it flags and ignores such a wind).
+    constexpr double kClampMmS = 1e9;
+    wind.x_mm_s =
+        static_cast<int32_t>(std::lround(std::clamp(in.wind_m_s->x * 1e3, -kClampMmS, kClampMmS)));
+    wind.y_mm_s =
+        static_cast<int32_t>(std::lround(std::clamp(in.wind_m_s->y * 1e3, -kClampMmS, kClampMmS)));
+    input.wind = &wind;
+  }
   const tracker::Command command = tracker_->Update(input);
   return static_cast<double>(command.heading_change_rad.raw()) / 65536.0;
 }

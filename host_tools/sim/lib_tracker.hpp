@@ -32,7 +32,6 @@ class LibTrackerController final : public Controller {
   std::vector<uint8_t> blob_;
   table::TableView view_{};
   std::unique_ptr<tracker::Tracker> tracker_;
-  uint64_t steps_ = 0;  ///< Decide() calls since Reset(): the Tracker's clock.
   std::string error_;
 };
 

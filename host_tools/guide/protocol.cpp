@@ -5,6 +5,8 @@
 #include <cmath>
 #include <system_error>
 
+#include "mdptrack/fixed/decimal.hpp"
+
 namespace mdptrack::guide {
 namespace {
 
@@ -25,8 +27,9 @@ bool IsNonFiniteSpelling(std::string_view s) {
   return low == "nan" || low == "inf" || low == "infinity" || low.rfind("nan(", 0) == 0;
 }
 
-constexpr std::array<const char*, 6> kFieldNames = {"t",     "obs_x", "obs_y",
-                                                    "uav_x", "uav_y", "uav_heading"};
+constexpr size_t kMaxFields = 9;
+constexpr std::array<const char*, kMaxFields> kFieldNames = {
+    "t", "obs_x", "obs_y", "uav_x", "uav_y", "uav_heading", "wind_x", "wind_y", "obs_sigma"};
 
 }  // namespace
 
@@ -80,7 +83,7 @@ ParseResult ParseGuideLine(std::string_view text) {
     r.reason = "empty_line";
     return r;
   }
-  std::array<std::string_view, 6> f{};
+  std::array<std::string_view, kMaxFields> f{};
   size_t count = 0;
   std::string_view rest = text;
   while (true) {
@@ -96,19 +99,28 @@ ParseResult ParseGuideLine(std::string_view text) {
   const std::optional<double> t = ParseNumber(f[0], &not_finite, &overflow);
   const bool t_ok = t && *t >= 0.0 && *t <= kMaxTimeS;
   if (t_ok) r.t_echo = std::string(f[0]);
-  if (count != 6) {
+  if (count != 6 && count != 8 && count != 9) {
     r.reason = "field_count";
     return r;
   }
   GuideLine line;
-  double* targets[6] = {&line.t_s,     &line.obs_x_m, &line.obs_y_m,
-                        &line.uav_x_m, &line.uav_y_m, &line.uav_heading_rad};
-  const bool obs_empty[2] = {f[1].empty(), f[2].empty()};
-  for (size_t i = 0; i < 6; ++i) {
-    if ((i == 1 || i == 2) && obs_empty[0] && obs_empty[1]) continue;
+  double* targets[kMaxFields] = {&line.t_s,        &line.obs_x_m,    &line.obs_y_m,
+                                 &line.uav_x_m,    &line.uav_y_m,    &line.uav_heading_rad,
+                                 &line.wind_x_m_s, &line.wind_y_m_s, &line.obs_sigma_m};
+  // Pairs that are given both or neither: the observation (1, 2) and the wind (6, 7).
+  const bool obs_empty = f[1].empty() && f[2].empty();
+  const bool wind_empty = count < 8 || (f[6].empty() && f[7].empty());
+  for (size_t i = 0; i < count; ++i) {
+    if ((i == 1 || i == 2) && obs_empty) continue;
+    if ((i == 6 || i == 7) && wind_empty) continue;
+    if (i == 8 && f[8].empty()) continue;  // unknown sigma
     const std::string field = kFieldNames[i];
-    if ((i == 1 || i == 2) && obs_empty[i - 1]) {
+    if ((i == 1 || i == 2) && f[i].empty()) {
       r.reason = "half_observation";
+      return r;
+    }
+    if ((i == 6 || i == 7) && f[i].empty()) {
+      r.reason = "half_wind";
       return r;
     }
     const std::optional<double> v = ParseNumber(f[i], &not_finite, &overflow);
@@ -119,30 +131,31 @@ ParseResult ParseGuideLine(std::string_view text) {
                  field;
       return r;
     }
-    const double lim = i == 0 ? kMaxTimeS : i == 5 ? kMaxHeadingRad : kMaxPositionM;
-    const double lo = i == 0 ? 0.0 : -lim;
+    const double lim = i == 0               ? kMaxTimeS
+                       : i == 5             ? kMaxHeadingRad
+                       : (i == 6 || i == 7) ? kMaxWindMS
+                       : i == 8             ? kMaxObsSigmaM
+                                            : kMaxPositionM;
+    const double lo = (i == 0 || i == 8) ? 0.0 : -lim;
     if (*v < lo || *v > lim) {
       r.reason = "out_of_range:" + field;
       return r;
     }
     *targets[i] = *v;
   }
-  line.has_obs = !(obs_empty[0] && obs_empty[1]);
+  line.has_obs = !obs_empty;
+  line.has_wind = !wind_empty;
   line.t_text = std::string(f[0]);
   r.line = std::move(line);
   return r;
 }
 
-std::string FormatAnswer(std::string_view t_text, double heading_change_rad) {
-  std::array<char, 64> buf{};
-  const auto [ptr, ec] = std::to_chars(buf.data(), buf.data() + buf.size(), heading_change_rad);
+std::string FormatAnswer(std::string_view t_text, int32_t heading_change_q16) {
+  std::array<char, fixed::kQ16DecimalMaxBytes> buf{};
+  const size_t n = fixed::FormatQ16Decimal(heading_change_q16, buf.data(), buf.size());
   std::string out(t_text);
   out.push_back(',');
-  if (ec == std::errc()) {
-    out.append(buf.data(), ptr);
-  } else {
-    out.append("0");
-  }
+  out.append(buf.data(), n);
   return out;
 }
 

@@ -3,26 +3,35 @@
 /// The firmware guide app implements the same grammar; README.md in this folder is the
 /// normative description, this header its implementation.
 ///
-/// Input line (one per decision step, '\n' terminated, an optional '\r' before it ignored):
-///   t,obs_x,obs_y,uav_x,uav_y,uav_heading
-///   - exactly 6 fields separated by ','; spaces and tabs around a field are ignored;
+/// Input line ('\n' terminated, an optional '\r' before it ignored), at any rate:
+///   t,obs_x,obs_y,uav_x,uav_y,uav_heading[,wind_x,wind_y[,obs_sigma]]
+///   - 6, 8 or 9 fields separated by ','; spaces and tabs around a field are ignored;
 ///   - number := [+|-] digits [. digits] | [+|-] . digits, then optionally (e|E) [+|-] digits
 ///     (no hex, no inf/nan, no thousands separators);
-///   - t in [0, 1e9] s, strictly increasing from accepted line to accepted line;
+///   - t in [0, 1e9] s, the line's timestamp, strictly increasing from accepted line to
+///     accepted line;
 ///   - obs_x, obs_y in [-1e7, 1e7] m, or BOTH empty (no observation, a dropout);
-///   - uav_x, uav_y in [-1e7, 1e7] m; uav_heading in [-1e4, 1e4] rad, CCW from +x;
+///   - uav_x, uav_y in [-1e7, 1e7] m; uav_heading in [-1e4, 1e4] rad, CCW from +x (the
+///     heading through the air);
+///   - wind_x, wind_y in [-100, 100] m/s, the air mass over the ground, world frame, or BOTH
+///     empty (still air, as a 6-field line);
+///   - obs_sigma in [0, 1e4] m, the observation's 1-sigma per axis; empty or 0: unknown;
 ///   - at most kMaxLineBytes bytes before the '\n'.
 /// Output line, one per input line, flushed:
-///   <t>,<heading_change_rad>        t echoed exactly as given (trimmed), the change in rad as
-///                                   the shortest decimal that round-trips a double;
+///   <t>,<heading_change_rad>        t echoed exactly as given (trimmed); the change in rad is
+///                                   the exact decimal of its Q16 value
+///                                   (fixed::FormatQ16Decimal), as the firmware prints it;
+///                                   between decision instants the command in force;
 ///   <t>,error,<reason>              on a malformed line; <t> is the t field as given when it
 ///                                   is a valid t, else -1; <reason> is one of
 ///                                   empty_line, line_too_long, field_count, half_observation,
-///                                   time_not_increasing, not_a_number:<field>,
+///                                   half_wind, time_not_increasing, not_a_number:<field>,
 ///                                   not_finite:<field>, out_of_range:<field>, where <field> is
-///                                   t, obs_x, obs_y, uav_x, uav_y or uav_heading.
+///                                   t, obs_x, obs_y, uav_x, uav_y, uav_heading, wind_x,
+///                                   wind_y or obs_sigma.
 
 #include <cstddef>
+#include <cstdint>
 #include <istream>
 #include <optional>
 #include <string>
@@ -34,6 +43,8 @@ inline constexpr size_t kMaxLineBytes = 1024;
 inline constexpr double kMaxTimeS = 1e9;
 inline constexpr double kMaxPositionM = 1e7;
 inline constexpr double kMaxHeadingRad = 1e4;
+inline constexpr double kMaxWindMS = 100.0;  ///< The Tracker's own wind limit.
+inline constexpr double kMaxObsSigmaM = 1e4;
 
 /// A well-formed input line.
 struct GuideLine {
@@ -45,6 +56,10 @@ struct GuideLine {
   double uav_x_m = 0.0;
   double uav_y_m = 0.0;
   double uav_heading_rad = 0.0;
+  bool has_wind = false;  ///< Columns 7 and 8 given.
+  double wind_x_m_s = 0.0;
+  double wind_y_m_s = 0.0;
+  double obs_sigma_m = 0.0;  ///< 0: unknown (column 9 empty, 0 or absent).
 };
 
 /// Outcome of ParseGuideLine: either a line or an error (reason per the grammar above).
@@ -63,8 +78,8 @@ struct ParseResult {
 [[nodiscard]] std::optional<double> ParseNumber(std::string_view text, bool* not_finite,
                                                 bool* overflow);
 
-/// "<t>,<change>" with the shortest round-trip decimal of the change.
-[[nodiscard]] std::string FormatAnswer(std::string_view t_text, double heading_change_rad);
+/// "<t>,<change>" with the exact decimal of the change's Q16 value.
+[[nodiscard]] std::string FormatAnswer(std::string_view t_text, int32_t heading_change_q16);
 
 /// "<t>,error,<reason>".
 [[nodiscard]] std::string FormatError(std::string_view t_echo, std::string_view reason);

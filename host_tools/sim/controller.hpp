@@ -34,6 +34,8 @@ struct StepInput {
   /// The autopilot's wind estimate (air mass over ground, world frame, m/s); nullopt: still
   /// air, nothing known.
   std::optional<Vec2> wind_m_s;
+  /// The observation's 1-sigma per axis, m; 0: unknown (the estimator decides).
+  double obs_sigma_m = 0.0;
   /// True at a decision instant (t = k * step_s): this answer is flown. False between
   /// decisions: the call only fuses the observation (its answer is not flown).
   bool decision = true;

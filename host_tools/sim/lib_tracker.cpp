@@ -60,6 +60,9 @@ double LibTrackerController::Decide(const StepInput& in) {
     const auto r = estimate::ObservationFromMetres(in.obs_m->x, in.obs_m->y);
     if (r.status == estimate::ObservationStatus::kOk) {
       obs = r.obs;
+      if (in.obs_sigma_m > 0.0 && std::isfinite(in.obs_sigma_m)) {
+        obs.sigma_mm = static_cast<int32_t>(std::lround(std::min(in.obs_sigma_m, 1e6) * 1e3));
+      }
       obs_ptr = &obs;
     }
   }

@@ -46,6 +46,16 @@ std::string FormatStepLine(const StepInput& in) {
   AppendNumber(&line, in.uav_position_m.y);
   line.push_back(',');
   AppendNumber(&line, in.uav_heading_rad);
+  if (in.wind_m_s || in.obs_sigma_m > 0.0) {
+    line.push_back(',');
+    if (in.wind_m_s) AppendNumber(&line, in.wind_m_s->x);
+    line.push_back(',');
+    if (in.wind_m_s) AppendNumber(&line, in.wind_m_s->y);
+  }
+  if (in.obs_sigma_m > 0.0) {
+    line.push_back(',');
+    AppendNumber(&line, in.obs_sigma_m);
+  }
   return line;
 }
 

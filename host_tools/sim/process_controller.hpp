@@ -3,7 +3,7 @@
 /// the guide firmware in QEMU (host_tools/qemu-guide) or `mdptrack guide` itself.
 ///
 /// Reset() starts the child (fork + execvp, its stdin and stdout on a pipe pair, stderr
-/// inherited). Each Decide() writes one protocol line `t,obs_x,obs_y,uav_x,uav_y,uav_heading`
+/// inherited). Each Decide() writes one protocol line `t,obs_x,obs_y,uav_x,uav_y,uav_heading[,...]`
 /// (FormatStepLine) to the child's stdin and waits, bounded by the reply timeout, for exactly
 /// one reply line before the next step. A reply `t,<change>[,...]` gives the heading change;
 /// an error line, a fault reply (`t,0.0,fault,<reason>`), a malformed reply, a timeout or the
@@ -27,8 +27,10 @@ struct ProcessOptions {
   int exit_timeout_ms = 10000;    ///< Longest wait for the exit after stdin is closed.
 };
 
-/// The protocol line of one step: every number as the shortest decimal that round-trips its
-/// double; empty observation fields on a dropout. No '\n'.
+/// The protocol line of one observation: every number as the shortest decimal that
+/// round-trips its double; empty observation fields on a dropout; columns 7-8 the wind
+/// estimate when there is one (or when a sigma follows, then empty), column 9 the
+/// observation sigma when known. No '\n'.
 [[nodiscard]] std::string FormatStepLine(const StepInput& in);
 
 class ProcessController final : public Controller {

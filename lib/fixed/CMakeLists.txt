@@ -1,1 +1,1 @@
-target_sources(mdptrack PRIVATE src/fixed_checks.cpp)
+target_sources(mdptrack PRIVATE src/fixed_checks.cpp src/decimal.cpp)

@@ -3,7 +3,7 @@
 namespace mdptrack::guide_fw {
 namespace {
 
-constexpr std::size_t kFieldCount = 6;
+constexpr std::size_t kFieldCount = 9;  // The most fields a line has (6, 8 or 9).
 constexpr std::uint64_t kMaxMantissa = 1000000000000000000ULL;  // 10^18: 19 digits fit below.
 // |decimal exponent| beyond which a non-zero mantissa (< 10^19) is certainly out of every
 // range (above) or rounds to 0 at every scale used here (below, scale <= 10^9).
@@ -209,6 +209,8 @@ FieldResult ConvertField(Span s, std::uint32_t scale, std::uint64_t limit, bool 
 constexpr std::uint64_t kMaxTimeNs = 1000000000ULL * 1000000000ULL;  // 1e9 s.
 constexpr std::uint64_t kMaxPositionMm = 2147483647ULL;        // int32 mm (< the host's 1e7 m).
 constexpr std::uint64_t kMaxHeadingQ16 = 10000ULL * 65536ULL;  // 1e4 rad.
+constexpr std::uint64_t kMaxWindMmS = 100000ULL;               // 100 m/s, the Tracker's limit.
+constexpr std::uint64_t kMaxObsSigmaMm = 10000000ULL;          // 1e4 m.
 
 }  // namespace
 
@@ -250,23 +252,32 @@ ParsedLine ParseLine(const char* text, std::size_t length_bytes) {
     line.t_length = fields[0].length;
     line.t_ns = t.value;
   }
-  if (count != kFieldCount) {
+  if (count != 6 && count != 8 && count != 9) {
     line.error = LineError::kFieldCount;
     return line;
   }
-  const bool obs_empty[2] = {fields[1].length == 0, fields[2].length == 0};
-  const bool dropout = obs_empty[0] && obs_empty[1];
+  // Pairs given both or neither: the observation (1, 2) and the wind (6, 7).
+  const bool dropout = fields[1].length == 0 && fields[2].length == 0;
+  const bool still_air = count < 8 || (fields[6].length == 0 && fields[7].length == 0);
   std::int64_t values[kFieldCount] = {};
-  for (std::size_t i = 0; i < kFieldCount; ++i) {
+  for (std::size_t i = 0; i < count; ++i) {  // <= kFieldCount steps.
     const bool is_obs = i == 1 || i == 2;
-    if (is_obs && dropout) continue;
-    if (is_obs && obs_empty[i - 1]) {
+    const bool is_wind = i == 6 || i == 7;
+    if ((is_obs && dropout) || (is_wind && still_air)) continue;
+    if (i == 8 && fields[i].length == 0) continue;  // Unknown sigma.
+    if (is_obs && fields[i].length == 0) {
       line.error = LineError::kHalfObservation;
       return line;
     }
-    const FieldResult r = i == 0   ? t
-                          : i == 5 ? ConvertField(fields[i], 65536U, kMaxHeadingQ16, false)
-                                   : ConvertField(fields[i], 1000U, kMaxPositionMm, false);
+    if (is_wind && fields[i].length == 0) {
+      line.error = LineError::kHalfWind;
+      return line;
+    }
+    const FieldResult r = i == 0    ? t
+                          : i == 5  ? ConvertField(fields[i], 65536U, kMaxHeadingQ16, false)
+                          : is_wind ? ConvertField(fields[i], 1000U, kMaxWindMmS, false)
+                          : i == 8  ? ConvertField(fields[i], 1000U, kMaxObsSigmaMm, true)
+                                    : ConvertField(fields[i], 1000U, kMaxPositionMm, false);
     if (r.status != NumberStatus::kOk) {
       line.field = static_cast<Field>(i);
       line.error = r.status == NumberStatus::kNotFinite    ? LineError::kNotFinite
@@ -284,6 +295,10 @@ ParsedLine ParseLine(const char* text, std::size_t length_bytes) {
   line.uav_x_mm = static_cast<std::int32_t>(values[3]);
   line.uav_y_mm = static_cast<std::int32_t>(values[4]);
   line.uav_heading_q16 = static_cast<std::int32_t>(values[5]);
+  line.has_wind = !still_air;
+  line.wind_x_mm_s = static_cast<std::int32_t>(values[6]);
+  line.wind_y_mm_s = static_cast<std::int32_t>(values[7]);
+  line.obs_sigma_mm = static_cast<std::int32_t>(values[8]);
   return line;
 }
 
@@ -301,6 +316,12 @@ const char* FieldName(Field field) {
       return "uav_y";
     case Field::kUavHeading:
       return "uav_heading";
+    case Field::kWindX:
+      return "wind_x";
+    case Field::kWindY:
+      return "wind_y";
+    case Field::kObsSigma:
+      return "obs_sigma";
   }
   return "?";
 }
@@ -317,6 +338,8 @@ const char* ErrorName(LineError error) {
       return "field_count";
     case LineError::kHalfObservation:
       return "half_observation";
+    case LineError::kHalfWind:
+      return "half_wind";
     case LineError::kTimeNotIncreasing:
       return "time_not_increasing";
     case LineError::kNotANumber:
@@ -327,36 +350,6 @@ const char* ErrorName(LineError error) {
       return "out_of_range";
   }
   return "?";
-}
-
-std::size_t FormatQ16(std::int32_t value_q16, char* out, std::size_t capacity_bytes) {
-  if (out == nullptr || capacity_bytes < 32) return 0;
-  std::size_t n = 0;
-  const bool negative = value_q16 < 0;
-  // Magnitude in 32 bits: |INT32_MIN| = 2^31 fits.
-  const std::uint32_t magnitude =
-      negative ? 0U - static_cast<std::uint32_t>(value_q16) : static_cast<std::uint32_t>(value_q16);
-  if (negative) out[n++] = '-';
-  std::uint32_t integer = magnitude >> 16U;
-  char digits[10];
-  std::size_t d = 0;
-  do {  // <= 10 digits.
-    digits[d++] = static_cast<char>('0' + integer % 10U);
-    integer /= 10U;
-  } while (integer != 0);
-  while (d > 0) out[n++] = digits[--d];
-  out[n++] = '.';
-  // frac / 2^16 = frac * 5^16 / 10^16: exactly 16 decimal digits.
-  std::uint64_t frac = std::uint64_t{magnitude & 0xffffU} * 152587890625ULL;
-  char frac_digits[16];
-  for (int k = 15; k >= 0; --k) {
-    frac_digits[k] = static_cast<char>('0' + frac % 10U);
-    frac /= 10U;
-  }
-  std::size_t last = 16;
-  while (last > 1 && frac_digits[last - 1] == '0') --last;
-  for (std::size_t k = 0; k < last; ++k) out[n++] = frac_digits[k];
-  return n;
 }
 
 }  // namespace mdptrack::guide_fw

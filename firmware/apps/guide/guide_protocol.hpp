@@ -2,16 +2,20 @@
 /// The `mdptrack guide` line protocol in integers, for the guide firmware (and its host
 /// tests): the grammar of host_tools/guide/protocol.hpp, parsed without floating point.
 ///
-/// Input `t,obs_x,obs_y,uav_x,uav_y,uav_heading` (s, m, m, m, m, rad). Each number is read as
+/// Input `t,obs_x,obs_y,uav_x,uav_y,uav_heading[,wind_x,wind_y[,obs_sigma]]` (s, m, m, m, m,
+/// rad, m/s, m/s, m): 6, 8 or 9 fields. Each number is read as
 /// an exact decimal (sign, up to 19 significant digits, exponent; later digits are dropped,
 /// i.e. truncated) and converted to the firmware's integer units, rounded to nearest with
 /// ties away from zero:
 ///   t            -> nanoseconds (int64), range [0, 1e9] s;
 ///   obs_*, uav_* -> millimetres (int32), range [-1e7, 1e7] m AND within int32 mm
 ///                   (+-2147483.647 m, the Tracker's own limit; beyond it: out_of_range);
-///   uav_heading  -> rad Q16 (int32), range [-1e4, 1e4] rad.
+///   uav_heading  -> rad Q16 (int32), range [-1e4, 1e4] rad;
+///   wind_*       -> mm/s (int32), range [-100, 100] m/s, both or neither empty (still air);
+///   obs_sigma    -> mm (int32), range [0, 1e4] m, empty or 0: unknown.
 /// Range checks are on the exact decimal value, as the host checks its double.
 /// Error reasons are the host's: empty_line, line_too_long, field_count, half_observation,
+/// half_wind,
 /// time_not_increasing (checked by the caller), not_a_number:<f>, not_finite:<f>,
 /// out_of_range:<f>. Freestanding: no heap, no float, every loop bounded by the line length.
 
@@ -23,8 +27,18 @@ namespace mdptrack::guide_fw {
 /// Longest accepted line, bytes before the '\n' (the host's kMaxLineBytes).
 inline constexpr std::size_t kMaxLineBytes = 1024;
 
-/// The six fields of a line, in order.
-enum class Field : std::uint8_t { kT = 0, kObsX, kObsY, kUavX, kUavY, kUavHeading };
+/// The fields of a line, in order.
+enum class Field : std::uint8_t {
+  kT = 0,
+  kObsX,
+  kObsY,
+  kUavX,
+  kUavY,
+  kUavHeading,
+  kWindX,
+  kWindY,
+  kObsSigma
+};
 
 /// Why a line was refused (kNone: accepted).
 enum class LineError : std::uint8_t {
@@ -33,6 +47,7 @@ enum class LineError : std::uint8_t {
   kLineTooLong,
   kFieldCount,
   kHalfObservation,
+  kHalfWind,
   kTimeNotIncreasing,
   kNotANumber,  ///< with `field`
   kNotFinite,   ///< with `field`
@@ -53,6 +68,10 @@ struct ParsedLine {
   std::int32_t uav_x_mm = 0;
   std::int32_t uav_y_mm = 0;
   std::int32_t uav_heading_q16 = 0;  ///< rad Q16.16, not wrapped.
+  bool has_wind = false;             ///< false: still air (no wind columns, or both empty).
+  std::int32_t wind_x_mm_s = 0;
+  std::int32_t wind_y_mm_s = 0;
+  std::int32_t obs_sigma_mm = 0;  ///< 0: unknown.
 };
 
 /// Parses one line of `length_bytes` bytes (no '\n'; a trailing '\r' is ignored). Stateless:
@@ -73,10 +92,5 @@ enum class NumberStatus : std::uint8_t { kOk = 0, kNotANumber, kNotFinite, kOutO
 
 /// The reason text of an error without its field ("not_a_number", ...); "" for kNone.
 [[nodiscard]] const char* ErrorName(LineError error);
-
-/// Writes `value_q16` / 65536 as an exact decimal (at most 16 fraction digits, trailing zeros
-/// dropped, at least one fraction digit, e.g. "-0.098175048828125", "0.0") into `out`, which
-/// holds `capacity_bytes` >= 32 bytes; returns the length written (no NUL), 0 if too small.
-[[nodiscard]] std::size_t FormatQ16(std::int32_t value_q16, char* out, std::size_t capacity_bytes);
 
 }  // namespace mdptrack::guide_fw

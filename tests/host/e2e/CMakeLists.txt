@@ -27,7 +27,10 @@ target_compile_definitions(e2e_test PRIVATE
   MDPTRACK_HOST_LIB="$<TARGET_FILE:mdptrack>"
   MDPTRACK_QEMU_PATH="${MDPTRACK_QEMU_FOR_E2E}"
   MDPTRACK_E2E_RECORD_DIR="${CMAKE_CURRENT_BINARY_DIR}"
-  MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  MDPTRACK_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MDPTRACK_CLI_PATH="$<TARGET_FILE:mdptrack_cli>")
+# The host `mdptrack guide` against the firmware, byte for byte.
+add_dependencies(e2e_test mdptrack_cli)
 add_test(NAME host.e2e_qemu COMMAND e2e_test -v -g E2eQemu)
 set_tests_properties(host.e2e_qemu PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 600)
 # The 1% RMSE criterion: lib/ lookup vs the simulator's double lookup, the Tracker's double

@@ -207,6 +207,68 @@ TEST(E2eQemu, DropoutsBitExact) {
                             "cycloid-dropouts", obs, *made.scenario, setup, elf, nullptr));
 }
 
+namespace {
+
+/// Flies `stream` through `wind` with the host `mdptrack guide` and then with the guide
+/// firmware in QEMU, both behind the line protocol; every request and every reply must be the
+/// same bytes. Returns the replies.
+std::vector<std::string> SameBytesFromHostAndFirmware(
+    const sim::Scenario& scenario, const std::vector<sim::ObservationSample>& stream,
+    const sim::WindSeries& wind) {
+  const std::string elf = GuideElf();
+  sim::ControllerSetup setup;
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  sim::ProcessOptions host_options;
+  host_options.argv = {MDPTRACK_CLI_PATH, "guide", "--controller", "online"};
+  sim::ProcessController host(host_options, "host-guide");
+  sim::ProcessOptions fw_options;
+  fw_options.argv = {QemuGuideScript(), "--controller", "online", "--elf", elf};
+  sim::ProcessController qemu(fw_options, "qemu-guide");
+  static_cast<void>(sim::RunClosedLoop(scenario, stream, host, setup, wind));
+  static_cast<void>(sim::RunClosedLoop(scenario, stream, qemu, setup, wind));
+  LONGS_EQUAL(0, host.Finish());
+  LONGS_EQUAL(0, qemu.Finish());
+  STRCMP_EQUAL("", host.error().c_str());
+  STRCMP_EQUAL("", qemu.error().c_str());
+  LONGS_EQUAL(stream.size(), host.replies().size());
+  LONGS_EQUAL(host.requests().size(), qemu.requests().size());
+  LONGS_EQUAL(host.replies().size(), qemu.replies().size());
+  for (size_t i = 0; i < host.replies().size(); ++i) {
+    STRCMP_EQUAL(host.requests()[i].c_str(), qemu.requests()[i].c_str());
+    STRCMP_EQUAL(host.replies()[i].c_str(), qemu.replies()[i].c_str());
+  }
+  return host.replies();
+}
+
+size_t Turns(const std::vector<std::string>& replies) {
+  size_t turns = 0;
+  for (const std::string& r : replies) {
+    if (r.substr(r.find(',') + 1) != "0.0") ++turns;
+  }
+  return turns;
+}
+
+}  // namespace
+
+TEST(E2eQemu, AWindStreamGetsTheSameBytesFromHostAndFirmware) {
+  const sim::Scenario cycloid = sim::CycloidScenario(120);
+  const auto stream = sim::ObserveStream(cycloid.track, sim::ObservationModel{}, 4, 1, 1.0);
+  const sim::WindSeries wind(sim::WindOptions{6.0, 270.0, 1.0}, 120.0, 9);
+  const std::vector<std::string> replies = SameBytesFromHostAndFirmware(cycloid, stream, wind);
+  CHECK(Turns(replies) > 0);  // A run that never turns would agree trivially.
+}
+
+TEST(E2eQemu, A10HzStreamGetsTheSameBytesFromHostAndFirmware) {
+  const sim::Scenario zigzag = sim::ZigzagScenario(1, 630.0, 10.5);
+  sim::ObservationModel model;
+  model.dropout_probability = 0.05;
+  model.dropout_burst_steps = 2;
+  const auto stream = sim::ObserveStream(zigzag.track, model, 6, 10, 1.0);
+  CHECK(stream.size() >= 600);
+  const std::vector<std::string> replies = SameBytesFromHostAndFirmware(zigzag, stream, {});
+  CHECK(Turns(replies) > 0);
+}
+
 // The RMSE criterion on the host alone (QEMU is bit-identical to it, above): the
 // host-built lib/ Tracker's RMSE within 1% of the simulator's double pipeline for the same
 // controller. Registered as host.e2e_reference (disabled while the known gap stands).

@@ -8,6 +8,7 @@
 
 #include "guide/protocol.hpp"
 #include "guide_protocol.hpp"
+#include "mdptrack/fixed/decimal.hpp"
 
 // CppUTest last: its operator new macros must not reach the standard headers.
 #include <CppUTest/TestHarness.h>
@@ -29,7 +30,7 @@ std::string Reason(const fw::ParsedLine& p) {
 
 std::string Q16Text(int32_t v) {
   char buf[32];
-  const size_t n = fw::FormatQ16(v, buf, sizeof(buf));
+  const size_t n = mdptrack::fixed::FormatQ16Decimal(v, buf, sizeof(buf));
   return std::string(buf, n);
 }
 
@@ -140,5 +141,5 @@ TEST(GuideFwProtocol, Q16IsWrittenAsAnExactDecimal) {
     DOUBLES_EQUAL(v / 65536.0, std::stod(s), 0.0);  // Exact: v / 2^16 is a double.
   }
   char small[8];
-  LONGS_EQUAL(0, fw::FormatQ16(1, small, sizeof(small)));
+  LONGS_EQUAL(0, mdptrack::fixed::FormatQ16Decimal(1, small, sizeof(small)));
 }

@@ -3,8 +3,11 @@
 #include <CppUTest/TestHarness.h>
 
 #include <cstdint>
+#include <cstdlib>
 #include <random>
+#include <string>
 
+#include "mdptrack/fixed/decimal.hpp"
 #include "mdptrack/fixed/sqrt.hpp"
 
 TEST_GROUP(FixedSqrtHost){};
@@ -34,4 +37,32 @@ TEST(FixedSqrtHost, IsqrtFloorAndRoundedAreExact) {
   check(0);
   check(~uint64_t{0});
   check(~uint64_t{0} - 1);
+}
+
+TEST_GROUP(FixedDecimal){};
+
+// The exact decimal of a Q16 value: long double (64-bit mantissa on the host) holds every
+// Q16 value and every 16-digit decimal of one exactly, so the text must read back as the value.
+TEST(FixedDecimal, EveryQ16ReadsBackExactlyAndTheEdgesAreSpelledOut) {
+  char buf[mdptrack::fixed::kQ16DecimalMaxBytes];
+  const auto text = [&](int32_t v) {
+    const size_t n = mdptrack::fixed::FormatQ16Decimal(v, buf, sizeof buf);
+    return std::string(buf, n);
+  };
+  STRCMP_EQUAL("0.0", text(0).c_str());
+  STRCMP_EQUAL("1.0", text(65536).c_str());
+  STRCMP_EQUAL("-0.0000152587890625", text(-1).c_str());
+  STRCMP_EQUAL("32767.9999847412109375", text(INT32_MAX).c_str());
+  STRCMP_EQUAL("-32768.0", text(INT32_MIN).c_str());
+  STRCMP_EQUAL("0.19635009765625", text(12868).c_str());  // 2 actions of 2 pi / 64
+  std::mt19937 rng(5);
+  for (int i = 0; i < 20000; ++i) {
+    const auto v = static_cast<int32_t>(rng());
+    const std::string s = text(v);
+    CHECK(s.size() <= mdptrack::fixed::kQ16DecimalMaxBytes);
+    CHECK(std::strtold(s.c_str(), nullptr) == static_cast<long double>(v) / 65536.0L);
+  }
+  LONGS_EQUAL(0,
+              mdptrack::fixed::FormatQ16Decimal(1, buf, mdptrack::fixed::kQ16DecimalMaxBytes - 1));
+  LONGS_EQUAL(0, mdptrack::fixed::FormatQ16Decimal(1, nullptr, sizeof buf));
 }

@@ -1,5 +1,6 @@
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -9,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "guide/protocol.hpp"
 #include "guide/session.hpp"
+#include "mdptrack/fixed/angle.hpp"
 #include "sim/baselines.hpp"
 #include "sim/policy.hpp"
 #include "sim/registry.hpp"
@@ -116,14 +119,18 @@ TEST(GuideCli, NoOptionsFromAnotherDirectory) {
   size_t lines = 0;
   for (const char c : input) lines += c == '\n' ? 1U : 0U;
   LONGS_EQUAL(lines, got.lines.size());
-  const double step = 2.0 * 3.14159265358979323846 / 64.0;
+  // The five actions as the Q16 heading changes the lib builds, in the reply's spelling.
+  std::vector<std::string> actions;
+  for (int32_t k = -2; k <= 2; ++k) {
+    const std::string a =
+        guide::FormatAnswer("", fixed::Angle::FromHeadingIndex(k, 64).ToRadQ16().raw());
+    actions.push_back(a.substr(1));
+  }
   size_t answered = 0;
   for (const auto& line : got.lines) {
     if (line.find(",error,") != std::string::npos) continue;
-    const double change = std::stod(line.substr(line.find(',') + 1));
-    // One of the five actions, up to the rounding of k * step.
-    DOUBLES_EQUAL(std::round(change / step), change / step, 1e-9);
-    CHECK(std::abs(change) <= 2.0 * step + 1e-12);
+    const std::string change = line.substr(line.find(',') + 1);
+    CHECK_TEXT(std::find(actions.begin(), actions.end(), change) != actions.end(), line.c_str());
     ++answered;
   }
   // MakeInput's 60 track steps are answered with a heading change; its 8 malformed lines

@@ -102,18 +102,58 @@ TEST(Protocol, MalformedLinesGetAReasonAndTheirTime) {
   }
 }
 
-TEST(Protocol, AnswersRoundTripExactly) {
-  const double step = 2.0 * 3.14159265358979323846 / 64.0;
-  for (int k = -2; k <= 2; ++k) {
-    const double change = k * step;
-    const std::string out = FormatAnswer("17.0", change);
-    const size_t comma = out.find(',');
-    STRCMP_EQUAL("17.0", out.substr(0, comma).c_str());
-    const auto back = ParseNumber(out.substr(comma + 1), nullptr, nullptr);
+TEST(Protocol, AnswersAreTheExactDecimalOfTheQ16Change) {
+  // The firmware's bytes: the Q16 action of 2 pi / 64 per step (6434 / 65536 rad).
+  STRCMP_EQUAL("17.0,0.19635009765625", FormatAnswer("17.0", 12868).c_str());
+  STRCMP_EQUAL("17.0,-0.098175048828125", FormatAnswer("17.0", -6434).c_str());
+  STRCMP_EQUAL("3,0.0", FormatAnswer("3", 0).c_str());
+  for (int32_t q16 = -13000; q16 <= 13000; q16 += 17) {
+    const std::string out = FormatAnswer("1", q16);
+    const auto back = ParseNumber(out.substr(2), nullptr, nullptr);
     CHECK(back.has_value());
-    DOUBLES_EQUAL(change, *back, 0.0);  // shortest round-trip representation: exact
+    DOUBLES_EQUAL(q16 / 65536.0, *back, 0.0);  // exact: q16 / 2^16 is a double
   }
-  STRCMP_EQUAL("3,0", FormatAnswer("3", 0.0).c_str());
+}
+
+TEST(Protocol, WindAndSigmaColumns) {
+  const ParseResult r = ParseGuideLine("2,1,2,3,4,0.5,-6,1.5,2.25");
+  CHECK(r.line.has_value());
+  CHECK(r.line->has_wind);
+  DOUBLES_EQUAL(-6.0, r.line->wind_x_m_s, 0.0);
+  DOUBLES_EQUAL(1.5, r.line->wind_y_m_s, 0.0);
+  DOUBLES_EQUAL(2.25, r.line->obs_sigma_m, 0.0);
+  const ParseResult still = ParseGuideLine("2,1,2,3,4,0.5, , ,");
+  CHECK(still.line.has_value());
+  CHECK_FALSE(still.line->has_wind);
+  DOUBLES_EQUAL(0.0, still.line->obs_sigma_m, 0.0);  // empty: unknown
+  const ParseResult eight = ParseGuideLine("2,,,3,4,0.5,1,1");
+  CHECK(eight.line.has_value());
+  CHECK(eight.line->has_wind);
+  CHECK_FALSE(eight.line->has_obs);
+  struct Case {
+    const char* line;
+    const char* reason;
+  };
+  const Case cases[] = {
+      {"2,1,2,3,4,0.5,1", "field_count"},
+      {"2,1,2,3,4,0.5,1,1,1,1", "field_count"},
+      {"2,1,2,3,4,0.5,1,", "half_wind"},
+      {"2,1,2,3,4,0.5,,1,3", "half_wind"},
+      {"2,1,2,3,4,0.5,101,0", "out_of_range:wind_x"},
+      {"2,1,2,3,4,0.5,0,-100.5", "out_of_range:wind_y"},
+      {"2,1,2,3,4,0.5,nan,0", "not_finite:wind_x"},
+      {"2,1,2,3,4,0.5,0,x", "not_a_number:wind_y"},
+      {"2,1,2,3,4,0.5,0,0,-1", "out_of_range:obs_sigma"},
+      {"2,1,2,3,4,0.5,,,1e5", "out_of_range:obs_sigma"},
+      {"2,1,2,3,4,0.5,,,inf", "not_finite:obs_sigma"},
+      {"2,1,2,3,4,0.5,,,s", "not_a_number:obs_sigma"},
+  };
+  for (const Case& c : cases) {
+    const ParseResult e = ParseGuideLine(c.line);
+    CHECK_TEXT(!e.line.has_value(), c.line);
+    STRCMP_EQUAL_TEXT(c.reason, e.reason.c_str(), c.line);
+    STRCMP_EQUAL_TEXT("2", e.t_echo.c_str(), c.line);
+  }
 }
 
 TEST(Protocol, BoundedLineReader) {

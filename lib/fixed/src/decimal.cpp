@@ -1,0 +1,35 @@
+#include "mdptrack/fixed/decimal.hpp"
+
+namespace mdptrack::fixed {
+
+std::size_t FormatQ16Decimal(int32_t value_q16, char* out, std::size_t capacity_bytes) {
+  if (out == nullptr || capacity_bytes < kQ16DecimalMaxBytes) return 0;
+  std::size_t n = 0;
+  const bool negative = value_q16 < 0;
+  // Magnitude in 32 bits: |INT32_MIN| = 2^31 fits.
+  const uint32_t magnitude =
+      negative ? 0U - static_cast<uint32_t>(value_q16) : static_cast<uint32_t>(value_q16);
+  if (negative) out[n++] = '-';
+  uint32_t integer = magnitude >> 16U;
+  char digits[5];
+  std::size_t d = 0;
+  do {  // <= 5 digits: integer <= 32768.
+    digits[d++] = static_cast<char>('0' + integer % 10U);
+    integer /= 10U;
+  } while (integer != 0 && d < sizeof digits);
+  while (d > 0) out[n++] = digits[--d];
+  out[n++] = '.';
+  // frac / 2^16 = frac * 5^16 / 10^16: exactly 16 decimal digits.
+  uint64_t frac = uint64_t{magnitude & 0xffffU} * 152587890625ULL;
+  char frac_digits[16];
+  for (int k = 15; k >= 0; --k) {
+    frac_digits[k] = static_cast<char>('0' + frac % 10U);
+    frac /= 10U;
+  }
+  std::size_t last = 16;
+  while (last > 1 && frac_digits[last - 1] == '0') --last;
+  for (std::size_t k = 0; k < last; ++k) out[n++] = frac_digits[k];
+  return n;
+}
+
+}  // namespace mdptrack::fixed

@@ -68,7 +68,8 @@ void RegisterGuideCommand(CLI::App& app) {
   auto opt = std::make_shared<GuideOptions>();
   CLI::App* sub = app.add_subcommand(
       "guide",
-      "Streaming guidance: stdin t,obs_x,obs_y,uav_x,uav_y,uav_heading -> stdout "
+      "Streaming guidance: stdin t,obs_x,obs_y,uav_x,uav_y,uav_heading[,wind_x,wind_y[,obs_sigma]] "
+      "-> stdout "
       "t,heading_change_rad (see host_tools/guide/README.md)");
   sub->add_option("--controller", opt->controller, "guidance law")
       ->check(CLI::IsMember({"online", "lookup", "rafi", "heuristic", "lgvf", "l1"}))

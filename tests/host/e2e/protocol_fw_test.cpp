@@ -105,7 +105,21 @@ TEST(GuideFwProtocol, ErrorReasonsMatchTheHostGuide) {
                                "2e9,2,3,4,5,6",
                                "1,  ,  ,4,5,6",
                                "1,2,3,4,5,-Infinity",
-                               "1,2,3,1e8,5,6"};
+                               "1,2,3,1e8,5,6",
+                               "1,2,3,4,5,6,7,8,9,10",
+                               "1,2,3,4,5,6,7,",
+                               "1,2,3,4,5,6,,8",
+                               "1,2,3,4,5,6,100.0001,0",
+                               "1,2,3,4,5,6,0,-1e3",
+                               "1,2,3,4,5,6,nan,0",
+                               "1,2,3,4,5,6,0,0x1",
+                               "1,2,3,4,5,6,0,0,-0.001",
+                               "1,2,3,4,5,6,,,1e4",
+                               "1,2,3,4,5,6,,,10000.0001",
+                               "1,2,3,4,5,6,,,inf",
+                               "1,2,3,4,5,6,,,",
+                               "1,2,3,4,5,6,-100,100,0",
+                               "1,,,4,5,6,1,2"};
   for (const char* line : lines) {
     const mdptrack::guide::ParseResult host = mdptrack::guide::ParseGuideLine(line);
     const std::string text = line;
@@ -114,6 +128,19 @@ TEST(GuideFwProtocol, ErrorReasonsMatchTheHostGuide) {
     STRCMP_EQUAL(host_reason.c_str(), Reason(p).c_str());
     STRCMP_EQUAL(host.t_echo.c_str(), p.t_valid ? std::string(p.t_text, p.t_length).c_str() : "-1");
   }
+}
+
+TEST(GuideFwProtocol, WindAndSigmaInIntegerUnits) {
+  const fw::ParsedLine p = Parse("3,1,2,1,2,0,-6.5,0.0005,2.25");
+  CHECK(p.error == fw::LineError::kNone);
+  CHECK(p.has_wind);
+  LONGS_EQUAL(-6500, p.wind_x_mm_s);
+  LONGS_EQUAL(1, p.wind_y_mm_s);  // 0.5 mm/s: ties away from zero
+  LONGS_EQUAL(2250, p.obs_sigma_mm);
+  const fw::ParsedLine still = Parse("3,1,2,1,2,0, , ,");
+  CHECK(still.error == fw::LineError::kNone);
+  CHECK_FALSE(still.has_wind);
+  LONGS_EQUAL(0, still.obs_sigma_mm);
 }
 
 TEST(GuideFwProtocol, DropoutAndOverlongLines) {

@@ -19,21 +19,29 @@ struct TargetEstimateReference {
   double speed_m_s = 0.0;
   double course_rad = 0.0;  ///< Held below the hold speed (see estimate_types.hpp).
   bool course_held = true;
+  bool fix_accepted = false;   ///< This call's observation was taken (initialised or fused).
+  bool position_only = false;  ///< One fix so far: no velocity yet.
 };
 
 class CvKalmanReference {
  public:
   explicit CvKalmanReference(const estimate::EstimatorConfig& config);
 
-  /// One decision step: fuse the observation, or predict when there is none.
+  /// One call dt_s after the previous one: fuse the observation, or predict when there is
+  /// none. The interval is predicted as lib/estimate does: whole steps, then the rest, never
+  /// beyond the stale time; a fix later than the stale time restarts the filter.
   /// @param[in] obs_m [m] the observed world position, nullopt on a dropout.
-  TargetEstimateReference Step(const std::optional<Vec2>& obs_m);
+  /// @param[in] dt_s [s] >= 0, the time since the previous call.
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m, double dt_s);
+  /// One step of step_ms: Step(obs_m, step_ms / 1000).
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m) { return Step(obs_m, dt_s_); }
 
  private:
   enum class Quality { kNone, kPositionOnly, kTracking, kStale };
   void Initialise(const Vec2& z);
-  void PredictState();
-  void CountMissed();
+  void PredictState(double dt_s);
+  void PredictFor(double dt_s);
+  void CountMissed(double dt_s);
   TargetEstimateReference Publish();
   [[nodiscard]] bool Maneuvering() const;
 
@@ -42,8 +50,10 @@ class CvKalmanReference {
   Quality quality_ = Quality::kNone;
   Vec2 p_m_{}, v_m_s_{};
   double p00_ = 0.0, p01_ = 0.0, p11_ = 0.0;
-  double nis_mean_ = 1.0;  ///< The manoeuvre detector's running mean NIS per axis.
-  int missed_ = 0;
+  double nis_mean_ = 1.0;     ///< The manoeuvre detector's running mean NIS per axis.
+  bool accepted_ = false;     ///< For Publish(): this call took its observation.
+  double since_fix_s_ = 0.0;  ///< Time since the last accepted fix, capped at the stale time.
+  double stale_s_ = 0.0;
   int rejections_ = 0;
   bool held_ = true;
   double course_rad_ = 0.0;

@@ -6,8 +6,11 @@
 ///   frame      NearestGridState (lib/frame)
 ///   decide     the table action at the grid state (lookup), or the rollout refinement's
 ///              double reference (online: reference/rollout_reference.hpp)
-/// Off the grid it turns toward the target (the nearest action), as the Tracker does. So the
-/// fixed-point Tracker and its twin differ by fixed-point rounding only, not by algorithm.
+/// Off the grid it turns toward the target (the nearest action), as the Tracker does; the frame
+/// takes the target's motion relative to the air mass (RelativeToAirMassReference); the timing
+/// is the Tracker's (decision instants, calls between them, gaps, time not increasing, the
+/// lost target's loiter). So the fixed-point Tracker and its twin differ by fixed-point
+/// rounding only, not by algorithm.
 
 #include <optional>
 
@@ -33,12 +36,23 @@ class TrackerReference {
   /// (speed index, ix, iy, heading) and must stay valid while the twin runs.
   TrackerReference(const model::ModelParams& params, TrackerReferenceMode mode,
                    reference::LookupCallback lookup);
-  /// Forgets the target (estimate and trend).
+  /// Forgets the target (estimate and trend) and the clock: a new run.
   void Reset();
-  /// One decision step: the action in heading steps, in [-MaxActionSteps, MaxActionSteps];
-  /// 0 (fly straight) before the first observation.
-  /// @param[in] obs_m [m] the target's observed world position, nullopt on a dropout.
-  /// @param[in] uav_m [m], uav_heading_rad [rad, CCW from +x, any value] own state.
+  /// What one call did.
+  struct Step {
+    int32_t action = 0;    ///< The action in force after the call, heading steps.
+    bool decided = false;  ///< The call decided (false between instants, on a bad time).
+    bool lost = false;     ///< The target counts as lost (loitering).
+  };
+  /// One call at time_s, with the lib Tracker's timing (tracker.hpp): the action in heading
+  /// steps, in [-MaxActionSteps, MaxActionSteps]; 0 (fly straight) before the first
+  /// observation.
+  /// @param[in] time_s [s] the call's time; obs_m [m] the target's observed world position,
+  /// nullopt when there is none; uav_m [m], uav_heading_rad [rad, CCW from +x, any value,
+  /// through the air] own state; wind_m_s [m/s] the air mass's velocity.
+  [[nodiscard]] Step Update(double time_s, const std::optional<Vec2>& obs_m, Vec2 uav_m,
+                            double uav_heading_rad, Vec2 wind_m_s);
+  /// One decision step of step_ms after the previous call (the first at time 0), still air.
   [[nodiscard]] int32_t Update(const std::optional<Vec2>& obs_m, Vec2 uav_m,
                                double uav_heading_rad);
 
@@ -49,6 +63,25 @@ class TrackerReference {
   tracker::TrackerConfig config_;
   CvKalmanReference estimator_;
   MotionTrendReference trend_;
+
+  [[nodiscard]] int32_t Decide(double time_s, const std::optional<Vec2>& obs_m, Vec2 uav_m,
+                               double uav_heading_rad, Vec2 wind_m_s);
+  /// Forgets the target (estimate, trend, lost), keeps the clock (the Tracker's ResetTarget).
+  void ForgetTarget();
+  [[nodiscard]] int32_t TurnToward(Vec2 point_m, Vec2 uav_m, double uav_heading_rad) const;
+  /// The estimator stepped to time_s (the interval from its previous call).
+  TargetEstimateReference StepEstimator(double time_s, const std::optional<Vec2>& obs_m);
+
+  bool has_clock_ = false;
+  double next_decision_s_ = 0.0;
+  double last_call_s_ = 0.0;
+  double last_decision_s_ = 0.0;
+  double last_fix_s_ = 0.0;
+  bool estimator_has_time_ = false;
+  double estimator_time_s_ = 0.0;
+  int32_t in_force_ = 0;
+  bool lost_ = false;
+  Vec2 loiter_centre_m_{};
 };
 
 }  // namespace mdptrack::reference

@@ -1,2 +1,2 @@
 target_sources(mdptrack PRIVATE
-  src/version.cpp src/command.cpp src/decision.cpp src/tracker.cpp src/c_api.cpp)
+  src/version.cpp src/command.cpp src/decision.cpp src/tracker.cpp src/ned.cpp src/c_api.cpp)

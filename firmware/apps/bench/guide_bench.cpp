@@ -14,6 +14,10 @@
 //   updates_rollout      updates in which the online mode ran the rollouts (all with a target
 //                        inside the grid; the others held heading or turned toward it)
 //   update_insn_max_rollout, update_insn_max_other  update_insn_max split by that
+//   update_windy_insn_mean, update_windy_insn_max   the same lines fed at once to a second
+//                        Tracker under a steady wind of (5, -3) m/s (5.8 m/s: the frame, the
+//                        table speed and the rollouts then run on the motion through the air)
+//   updates_windy_rollout  updates in which that Tracker ran the rollouts
 //   updates, runs        how many updates and runs were measured
 // Exits 1 if the image is over its flash or RAM budget, or the stack peak reaches the guard.
 #include <cstddef>
@@ -36,13 +40,15 @@ namespace tracker = mdptrack::tracker;
 namespace {
 
 tracker::Tracker g_tracker;
+tracker::Tracker g_windy;  // The same stream under a steady wind.
 mdptrack::table::TableView g_view;
 char g_line[guide_fw::kMaxLineBytes + 2];
 
 bool InitTracker() {
   tracker::TrackerConfig config = tracker::DefaultConfig(mdptrack::model::Table1Params());
   config.mode = tracker::ControllerMode::kOnline;
-  return g_tracker.Init(g_view, config) == tracker::InitStatus::kOk;
+  return g_tracker.Init(g_view, config) == tracker::InitStatus::kOk &&
+         g_windy.Init(g_view, config) == tracker::InitStatus::kOk;
 }
 
 }  // namespace
@@ -57,6 +63,9 @@ int main() {
     return 1;
   }
   bench::InsnStats update;
+  bench::InsnStats update_windy;
+  std::uint32_t updates_windy_rollout = 0;
+  const tracker::Wind wind{5000, -3000};
   std::uint64_t max_rollout = 0;
   std::uint64_t max_other = 0;
   std::uint32_t updates_rollout = 0;
@@ -94,6 +103,12 @@ int main() {
     static_cast<void>(command);
     const std::uint32_t used = platform::StackUsedBytes(paint);
     if (used > peak) peak = used;
+    input.wind = &wind;
+    const tracker::Command windy = update_windy.Measure([&] { return g_windy.Update(input); });
+    static_cast<void>(windy);
+    if (g_windy.last_step().decision.engine() == tracker::DecisionEngine::kRollout) {
+      ++updates_windy_rollout;
+    }
     const std::uint64_t insn = update.last();
     if (g_tracker.last_step().decision.engine() == tracker::DecisionEngine::kRollout) {
       ++updates_rollout;
@@ -118,6 +133,8 @@ int main() {
   platform::WriteKeyValue("updates_rollout", updates_rollout);
   platform::WriteKeyValue("update_insn_max_rollout", static_cast<std::int64_t>(max_rollout));
   platform::WriteKeyValue("update_insn_max_other", static_cast<std::int64_t>(max_other));
+  update_windy.Write("update_windy_insn_mean", "update_windy_insn_max");
+  platform::WriteKeyValue("updates_windy_rollout", updates_windy_rollout);
   bool ok = true;
   if (image.flash_bytes > MDPTRACK_GUIDE_FLASH_BUDGET_BYTES) {
     platform::WriteLine("guide_bench: OVER BUDGET image_flash_bytes");

@@ -27,19 +27,26 @@ constexpr int32_t kRecentreLimitRaw = 1024 << 16;  // 1024 m
 // config_ is the base's, set (to DefaultConfig() if `config` fails Validate()) before these.
 CvKalmanFilter::CvKalmanFilter(const EstimatorConfig& config)
     : EstimatorBase(config),
-      dt_s_(Q16::FromRatio(config_.step_ms, 1000)),
-      dt2_s2_(dt_s_ * dt_s_),
+      a2_m2_s4_(
+          Q16::FromRatio(int64_t{config_.accel_sigma_mm_s2} * config_.accel_sigma_mm_s2, 1000000)),
+      step_(TransitionFor(StepUs())),
       r_m2_(Q16::FromRatio(int64_t{config_.obs_sigma_mm} * config_.obs_sigma_mm, 1000000)),
       gate2_(Q16::FromRatio(int64_t{config_.gate_millisigma} * config_.gate_millisigma, 1000000)),
       maneuver_nis_(Q16::FromRatio(config_.maneuver_nis_milli, 1000)) {
-  const Q16 a2 =
-      Q16::FromRatio(int64_t{config_.accel_sigma_mm_s2} * config_.accel_sigma_mm_s2, 1000000);
-  q11_m2_s2_ = a2 * dt2_s2_;
-  q01_m2_s_ = Q16::FromRaw(
-      fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt_s_).raw()}, 1)));
-  q00_m2_ = Q16::FromRaw(
-      fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(q11_m2_s2_ * dt2_s2_).raw()}, 2)));
   Reset();
+}
+
+CvKalmanFilter::Transition CvKalmanFilter::TransitionFor(int64_t dt_us) const {
+  Transition t{};
+  // us -> s in Q16: the same rational as step_ms / 1000 at dt = step, so the same rounding.
+  t.dt_s = Q16::FromRatio(dt_us, 1000000);
+  t.dt2_s2 = t.dt_s * t.dt_s;
+  t.q11_m2_s2 = a2_m2_s4_ * t.dt2_s2;
+  t.q01_m2_s = Q16::FromRaw(
+      fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(t.q11_m2_s2 * t.dt_s).raw()}, 1)));
+  t.q00_m2 = Q16::FromRaw(
+      fixed::SaturateToInt32(fixed::RoundShiftRight(int64_t{(t.q11_m2_s2 * t.dt2_s2).raw()}, 2)));
+  return t;
 }
 
 void CvKalmanFilter::Reset() {
@@ -60,48 +67,67 @@ void CvKalmanFilter::Initialise(const Observation& obs) {
   hold_.Reset();
   estimate_.quality = EstimateQuality::kPositionOnly;
   estimate_.missed_steps = 0;
+  estimate_.since_fix_us = 0;
   estimate_.consecutive_rejections = 0;
   Publish();
 }
 
-void CvKalmanFilter::TwoPointInitialise(const Observation& obs) {
-  const int64_t elapsed_ms = int64_t{estimate_.missed_steps + 1} * config_.step_ms;
+void CvKalmanFilter::TwoPointInitialise(const Observation& obs, int64_t dt_us) {
+  // The caller checked LaterThanStale: elapsed <= the stale time (<= 600 s), > 0 unless two
+  // fixes share a time (then the velocity saturates, and P with it: the next fix corrects).
+  const int64_t elapsed_us = estimate_.since_fix_us + dt_us;
   Q16 zx, zy;
   if (!Offset(obs.x_mm, origin_x_mm_, zx) || !Offset(obs.y_mm, origin_y_mm_, zy)) {
     Initialise(obs);  // jumped beyond 32 km: start again from here
     return;
   }
-  // mm / ms = m / s, one rounding.
-  vx_m_s_ = Q16::FromRatio(int64_t{obs.x_mm} - origin_x_mm_, elapsed_ms);
-  vy_m_s_ = Q16::FromRatio(int64_t{obs.y_mm} - origin_y_mm_, elapsed_ms);
+  // mm * 1000 / us = m / s, one rounding (the rational of mm / ms: the same bits at 1 step).
+  vx_m_s_ = Q16::FromRatio((int64_t{obs.x_mm} - origin_x_mm_) * 1000, elapsed_us);
+  vy_m_s_ = Q16::FromRatio((int64_t{obs.y_mm} - origin_y_mm_) * 1000, elapsed_us);
   px_m_ = zx;
   py_m_ = zy;
-  const Q16 t_s = Q16::FromRatio(elapsed_ms, 1000);
+  const Q16 t_s = Q16::FromRatio(elapsed_us, 1000000);
   p00_ = r_m2_;
   p01_ = r_m2_ / t_s;
   p11_ = (r_m2_.MulInt(2) / t_s) / t_s;
   nis_mean_ = Q16::FromInt(1);
   estimate_.quality = EstimateQuality::kTracking;
   estimate_.missed_steps = 0;
+  estimate_.since_fix_us = 0;
   estimate_.consecutive_rejections = 0;
   Recentre();
   Publish();
 }
 
-void CvKalmanFilter::PredictState() {
-  px_m_ += vx_m_s_ * dt_s_;
-  py_m_ += vy_m_s_ * dt_s_;
+void CvKalmanFilter::PredictFor(int64_t dt_us) {
+  const int64_t step_us = StepUs();
+  int64_t left_us = dt_us;
+  // Callers predict at most up to the stale time: kMaxStaleAfterMissed whole steps and a rest.
+  for (int32_t i = 0; i <= kMaxStaleAfterMissed && left_us > 0; ++i) {
+    if (left_us >= step_us) {
+      PredictState(step_);
+      left_us -= step_us;
+    } else {
+      PredictState(TransitionFor(left_us));
+      left_us = 0;
+    }
+  }
+}
+
+void CvKalmanFilter::PredictState(const Transition& t) {
+  px_m_ += vx_m_s_ * t.dt_s;
+  py_m_ += vy_m_s_ * t.dt_s;
   // Q, or maneuver_q_scale * Q while the detector is on (exact: Validate bounds the product).
   const int32_t scale = Maneuvering() ? config_.maneuver_q_scale : 1;
-  const Q16 q00 = q00_m2_.MulInt(scale);
-  const Q16 q01 = q01_m2_s_.MulInt(scale);
-  const Q16 q11 = q11_m2_s2_.MulInt(scale);
+  const Q16 q00 = t.q00_m2.MulInt(scale);
+  const Q16 q01 = t.q01_m2_s.MulInt(scale);
+  const Q16 q11 = t.q11_m2_s2.MulInt(scale);
   // F P F' + Q, summed exactly in Q32.32 and rounded once.
   fixed::Acc32 a00;
-  a00.Add(p00_).AddProduct(dt_s_, p01_).AddProduct(dt_s_, p01_).AddProduct(dt2_s2_, p11_);
+  a00.Add(p00_).AddProduct(t.dt_s, p01_).AddProduct(t.dt_s, p01_).AddProduct(t.dt2_s2, p11_);
   a00.Add(q00);
   fixed::Acc32 a01;
-  a01.Add(p01_).AddProduct(dt_s_, p11_).Add(q01);
+  a01.Add(p01_).AddProduct(t.dt_s, p11_).Add(q01);
   p00_ = a00.ToQ<16>();
   p01_ = a01.ToQ<16>();
   p11_ += q11;
@@ -135,8 +161,9 @@ bool CvKalmanFilter::Maneuvering() const {
   return maneuver_nis_.raw() > 0 && nis_mean_ > maneuver_nis_;
 }
 
-EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
+EstimateStatus CvKalmanFilter::Step(const Observation& obs, int64_t dt_us) {
   if (Check(obs) != ObservationStatus::kOk) return EstimateStatus::kRejectedOutOfRange;
+  if (dt_us < 0) dt_us = 0;
   switch (estimate_.quality) {
     case EstimateQuality::kNone:
       Initialise(obs);
@@ -145,12 +172,17 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
       Initialise(obs);
       return EstimateStatus::kReinitialised;
     case EstimateQuality::kPositionOnly:
-      TwoPointInitialise(obs);
+      if (LaterThanStale(dt_us)) break;
+      TwoPointInitialise(obs, dt_us);
       return EstimateStatus::kUpdated;
     case EstimateQuality::kTracking:
       break;
   }
-  PredictState();
+  if (LaterThanStale(dt_us)) {
+    Initialise(obs);
+    return EstimateStatus::kReinitialised;
+  }
+  PredictFor(dt_us);
   Q16 zx, zy;
   const bool fits = Offset(obs.x_mm, origin_x_mm_, zx) && Offset(obs.y_mm, origin_y_mm_, zy);
   const Q16 s = p00_ + r_m2_;
@@ -160,7 +192,7 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
   const uint64_t nu2 = fixed::Magnitude(nx.raw()) * fixed::Magnitude(nx.raw()) +
                        fixed::Magnitude(ny.raw()) * fixed::Magnitude(ny.raw());
   const uint64_t limit = static_cast<uint64_t>(int64_t{s.raw()} * gate2_.raw());
-  if (!fits || nu2 > limit) return RejectOutlier(obs);
+  if (!fits || nu2 > limit) return RejectOutlier(obs, dt_us);
   // Per-axis NIS |nu|^2 / (2 S): Q32 over 2 * Q16 is Q16; an accepted fix has nu2 <= g^2 S,
   // so the quotient is at most g^2 / 2 <= 200 (gate <= 20 sigma).
   const int64_t nis_raw = fixed::RoundDiv(static_cast<int64_t>(nu2), int64_t{s.raw()} * 2);
@@ -175,13 +207,15 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs) {
   p11_ -= p01_sq_over_s;
   if (p11_.raw() < 0) p11_ = Q16();  // rounding must not make P indefinite
   estimate_.missed_steps = 0;
+  estimate_.since_fix_us = 0;
   estimate_.consecutive_rejections = 0;
   Recentre();
   Publish();
   return EstimateStatus::kUpdated;
 }
 
-EstimateStatus CvKalmanFilter::Predict() {
+EstimateStatus CvKalmanFilter::Predict(int64_t dt_us) {
+  if (dt_us < 0) dt_us = 0;
   switch (estimate_.quality) {
     case EstimateQuality::kNone:
       return EstimateStatus::kNotInitialised;
@@ -190,10 +224,10 @@ EstimateStatus CvKalmanFilter::Predict() {
     case EstimateQuality::kPositionOnly:
       break;
     case EstimateQuality::kTracking:
-      PredictState();
+      PredictFor(PredictableUs(dt_us));
       break;
   }
-  return CountPrediction();
+  return CountPrediction(dt_us);
 }
 
 }  // namespace mdptrack::estimate

@@ -1,5 +1,7 @@
 #include "mdptrack/estimate/estimate_types.hpp"
 
+#include <algorithm>
+
 #include "mdptrack/fixed/rounding.hpp"
 #include "mdptrack/fixed/trig.hpp"
 
@@ -23,7 +25,7 @@ ConfigStatus Validate(const EstimatorConfig& c) {
     return ConfigStatus::kBadGate;
   }
   if (!InRange(c.reinit_after_rejections, 1, 1000)) return ConfigStatus::kBadReinit;
-  if (!InRange(c.stale_after_missed, 1, 60)) return ConfigStatus::kBadStale;
+  if (!InRange(c.stale_after_missed, 1, kMaxStaleAfterMissed)) return ConfigStatus::kBadStale;
   if (!InRange(c.hold_below_speed_mm_s, 0, 100000) ||
       !InRange(c.release_above_speed_mm_s, c.hold_below_speed_mm_s, 100000)) {
     return ConfigStatus::kBadHold;
@@ -59,11 +61,16 @@ EstimateStatus RejectionStatus(ObservationStatus status) {
                                                  : EstimateStatus::kRejectedOutOfRange;
 }
 
-void CountMissedStep(const EstimatorConfig& config, TargetEstimate* estimate) {
+int64_t StaleAfterUs(const EstimatorConfig& config) {
+  return int64_t{config.stale_after_missed} * config.step_ms * 1000;
+}
+
+void CountMissedTime(const EstimatorConfig& config, int64_t dt_us, TargetEstimate* estimate) {
   if (estimate->missed_steps < fixed::kInt32Max) ++estimate->missed_steps;
-  if (estimate->missed_steps >= config.stale_after_missed) {
-    estimate->quality = EstimateQuality::kStale;
-  }
+  const int64_t stale_us = StaleAfterUs(config);
+  // Both terms are at most the stale time (callers pass dt_us >= 0): no overflow.
+  estimate->since_fix_us = std::min(estimate->since_fix_us + std::min(dt_us, stale_us), stale_us);
+  if (estimate->since_fix_us >= stale_us) estimate->quality = EstimateQuality::kStale;
 }
 
 fixed::Angle CourseHold::Update(fixed::Q16 vx_m_s, fixed::Q16 vy_m_s, fixed::Q16 speed_m_s,

@@ -42,6 +42,9 @@ MotionEstimatorStatus MotionEstimator::Init(EstimatorKind kind, const EstimatorC
   kind_ = kind;
   use_ = use;
   hold_below_speed_mm_s_ = estimator.hold_below_speed_mm_s;
+  step_us_ = int64_t{estimator.step_ms} * 1000;
+  time_us_ = 0;
+  has_time_ = false;
   return MotionEstimatorStatus::kOk;
 }
 
@@ -52,21 +55,43 @@ void MotionEstimator::Reset() {
   trend_.Reset();
 }
 
-EstimateStatus MotionEstimator::StepEstimator(const Observation* observation) {
-  if (observation == nullptr) return live_->Predict();
-  const EstimateStatus status = live_->Step(*observation);
+int64_t MotionEstimator::Advance(uint64_t time_us) {
+  int64_t dt_us = step_us_;
+  if (has_time_) {
+    // Intervals beyond an hour are an hour: the estimators stop at the stale time (<= 600 s).
+    constexpr uint64_t kLongestUs = 3600000000ULL;
+    const uint64_t dt = time_us > time_us_ ? time_us - time_us_ : 0;
+    dt_us = static_cast<int64_t>(dt < kLongestUs ? dt : kLongestUs);
+  }
+  if (!has_time_ || time_us > time_us_) time_us_ = time_us;
+  has_time_ = true;
+  return dt_us;
+}
+
+EstimateStatus MotionEstimator::StepEstimator(const Observation* observation, int64_t dt_us) {
+  if (observation == nullptr) return live_->Predict(dt_us);
+  const EstimateStatus status = live_->Step(*observation, dt_us);
   // A refused observation leaves the estimate and the clock alone; the step still passes.
   if (status != EstimateStatus::kRejectedNotFinite &&
       status != EstimateStatus::kRejectedOutOfRange) {
     return status;
   }
-  const EstimateStatus predicted = live_->Predict();
+  const EstimateStatus predicted = live_->Predict(dt_us);
   (void)predicted;  // The refusal is what the caller must see; the estimate says the rest.
   return status;
 }
 
+EstimateStatus MotionEstimator::Fuse(const Observation& observation, uint64_t time_us) {
+  if (Check(observation) != ObservationStatus::kOk) return EstimateStatus::kRejectedOutOfRange;
+  return live_->Step(observation, Advance(time_us));
+}
+
 MotionStep MotionEstimator::Step(const Observation* observation) {
-  MotionStep step{StepEstimator(observation), GroundMotion{}};
+  return Step(observation, has_time_ ? time_us_ + static_cast<uint64_t>(step_us_) : 0);
+}
+
+MotionStep MotionEstimator::Step(const Observation* observation, uint64_t time_us) {
+  MotionStep step{StepEstimator(observation, Advance(time_us)), GroundMotion{}};
   const TargetEstimate& target = live_->estimate();
   if (target.quality == EstimateQuality::kNone) return step;
   step.motion = use_ == MotionTrendUse::kOn

@@ -19,10 +19,10 @@ namespace mdptrack::estimate {
 
 class TargetEstimator {
  public:
-  /// One step with an observation: initialise, fuse, or reject (see EstimateStatus).
-  [[nodiscard]] virtual EstimateStatus Step(const Observation& obs) = 0;
-  /// One step without an observation (dropout): predict, or mark stale.
-  [[nodiscard]] virtual EstimateStatus Predict() = 0;
+  /// An observation dt_us after the previous call: initialise, fuse, or reject.
+  [[nodiscard]] virtual EstimateStatus Step(const Observation& obs, int64_t dt_us) = 0;
+  /// No observation for dt_us since the previous call: predict, or mark stale.
+  [[nodiscard]] virtual EstimateStatus Predict(int64_t dt_us) = 0;
   /// Forgets the target (back to EstimateQuality::kNone); keeps the configuration.
   virtual void Reset() = 0;
   /// The estimate after the last Step(), Predict() or Reset().
@@ -40,10 +40,10 @@ template <typename Estimator>
 class EstimatorBehindInterface final : public TargetEstimator {
  public:
   explicit EstimatorBehindInterface(const EstimatorConfig& config) : estimator_(config) {}
-  [[nodiscard]] EstimateStatus Step(const Observation& obs) override {
-    return estimator_.Step(obs);
+  [[nodiscard]] EstimateStatus Step(const Observation& obs, int64_t dt_us) override {
+    return estimator_.Step(obs, dt_us);
   }
-  [[nodiscard]] EstimateStatus Predict() override { return estimator_.Predict(); }
+  [[nodiscard]] EstimateStatus Predict(int64_t dt_us) override { return estimator_.Predict(dt_us); }
   void Reset() override { estimator_.Reset(); }
   [[nodiscard]] const TargetEstimate& estimate() const override { return estimator_.estimate(); }
 

@@ -11,6 +11,18 @@ namespace {
 /// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
 constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
 
+// The bearing of the offset (dx, dy) mm, any int64 pair within twice the int32 range: Atan2
+// takes int32, so both are halved until they fit (the angle is unchanged). At most 1 pass.
+fixed::Angle BearingOf(int64_t dx_mm, int64_t dy_mm) {
+  for (int i = 0;
+       i < 2 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
+       ++i) {
+    dx_mm /= 2;
+    dy_mm /= 2;
+  }
+  return fixed::Atan2(static_cast<int32_t>(dy_mm), static_cast<int32_t>(dx_mm));
+}
+
 }  // namespace
 
 Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
@@ -36,6 +48,13 @@ Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
 
 void CommandBuilder::Init(const model::ModelParams& params, int32_t heading_count) {
   heading_count_ = heading_count > 0 ? heading_count : 1;
+  loiter_radius_mm_ = params.min_turn_radius_mm > 0 ? params.min_turn_radius_mm : 1;
+  // Twice the turn of one step on the circle, u * dT / R rad, at most a quarter turn.
+  const int64_t step_ms = params.step_ms > 0 ? params.step_ms : 1000;
+  const fixed::Q16 lead_rad = fixed::Q16::FromRatio(2 * int64_t{params.uav_speed_mm_s} * step_ms,
+                                                    int64_t{loiter_radius_mm_} * 1000);
+  const fixed::Angle quarter = fixed::Angle::QuarterTurn();
+  loiter_lead_ = lead_rad > quarter.ToRadQ16() ? quarter : fixed::Angle::FromRadQ16(lead_rad);
   max_steps_ = std::clamp(model::MaxActionSteps(params), int32_t{0}, (model::kMaxActions - 1) / 2);
   by_action_ = {};
   for (int32_t a = -max_steps_; a <= max_steps_; ++a) {
@@ -55,22 +74,28 @@ Command CommandBuilder::ForAction(int32_t action_steps, fixed::Angle heading, ui
 
 Command CommandBuilder::TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
                                          const frame::UavPose& uav, uint32_t status) const {
-  int64_t dx_mm = int64_t{target_x_mm} - uav.x_mm;
-  int64_t dy_mm = int64_t{target_y_mm} - uav.y_mm;
-  // Atan2 takes int32: halve both until they fit (the angle is unchanged). At most 1 pass.
-  for (int i = 0;
-       i < 2 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
-       ++i) {
-    dx_mm /= 2;
-    dy_mm /= 2;
-  }
   const fixed::Angle bearing =
-      fixed::Atan2(static_cast<int32_t>(dy_mm), static_cast<int32_t>(dx_mm));
+      BearingOf(int64_t{target_x_mm} - uav.x_mm, int64_t{target_y_mm} - uav.y_mm);
   const fixed::Angle error = bearing - uav.heading;
   const int64_t step_bam32 = (int64_t{1} << 32) / heading_count_;
   const auto steps = static_cast<int32_t>(fixed::RoundDiv(error.raw_bam32(), step_bam32));
   return ForAction(std::clamp(steps, -max_steps_, max_steps_), uav.heading, status,
                    CommandSource::kTurnToTarget);
+}
+
+Command CommandBuilder::Loiter(int32_t centre_x_mm, int32_t centre_y_mm, const frame::UavPose& uav,
+                               uint32_t status) const {
+  const fixed::Angle around =
+      BearingOf(int64_t{uav.x_mm} - centre_x_mm, int64_t{uav.y_mm} - centre_y_mm);
+  const fixed::SinCos<30> aim = fixed::SinCosQ30(around + loiter_lead_);
+  const auto on_circle = [this](int32_t centre_mm, fixed::Q30 unit) {
+    return fixed::SaturateToInt32(
+        centre_mm + fixed::RoundShiftRight(int64_t{loiter_radius_mm_} * unit.raw(), 30));
+  };
+  Command command = TurnTowardTarget(on_circle(centre_x_mm, aim.cos),
+                                     on_circle(centre_y_mm, aim.sin), uav, status);
+  command.source = CommandSource::kLoiter;
+  return command;
 }
 
 Command CommandBuilder::HoldHeading(uint32_t status, fixed::Angle heading) {

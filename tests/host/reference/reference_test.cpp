@@ -55,6 +55,25 @@ TEST(FrameReference, NearestStateInTheTargetFrame) {
   LONGS_EQUAL(1, NearestGridState(p, {100.0, 100.0}, 0.0, {100.0, 100.0}, 0.0, 40.0).speed_index);
 }
 
+namespace {
+
+// The fixed-point filter's estimate against its twin's: 5 mm and 5 mm/s (the reason is at
+// each test), the same heading hold; the worst errors so far are kept.
+void CheckKalmanTwin(const estimate::TargetEstimate& f, const TargetEstimateReference& e,
+                     double* worst_position_m, double* worst_velocity_m_s) {
+  const double position_error_m =
+      std::hypot(f.x_mm / 1000.0 - e.position_m.x, f.y_mm / 1000.0 - e.position_m.y);
+  const double velocity_error_m_s = std::hypot(f.vx_m_s.raw() / 65536.0 - e.velocity_m_s.x,
+                                               f.vy_m_s.raw() / 65536.0 - e.velocity_m_s.y);
+  CHECK(position_error_m < 0.005);
+  CHECK(velocity_error_m_s < 0.005);
+  CHECK_EQUAL(f.course_held, e.course_held);
+  *worst_position_m = std::max(*worst_position_m, position_error_m);
+  *worst_velocity_m_s = std::max(*worst_velocity_m_s, velocity_error_m_s);
+}
+
+}  // namespace
+
 TEST_GROUP(CvKalmanReference){};
 
 // The twin against lib/estimate's filter, open loop: the same observations (whole millimetres,
@@ -88,22 +107,53 @@ TEST(CvKalmanReference, FollowsTheFixedPointFilterOpenLoop) {
       static_cast<void>(fixed.Predict());
     }
     const TargetEstimateReference e = twin.Step(obs_m);
-    const estimate::TargetEstimate& f = fixed.estimate();
     CHECK(e.valid);
-    const double position_error_m =
-        std::hypot(f.x_mm / 1000.0 - e.position_m.x, f.y_mm / 1000.0 - e.position_m.y);
-    const double velocity_error_m_s = std::hypot(f.vx_m_s.raw() / 65536.0 - e.velocity_m_s.x,
-                                                 f.vy_m_s.raw() / 65536.0 - e.velocity_m_s.y);
-    CHECK(position_error_m < 0.005);
-    CHECK(velocity_error_m_s < 0.005);
-    CHECK_EQUAL(f.course_held, e.course_held);
-    worst_position_m = std::max(worst_position_m, position_error_m);
-    worst_velocity_m_s = std::max(worst_velocity_m_s, velocity_error_m_s);
+    CheckKalmanTwin(fixed.estimate(), e, &worst_position_m, &worst_velocity_m_s);
     ++compared;
   }
   std::printf("\nkalman twin, worst over %d steps: position %.4f m, velocity %.4f m/s\n",
               static_cast<int>(compared), worst_position_m, worst_velocity_m_s);
   LONGS_EQUAL(300, compared);
+}
+
+// The same at irregular intervals: 50 Hz, 10 Hz, 1 Hz, 0.2 Hz and a 7.3 s dropout in one call,
+// the interval of each call drawn from that list. The bounds are the ones above (measured
+// 0.7 mm and 1e-4 m/s: Q16 resolves the interval to 15 us, which the twin does not round).
+TEST(CvKalmanReference, FollowsTheFixedPointFilterAtAnyInterval) {
+  estimate::EstimatorConfig config = estimate::DefaultConfig();
+  estimate::CvKalmanFilter fixed(config);
+  CvKalmanReference twin(config);
+  std::mt19937_64 rng(8);
+  std::normal_distribution<double> noise_m(0.0, 2.236);
+  const int64_t intervals_us[] = {20000, 100000, 1000000, 5000000, 7300000, 100000, 20000};
+  int64_t t_us = 0;
+  double worst_position_m = 0.0;
+  double worst_velocity_m_s = 0.0;
+  int32_t compared = 0;
+  for (int32_t k = 0; k < 400; ++k) {
+    const int64_t dt_us = k == 0 ? 0 : intervals_us[(k / 20 + k) % 7];
+    t_us += dt_us;
+    const double t_s = static_cast<double>(t_us) * 1e-6;
+    const Vec2 truth{6.0 * t_s, 40.0 * std::sin(t_s / 30.0)};
+    const bool dropout = dt_us == 7300000;
+    std::optional<Vec2> obs_m;
+    if (!dropout) {
+      const estimate::Observation obs{
+          static_cast<int32_t>(std::lround((truth.x + noise_m(rng)) * 1000.0)),
+          static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
+      obs_m = Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0};
+      static_cast<void>(fixed.Step(obs, dt_us));
+    } else {
+      static_cast<void>(fixed.Predict(dt_us));
+    }
+    const TargetEstimateReference e = twin.Step(obs_m, static_cast<double>(dt_us) * 1e-6);
+    CheckKalmanTwin(fixed.estimate(), e, &worst_position_m, &worst_velocity_m_s);
+    ++compared;
+  }
+  std::printf(
+      "\nkalman twin, any interval, worst over %d calls: position %.4f m, velocity %.4f m/s\n",
+      static_cast<int>(compared), worst_position_m, worst_velocity_m_s);
+  LONGS_EQUAL(400, compared);
 }
 
 TEST_GROUP(MotionTrendReference){};

@@ -3,14 +3,19 @@
 // Tracker flew in closed loop), so the comparison is not blurred by closed-loop chaos.
 // `online-ref` vs `online` covers the estimator twin, the acceleration rule, the velocity lead
 // and the rollouts; `lookup` vs `lookup-fx` the estimator, the frame and the table lookup.
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <random>
 #include <string>
 #include <vector>
 
+#include "mdptrack/tracker/tracker.hpp"
+#include "reference/tracker_reference.hpp"
+#include "sim/lib_tracker.hpp"
 #include "sim/registry.hpp"
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
@@ -82,4 +87,88 @@ TEST(TrackerTwin, LookupTwinChoosesTheLibActionOpenLoop) {
   // Measured 100%: the fixed-point frame and grid state differ from the double ones only on
   // rounding boundaries (tracker_host_test: >= 99.9% of random states agree).
   CHECK(pct >= 99.5);
+}
+
+// The twin's timing against the Tracker's, open loop on one stream both see: a 10 Hz caller
+// with fixes at 10 Hz, then at 1 Hz, a 3 s gap, 15 s without fixes (the target is lost: both
+// loiter), the fix that re-acquires, all under a steady 4 m/s wind and the paper's noise. Every
+// call must agree on whether it decided and on the lost target; the actions of the decisions
+// may differ only where the two estimators' roundings straddle a decision boundary (measured
+// 100% in lookup mode; 98% fails on a divergence of any timing rule, which moves whole runs of
+// steps).
+TEST(TrackerTwin, TimingMatchesTheLibTrackerOpenLoop) {
+  namespace tracker = mdptrack::tracker;
+  namespace table = mdptrack::table;
+  namespace fixed = mdptrack::fixed;
+  const ControllerContext ctx = mdptrack::test::CommittedTableContext();
+  std::string why;
+  const std::vector<uint8_t> blob = ReadTableBlob(ctx.tables_path.string(), &why);
+  table::TableView view;
+  CHECK(table::Load(blob, &view) == table::TableStatus::kOk);
+  const auto lib = std::make_unique<tracker::Tracker>();
+  tracker::TrackerConfig config = tracker::DefaultConfig(view.params);
+  config.mode = tracker::ControllerMode::kLookup;
+  CHECK(lib->Init(view, config) == tracker::InitStatus::kOk);
+  const DoublePolicy& policy = *ctx.policy;
+  mdptrack::reference::TrackerReference twin(
+      policy.params, mdptrack::reference::TrackerReferenceMode::kLookup,
+      [&policy](int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
+        return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
+                           .action[mdptrack::model::StateIndex(policy.params, ix, iy, heading)]};
+      });
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> noise_m(0.0, 2.236);
+  const tracker::Wind wind{3000, -2500};  // 3.9 m/s
+  const Vec2 wind_m_s{3.0, -2.5};
+  const double step_rad = 2.0 * M_PI / view.heading_count;
+  Vec2 uav_m{-60.0, 40.0};
+  double heading_rad = 0.0;
+  int64_t t_us = 0;
+  int32_t decisions = 0;
+  int32_t agree = 0;
+  int32_t lost_calls = 0;
+  for (int32_t k = 0; k < 700; ++k) {
+    // 0-20 s at 10 Hz, 20-40 s at 1 Hz, a 3 s gap, 1 Hz to 60 s, 15 s without fixes, then 1 Hz.
+    const int64_t dt_us =
+        k == 0 ? 0 : (t_us < 20000000 ? 100000 : (t_us == 40000000 ? 3000000 : 1000000));
+    t_us += dt_us;
+    const double t_s = static_cast<double>(t_us) * 1e-6;
+    const bool fix = !(t_s > 60.5 && t_s < 76.0);
+    const Vec2 truth{7.0 * t_s, 30.0 * std::sin(t_s / 20.0)};
+    const mdptrack::estimate::Observation obs{
+        static_cast<int32_t>(std::lround((truth.x + noise_m(rng)) * 1000.0)),
+        static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
+    tracker::UpdateInput input;
+    input.time_us = static_cast<uint64_t>(t_us);
+    input.observation = fix ? &obs : nullptr;
+    const auto x_mm = static_cast<int32_t>(std::lround(uav_m.x * 1000.0));
+    const auto y_mm = static_cast<int32_t>(std::lround(uav_m.y * 1000.0));
+    const auto heading_q16 =
+        static_cast<int32_t>(std::lround(std::remainder(heading_rad, 2 * M_PI) * 65536.0));
+    input.own = {x_mm, y_mm, fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(heading_q16))};
+    input.wind = &wind;
+    const tracker::Command c = lib->Update(input);
+    std::optional<Vec2> obs_m;
+    if (fix) obs_m = Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0};
+    const auto r =
+        twin.Update(t_s, obs_m, {x_mm / 1000.0, y_mm / 1000.0}, heading_q16 / 65536.0, wind_m_s);
+    CHECK_EQUAL(lib->last_step().decided, r.decided);
+    CHECK_EQUAL(lib->target_lost(), r.lost);
+    if (r.lost) ++lost_calls;
+    if (r.decided) {
+      ++decisions;
+      if (r.action == c.action_steps) ++agree;
+    }
+    if (t_us >= 110000000) break;
+    // Fly the lib's command until the next call (the heading change spread over one step).
+    const double dt_s = static_cast<double>(k == 0 ? 100000 : dt_us) * 1e-6;
+    heading_rad += c.action_steps * step_rad * std::min(1.0, dt_s);
+    uav_m = uav_m + dt_s * (12.0 * mdptrack::reference::UnitFromAngle(heading_rad) + wind_m_s);
+  }
+  const double pct = 100.0 * agree / decisions;
+  std::printf("\ntimed twin vs lib: %d/%d decisions agree (%.2f%%), %d calls lost\n", agree,
+              decisions, pct, lost_calls);
+  CHECK(decisions > 80);
+  CHECK(lost_calls >= 4);
+  CHECK(pct >= 98.0);
 }

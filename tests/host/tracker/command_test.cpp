@@ -7,6 +7,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/tracker/command.hpp"
+#include "mdptrack/tracker/ned.hpp"
 
 // Last: CppUTest's leak-detection macros redefine new.
 #include <CppUTest/TestHarness.h>
@@ -128,4 +129,82 @@ TEST(CommandBuilder, TurnTowardTargetTurnsAtMostTheLargestAction) {
   const tracker::Command far = commands.TurnTowardTarget(
       2147483647, 2147483647, {-2147483647 - 1, -2147483647 - 1, Angle::QuarterTurn()}, 0);
   LONGS_EQUAL(-2, far.action_steps);
+}
+
+TEST_GROUP(CommandConventions){};
+
+namespace {
+
+constexpr double kDegPerRad = 180.0 / kPi;
+
+double Degrees(Angle a) { return a.ToRadQ16().raw() / 65536.0 * kDegPerRad; }
+
+}  // namespace
+
+// ENU, the Tracker's own frame: heading CCW from east, left turn positive. The UAV heads
+// north-east (45 degrees) and turns left by one Table I action (2 pi / 64 = 5.625 degrees in
+// 1 s): setpoint 50.625 degrees, turn rate 0.09817 rad/s, lateral acceleration
+// 12 m/s * 0.09817 rad/s = 1.178 m/s^2 to the left, bank atan(1.178 / 9.80665) = 6.85 degrees
+// left wing down. Tolerances: 1e-3 degrees and 1e-4 in rad, rad/s, m/s^2 (Q16 rounding).
+TEST(CommandConventions, EnuLeftTurnIsPositive) {
+  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  tracker::CommandBuilder commands;
+  commands.Init(params, params.heading_count);
+  const tracker::Command c =
+      commands.ForAction(1, Angle::FromHeadingIndex(8, 64), 0, tracker::CommandSource::kLookup);
+  DOUBLES_EQUAL(50.625, Degrees(c.heading_setpoint), 1e-3);
+  DOUBLES_EQUAL(0.098175, c.turn_rate_rad_s.raw() / 65536.0, 1e-4);
+  DOUBLES_EQUAL(1.178097, c.lateral_accel_m_s2.raw() / 65536.0, 1e-4);
+  DOUBLES_EQUAL(6.8534, c.bank_angle_rad.raw() / 65536.0 * kDegPerRad, 1e-2);
+  // A right turn is the mirror image.
+  const tracker::Command r =
+      commands.ForAction(-1, Angle::FromHeadingIndex(8, 64), 0, tracker::CommandSource::kLookup);
+  DOUBLES_EQUAL(39.375, Degrees(r.heading_setpoint), 1e-3);
+  CHECK(r.turn_rate_rad_s.raw() < 0 && r.lateral_accel_m_s2.raw() < 0 &&
+        r.bank_angle_rad.raw() < 0);
+}
+
+// NED (PX4, ArduPilot): yaw CW from north, right turn positive. A UAV 100 m north and 200 m
+// east with yaw 30 degrees is at ENU (200 m, 100 m) heading 60 degrees; the wind 3 m/s from
+// the north (blowing south) and 1 m/s east is ENU (1, -3) m/s. The same left turn (+1 action)
+// is, in NED, the yaw setpoint 30 - 5.625 = 24.375 degrees, yaw rate -0.09817 rad/s, lateral
+// acceleration -1.178 m/s^2 and roll -6.85 degrees. Yaw 0 (north) is ENU 90 degrees, yaw 90
+// (east) ENU 0, yaw 180 (south) ENU -90, yaw -90 (west) ENU 180 (-180: the BAM32 range).
+TEST(CommandConventions, NedRightTurnIsPositive) {
+  const Angle yaw_30 = Angle::FromHeadingIndex(1, 12);  // 30 degrees
+  const tracker::OwnState own = tracker::OwnStateFromNed(100000, 200000, yaw_30);
+  LONGS_EQUAL(200000, own.x_mm);
+  LONGS_EQUAL(100000, own.y_mm);
+  DOUBLES_EQUAL(60.0, Degrees(own.heading), 1e-3);
+  const tracker::Wind wind = tracker::WindFromNed(-3000, 1000);
+  LONGS_EQUAL(1000, wind.x_mm_s);
+  LONGS_EQUAL(-3000, wind.y_mm_s);
+  const mdptrack::estimate::Observation obs = tracker::ObservationFromNed(-5000, 7000, 2500);
+  LONGS_EQUAL(7000, obs.x_mm);
+  LONGS_EQUAL(-5000, obs.y_mm);
+  LONGS_EQUAL(2500, obs.sigma_mm);
+
+  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  tracker::CommandBuilder commands;
+  commands.Init(params, params.heading_count);
+  const tracker::Command c = commands.ForAction(1, own.heading, 0, tracker::CommandSource::kLookup);
+  const tracker::NedCommand ned = tracker::ToNed(c);
+  DOUBLES_EQUAL(24.375, Degrees(ned.yaw_setpoint), 1e-3);
+  DOUBLES_EQUAL(-0.098175, ned.yaw_rate_rad_s.raw() / 65536.0, 1e-4);
+  DOUBLES_EQUAL(-0.098175, ned.heading_change_rad.raw() / 65536.0, 1e-4);
+  DOUBLES_EQUAL(-1.178097, ned.lateral_accel_m_s2.raw() / 65536.0, 1e-4);
+  DOUBLES_EQUAL(-6.8534, ned.roll_rad.raw() / 65536.0 * kDegPerRad, 1e-2);
+  // The cardinal directions, exactly.
+  LONGS_EQUAL(Angle::QuarterTurn().raw_bam32(), tracker::EnuHeadingFromNedYaw(Angle()).raw_bam32());
+  LONGS_EQUAL(0, tracker::EnuHeadingFromNedYaw(Angle::QuarterTurn()).raw_bam32());
+  LONGS_EQUAL((-Angle::QuarterTurn()).raw_bam32(),
+              tracker::EnuHeadingFromNedYaw(Angle::HalfTurn()).raw_bam32());
+  LONGS_EQUAL(Angle::HalfTurn().raw_bam32(),
+              tracker::EnuHeadingFromNedYaw(-Angle::QuarterTurn()).raw_bam32());
+  // The map is its own inverse.
+  for (int32_t k = -32; k < 32; ++k) {
+    const Angle a = Angle::FromHeadingIndex(k, 64);
+    LONGS_EQUAL(a.raw_bam32(),
+                tracker::NedYawFromEnuHeading(tracker::EnuHeadingFromNedYaw(a)).raw_bam32());
+  }
 }

@@ -114,18 +114,20 @@ TEST(CApi, FloatBoundaryRejectsNanAndInf) {
   LONGS_EQUAL(0,
               cmd.status_flags & (MDPTRACK_FLAG_OBSERVATION_INVALID | MDPTRACK_FLAG_WIND_INVALID));
   // A NaN coordinate, or a negative or NaN sigma, makes the observation invalid: ignored.
+  uint64_t time_us = 0;
   for (const mdptrack_observation_f& bad :
        {mdptrack_observation_f{nan, 20.0f, 0.0f}, mdptrack_observation_f{10.0f, 20.0f, -1.0f},
         mdptrack_observation_f{10.0f, 20.0f, nan}}) {
     LONGS_EQUAL(MDPTRACK_OK,
-                mdptrack_tracker_update_f(&storage, 1000000, &bad, &own, nullptr, &cmd));
+                mdptrack_tracker_update_f(&storage, time_us += 1000000, &bad, &own, nullptr, &cmd));
     CHECK(cmd.status_flags & MDPTRACK_FLAG_OBSERVATION_INVALID);
     CHECK(cmd.status_flags & MDPTRACK_FLAG_NO_OBSERVATION);
   }
   // A NaN wind, or one beyond 100 m/s, is ignored and flagged; the observation still counts.
   for (const mdptrack_wind_f& bad :
        {mdptrack_wind_f{nan, 0.0f}, mdptrack_wind_f{0.0f, inf}, mdptrack_wind_f{100.5f, 0.0f}}) {
-    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update_f(&storage, 2000000, &obs, &own, &bad, &cmd));
+    LONGS_EQUAL(MDPTRACK_OK,
+                mdptrack_tracker_update_f(&storage, time_us += 1000000, &obs, &own, &bad, &cmd));
     CHECK(cmd.status_flags & MDPTRACK_FLAG_WIND_INVALID);
     LONGS_EQUAL(0, cmd.status_flags & MDPTRACK_FLAG_NO_OBSERVATION);
   }

@@ -733,3 +733,208 @@ TEST(TrackerWind, WindOutOfRangeIsIgnoredAndFlagged) {
     LONGS_EQUAL(a.status | tracker::kStatusWindInvalid, b.status);
   }
 }
+
+namespace {
+
+// A target driving east at 5 m/s from the origin, the UAV 40 m behind it and 70 m to its
+// left flying east (inside the grid): the input at time t_us.
+tracker::UpdateInput EastboundAt(uint64_t t_us, mdptrack::estimate::Observation* obs,
+                                 bool with_fix) {
+  const auto x_mm = static_cast<int32_t>(t_us / 200U);  // 5 m/s = 1 mm per 200 us
+  *obs = {x_mm, 0};
+  tracker::UpdateInput input;
+  input.time_us = t_us;
+  input.observation = with_fix ? obs : nullptr;
+  input.own = {x_mm - 40000, 70000, Angle()};
+  return input;
+}
+
+}  // namespace
+
+TEST_GROUP(TrackerTime) {
+  tracker::Tracker* t = nullptr;
+  void setup() override { t = new tracker::Tracker(); }
+  void teardown() override { delete t; }
+  void Init(tracker::ControllerMode mode) {
+    auto config = tracker::DefaultConfig(Shared().params);
+    config.mode = mode;
+    CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kOk);
+  }
+};
+
+// A repeated or backward time returns the command in force, flagged, and leaves the estimate
+// exactly as it was.
+TEST(TrackerTime, RepeatedOrBackwardTimeChangesNothing) {
+  Init(tracker::ControllerMode::kLookup);
+  mdptrack::estimate::Observation obs{};
+  tracker::Command last{};
+  for (uint64_t k = 0; k < 6; ++k) last = t->Update(EastboundAt(k * 1000000U, &obs, true));
+  const mdptrack::estimate::TargetEstimate before = t->estimate();
+  for (const uint64_t bad_us : {uint64_t{5000000}, uint64_t{4000000}, uint64_t{0}}) {
+    tracker::UpdateInput input = EastboundAt(bad_us, &obs, true);
+    obs = {obs.x_mm + 500000, 300000};  // a wild fix: it must not reach the estimator
+    const tracker::Command c = t->Update(input);
+    CHECK(c.status & tracker::kStatusTimeNotIncreasing);
+    LONGS_EQUAL(last.action_steps, c.action_steps);
+    LONGS_EQUAL(last.heading_setpoint.raw_bam32(), c.heading_setpoint.raw_bam32());
+    CHECK(c.source == last.source);
+    CHECK_FALSE(t->last_step().decided);
+    LONGS_EQUAL(before.x_mm, t->estimate().x_mm);
+    LONGS_EQUAL(before.y_mm, t->estimate().y_mm);
+    LONGS_EQUAL(before.vx_m_s.raw(), t->estimate().vx_m_s.raw());
+    LONGS_EQUAL(before.rejected_total, t->estimate().rejected_total);
+  }
+  // The next later call decides again.
+  const tracker::Command next = t->Update(EastboundAt(6000000U, &obs, true));
+  LONGS_EQUAL(0, next.status & tracker::kStatusTimeNotIncreasing);
+  CHECK(t->last_step().decided);
+}
+
+// A 10 Hz caller: one decision per step (at 0, 1, 2 ... s), the calls between return the
+// command in force, flagged, and still feed the estimator (its velocity is right to 1 cm/s
+// after a few steps, from 10 fixes a second).
+TEST(TrackerTime, TenHertzCallerDecidesOncePerStep) {
+  Init(tracker::ControllerMode::kOnline);
+  mdptrack::estimate::Observation obs{};
+  int32_t decided = 0;
+  tracker::Command in_force{};
+  for (uint64_t k = 0; k <= 100; ++k) {
+    const tracker::Command c = t->Update(EastboundAt(k * 100000U, &obs, true));
+    const bool at_instant = k % 10 == 0;
+    CHECK_EQUAL(at_instant, t->last_step().decided);
+    if (at_instant) {
+      ++decided;
+      in_force = c;
+      LONGS_EQUAL(0, c.status & tracker::kStatusBetweenDecisions);
+    } else {
+      CHECK(c.status & tracker::kStatusBetweenDecisions);
+      LONGS_EQUAL(in_force.action_steps, c.action_steps);
+      LONGS_EQUAL(in_force.heading_setpoint.raw_bam32(), c.heading_setpoint.raw_bam32());
+    }
+    LONGS_EQUAL(0, c.status & tracker::kStatusGapPredicted);
+  }
+  LONGS_EQUAL(11, decided);
+  DOUBLES_EQUAL(5.0, t->estimate().vx_m_s.raw() / 65536.0, 0.01);
+  DOUBLES_EQUAL(0.0, t->estimate().vy_m_s.raw() / 65536.0, 0.01);
+}
+
+// A 0.2 Hz caller: every call is more than a step after the last, so each one decides,
+// predicted across the gap and flagged; the finite interval gives the velocity exactly.
+TEST(TrackerTime, FifthHertzCallerDecidesAtEveryCallAcrossTheGap) {
+  Init(tracker::ControllerMode::kLookup);
+  mdptrack::estimate::Observation obs{};
+  for (uint64_t k = 0; k < 8; ++k) {
+    const tracker::Command c = t->Update(EastboundAt(k * 5000000U, &obs, true));
+    CHECK(t->last_step().decided);
+    CHECK_EQUAL(k > 0, (c.status & tracker::kStatusGapPredicted) != 0);
+    LONGS_EQUAL(0, c.status & tracker::kStatusBetweenDecisions);
+  }
+  DOUBLES_EQUAL(5.0, t->estimate().vx_m_s.raw() / 65536.0, 1e-3);
+}
+
+// A caller at the model's rate whose timer jitters by 20 ms either way still decides at every
+// call (decision_tolerance_ms = 50).
+TEST(TrackerTime, JitterWithinTheToleranceDecidesAtEveryCall) {
+  Init(tracker::ControllerMode::kLookup);
+  mdptrack::estimate::Observation obs{};
+  for (uint64_t k = 0; k < 20; ++k) {
+    const uint64_t jitter_us = k % 2 == 0 ? 0 : 40000;  // 1.04, 1.96, 3.04, ...
+    const tracker::Command c =
+        t->Update(EastboundAt(k * 1000000U + jitter_us - 20000U * (k > 0), &obs, true));
+    CHECK(t->last_step().decided);
+    LONGS_EQUAL(0, c.status & (tracker::kStatusBetweenDecisions | tracker::kStatusGapPredicted));
+  }
+}
+
+// 30 s without a call: the next call decides across the gap; with a fix it starts the track
+// again (the estimate would have been stale), without one the target is lost.
+TEST(TrackerTime, ThirtySecondGap) {
+  Init(tracker::ControllerMode::kLookup);
+  mdptrack::estimate::Observation obs{};
+  for (uint64_t k = 0; k < 10; ++k)
+    static_cast<void>(t->Update(EastboundAt(k * 1000000U, &obs, true)));
+  tracker::Command c = t->Update(EastboundAt(39000000U, &obs, true));
+  CHECK(t->last_step().decided);
+  CHECK(c.status & tracker::kStatusGapPredicted);
+  CHECK(t->last_step().estimate_status == mdptrack::estimate::EstimateStatus::kReinitialised);
+  LONGS_EQUAL(0, c.status & tracker::kStatusTargetLost);
+  c = t->Update(EastboundAt(69000000U, &obs, false));
+  CHECK(c.status & tracker::kStatusGapPredicted);
+  CHECK(c.status & tracker::kStatusTargetLost);
+  CHECK(c.source == tracker::CommandSource::kLoiter);
+}
+
+// No fix for longer than lost_after_ms: the Tracker loiters on the minimum-turn-radius circle
+// around the last estimate, which drifts with the wind; the first fix re-acquires. The UAV is
+// flown through the air at the airspeed (positions over the ground add the wind's drift). It
+// was circling clockwise when the target was lost, so reaching the counter-clockwise circle
+// takes about a minute of full turns (measured: within 5 m from 70 s on); from 72 s on it must
+// stay within 10 m of the drifting circle (one action per second on a 60 m circle: measured
+// 4.3 m at most).
+TEST(TrackerTime, LostTargetLoitersWithTheWindAndReacquires) {
+  Init(tracker::ControllerMode::kLookup);
+  const tracker::Wind wind{4000, 1000};
+  const int32_t radius_mm = Shared().params.min_turn_radius_mm;
+  const int64_t airspeed_mm_s = Shared().params.uav_speed_mm_s;
+  int64_t x_mm = -40000;
+  int64_t y_mm = 70000;
+  Angle heading;
+  mdptrack::estimate::Observation obs{};
+  int64_t centre_x_mm = 0;
+  int64_t centre_y_mm = 0;
+  int32_t lost_steps = 0;
+  double worst_off_circle_m = 0.0;
+  for (int32_t k = 0; k < 100; ++k) {
+    const bool with_fix = k < 10 || k >= 90;
+    obs = {5000 * std::min<int32_t>(k, 9), 0};  // The target stops being seen at 45 m east.
+    tracker::UpdateInput input;
+    input.time_us = static_cast<uint64_t>(k) * 1000000U;
+    input.observation = with_fix ? &obs : nullptr;
+    input.own = {static_cast<int32_t>(x_mm), static_cast<int32_t>(y_mm), heading};
+    input.wind = &wind;
+    const tracker::Command c = t->Update(input);
+    const bool lost = (c.status & tracker::kStatusTargetLost) != 0;
+    CHECK_EQUAL(lost, c.source == tracker::CommandSource::kLoiter);
+    CHECK_EQUAL(lost, t->target_lost());
+    // Lost once more than 10 s passed since the fix at 9 s, until the fix at 90 s.
+    CHECK_EQUAL(k >= 20 && k < 90, lost);
+    if (k == 20) {
+      centre_x_mm = t->estimate().x_mm;  // The last estimate (stale at 19 s: 10 s of drift).
+      centre_y_mm = t->estimate().y_mm;
+    }
+    if (lost) {
+      ++lost_steps;
+      const double off_m = std::fabs(std::hypot(static_cast<double>(x_mm - centre_x_mm),
+                                                static_cast<double>(y_mm - centre_y_mm)) -
+                                     radius_mm) /
+                           1000.0;
+      if (k >= 72) worst_off_circle_m = std::max(worst_off_circle_m, off_m);
+    }
+    if (k == 90)
+      CHECK(t->last_step().estimate_status == mdptrack::estimate::EstimateStatus::kInitialised);
+    // One step: turn, fly through the air, drift with it; the circle drifts too.
+    heading = heading + Angle::FromHeadingIndex(c.action_steps, Shared().view.heading_count);
+    const mdptrack::fixed::SinCos<30> sc = mdptrack::fixed::SinCosQ30(heading);
+    x_mm += airspeed_mm_s * sc.cos.raw() / (int64_t{1} << 30) + wind.x_mm_s;
+    y_mm += airspeed_mm_s * sc.sin.raw() / (int64_t{1} << 30) + wind.y_mm_s;
+    if (k >= 20) {
+      centre_x_mm += wind.x_mm_s;
+      centre_y_mm += wind.y_mm_s;
+    }
+  }
+  LONGS_EQUAL(70, lost_steps);
+  std::printf("\nloiter: worst distance from the drifting circle %.1f m\n", worst_off_circle_m);
+  CHECK(worst_off_circle_m < 10.0);
+}
+
+TEST(TrackerTime, BadTimingConfigIsRefused) {
+  auto config = tracker::DefaultConfig(Shared().params);
+  config.lost_after_ms = 0;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadTimingConfig);
+  config = tracker::DefaultConfig(Shared().params);
+  config.decision_tolerance_ms = Shared().params.step_ms / 4 + 1;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadTimingConfig);
+  config.decision_tolerance_ms = -1;
+  CHECK(t->Init(Shared().view, config) == tracker::InitStatus::kBadTimingConfig);
+  STRCMP_EQUAL("bad_timing_config", tracker::InitStatusName(tracker::InitStatus::kBadTimingConfig));
+}

@@ -3,10 +3,22 @@
  * The caller owns the storage (static, no heap): declare one mdptrack_tracker per tracked
  * target, e.g. `static mdptrack_tracker tracker;`, initialise it with a table blob that must
  * stay valid (normally the flash-resident Table I set), then call mdptrack_tracker_update()
- * once per decision step (ModelParams::step_ms, 1 s for Table I).
+ * at any rate with a monotonic time_us: it decides once per decision step
+ * (ModelParams::step_ms, 1 s for Table I; the first call decides), fuses the fixes of calls in
+ * between and returns the command in force for them (FLAG_BETWEEN_DECISIONS), predicts across
+ * gaps (FLAG_GAP_PREDICTED), ignores a time not after the previous one
+ * (FLAG_TIME_NOT_INCREASING), and loiters after 10 s without a fix (FLAG_TARGET_LOST).
  *
  * Units: positions in millimetres (int32), velocities in mm/s, angles in radians Q16.16
- * (int32, value * 65536), counter-clockwise from world +x, times in microseconds. The *_f variants
+ * (int32, value * 65536), times in microseconds.
+ * Frame: ENU. x east, y north; headings counter-clockwise from +x (east); a left turn is
+ * positive (heading change, turn rate, lateral acceleration, bank angle left wing down).
+ * From NED (PX4, ArduPilot: x north, y east, yaw clockwise from north, right turn positive):
+ * x = east, y = north, heading = pi/2 - yaw; back: yaw setpoint = pi/2 - heading setpoint,
+ * yaw rate = -turn rate, lateral acceleration (right positive) = -lateral_accel, roll = -bank.
+ * Example: north 100 m, east 200 m, yaw 30 deg -> x 200000, y 100000, heading 60 deg; a
+ * command with heading_setpoint 65.625 deg and turn_rate +0.0982 rad/s is, in NED, yaw
+ * setpoint 24.375 deg and yaw rate -0.0982 rad/s. (C++: mdptrack/tracker/ned.hpp.) The *_f variants
  * take float metres and radians and check them (NaN, inf, out of range) without using
  * floating-point arithmetic. Every function returns an mdptrack_status; MDPTRACK_OK is 0. */
 #ifndef MDPTRACK_MDPTRACK_H_
@@ -88,7 +100,7 @@ typedef struct mdptrack_command {
   int32_t turn_rate_q16;      /* rad/s Q16 */
   int32_t bank_angle_q16;     /* rad Q16, positive for a left turn */
   uint32_t status_flags;      /* MDPTRACK_FLAG_* bits */
-  uint32_t source;            /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target */
+  uint32_t source; /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target, 4 loiter */
   /* heading through the air to reach by the end of the step, rad Q16 in [-pi, pi), CCW from
    * +x: the own heading of the decision plus the heading change */
   int32_t heading_setpoint_q16;

@@ -11,6 +11,10 @@
 /// Model (per axis, x and y independent with identical noise, so one covariance serves both):
 ///   state (p, v), F = [[1, dT], [0, 1]], H = [1, 0], R = obs_sigma^2,
 ///   Q = accel_sigma^2 * [[dT^4/4, dT^3/2], [dT^3/2, dT^2]] (discrete white acceleration).
+/// Variable interval: an interval dt is predicted as whole steps of step_ms (F and Q of the
+/// step, computed once) and then one rest of dt mod step_ms (F and Q of the rest), never
+/// beyond the stale time (so at most kMaxStaleAfterMissed + 1 predictions per call); at
+/// dt = step_ms this is exactly one step. Q16 resolves dt to 15 us.
 /// Initialisation: the first fix sets the position; the second sets the velocity by finite
 /// difference over the elapsed time T and P = [[R, R/T], [R/T, 2R/T^2]].
 /// Update: S = P00 + R; gate (nu_x^2 + nu_y^2) <= g^2 S; K = [P00, P01] / S;
@@ -43,10 +47,16 @@ class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
   /// config_status() says why.
   explicit CvKalmanFilter(const EstimatorConfig& config);
 
-  /// One step with an observation: initialise, fuse, or reject (see EstimateStatus).
-  [[nodiscard]] EstimateStatus Step(const Observation& obs);
-  /// One step without an observation (dropout): predict, or mark stale.
-  [[nodiscard]] EstimateStatus Predict();
+  /// An observation dt_us (>= 0; negative counts as 0) after the previous call: initialise,
+  /// predict and fuse, or reject (see EstimateStatus).
+  [[nodiscard]] EstimateStatus Step(const Observation& obs, int64_t dt_us);
+  /// No observation for dt_us (>= 0) since the previous call: predict (up to the stale
+  /// time), or mark stale.
+  [[nodiscard]] EstimateStatus Predict(int64_t dt_us);
+  /// One step of step_ms: Step(obs, step_ms * 1000).
+  [[nodiscard]] EstimateStatus Step(const Observation& obs) { return Step(obs, StepUs()); }
+  /// One step of step_ms: Predict(step_ms * 1000).
+  [[nodiscard]] EstimateStatus Predict() { return Predict(StepUs()); }
   /// Forgets everything (back to kNone).
   void Reset();
 
@@ -59,20 +69,27 @@ class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
   [[nodiscard]] Covariance covariance() const { return {p00_, p01_, p11_}; }
 
  private:
+  /// F and Q of one prediction interval.
+  struct Transition {
+    fixed::Q16 dt_s;
+    fixed::Q16 dt2_s2;
+    fixed::Q16 q00_m2;
+    fixed::Q16 q01_m2_s;
+    fixed::Q16 q11_m2_s2;
+  };
+  [[nodiscard]] Transition TransitionFor(int64_t dt_us) const;
   void Initialise(const Observation& obs);
-  void TwoPointInitialise(const Observation& obs);
-  void PredictState();
+  void TwoPointInitialise(const Observation& obs, int64_t dt_us);
+  void PredictFor(int64_t dt_us);
+  void PredictState(const Transition& transition);
   void Recentre();
   void Publish();
   [[nodiscard]] bool Maneuvering() const;
   friend class EstimatorBase<CvKalmanFilter>;
 
-  fixed::Q16 dt_s_;
-  fixed::Q16 dt2_s2_;
+  fixed::Q16 a2_m2_s4_;  // accel_sigma^2
+  Transition step_;      // of step_ms
   fixed::Q16 r_m2_;
-  fixed::Q16 q00_m2_;
-  fixed::Q16 q01_m2_s_;
-  fixed::Q16 q11_m2_s2_;
   fixed::Q16 gate2_;         // (gate sigma)^2
   fixed::Q16 maneuver_nis_;  // detector threshold; 0: off
 

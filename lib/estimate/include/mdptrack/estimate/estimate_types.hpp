@@ -2,7 +2,10 @@
 /// What both target estimators share: their configuration, their per-step status and the
 /// estimate they publish (which lib/frame's TargetMotion takes as x_mm, y_mm, course, speed).
 ///
-/// Time: each call to Step() or Predict() is one decision step of EstimatorConfig::step_ms.
+/// Time: Step(obs, dt_us) and Predict(dt_us) cover dt_us since the estimator's previous call
+/// (any interval: a 50 Hz or a 0.2 Hz caller); Step(obs) and Predict() cover one step of
+/// EstimatorConfig::step_ms, and at dt_us = step_ms * 1000 both compute the same bits. The
+/// estimate turns stale once stale_after_missed * step_ms pass without an accepted observation.
 /// Heading hold: when the speed estimate falls below hold_below_speed_mm_s the published
 /// course freezes at the last good course (course_held = true) until the speed rises to
 /// release_above_speed_mm_s (hysteresis, so a parked target's noise cannot spin the target
@@ -16,6 +19,9 @@
 
 namespace mdptrack::estimate {
 
+/// Largest EstimatorConfig::stale_after_missed: it bounds every prediction to 60 steps.
+inline constexpr int32_t kMaxStaleAfterMissed = 60;
+
 struct EstimatorConfig {
   int32_t step_ms;                  ///< Step Delta_T, [10, 10000] ms.
   int32_t obs_sigma_mm;             ///< Observation noise sigma per axis (Kalman), [100, 100000].
@@ -23,8 +29,10 @@ struct EstimatorConfig {
   int32_t gate_millisigma;          ///< Kalman gate on the innovation, sigma * 1000, [1000, 20000].
   int32_t gate_distance_mm;         ///< Finite-difference gate on |z - prediction|, [1, 1e8] mm.
   int32_t reinit_after_rejections;  ///< Consecutive rejections that re-initialise, [1, 1000].
-  int32_t stale_after_missed;       ///< Missed steps after which the estimate is stale, [1, 60].
-  int32_t hold_below_speed_mm_s;    ///< Heading hold engages below this speed, [0, 100000].
+  /// The estimate turns stale after stale_after_missed * step_ms without an accepted
+  /// observation, [1, kMaxStaleAfterMissed].
+  int32_t stale_after_missed;
+  int32_t hold_below_speed_mm_s;     ///< Heading hold engages below this speed, [0, 100000].
   int32_t release_above_speed_mm_s;  ///< ... and releases at or above this, >= hold_below.
   /// Manoeuvre detector (Kalman): when the running mean of the per-axis normalised innovation
   /// squared exceeds maneuver_nis_milli / 1000, the next prediction adds maneuver_q_scale * Q
@@ -74,8 +82,8 @@ enum class EstimateQuality : uint8_t {
   kNone = 0,      ///< No observation yet: nothing is valid.
   kPositionOnly,  ///< One observation: position valid, velocity 0 and course held.
   kTracking,      ///< Position and velocity valid.
-  kStale,         ///< Too many missed steps: frozen at the last prediction; the next valid
-                  ///< observation re-initialises.
+  kStale,         ///< No accepted observation for the stale time: frozen at the last
+                  ///< prediction; the next valid observation re-initialises.
 };
 
 /// What one Step() or Predict() did. Values below kRejectedNotFinite changed the estimate;
@@ -83,9 +91,10 @@ enum class EstimateQuality : uint8_t {
 enum class EstimateStatus : uint8_t {
   kInitialised = 0,     ///< First observation (or after stale/reset): position set.
   kUpdated,             ///< Observation accepted and fused.
-  kPredicted,           ///< No observation: predicted one step.
+  kPredicted,           ///< No observation: predicted over the interval.
   kRejectedOutlier,     ///< Observation outside the gate: counted, predicted instead.
-  kReinitialised,       ///< Too many consecutive rejections (or stale): restarted from this fix.
+  kReinitialised,       ///< Too many consecutive rejections, or stale (also: this fix came
+                        ///< later than the stale time): restarted from this fix.
   kStale,               ///< No observation and the estimate is (now) stale; not predicted.
   kRejectedNotFinite,   ///< NaN/inf input: estimate unchanged, time not advanced.
   kRejectedOutOfRange,  ///< Input beyond kMaxObservationMm: unchanged, time not advanced.
@@ -106,15 +115,21 @@ struct TargetEstimate {
   fixed::Angle course;   ///< atan2(vy, vx), or the held course (see course_held).
   bool course_held;      ///< True when the course is held (slow or no velocity yet).
   EstimateQuality quality;
-  int32_t missed_steps;            ///< Steps since the last accepted observation.
+  int32_t missed_steps;  ///< Calls since the last accepted observation.
+  /// Time since the last accepted observation, microseconds, capped at the stale time.
+  int64_t since_fix_us;
   int32_t consecutive_rejections;  ///< Gate rejections in a row.
   uint32_t rejected_total;         ///< All gate rejections since construction (saturating).
   bool maneuver;  ///< Kalman: the manoeuvre detector is on (the next prediction is boosted).
 };
 
-/// One step without an accepted observation, shared by both estimators: missed_steps + 1
-/// (saturating), and the estimate turns stale at config.stale_after_missed.
-void CountMissedStep(const EstimatorConfig& config, TargetEstimate* estimate);
+/// The stale time, microseconds: stale_after_missed * step_ms * 1000.
+[[nodiscard]] int64_t StaleAfterUs(const EstimatorConfig& config);
+
+/// One call of dt_us (>= 0) without an accepted observation, shared by both estimators:
+/// missed_steps + 1 (saturating), since_fix_us + dt_us (capped at the stale time), and the
+/// estimate turns stale when since_fix_us reaches the stale time.
+void CountMissedTime(const EstimatorConfig& config, int64_t dt_us, TargetEstimate* estimate);
 
 /// The heading-hold state machine shared by both estimators.
 class CourseHold {

@@ -47,25 +47,40 @@ class EstimatorBase {
     estimate_.quality = EstimateQuality::kNone;
   }
 
+  /// The nominal step, microseconds.
+  [[nodiscard]] int64_t StepUs() const { return int64_t{config_.step_ms} * 1000; }
+
+  /// True when a fix dt_us after the previous call comes later than the stale time after the
+  /// last accepted one: the estimate would have turned stale by then, so the fix restarts it.
+  [[nodiscard]] bool LaterThanStale(int64_t dt_us) const {
+    return estimate_.since_fix_us + dt_us > StaleAfterUs(config_);
+  }
+
+  /// The part of a dt_us without a fix worth predicting: up to the stale time, >= 0.
+  [[nodiscard]] int64_t PredictableUs(int64_t dt_us) const {
+    const int64_t left_us = StaleAfterUs(config_) - estimate_.since_fix_us;
+    return dt_us < left_us ? (dt_us > 0 ? dt_us : 0) : (left_us > 0 ? left_us : 0);
+  }
+
   /// `obs` failed the gate: counted (rejected_total saturating); after
   /// reinit_after_rejections in a row the estimator restarts from it (kReinitialised),
-  /// otherwise the step counts as missed (kRejectedOutlier).
-  [[nodiscard]] EstimateStatus RejectOutlier(const Observation& obs) {
+  /// otherwise the call counts as missed over dt_us (kRejectedOutlier).
+  [[nodiscard]] EstimateStatus RejectOutlier(const Observation& obs, int64_t dt_us) {
     if (estimate_.rejected_total < UINT32_MAX) ++estimate_.rejected_total;
     ++estimate_.consecutive_rejections;
     if (estimate_.consecutive_rejections >= config_.reinit_after_rejections) {
       Self().Initialise(obs);
       return EstimateStatus::kReinitialised;
     }
-    CountMissedStep(config_, &estimate_);
+    CountMissedTime(config_, dt_us, &estimate_);
     Self().Publish();
     return EstimateStatus::kRejectedOutlier;
   }
 
-  /// The end of a Predict() that predicted: one missed step, published; kStale if the estimate
-  /// turned stale, kPredicted otherwise.
-  [[nodiscard]] EstimateStatus CountPrediction() {
-    CountMissedStep(config_, &estimate_);
+  /// The end of a Predict() that predicted: one missed call of dt_us, published; kStale if the
+  /// estimate turned stale, kPredicted otherwise.
+  [[nodiscard]] EstimateStatus CountPrediction(int64_t dt_us) {
+    CountMissedTime(config_, dt_us, &estimate_);
     Self().Publish();
     return estimate_.quality == EstimateQuality::kStale ? EstimateStatus::kStale
                                                         : EstimateStatus::kPredicted;

@@ -60,20 +60,30 @@ class MotionEstimator {
   [[nodiscard]] MotionEstimatorStatus Init(EstimatorKind kind, const EstimatorConfig& estimator,
                                            const MotionTrendConfig& trend, MotionTrendUse use);
 
-  /// One step: fuses `observation` (or predicts when it is nullptr). A refused observation
-  /// (kRejectedNotFinite, kRejectedOutOfRange) leaves the estimate alone and the step is
-  /// predicted; the status is the refusal. With kOn every step that ends with an estimate
-  /// enters the trend's history.
+  /// One decision step at time_us: fuses `observation` (or predicts to time_us when it is
+  /// nullptr). A refused observation (kRejectedNotFinite, kRejectedOutOfRange) leaves the
+  /// estimate alone and the step is predicted; the status is the refusal. With kOn every
+  /// step that ends with an estimate enters the trend's history (the trend counts decision
+  /// steps). time_us is the stage's clock: the interval since its previous call is what the
+  /// estimator predicts over (a time not after it counts as no interval).
+  [[nodiscard]] MotionStep Step(const Observation* observation, uint64_t time_us);
+  /// One decision step of step_ms after the previous call (the first call at time 0).
   [[nodiscard]] MotionStep Step(const Observation* observation);
+  /// An observation at time_us between decision steps: fused (the estimate moves to
+  /// time_us), the trend untouched. A refused observation changes nothing, the clock neither.
+  [[nodiscard]] EstimateStatus Fuse(const Observation& observation, uint64_t time_us);
 
-  /// Forgets the target and the trend's history; keeps the configuration.
+  /// Forgets the target and the trend's history; keeps the configuration and the clock.
   void Reset();
 
   [[nodiscard]] const TargetEstimate& estimate() const;
   [[nodiscard]] EstimatorKind kind() const { return kind_; }
 
  private:
-  [[nodiscard]] EstimateStatus StepEstimator(const Observation* observation);
+  [[nodiscard]] EstimateStatus StepEstimator(const Observation* observation, int64_t dt_us);
+  /// The interval from the clock to time_us (0 when not after it; one step before any call),
+  /// and the clock moved to time_us.
+  [[nodiscard]] int64_t Advance(uint64_t time_us);
 
   static constexpr size_t kStorageAlign = 8;
   /// The larger estimator plus the interface's vtable pointer, rounded up to the alignment
@@ -91,6 +101,9 @@ class MotionEstimator {
   MotionTrend trend_;
   MotionTrendUse use_ = MotionTrendUse::kOff;
   int32_t hold_below_speed_mm_s_ = 0;  ///< The estimator's hold speed, for the lead's course.
+  int64_t step_us_ = 1000000;          ///< The estimator's step.
+  uint64_t time_us_ = 0;               ///< The clock: the time of the last call.
+  bool has_time_ = false;              ///< False until the first call after Init().
 };
 
 }  // namespace mdptrack::estimate

@@ -49,6 +49,7 @@ enum class CommandSource : uint8_t {
   kLookup = 1,        ///< The coarse table.
   kRefine = 2,        ///< The online refinement.
   kTurnToTarget = 3,  ///< Outside the coarse grid.
+  kLoiter = 4,        ///< The target is lost: loitering around its last estimate.
 };
 
 /// One step's guidance output.
@@ -101,6 +102,15 @@ class CommandBuilder {
   [[nodiscard]] Command TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
                                          const frame::UavPose& uav, uint32_t status) const;
 
+  /// The target is lost: loiter counter-clockwise on the circle of the model's minimum turn
+  /// radius around (centre_x_mm, centre_y_mm): the TurnTowardTarget action toward the point
+  /// of the circle a lead angle (twice the turn of one step at the airspeed on that circle,
+  /// at most a quarter turn) ahead of the UAV's own angle around the centre. From far away
+  /// that point lies on the near side of the circle, so the UAV flies to it and then along
+  /// it. Source kLoiter. Needs Init().
+  [[nodiscard]] Command Loiter(int32_t centre_x_mm, int32_t centre_y_mm, const frame::UavPose& uav,
+                               uint32_t status) const;
+
   /// Action 0, all zero but `status` and the heading setpoint (`heading`), source
   /// kHoldHeading: the only command that needs no table (the same as ForAction(0, heading,
   /// ...) of any model, whose action 0 changes nothing).
@@ -109,6 +119,8 @@ class CommandBuilder {
  private:
   int32_t heading_count_ = 1;
   int32_t max_steps_ = 0;
+  int32_t loiter_radius_mm_ = 0;
+  fixed::Angle loiter_lead_;
   /// ActionKinematics at index action + max_steps_; all zero (= action 0) before Init().
   std::array<Command, model::kMaxActions> by_action_{};
 };

@@ -1,12 +1,10 @@
 #pragma once
-/// The top-level guidance object: observation, own state and wind in, heading command out,
-/// once per step. It wires
-/// four owned stages and owns the timing (one Update() per decision step of
-/// ModelParams::step_ms, and what a step without a target or outside the grid does):
+/// The top-level guidance object: observation, own state and wind in, heading command out.
+/// It wires four owned stages and owns the timing:
 ///   1. motion (estimate::MotionEstimator): the target estimator chosen at Init (Kalman by
-///      default, or the paper's finite difference) fuses the observation, or predicts through
-///      a dropout or a refused observation; in online mode the motion trend adds the
-///      acceleration for the rollouts and the velocity lead (estimate/motion_trend.hpp);
+///      default, or the paper's finite difference) fuses each observation at its time, and
+///      predicts over the real interval (any caller rate); in online mode the motion trend
+///      adds the acceleration for the rollouts and the velocity lead (estimate/motion_trend.hpp);
 ///   2. frame (lib/frame): the target's motion relative to the air mass (its ground velocity
 ///      minus the wind; the UAV's heading is its heading through the air), the UAV in the
 ///      target frame, quantised to the grid state;
@@ -15,10 +13,24 @@
 ///   4. command (CommandBuilder): the action becomes heading change, heading setpoint, turn
 ///      rate, lateral acceleration and bank angle.
 ///
+/// Timing (UpdateInput::time_us, monotonic): decisions happen every ModelParams::step_ms. The
+/// first Update() after Init() decides and sets the decision clock; a call at or after the
+/// next decision instant (or up to decision_tolerance_ms before it) decides, on the estimate
+/// at its own time; the next instant is one step later (or, after a call late by a step or
+/// more, one step after that call). A call between instants fuses its observation and
+/// returns the command in force (kStatusBetweenDecisions). A call more than a step (plus the
+/// tolerance) after the previous one is predicted across (kStatusGapPredicted). A call whose
+/// time is not after the previous call's returns the command in force with
+/// kStatusTimeNotIncreasing and leaves the estimate untouched. A caller at exactly the
+/// model's rate decides at every call with the arithmetic of one step per call.
+///
 /// Defined safe behaviour instead of failure:
 /// - no target estimate yet, or the Tracker not initialised: hold heading (action 0);
 /// - the UAV outside the coarse grid: turn toward the estimated target at the largest
 ///   action that does not overshoot the bearing;
+/// - no accepted observation for lost_after_ms: loiter counter-clockwise on the circle of the
+///   model's minimum turn radius around the last estimate, which drifts with the wind (a
+///   circle flown through the air), kStatusTargetLost; the next valid observation re-acquires;
 /// - a speed beyond the table: the nearest table speed, flagged;
 /// - refinement that cannot run or runs out of budget: the lookup action, flagged.
 ///
@@ -63,6 +75,14 @@ struct TrackerConfig {
   estimate::MotionTrendConfig motion_trend{};
   refine::CorridorConfig corridor_config{};
   refine::RolloutConfig rollout_config{};
+  /// After this long without an accepted observation the target counts as lost: the Tracker
+  /// stops extrapolating and loiters around the last estimate (kStatusTargetLost). ms,
+  /// [1, 3600000]; default 10000.
+  int32_t lost_after_ms = 10000;
+  /// A call up to this long before a decision instant counts as at it, so a caller at the
+  /// model's rate whose timer jitters still decides at every call. ms, [0, step_ms / 4];
+  /// default 50.
+  int32_t decision_tolerance_ms = 50;
 };
 
 /// Online mode, Kalman filter with estimate::DefaultConfig() at the model's step, the default
@@ -84,6 +104,7 @@ enum class InitStatus : uint8_t {
   kBadMotionConfig = 7,     ///< estimate::Validate(motion_trend) failed (window, band, lead).
   kBadEstimatorKind = 8,    ///< `estimator` is not an EstimatorKind value.
   kBadControllerMode = 9,   ///< `mode` is not a ControllerMode value.
+  kBadTimingConfig = 10,    ///< lost_after_ms or decision_tolerance_ms out of range.
 };
 
 /// A short constant name for an InitStatus ("ok", "empty_table", ...).
@@ -111,10 +132,12 @@ struct UpdateInput {
 };
 
 /// Diagnostics of the last Update(), one field per stage, for tests, logs and the simulator.
-/// Every Update() after Init() rewrites all of it: a stage that did not run this step
-/// reports its default (e.g. decision.engine() kNone when the heading was held or the UAV
-/// turned toward the target; frame_state and grid_state zero without a target).
+/// Every deciding Update() after Init() rewrites all of it: a stage that did not run this step
+/// reports its default (e.g. decision.engine() kNone when the heading was held, the UAV
+/// turned toward the target or loitered; frame_state and grid_state zero without a target).
+/// A call that does not decide rewrites `decided` and `estimate_status` only.
 struct StepInfo {
+  bool decided = false;  ///< This call decided (false between instants or on a bad time).
   estimate::EstimateStatus estimate_status{};
   /// The motion stage's output: motion.accel_q16 is the acceleration the rollouts get when
   /// they run (0 outside kOnline), motion.velocity_led whether the frame took the led velocity.
@@ -143,21 +166,22 @@ class Tracker {
   [[nodiscard]] InitStatus Init(const table::TableView& table, const TrackerConfig& config,
                                 CorridorArena* corridor = nullptr);
 
-  /// One decision step. input.observation is the target fix of this step, world frame, or
-  /// nullptr when there is none (dropout); input.wind the air mass's velocity, or nullptr in
-  /// still air (a zero wind decides exactly as nullptr does; a wind beyond kMaxWindMmS is
-  /// ignored and flagged kStatusWindInvalid). Each call is one decision step of
-  /// ModelParams::step_ms; input.time_us is carried, not yet read. Always returns a defined
+  /// One call at input.time_us (see Timing above). input.observation is the target fix at
+  /// that time, world frame, or nullptr when there is none; input.wind the air mass's
+  /// velocity, or nullptr in still air (a zero wind decides exactly as nullptr does; a wind
+  /// beyond kMaxWindMmS is ignored and flagged kStatusWindInvalid). Always returns a defined
   /// command.
   [[nodiscard]] Command Update(const UpdateInput& input);
 
-  /// Forgets the target (estimator and trend history back to no estimate); keeps table and
-  /// config.
+  /// Forgets the target (estimator and trend history back to no estimate, not lost); keeps
+  /// table, config and the decision clock.
   void ResetTarget();
 
   [[nodiscard]] bool initialised() const { return initialised_; }
   [[nodiscard]] const estimate::TargetEstimate& estimate() const { return motion_.estimate(); }
   [[nodiscard]] const StepInfo& last_step() const { return last_; }
+  /// True while the target counts as lost (loitering).
+  [[nodiscard]] bool target_lost() const { return lost_; }
   [[nodiscard]] const table::TableView& table() const { return decider_.table(); }
   [[nodiscard]] const TrackerConfig& config() const { return config_; }
 
@@ -168,6 +192,23 @@ class Tracker {
   ActionDecider decider_;
   CommandBuilder commands_;
   StepInfo last_{};
+
+  [[nodiscard]] Command Decide(const UpdateInput& input, const frame::Wind& wind, uint32_t status);
+  [[nodiscard]] Command InForce(uint32_t status) const;
+  [[nodiscard]] bool Reacquire(const estimate::Observation* observation);
+
+  // The timing (see the class comment).
+  bool has_clock_ = false;
+  uint64_t next_decision_us_ = 0;
+  uint64_t last_call_us_ = 0;
+  uint64_t last_decision_us_ = 0;
+  uint64_t last_fix_us_ = 0;  ///< The last accepted observation's time (valid with a target).
+  Command in_force_{};        ///< The last decision's command.
+  bool lost_ = false;
+  /// The loiter circle's centre, world nanometres (mm * 10^6: the wind's mm/s times us adds
+  /// exactly).
+  int64_t loiter_x_nm_ = 0;
+  int64_t loiter_y_nm_ = 0;
 };
 
 }  // namespace mdptrack::tracker

@@ -8,6 +8,7 @@
 
 #include "guide/protocol.hpp"
 #include "mdptrack/fixed/angle.hpp"
+#include "mdptrack/tracker/tracker.hpp"
 
 namespace mdptrack::guide {
 
@@ -24,11 +25,21 @@ std::string GuideSession::Process(std::string_view line, bool too_long) {
   if (!p.line) return FormatError(p.t_echo, p.reason);
   const GuideLine& g = *p.line;
   if (have_t_ && !(g.t_s > last_t_s_)) return FormatError(p.t_echo, "time_not_increasing");
-  const auto t_ns = static_cast<int64_t>(std::llround(g.t_s * 1e9));
-  const int64_t step_ns = std::max<int64_t>(1, std::llround(setup_.airframe.step_s * 1e9));
-  const int64_t slack_ns = step_ns / 20;
-  const bool decision = !have_t_ || t_ns >= next_decision_ns_ - slack_ns;
-  if (!have_t_) first_t_ns_ = t_ns;
+  // The lib Tracker's decision clock (tracker.cpp), in microseconds: the first line decides;
+  // a line at or past the next instant less the tolerance decides; the next instant is one
+  // step on, or one step after a line late by a step or more.
+  const auto t_us = static_cast<uint64_t>(std::llround(g.t_s * 1e6));
+  const auto step_us =
+      static_cast<uint64_t>(std::max<int64_t>(1, std::llround(setup_.airframe.step_s * 1e6)));
+  const auto tolerance_us =
+      static_cast<uint64_t>(tracker::TrackerConfig{}.decision_tolerance_ms) * 1000U;
+  const bool decision = !have_t_ || t_us + tolerance_us >= next_decision_us_;
+  if (!have_t_) next_decision_us_ = t_us;
+  if (decision) {
+    next_decision_us_ = t_us + tolerance_us >= next_decision_us_ + step_us
+                            ? t_us + step_us
+                            : next_decision_us_ + step_us;
+  }
   have_t_ = true;
   last_t_s_ = g.t_s;
   sim::StepInput in;
@@ -47,7 +58,6 @@ std::string GuideSession::Process(std::string_view line, bool too_long) {
     const auto heading_count = static_cast<int32_t>(
         std::llround(2.0 * std::numbers::pi / setup_.airframe.heading_step_rad));
     in_force_q16_ = fixed::Angle::FromHeadingIndex(steps, heading_count).ToRadQ16().raw();
-    next_decision_ns_ = first_t_ns_ + ((t_ns - first_t_ns_ + slack_ns) / step_ns + 1) * step_ns;
   }
   return FormatAnswer(g.t_text, in_force_q16_);
 }

@@ -1,16 +1,16 @@
 #pragma once
 /// A `mdptrack guide` stream: one controller, fed line by line per protocol.hpp.
 ///
-/// Lines may come at any rate; `t` is each line's timestamp. Decision instants lie on the
-/// grid t0 + k * step (t0: the first accepted line's t, step: the model's decision step): a
-/// line is a decision instant when its t is at or past the next grid instant less
-/// step / 20 (so a caller's jitter of up to 50 ms at 1 s does not skip a decision), and then
-/// the next instant is the first grid instant past t + step / 20. At a decision instant the
-/// controller decides and the reply is its action; a line between decision instants is
-/// passed to the controller to fuse (StepInput::decision false) and answered with the
-/// command in force, the last decision's heading change, in the same grammar. A caller at
-/// one line per step gets a decision on every line. Times are compared in integer
-/// nanoseconds (t rounded to the nearest ns), as the firmware does.
+/// Lines may come at any rate; `t` is each line's timestamp. Decision instants follow the lib
+/// Tracker's decision clock (tracker::Tracker::Update, TrackerConfig::decision_tolerance_ms =
+/// 50 ms): the first line decides; a line at or past the next instant, or up to the tolerance
+/// before it, decides; the next instant is then one step on (one step after the line when it
+/// came a step or more late). At a decision instant the controller decides and the reply is
+/// its action; a line between decision instants is passed to the controller to fuse
+/// (StepInput::decision false; the lib Tracker keeps its own identical clock) and answered
+/// with the command in force, the last decision's heading change, in the same grammar. A
+/// caller at one line per step gets a decision on every line. Times are compared in integer
+/// microseconds (t rounded to the nearest us), as the Tracker does.
 
 #include <cstdint>
 #include <iosfwd>
@@ -40,8 +40,7 @@ class GuideSession {
   sim::ControllerSetup setup_;
   bool have_t_ = false;
   double last_t_s_ = 0.0;
-  int64_t first_t_ns_ = 0;
-  int64_t next_decision_ns_ = 0;
+  uint64_t next_decision_us_ = 0;
   int32_t in_force_q16_ = 0;  ///< The heading change of the last decision, rad Q16.
 };
 

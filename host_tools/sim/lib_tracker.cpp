@@ -43,7 +43,6 @@ void LibTrackerController::Reset(const ControllerSetup& setup) {
 
 double LibTrackerController::Decide(const StepInput& in) {
   if (!ok() || !tracker_) return 0.0;
-  if (!in.decision) return 0.0;  // One Update per decision step: the Tracker's own rate.
   const auto x = estimate::MmFromMetres(in.uav_position_m.x);
   const auto y = estimate::MmFromMetres(in.uav_position_m.y);
   if (x.status != estimate::ObservationStatus::kOk ||
@@ -66,7 +65,8 @@ double LibTrackerController::Decide(const StepInput& in) {
       obs_ptr = &obs;
     }
   }
-  // The observation's own timestamp (the stream's steps are the model's decision steps).
+  // Every observation with its own timestamp: the Tracker keeps its decision clock, fuses
+  // the fixes between its instants and answers them with the command in force.
   tracker::UpdateInput input;
   input.time_us = static_cast<uint64_t>(std::llround(std::max(0.0, in.t_s) * 1e6));
   input.observation = obs_ptr;

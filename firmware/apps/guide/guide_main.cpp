@@ -9,8 +9,8 @@
 //
 // Per input line `t,obs_x,obs_y,uav_x,uav_y,uav_heading[,wind_x,wind_y[,obs_sigma]]`, at
 // any rate, exactly one output line:
-//   `<t>,<heading_change_rad>`  t echoed as given (trimmed); at a decision instant (the
-//                               grid t0 + k * step, less step / 20) the change is the Tracker's
+//   `<t>,<heading_change_rad>`  t echoed as given (trimmed); at a decision instant of the
+//                               Tracker's clock (its step, 50 ms tolerance) the change is its
 //                               Q16 value written as an exact decimal (fixed::FormatQ16Decimal,
 //                               the host's formatter too), so the
 //                               action is recovered exactly as change / (2 pi / 64);
@@ -110,12 +110,6 @@ const char* BootFault() {
 
 int main() {
   const char* const fault = BootFault();
-  const std::int64_t step_ns = std::int64_t{mdptrack::model::Table1Params().step_ms} * 1000000;
-  const std::int64_t slack_ns = step_ns / 20;
-  bool have_decision = false;
-  std::int64_t first_t_ns = 0;
-  std::int64_t next_decision_ns = 0;
-  std::int32_t in_force_q16 = 0;  // The last decision's heading change, rad Q16.
   bool have_t = false;
   std::int64_t last_t_ns = 0;
   char number[32];
@@ -146,27 +140,21 @@ int main() {
       platform::WriteLine(fault);
       continue;
     }
-    // Decision instants on the grid t0 + k * step, less step / 20 of slack (the host
-    // session's rule, host_tools/guide/README.md); a line between them gets the command in
-    // force.
-    const bool decision = !have_decision || p.t_ns >= next_decision_ns - slack_ns;
-    if (decision) {
-      if (!have_decision) first_t_ns = p.t_ns;
-      have_decision = true;
-      next_decision_ns = first_t_ns + ((p.t_ns - first_t_ns + slack_ns) / step_ns + 1) * step_ns;
-      mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
-      obs.sigma_mm = p.obs_sigma_mm;
-      const tracker::OwnState own{
-          p.uav_x_mm, p.uav_y_mm,
-          mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
-      const tracker::Wind wind{p.wind_x_mm_s, p.wind_y_mm_s};
-      tracker::UpdateInput input;
-      input.time_us = static_cast<std::uint64_t>((p.t_ns + 500) / 1000);  // Nearest us.
-      input.observation = p.has_obs ? &obs : nullptr;
-      input.own = own;
-      input.wind = p.has_wind ? &wind : nullptr;
-      in_force_q16 = g_tracker.Update(input).heading_change_rad.raw();
-    }
+    // Every line goes to the Tracker with its timestamp: its decision clock decides on its
+    // step (up to TrackerConfig::decision_tolerance_ms early) and answers a line between
+    // decision instants with the command in force, having fused its fix.
+    mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+    obs.sigma_mm = p.obs_sigma_mm;
+    const tracker::OwnState own{
+        p.uav_x_mm, p.uav_y_mm,
+        mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
+    const tracker::Wind wind{p.wind_x_mm_s, p.wind_y_mm_s};
+    tracker::UpdateInput input;
+    input.time_us = static_cast<std::uint64_t>((p.t_ns + 500) / 1000);  // Nearest us.
+    input.observation = p.has_obs ? &obs : nullptr;
+    input.own = own;
+    input.wind = p.has_wind ? &wind : nullptr;
+    const std::int32_t in_force_q16 = g_tracker.Update(input).heading_change_rad.raw();
     platform::Write(",");
     platform::Write(number,
                     mdptrack::fixed::FormatQ16Decimal(in_force_q16, number, sizeof(number)));

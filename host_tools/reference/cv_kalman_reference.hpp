@@ -44,24 +44,34 @@ struct TargetEstimateReference {
   double speed_m_s = 0.0;
   double course_rad = 0.0;  ///< Held below the hold speed (see estimate_types.hpp).
   bool course_held = true;
+  bool fix_accepted = false;   ///< This call's observation was taken (initialised or fused).
+  bool position_only = false;  ///< One fix so far: no velocity yet.
 };
 
 class CvKalmanReference {
  public:
   explicit CvKalmanReference(const estimate::EstimatorConfig& config);
 
-  /// One decision step: fuse the observation, or predict when there is none.
+  /// One call dt_s after the previous one: fuse the observation, or predict when there is
+  /// none. The interval is predicted as lib/estimate does: whole steps, then the rest, never
+  /// beyond the stale time; a fix later than the stale time restarts the filter.
   /// @param[in] obs_m [m] the observed world position, nullopt on a dropout.
+  /// @param[in] dt_s [s] >= 0, the time since the previous call.
   /// @param[in] sigma_m [m] the fix's own noise sigma per axis, 0 = unknown (learned noise).
-  TargetEstimateReference Step(const std::optional<Vec2>& obs_m, double sigma_m = 0.0);
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m, double dt_s,
+                               double sigma_m = 0.0);
+  /// One step of step_ms: Step(obs_m, step_ms / 1000).
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m) { return Step(obs_m, dt_s_); }
   /// The learned per-axis noise variance, m^2.
   [[nodiscard]] double learned_r_m2() const { return noise_.r_m2(); }
 
  private:
   enum class Quality { kNone, kPositionOnly, kTracking, kStale };
+  void BreakNoiseChain();
   void Initialise(const Vec2& z);
-  void PredictState();
-  void CountMissed();
+  void PredictState(double dt_s);
+  void PredictFor(double dt_s);
+  void CountMissed(double dt_s);
   TargetEstimateReference Publish();
   [[nodiscard]] bool Maneuvering() const;
 
@@ -70,9 +80,15 @@ class CvKalmanReference {
   Quality quality_ = Quality::kNone;
   Vec2 p_m_{}, v_m_s_{};
   double p00_ = 0.0, p01_ = 0.0, p11_ = 0.0;
-  double nis_mean_ = 1.0;  ///< The manoeuvre detector's running mean NIS per axis.
+  double nis_mean_ = 1.0;     ///< The manoeuvre detector's running mean NIS per axis.
   ObservationNoiseReference noise_;
-  int missed_ = 0;
+  /// The spacing of the fixes in noise_'s chain (from its second fix) and the chain's length
+  /// up to 2, as lib/estimate keeps them.
+  double noise_dt_s_ = 0.0;
+  int noise_chain_fixes_ = 0;
+  bool accepted_ = false;     ///< For Publish(): this call took its observation.
+  double since_fix_s_ = 0.0;  ///< Time since the last accepted fix, capped at the stale time.
+  double stale_s_ = 0.0;
   int rejections_ = 0;
   bool held_ = true;
   double course_rad_ = 0.0;

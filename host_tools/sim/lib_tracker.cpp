@@ -1,5 +1,6 @@
 #include "sim/lib_tracker.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 #include "io/input_file.hpp"
@@ -40,7 +41,6 @@ void LibTrackerController::Reset(const ControllerSetup& setup) {
   static_cast<void>(setup);  // The model, step and speeds come from the table itself.
   if (!ok()) return;
   tracker_ = std::make_unique<tracker::Tracker>();
-  steps_ = 0;
   tracker::TrackerConfig config = tracker::DefaultConfig(view_.params);
   config.mode = mode_;
   config::ApplySensorNoise(noise_, &config.estimator_config);
@@ -74,12 +74,22 @@ double LibTrackerController::Decide(const StepInput& in) {
       obs_ptr = &obs;
     }
   }
-  // The simulator's steps are the model's decision steps: step k is at k * step_ms.
+  // Every observation with its own timestamp: the Tracker keeps its decision clock, fuses
+  // the fixes between its instants and answers them with the command in force.
   tracker::UpdateInput input;
-  input.time_us = steps_ * static_cast<uint64_t>(view_.params.step_ms) * 1000U;
+  input.time_us = static_cast<uint64_t>(std::llround(std::max(0.0, in.t_s) * 1e6));
   input.observation = obs_ptr;
   input.own = own;
-  ++steps_;
+  tracker::Wind wind{};
+  if (in.wind_m_s && std::isfinite(in.wind_m_s->x) && std::isfinite(in.wind_m_s->y)) {
+    // Clamped far beyond the Tracker's own limit (it flags and ignores such a wind).
+    constexpr double kClampMmS = 1e9;
+    wind.x_mm_s =
+        static_cast<int32_t>(std::lround(std::clamp(in.wind_m_s->x * 1e3, -kClampMmS, kClampMmS)));
+    wind.y_mm_s =
+        static_cast<int32_t>(std::lround(std::clamp(in.wind_m_s->y * 1e3, -kClampMmS, kClampMmS)));
+    input.wind = &wind;
+  }
   const tracker::Command command = tracker_->Update(input);
   return static_cast<double>(command.heading_change_rad.raw()) / 65536.0;
 }

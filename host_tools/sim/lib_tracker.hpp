@@ -36,7 +36,6 @@ class LibTrackerController final : public Controller {
   config::SensorNoise noise_;
   table::TableView view_{};
   std::unique_ptr<tracker::Tracker> tracker_;
-  uint64_t steps_ = 0;  ///< Decide() calls since Reset(): the Tracker's clock.
   std::string error_;
 };
 

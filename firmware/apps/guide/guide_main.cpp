@@ -7,10 +7,14 @@
 // MDPTRACK_GUIDE_LOOKUP). If any of that fails, every well-formed line is answered with the
 // safe command and the fault: `<t>,0.0,fault,<reason>` (heading held, action 0).
 //
-// Per input line `t,obs_x,obs_y,uav_x,uav_y,uav_heading` exactly one output line:
-//   `<t>,<heading_change_rad>`  t echoed as given (trimmed); the change is the Tracker's
-//                               Q16 value written as an exact decimal (FormatQ16), so the
+// Per input line `t,obs_x,obs_y,uav_x,uav_y,uav_heading[,wind_x,wind_y[,obs_sigma]]`, at
+// any rate, exactly one output line:
+//   `<t>,<heading_change_rad>`  t echoed as given (trimmed); at a decision instant of the
+//                               Tracker's clock (its step, 50 ms tolerance) the change is its
+//                               Q16 value written as an exact decimal (fixed::FormatQ16Decimal,
+//                               the host's formatter too), so the
 //                               action is recovered exactly as change / (2 pi / 64);
+//                               between decision instants the command in force;
 //   `<t>,error,<reason>`        for a malformed line (reasons of guide_protocol.hpp).
 // Exits 0 at end of input, 2 on a console read error.
 //
@@ -23,6 +27,7 @@
 #include "guide_golden.hpp"
 #include "guide_protocol.hpp"
 #include "guide_selftest.hpp"
+#include "mdptrack/fixed/decimal.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/tracker/tracker.hpp"
@@ -110,9 +115,6 @@ const char* BootFault() {
 
 int main() {
   const char* const fault = BootFault();
-  const std::uint64_t step_us =
-      static_cast<std::uint64_t>(mdptrack::model::Table1Params().step_ms) * 1000U;
-  std::uint64_t steps = 0;  // Lines answered by the Tracker: its clock.
   bool have_t = false;
   std::int64_t last_t_ns = 0;
   char number[32];
@@ -143,20 +145,24 @@ int main() {
       platform::WriteLine(fault);
       continue;
     }
-    const mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+    // Every line goes to the Tracker with its timestamp: its decision clock decides on its
+    // step (up to TrackerConfig::decision_tolerance_ms early) and answers a line between
+    // decision instants with the command in force, having fused its fix.
+    mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+    obs.sigma_mm = p.obs_sigma_mm;
     const tracker::OwnState own{
         p.uav_x_mm, p.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
-    // Each answered line is one decision step: line k at k * step.
+    const tracker::Wind wind{p.wind_x_mm_s, p.wind_y_mm_s};
     tracker::UpdateInput input;
-    input.time_us = steps * step_us;
+    input.time_us = static_cast<std::uint64_t>((p.t_ns + 500) / 1000);  // Nearest us.
     input.observation = p.has_obs ? &obs : nullptr;
     input.own = own;
-    ++steps;
-    const tracker::Command command = g_tracker.Update(input);
+    input.wind = p.has_wind ? &wind : nullptr;
+    const std::int32_t in_force_q16 = g_tracker.Update(input).heading_change_rad.raw();
     platform::Write(",");
     platform::Write(number,
-                    guide_fw::FormatQ16(command.heading_change_rad.raw(), number, sizeof(number)));
+                    mdptrack::fixed::FormatQ16Decimal(in_force_q16, number, sizeof(number)));
     platform::Write("\n");
   }
 }

@@ -12,10 +12,12 @@ mdptrack_status guidance_init(void) {
                                MDPTRACK_CONTROLLER_ONLINE);
 }
 
-/* Call once per decision step (1 s for Table I) from the guidance task, not from an ISR.
- * time_us: monotonic microseconds. Positions in mm and the wind (the autopilot's estimate of
- * the air mass's velocity over the ground) in mm/s, world frame; the heading through the air
- * in rad Q16, counter-clockwise from world +x. */
+/* Call at any rate from the guidance task, not from an ISR: the tracker decides once per
+ * decision step (1 s for Table I) and returns the command in force in between
+ * (MDPTRACK_FLAG_BETWEEN_DECISIONS). time_us: monotonic microseconds. Positions in mm and the
+ * wind (the autopilot's estimate of the air mass's velocity over the ground) in mm/s, world
+ * frame (ENU; NED conversion in mdptrack.h); the heading through the air in rad Q16,
+ * counter-clockwise from world +x. */
 mdptrack_status guidance_step(uint64_t time_us, const mdptrack_observation* target,
                               const mdptrack_own_state* uav, const mdptrack_wind* wind,
                               mdptrack_command* command) {

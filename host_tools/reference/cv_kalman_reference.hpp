@@ -58,8 +58,7 @@ class CvKalmanReference {
   /// @param[in] obs_m [m] the observed world position, nullopt on a dropout.
   /// @param[in] dt_s [s] >= 0, the time since the previous call.
   /// @param[in] sigma_m [m] the fix's own noise sigma per axis, 0 = unknown (learned noise).
-  TargetEstimateReference Step(const std::optional<Vec2>& obs_m, double dt_s,
-                               double sigma_m = 0.0);
+  TargetEstimateReference Step(const std::optional<Vec2>& obs_m, double dt_s, double sigma_m = 0.0);
   /// One step of step_ms: Step(obs_m, step_ms / 1000).
   TargetEstimateReference Step(const std::optional<Vec2>& obs_m) { return Step(obs_m, dt_s_); }
   /// The learned per-axis noise variance, m^2.
@@ -80,7 +79,7 @@ class CvKalmanReference {
   Quality quality_ = Quality::kNone;
   Vec2 p_m_{}, v_m_s_{};
   double p00_ = 0.0, p01_ = 0.0, p11_ = 0.0;
-  double nis_mean_ = 1.0;     ///< The manoeuvre detector's running mean NIS per axis.
+  double nis_mean_ = 1.0;  ///< The manoeuvre detector's running mean NIS per axis.
   ObservationNoiseReference noise_;
   /// The spacing of the fixes in noise_'s chain (from its second fix) and the chain's length
   /// up to 2, as lib/estimate keeps them.

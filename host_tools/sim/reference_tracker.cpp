@@ -34,9 +34,13 @@ ReferenceTrackerController::ReferenceTrackerController(std::shared_ptr<const Dou
 void ReferenceTrackerController::Reset(const ControllerSetup&) { twin_.Reset(); }
 
 double ReferenceTrackerController::Decide(const StepInput& in) {
-  if (!in.decision) return 0.0;  // The twin takes one update per decision step.
+  // Every call reaches the twin with its time, as every call reaches the lib/ Tracker: the
+  // twin keeps the Tracker's decision clock (fusing between instants) and flies the wind.
   const double step_rad = 2.0 * std::numbers::pi / policy_->params.heading_count;
-  return twin_.Update(in.obs_m, in.uav_position_m, in.uav_heading_rad, in.obs_sigma_m) * step_rad;
+  const reference::TrackerReference::Step step =
+      twin_.Update(in.t_s, in.obs_m, in.uav_position_m, in.uav_heading_rad,
+                   in.wind_m_s.value_or(Vec2{}), in.obs_sigma_m);
+  return step.action * step_rad;
 }
 
 }  // namespace mdptrack::sim

@@ -48,6 +48,7 @@ static_assert(MDPTRACK_FLAG_TIME_NOT_INCREASING == mdptrack::tracker::kStatusTim
 static_assert(MDPTRACK_FLAG_TARGET_LOST == mdptrack::tracker::kStatusTargetLost);
 static_assert(MDPTRACK_FLAG_ABOVE_TABLE_SPEED == mdptrack::tracker::kStatusAboveTableSpeed);
 static_assert(MDPTRACK_FLAG_WIND_INVALID == mdptrack::tracker::kStatusWindInvalid);
+static_assert(MDPTRACK_FLAG_OWN_STATE_INVALID == mdptrack::tracker::kStatusOwnStateInvalid);
 
 // The C table codes are MDPTRACK_ERR_TABLE + TableStatus, one for one, first to last.
 constexpr bool TableCodeIs(mdptrack_status code, TableStatus status) {
@@ -192,8 +193,8 @@ mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker, uint64_t time
                                         const mdptrack_own_state* own, const mdptrack_wind* wind,
                                         mdptrack_command* command) {
   if (command == nullptr) return MDPTRACK_ERR_NULL;
-  if (own == nullptr || tracker == nullptr) {
-    HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
+  if (own == nullptr) {
+    HoldHeading(command, MDPTRACK_FLAG_OWN_STATE_INVALID);
     return MDPTRACK_ERR_NULL;
   }
   Storage* live = Live(tracker);
@@ -225,7 +226,7 @@ mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, uint64_t ti
                                           const mdptrack_wind_f* wind, mdptrack_command* command) {
   if (command == nullptr) return MDPTRACK_ERR_NULL;
   if (own == nullptr) {
-    HoldHeading(command, MDPTRACK_FLAG_NOT_INITIALISED);
+    HoldHeading(command, MDPTRACK_FLAG_OWN_STATE_INVALID);
     return MDPTRACK_ERR_NULL;
   }
   using mdptrack::estimate::MmFromMetres;
@@ -234,9 +235,11 @@ mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, uint64_t ti
   const auto y = MmFromMetres(own->y_m);
   // MmFromMetres gives value * 1000: milliradians for the heading, which wraps (|h| < 1e6 rad).
   const auto heading_mrad = MmFromMetres(own->heading_rad);
+  constexpr int32_t kMaxHeadingMrad = 1000000000 / 16;  // 62 500 rad, either sign
   if (x.status != ObservationStatus::kOk || y.status != ObservationStatus::kOk ||
-      heading_mrad.status != ObservationStatus::kOk || heading_mrad.mm > 1000000000 / 16) {
-    HoldHeading(command, 0);
+      heading_mrad.status != ObservationStatus::kOk || heading_mrad.mm > kMaxHeadingMrad ||
+      heading_mrad.mm < -kMaxHeadingMrad) {
+    HoldHeading(command, MDPTRACK_FLAG_OWN_STATE_INVALID);
     return MDPTRACK_ERR_BAD_INPUT;
   }
   // Reduce the heading into (-2 pi, 2 pi) milliradians before Q16 so it cannot saturate.

@@ -56,12 +56,12 @@ TEST(CApi, InitRefusesAnotherAbi) {
   LONGS_EQUAL(MDPTRACK_OK,
               mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION,
                                         blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
-                                                          MDPTRACK_ABI_VERSION + 1, blob.data(),
-                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(&storage, sizeof storage - 8, nullptr, 0,
-                                                          MDPTRACK_ABI_VERSION, blob.data(),
-                                                          blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(
+                                    &storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION + 1,
+                                    blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(
+                                    &storage, sizeof storage - 8, nullptr, 0, MDPTRACK_ABI_VERSION,
+                                    blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
   LONGS_EQUAL(MDPTRACK_ERR_ABI,
               mdptrack_tracker_init_abi(&storage, sizeof storage, &arena, sizeof arena + 8,
                                         MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
@@ -69,10 +69,10 @@ TEST(CApi, InitRefusesAnotherAbi) {
   mdptrack_own_state own{0, 0, 0};
   mdptrack_command cmd{};
   LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
-  // A table error after the ABI check does reset it.
+  // A table error after the ABI check leaves it as it was too.
   LONGS_EQUAL(MDPTRACK_ERR_TABLE_TOO_SMALL,
               mdptrack_tracker_init(&storage, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
-  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED,
+  LONGS_EQUAL(MDPTRACK_OK,
               mdptrack_tracker_update(&storage, 1000000, nullptr, &own, nullptr, &cmd));
 }
 
@@ -121,22 +121,24 @@ TEST(CApi, StatusStringsNameEveryStatus) {
 
 TEST(CApi, InitValidatesTheBlob) {
   const auto& blob = Shared().blob;
+  // Storage that never held a tracker: refused inits must not make one live.
+  static mdptrack_tracker fresh;
   LONGS_EQUAL(MDPTRACK_ERR_NULL,
               mdptrack_tracker_init(nullptr, blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP));
   LONGS_EQUAL(MDPTRACK_ERR_BAD_CONTROLLER,
-              mdptrack_tracker_init(&storage, blob.data(), blob.size(), 7));
+              mdptrack_tracker_init(&fresh, blob.data(), blob.size(), 7));
   std::vector<uint8_t> corrupt(blob.begin(), blob.end());
   corrupt[corrupt.size() / 2] ^= 0x5a;
   LONGS_EQUAL(
       MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC,
-      mdptrack_tracker_init(&storage, corrupt.data(), corrupt.size(), MDPTRACK_CONTROLLER_LOOKUP));
+      mdptrack_tracker_init(&fresh, corrupt.data(), corrupt.size(), MDPTRACK_CONTROLLER_LOOKUP));
   LONGS_EQUAL(MDPTRACK_ERR_TABLE_TOO_SMALL,
-              mdptrack_tracker_init(&storage, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
+              mdptrack_tracker_init(&fresh, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
   // A failed init leaves no live tracker behind.
   mdptrack_own_state own{0, 0, 0};
   mdptrack_command cmd{};
   LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED,
-              mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
+              mdptrack_tracker_update(&fresh, 0, nullptr, &own, nullptr, &cmd));
   CHECK(cmd.status_flags & MDPTRACK_FLAG_NOT_INITIALISED);
 }
 
@@ -370,21 +372,74 @@ TEST(CApi, ARefusedReinitLeavesTheWorkingTrackerAsItWas) {
   StepBothAndCompare(&storage, &twin, 0, 5);
   std::vector<uint8_t> corrupt(blob.begin(), blob.end());
   corrupt[corrupt.size() / 2] = static_cast<uint8_t>(corrupt[corrupt.size() / 2] ^ 0x01);
-  LONGS_EQUAL(MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC,
-              mdptrack_tracker_init(&storage, corrupt.data(), corrupt.size(),
-                                    MDPTRACK_CONTROLLER_ONLINE));
+  LONGS_EQUAL(
+      MDPTRACK_ERR_TABLE_BAD_PAYLOAD_CRC,
+      mdptrack_tracker_init(&storage, corrupt.data(), corrupt.size(), MDPTRACK_CONTROLLER_ONLINE));
   StepBothAndCompare(&storage, &twin, 6, 8);
   LONGS_EQUAL(MDPTRACK_ERR_BAD_CONTROLLER,
               mdptrack_tracker_init(&storage, blob.data(), blob.size(), 7));
-  LONGS_EQUAL(MDPTRACK_ERR_NO_CORRIDOR_ARENA,
-              mdptrack_tracker_init(&storage, blob.data(), blob.size(),
-                                    MDPTRACK_CONTROLLER_CORRIDOR));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI,
-              mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0,
-                                        MDPTRACK_ABI_VERSION + 1, blob.data(), blob.size(),
-                                        MDPTRACK_CONTROLLER_ONLINE, 0));
+  LONGS_EQUAL(
+      MDPTRACK_ERR_NO_CORRIDOR_ARENA,
+      mdptrack_tracker_init(&storage, blob.data(), blob.size(), MDPTRACK_CONTROLLER_CORRIDOR));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(
+                                    &storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION + 1,
+                                    blob.data(), blob.size(), MDPTRACK_CONTROLLER_ONLINE, 0));
   LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
               mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
                                            MDPTRACK_CONTROLLER_ONLINE, 5));  // sigma 5 mm
   StepBothAndCompare(&storage, &twin, 9, 20);
+}
+
+// The update's error contract (mdptrack.h), one row at a time, on an initialised tracker.
+TEST(CApi, UpdateErrorsFollowTheHeaderContract) {
+  const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
+  const mdptrack_observation obs{10000, 20000, 0};
+  mdptrack_command cmd{};
+  // command NULL: MDPTRACK_ERR_NULL, nothing written.
+  const mdptrack_own_state own{-50000, 0, 0};
+  LONGS_EQUAL(MDPTRACK_ERR_NULL,
+              mdptrack_tracker_update(&storage, 0, &obs, &own, nullptr, nullptr));
+  // own NULL: MDPTRACK_ERR_NULL, flagged OWN_STATE_INVALID (not NOT_INITIALISED: it is).
+  cmd.action_steps = 7;
+  LONGS_EQUAL(MDPTRACK_ERR_NULL,
+              mdptrack_tracker_update(&storage, 0, &obs, nullptr, nullptr, &cmd));
+  LONGS_EQUAL(MDPTRACK_FLAG_OWN_STATE_INVALID, cmd.status_flags);
+  LONGS_EQUAL(0, cmd.action_steps);
+  // tracker NULL: MDPTRACK_ERR_NOT_INITIALISED, flagged NOT_INITIALISED.
+  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED,
+              mdptrack_tracker_update(nullptr, 0, &obs, &own, nullptr, &cmd));
+  LONGS_EQUAL(MDPTRACK_FLAG_NOT_INITIALISED, cmd.status_flags);
+  // Every int32 own state is in range: far beyond the grid, the UAV turns toward the target.
+  uint64_t time_us = 0;
+  for (const mdptrack_own_state& far : {mdptrack_own_state{INT32_MAX, INT32_MIN, INT32_MAX},
+                                        mdptrack_own_state{INT32_MIN, INT32_MAX, INT32_MIN}}) {
+    LONGS_EQUAL(MDPTRACK_OK,
+                mdptrack_tracker_update(&storage, time_us += 1000000, &obs, &far, nullptr, &cmd));
+    LONGS_EQUAL(0, cmd.status_flags & MDPTRACK_FLAG_OWN_STATE_INVALID);
+  }
+  // The float boundary: a position beyond 1e6 m, NaN or inf, or a heading beyond 62 500 rad of
+  // either sign, is MDPTRACK_ERR_BAD_INPUT with a hold-heading command flagged
+  // OWN_STATE_INVALID; 62 000 rad of either sign is accepted.
+  const mdptrack_observation_f obs_f{10.0f, 20.0f, 0.0f};
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  for (const mdptrack_own_state_f& bad :
+       {mdptrack_own_state_f{nan, 0.0f, 0.0f}, mdptrack_own_state_f{0.0f, 1.5e6f, 0.0f},
+        mdptrack_own_state_f{-1.5e6f, 0.0f, 0.0f}, mdptrack_own_state_f{0.0f, 0.0f, 1e5f},
+        mdptrack_own_state_f{0.0f, 0.0f, -1e5f}}) {
+    cmd.action_steps = 7;
+    LONGS_EQUAL(MDPTRACK_ERR_BAD_INPUT, mdptrack_tracker_update_f(&storage, time_us += 1000000,
+                                                                  &obs_f, &bad, nullptr, &cmd));
+    LONGS_EQUAL(MDPTRACK_FLAG_OWN_STATE_INVALID, cmd.status_flags);
+    LONGS_EQUAL(0, cmd.action_steps);
+  }
+  for (const float heading_rad : {62000.0f, -62000.0f}) {
+    const mdptrack_own_state_f ok{-50.0f, 0.0f, heading_rad};
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update_f(&storage, time_us += 1000000, &obs_f, &ok,
+                                                       nullptr, &cmd));
+  }
+  LONGS_EQUAL(MDPTRACK_ERR_NULL, mdptrack_tracker_update_f(&storage, time_us += 1000000, &obs_f,
+                                                           nullptr, nullptr, &cmd));
+  LONGS_EQUAL(MDPTRACK_FLAG_OWN_STATE_INVALID, cmd.status_flags);
 }

@@ -139,9 +139,9 @@ typedef struct mdptrack_observation_f {
 } mdptrack_observation_f;
 
 typedef struct mdptrack_own_state_f {
-  float x_m;         /* UAV position, world frame, m; |x_m| < 2147483 */
+  float x_m;         /* UAV position, world frame, m; |x_m| <= 1e6 */
   float y_m;         /* the same along world y */
-  float heading_rad; /* heading through the air, rad, CCW from world +x; |.| < 6.25e7 */
+  float heading_rad; /* heading through the air, rad, CCW from world +x; |.| <= 62500 */
 } mdptrack_own_state_f;
 
 typedef struct mdptrack_wind_f {
@@ -181,6 +181,7 @@ typedef struct mdptrack_command {
 #define MDPTRACK_FLAG_TARGET_LOST 0x2000u         /* no fix for too long: loitering */
 #define MDPTRACK_FLAG_ABOVE_TABLE_SPEED 0x4000u   /* relative speed above the table: chasing */
 #define MDPTRACK_FLAG_WIND_INVALID 0x8000u        /* wind out of range or not finite: ignored */
+#define MDPTRACK_FLAG_OWN_STATE_INVALID 0x10000u  /* own state NULL, NaN, inf or out of range */
 
 /* Validates the table blob (magic, version, geometry, offsets, CRC) and initialises the
  * tracker with the default configuration for the table's model. Call it through the macros
@@ -226,7 +227,10 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
 
 /* One call at time_us (monotonic microseconds). observation may be NULL (no fix in this
  * call), wind may be NULL (still air). On MDPTRACK_OK, *command holds the command; on an
- * error *command is a defined hold-heading command. */
+ * error *command is a defined hold-heading command. Errors: command NULL: MDPTRACK_ERR_NULL
+ * (nothing written); own NULL: MDPTRACK_ERR_NULL with FLAG_OWN_STATE_INVALID; tracker NULL or
+ * never initialised: MDPTRACK_ERR_NOT_INITIALISED with FLAG_NOT_INITIALISED. Every int32
+ * own state is in range (positions far beyond the grid turn toward the target). */
 mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker, uint64_t time_us,
                                         const mdptrack_observation* observation,
                                         const mdptrack_own_state* own, const mdptrack_wind* wind,
@@ -234,8 +238,9 @@ mdptrack_status mdptrack_tracker_update(mdptrack_tracker* tracker, uint64_t time
 
 /* The same with float metres, m/s and radians. An observation that is NaN, inf or out of
  * range (or a sigma that is negative) is ignored (flagged OBSERVATION_INVALID); a wind that is
- * is ignored (flagged WIND_INVALID, still air); an own state that is returns
- * MDPTRACK_ERR_BAD_INPUT with a hold-heading command. */
+ * is ignored (flagged WIND_INVALID, still air); an own state that is (position beyond 1e6 m,
+ * heading beyond +-62500 rad, either sign) returns MDPTRACK_ERR_BAD_INPUT with a hold-heading
+ * command flagged OWN_STATE_INVALID; a NULL own state is MDPTRACK_ERR_NULL, flagged the same. */
 mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, uint64_t time_us,
                                           const mdptrack_observation_f* observation,
                                           const mdptrack_own_state_f* own,

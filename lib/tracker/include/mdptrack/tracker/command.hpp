@@ -41,6 +41,8 @@ enum StatusFlag : uint32_t {
   kStatusAboveTableSpeed = 1U << 14,
   /// The wind was beyond frame::kMaxWindMmS: ignored (still air assumed).
   kStatusWindInvalid = 1U << 15,
+  /// The own state was missing, NaN, inf or out of range (C ABI): heading held.
+  kStatusOwnStateInvalid = 1U << 16,
 };
 
 /// Where the command's action came from.

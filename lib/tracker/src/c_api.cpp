@@ -3,6 +3,7 @@
 #include <type_traits>
 
 #include "mdptrack/mdptrack.h"
+#include "mdptrack/table/table_scrub.hpp"
 #include "mdptrack/tracker/tracker.hpp"
 
 namespace {
@@ -13,6 +14,7 @@ using mdptrack::tracker::Tracker;
 // separate mdptrack_corridor_arena, so the other controllers do not pay for it.
 struct Storage {
   Tracker tracker;
+  mdptrack::table::TableScrub scrub;  // bound to the tracker's table at init
 };
 using mdptrack::table::TableStatus;
 using mdptrack::tracker::CorridorArena;
@@ -49,6 +51,12 @@ static_assert(MDPTRACK_FLAG_TARGET_LOST == mdptrack::tracker::kStatusTargetLost)
 static_assert(MDPTRACK_FLAG_ABOVE_TABLE_SPEED == mdptrack::tracker::kStatusAboveTableSpeed);
 static_assert(MDPTRACK_FLAG_WIND_INVALID == mdptrack::tracker::kStatusWindInvalid);
 static_assert(MDPTRACK_FLAG_OWN_STATE_INVALID == mdptrack::tracker::kStatusOwnStateInvalid);
+static_assert(MDPTRACK_SCRUB_IN_PROGRESS ==
+              static_cast<int>(mdptrack::table::ScrubStatus::kInProgress));
+static_assert(MDPTRACK_SCRUB_PASS_OK == static_cast<int>(mdptrack::table::ScrubStatus::kPassOk));
+static_assert(MDPTRACK_SCRUB_CORRUPT == static_cast<int>(mdptrack::table::ScrubStatus::kCorrupt));
+static_assert(MDPTRACK_SCRUB_NOT_INITIALISED ==
+              static_cast<int>(mdptrack::table::ScrubStatus::kNotBound));
 
 // The C table codes are MDPTRACK_ERR_TABLE + TableStatus, one for one, first to last.
 constexpr bool TableCodeIs(mdptrack_status code, TableStatus status) {
@@ -185,6 +193,20 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
   if (object->tracker.Init(view, config, arena) != mdptrack::tracker::InitStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }
+  object->scrub.Bind(object->tracker.table());
+  return MDPTRACK_OK;
+}
+
+mdptrack_status mdptrack_table_verify_step(mdptrack_tracker* tracker, uint32_t max_bytes,
+                                           mdptrack_scrub* result) {
+  if (tracker == nullptr || result == nullptr) return MDPTRACK_ERR_NULL;
+  Storage* live = Live(tracker);
+  if (live == nullptr || !live->tracker.initialised()) {
+    *result = MDPTRACK_SCRUB_NOT_INITIALISED;
+    return MDPTRACK_ERR_NOT_INITIALISED;
+  }
+  // The C values equal the ScrubStatus values (static_asserts above).
+  *result = static_cast<mdptrack_scrub>(live->scrub.Step(max_bytes));
   return MDPTRACK_OK;
 }
 

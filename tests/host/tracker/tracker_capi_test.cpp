@@ -443,3 +443,39 @@ TEST(CApi, UpdateErrorsFollowTheHeaderContract) {
                                                            nullptr, nullptr, &cmd));
   LONGS_EQUAL(MDPTRACK_FLAG_OWN_STATE_INVALID, cmd.status_flags);
 }
+
+// The table scrub through the C ABI: passes on the intact table at the stated number of calls,
+// reports a byte changed after init as CORRUPT within one pass, and refuses a storage that was
+// never initialised.
+TEST(CApi, TheTableScrubFindsAChangedByte) {
+  std::vector<uint8_t> copy(Shared().blob.begin(), Shared().blob.end());
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, copy.data(), copy.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
+  mdptrack_scrub result = MDPTRACK_SCRUB_NOT_INITIALISED;
+  const auto calls_per_pass = static_cast<int>((copy.size() - 4 + 4095) / 4096);
+  for (int pass = 0; pass < 2; ++pass) {
+    for (int call = 1; call <= calls_per_pass; ++call) {
+      LONGS_EQUAL(MDPTRACK_OK, mdptrack_table_verify_step(&storage, 4096, &result));
+      LONGS_EQUAL(call < calls_per_pass ? MDPTRACK_SCRUB_IN_PROGRESS : MDPTRACK_SCRUB_PASS_OK,
+                  result);
+    }
+  }
+  copy[copy.size() / 3] = static_cast<uint8_t>(copy[copy.size() / 3] ^ 0x04);
+  for (int call = 1; call <= calls_per_pass; ++call) {
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_table_verify_step(&storage, 4096, &result));
+  }
+  LONGS_EQUAL(MDPTRACK_SCRUB_CORRUPT, result);
+  LONGS_EQUAL(MDPTRACK_ERR_NULL, mdptrack_table_verify_step(&storage, 4096, nullptr));
+  LONGS_EQUAL(MDPTRACK_ERR_NULL, mdptrack_table_verify_step(nullptr, 4096, &result));
+  static mdptrack_tracker never;
+  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED, mdptrack_table_verify_step(&never, 4096, &result));
+  LONGS_EQUAL(MDPTRACK_SCRUB_NOT_INITIALISED, result);
+  // Re-initialised from the intact table: it starts over and passes.
+  copy[copy.size() / 3] = static_cast<uint8_t>(copy[copy.size() / 3] ^ 0x04);
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, copy.data(), copy.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
+  for (int call = 1; call <= calls_per_pass; ++call) {
+    LONGS_EQUAL(MDPTRACK_OK, mdptrack_table_verify_step(&storage, 4096, &result));
+  }
+  LONGS_EQUAL(MDPTRACK_SCRUB_PASS_OK, result);
+}

@@ -246,6 +246,25 @@ mdptrack_status mdptrack_tracker_update_f(mdptrack_tracker* tracker, uint64_t ti
                                           const mdptrack_own_state_f* own,
                                           const mdptrack_wind_f* wind, mdptrack_command* command);
 
+/* Integrity of the table in flash or RAM after init: an incremental CRC scrub. Each call
+ * re-computes at most max_bytes more bytes of the table's header and payload CRCs (bounded
+ * work: about 20 instructions per byte on a Cortex-M4) and compares them at the end of each
+ * pass with the CRCs init validated. Call it from a low-priority task, e.g. 256 bytes once per
+ * guidance step (the 48 KiB Table I set is checked every 190 calls). *result: IN_PROGRESS,
+ * then PASS_OK or CORRUPT at the call that ends a pass; the next call starts another pass.
+ * CORRUPT means the table's bytes changed after init (the decoder still never reads outside
+ * them, but its actions can no longer be trusted): re-initialise from a good copy or stop
+ * guiding. Returns MDPTRACK_ERR_NULL (tracker or result NULL) or
+ * MDPTRACK_ERR_NOT_INITIALISED (then *result is NOT_INITIALISED), else MDPTRACK_OK. */
+typedef enum mdptrack_scrub {
+  MDPTRACK_SCRUB_IN_PROGRESS = 0,
+  MDPTRACK_SCRUB_PASS_OK = 1,
+  MDPTRACK_SCRUB_CORRUPT = 2,
+  MDPTRACK_SCRUB_NOT_INITIALISED = 3
+} mdptrack_scrub;
+mdptrack_status mdptrack_table_verify_step(mdptrack_tracker* tracker, uint32_t max_bytes,
+                                           mdptrack_scrub* result);
+
 #ifdef __cplusplus
 }
 #endif

@@ -155,10 +155,12 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
   if (controller == MDPTRACK_CONTROLLER_CORRIDOR && corridor_arena == nullptr) {
     return MDPTRACK_ERR_NO_CORRIDOR_ARENA;
   }
-  // Everything that can refuse runs before the storage is touched, so a refused re-init
-  // leaves a working tracker as it was: the table is loaded into a local view, and (except
-  // for the corridor, whose arena the live tracker may be using) the configuration is tried on
-  // a Tracker on the stack (about 2 KiB, once per init).
+  // What can refuse is checked before the storage is touched, so a refused re-init leaves a
+  // working tracker as it was: the arguments, the table (loaded into a local view) and the
+  // configuration's own validity. Only a table a controller's engine refuses (e.g. a heading
+  // count the rollouts cannot serve) is found by Tracker::Init itself, after the old tracker
+  // is gone. (A trial Tracker on the stack would find that too, but costs 2.2 KiB of stack at
+  // init, more than a 4 KiB thread stack can spare.)
   mdptrack::table::TableView view;
   const TableStatus table_status =
       mdptrack::table::Load(std::span<const uint8_t>(table_blob, table_bytes), &view);
@@ -175,11 +177,11 @@ mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t trac
   }
   // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
   // it on the C++ side).
-  if (controller != MDPTRACK_CONTROLLER_CORRIDOR) {
-    Tracker trial;
-    if (trial.Init(view, config) != mdptrack::tracker::InitStatus::kOk) {
-      return MDPTRACK_ERR_TRACKER_CONFIG;
-    }
+  if (mdptrack::estimate::Validate(config.estimator_config) !=
+          mdptrack::estimate::ConfigStatus::kOk ||
+      mdptrack::estimate::Validate(config.motion_trend) !=
+          mdptrack::estimate::MotionTrendStatus::kOk) {
+    return MDPTRACK_ERR_TRACKER_CONFIG;
   }
   Storage* live = Live(tracker);
   if (live != nullptr) live->~Storage();

@@ -201,8 +201,9 @@ typedef struct mdptrack_command {
  * MDPTRACK_ERR_BAD_CONTROLLER, MDPTRACK_ERR_NO_CORRIDOR_ARENA, MDPTRACK_ERR_TABLE_*,
  * MDPTRACK_ERR_TRACKER_CONFIG. Every refusal leaves the storage untouched, so a tracker that
  * was working keeps working as it was (a storage of another size is never written); the one
- * exception is a corridor configuration refused after a valid table, which leaves the tracker
- * not initialised. */
+ * exception is a valid table the controller's engine refuses (e.g. a heading count the
+ * rollouts cannot serve: MDPTRACK_ERR_TRACKER_CONFIG), which leaves the tracker not
+ * initialised. */
 mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
                                           mdptrack_corridor_arena* corridor_arena,
                                           size_t corridor_arena_bytes, uint32_t abi_version,

@@ -48,6 +48,12 @@ int RunGuide(const GuideOptions& o) {
   {
     std::string table_error;
     const std::vector<uint8_t> blob = sim::ReadTableBlob(ctx.tables_path.string(), &table_error);
+    if (blob.empty() && !o.tables.empty()) {
+      // A table named on the command line is read whatever the controller: an unreadable one
+      // is an error, never silently skipped.
+      std::cerr << "guide: " << table_error << "\n";
+      return 2;
+    }
     table::TableView view;
     if (!blob.empty() && table::Load(blob, &view) == table::TableStatus::kOk &&
         view.model_hash != model::ModelHash(cfg->params)) {
@@ -57,9 +63,18 @@ int RunGuide(const GuideOptions& o) {
       return 2;
     }
   }
+  const std::string name = Implementation(o.controller, o.reference);
+  // Only the double-precision Tracker twin reads a policy: --policy for any other controller
+  // would be an ignored option, so it is refused, and no other controller loads one.
+  const bool uses_policy = name == "lookup" || name == "online-ref";
+  if (!o.policy.empty() && !uses_policy) {
+    std::cerr << "guide: --policy is read only with --reference (online or lookup); controller '"
+              << name << "' does not use it\n";
+    return 2;
+  }
   const std::string policy_path = o.policy.empty() ? sim::DefaultPolicyPath().string() : o.policy;
   std::string policy_error = "no policy file (pass --policy FILE from `mdptrack solve`)";
-  if (!policy_path.empty()) {
+  if (uses_policy && !policy_path.empty()) {
     sim::PolicyLoadResult p = sim::LoadPolicy(policy_path);
     if (p.policy) {
       ctx.policy = std::make_shared<const sim::DoublePolicy>(std::move(*p.policy));
@@ -68,7 +83,6 @@ int RunGuide(const GuideOptions& o) {
     }
   }
   const sim::ControllerRegistry& reg = sim::DefaultRegistry();
-  const std::string name = Implementation(o.controller, o.reference);
   std::string why;
   std::unique_ptr<sim::Controller> controller = reg.Make(name, ctx, &why);
   if (!controller) {
@@ -106,7 +120,7 @@ void RegisterGuideCommand(CLI::App& app) {
       "-> stdout "
       "t,heading_change_rad (see host_tools/guide/README.md)");
   sub->add_option("--controller", opt->controller, "guidance law")
-      ->check(CLI::IsMember({"online", "lookup", "rafi", "heuristic", "lgvf", "l1"}))
+      ->check(CLI::IsMember({"online", "lookup", "rafi", "heuristic", "lgvf", "l1", "npfg"}))
       ->capture_default_str();
   sub->add_option("--tables", opt->tables, "packed table set (default: committed Table I)");
   sub->add_option("--config", opt->config,

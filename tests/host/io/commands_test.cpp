@@ -249,3 +249,19 @@ TEST(CommandLine, ARefusedCommandLineExitsTwo) {
   LONGS_EQUAL(2, Mdptrack({"guide", "--controller", "nonesuch"}, dir.path()));
   LONGS_EQUAL(0, Mdptrack({"--help"}, dir.path()));
 }
+
+TEST_GROUP(GuideOptions){};
+
+// Every option is used or refused: --policy with a controller that never reads it, and a
+// --tables file that cannot be read, exit 2 instead of running with the option ignored.
+TEST(GuideOptions, AnOptionNoControllerUsesIsRefused) {
+  ScratchFolder dir;
+  LONGS_EQUAL(2, Mdptrack({"guide", "--controller", "online", "--policy", "x.policy"}, dir.path()));
+  LONGS_EQUAL(2, Mdptrack({"guide", "--controller", "rafi", "--policy", "x.policy"}, dir.path()));
+  LONGS_EQUAL(2,
+              Mdptrack({"guide", "--controller", "rafi", "--tables", "/nonexistent"}, dir.path()));
+  LONGS_EQUAL(2, Mdptrack({"guide", "--tables", "/nonexistent"}, dir.path()));
+  // What is used still runs (stdin is /dev/null: no lines, exit 0).
+  LONGS_EQUAL(0, Mdptrack({"guide", "--controller", "npfg"}, dir.path()));
+  LONGS_EQUAL(0, Mdptrack({"guide", "--controller", "lookup", "--reference"}, dir.path()));
+}

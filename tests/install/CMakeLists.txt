@@ -14,7 +14,8 @@
 #     fw.c_app            the same sources as an in-tree image (c_app.elf, 4 KiB thread
 #                         stack) in QEMU: output byte for byte c_app_expect.txt, so the MCU
 #                         decides what the host decides
-#     gate.c_app.size     c_app.elf within 88 KiB of flash and 8 KiB of RAM, stacks included
+#     gate.c_app.size     c_app.elf (the online controller on Table I) within 80 KB of flash
+#                         and 8 KiB of RAM, stacks included, and linking no corridor code
 #                         (bench_c_app_size prints the same figures)
 #     install.fw.*        `cmake --install` of this build into a scratch prefix, then the
 #                         out-of-tree project firmware_consumer (find_package(mdptrack), this
@@ -89,11 +90,17 @@ endif()
 mdptrack_add_firmware(c_app SOURCES ${c_app_sources} ${c_app_dir}/console_qemu.c
   LIBS mdptrack_table1 mdptrack STACK_SIZE 4096)
 mdptrack_add_qemu_test(NAME fw.c_app ELF c_app EXPECT ${c_app_expect} TIMEOUT 60)
-# The flash ceiling is a regression gate, not the goal: the goal is 80 KB, and the online-only
-# app is 85 KB because the decision stage links the corridor engine (11 KB) whichever
-# controller runs. 88 KiB catches any further growth.
+# The integrator's footprint target for the online controller: lib plus Table I in at most
+# 80 KB (81 920 B) of flash and 8 KiB of RAM. Flash is the image from the vector table to the
+# end of the .data load image (code, rodata, .tables). RAM is every byte the image reserves in
+# RAM, from its linker symbols: .data + .bss (c_app_static_ram_bytes, the 2 560 B tracker among
+# them) plus the whole .stack block (c_app_stack_reserved_bytes: the 4 KiB thread stack given
+# by STACK_SIZE above, its 256 B MPU guard inside it, and the 1 KiB exception stack); the
+# layout (linker/mdptrack_layout.ld) places nothing else in RAM and has no heap. fw.c_app
+# shows the 4 KiB are enough: an overflow faults at the guard and fails it. The online-only
+# image links no corridor code (FORBID: the corridor has its own init).
 set(c_app_size_command ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:c_app>
-  -DFLASH_BUDGET=90112 -DRAM_BUDGET=8192 -DPREFIX=c_app_
+  -DFLASH_BUDGET=81920 -DRAM_BUDGET=8192 -DPREFIX=c_app_ -DFORBID=CorridorRefiner
   -P ${PROJECT_SOURCE_DIR}/firmware/apps/bench/size_gate.cmake)
 mdptrack_add_bench(c_app_size COMMAND ${c_app_size_command} DEPENDS c_app)
 add_test(NAME gate.c_app.size COMMAND ${c_app_size_command})

@@ -106,6 +106,67 @@ void ToC(const mdptrack::tracker::Command& in, mdptrack_command* out) {
   out->lateral_accel_q16 = in.lateral_accel_m_s2.raw();
 }
 
+// Storage of another size or layout than this library's would be written out of bounds.
+// abi_version is the third argument of both inits, where ABI 1 passed the corridor arena's
+// address (NULL or 8-byte aligned, so never a valid version): an ABI 1 caller is refused.
+bool AbiMatches(uint32_t abi_version, size_t tracker_bytes) {
+  return abi_version == MDPTRACK_ABI_VERSION && tracker_bytes == sizeof(mdptrack_tracker);
+}
+
+// What init checks before it touches any storage: the table, loaded into a local view, and
+// the configuration's own validity.
+struct Prepared {
+  mdptrack::table::TableView view;
+  mdptrack::tracker::TrackerConfig config;
+};
+
+mdptrack_status Prepare(const uint8_t* table_blob, size_t table_bytes, int32_t controller,
+                        int32_t obs_sigma_mm, Prepared* out) {
+  const TableStatus table_status =
+      mdptrack::table::Load(std::span<const uint8_t>(table_blob, table_bytes), &out->view);
+  if (table_status != TableStatus::kOk) {
+    return static_cast<mdptrack_status>(MDPTRACK_ERR_TABLE + static_cast<int>(table_status));
+  }
+  mdptrack::tracker::TrackerConfig& config = out->config;
+  config = mdptrack::tracker::DefaultConfig(out->view.params);
+  // The C values equal the ControllerMode values (static_asserts above).
+  config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
+  // A stated sigma: the estimator's start (Validate refuses one outside [100, 100000] mm).
+  if (obs_sigma_mm != 0) {
+    config.estimator_config.obs_sigma_mm = obs_sigma_mm;
+    config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
+  }
+  // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
+  // it on the C++ side).
+  if (mdptrack::estimate::Validate(config.estimator_config) !=
+          mdptrack::estimate::ConfigStatus::kOk ||
+      mdptrack::estimate::Validate(config.motion_trend) !=
+          mdptrack::estimate::MotionTrendStatus::kOk) {
+    return MDPTRACK_ERR_TRACKER_CONFIG;
+  }
+  return MDPTRACK_OK;
+}
+
+// Replaces whatever the storage held by a tracker initialised from `prepared`. What can refuse
+// was checked by Prepare before, so a refused re-init leaves a working tracker as it was; only
+// a table a controller's engine refuses (e.g. a heading count the rollouts cannot serve) is
+// found by Tracker::Init itself, after the old tracker is gone. (A trial Tracker on the stack
+// would find that too, but costs 2.2 KiB of stack at init, more than a 4 KiB thread stack can
+// spare.)
+mdptrack_status Start(mdptrack_tracker* tracker, const Prepared& prepared, CorridorArena* arena) {
+  Storage* live = Live(tracker);
+  if (live != nullptr) live->~Storage();
+  tracker->opaque[kMarkerIndex] = 0;
+  auto* object = new (tracker->opaque) Storage();
+  tracker->opaque[kMarkerIndex] = kLiveMarker;
+  if (object->tracker.Init(prepared.view, prepared.config, arena) !=
+      mdptrack::tracker::InitStatus::kOk) {
+    return MDPTRACK_ERR_TRACKER_CONFIG;
+  }
+  object->scrub.Bind(object->tracker.table());
+  return MDPTRACK_OK;
+}
+
 }  // namespace
 
 extern "C" {
@@ -139,64 +200,41 @@ const char* mdptrack_status_str(mdptrack_status status) {
 }
 
 mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
-                                          mdptrack_corridor_arena* corridor_arena,
-                                          size_t corridor_arena_bytes, uint32_t abi_version,
-                                          const uint8_t* table_blob, size_t table_bytes,
-                                          int32_t controller, int32_t obs_sigma_mm) {
+                                          uint32_t abi_version, const uint8_t* table_blob,
+                                          size_t table_bytes, int32_t controller,
+                                          int32_t obs_sigma_mm) {
   if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
-  // Storage of another size or layout than this library's would be written out of bounds.
-  if (abi_version != MDPTRACK_ABI_VERSION || tracker_bytes != sizeof(mdptrack_tracker) ||
-      (corridor_arena != nullptr && corridor_arena_bytes != sizeof(mdptrack_corridor_arena))) {
-    return MDPTRACK_ERR_ABI;
-  }
+  if (!AbiMatches(abi_version, tracker_bytes)) return MDPTRACK_ERR_ABI;
   if (controller < MDPTRACK_CONTROLLER_ONLINE || controller > MDPTRACK_CONTROLLER_ROLLOUT) {
     return MDPTRACK_ERR_BAD_CONTROLLER;
   }
-  if (controller == MDPTRACK_CONTROLLER_CORRIDOR && corridor_arena == nullptr) {
-    return MDPTRACK_ERR_NO_CORRIDOR_ARENA;
+  // The corridor's engine is reached only through mdptrack_tracker_init_corridor_abi, so a
+  // program that never calls it links none of the corridor's code.
+  if (controller == MDPTRACK_CONTROLLER_CORRIDOR) return MDPTRACK_ERR_NO_CORRIDOR_ARENA;
+  Prepared prepared;
+  const mdptrack_status status =
+      Prepare(table_blob, table_bytes, controller, obs_sigma_mm, &prepared);
+  if (status != MDPTRACK_OK) return status;
+  return Start(tracker, prepared, nullptr);
+}
+
+mdptrack_status mdptrack_tracker_init_corridor_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
+                                                   uint32_t abi_version,
+                                                   mdptrack_corridor_arena* corridor_arena,
+                                                   size_t corridor_arena_bytes,
+                                                   const uint8_t* table_blob, size_t table_bytes,
+                                                   int32_t obs_sigma_mm) {
+  if (tracker == nullptr || table_blob == nullptr) return MDPTRACK_ERR_NULL;
+  if (!AbiMatches(abi_version, tracker_bytes) ||
+      corridor_arena_bytes != sizeof(mdptrack_corridor_arena)) {
+    return MDPTRACK_ERR_ABI;
   }
-  // What can refuse is checked before the storage is touched, so a refused re-init leaves a
-  // working tracker as it was: the arguments, the table (loaded into a local view) and the
-  // configuration's own validity. Only a table a controller's engine refuses (e.g. a heading
-  // count the rollouts cannot serve) is found by Tracker::Init itself, after the old tracker
-  // is gone. (A trial Tracker on the stack would find that too, but costs 2.2 KiB of stack at
-  // init, more than a 4 KiB thread stack can spare.)
-  mdptrack::table::TableView view;
-  const TableStatus table_status =
-      mdptrack::table::Load(std::span<const uint8_t>(table_blob, table_bytes), &view);
-  if (table_status != TableStatus::kOk) {
-    return static_cast<mdptrack_status>(MDPTRACK_ERR_TABLE + static_cast<int>(table_status));
-  }
-  mdptrack::tracker::TrackerConfig config = mdptrack::tracker::DefaultConfig(view.params);
-  // The C values equal the ControllerMode values (static_asserts above).
-  config.mode = static_cast<mdptrack::tracker::ControllerMode>(controller);
-  // A stated sigma: the estimator's start (Validate refuses one outside [100, 100000] mm).
-  if (obs_sigma_mm != 0) {
-    config.estimator_config.obs_sigma_mm = obs_sigma_mm;
-    config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
-  }
-  // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
-  // it on the C++ side).
-  if (mdptrack::estimate::Validate(config.estimator_config) !=
-          mdptrack::estimate::ConfigStatus::kOk ||
-      mdptrack::estimate::Validate(config.motion_trend) !=
-          mdptrack::estimate::MotionTrendStatus::kOk) {
-    return MDPTRACK_ERR_TRACKER_CONFIG;
-  }
-  Storage* live = Live(tracker);
-  if (live != nullptr) live->~Storage();
-  tracker->opaque[kMarkerIndex] = 0;
-  auto* object = new (tracker->opaque) Storage();
-  tracker->opaque[kMarkerIndex] = kLiveMarker;
-  CorridorArena* arena = nullptr;
-  if (controller == MDPTRACK_CONTROLLER_CORRIDOR) {
-    arena = new (corridor_arena->opaque) CorridorArena();
-  }
-  if (object->tracker.Init(view, config, arena) != mdptrack::tracker::InitStatus::kOk) {
-    return MDPTRACK_ERR_TRACKER_CONFIG;
-  }
-  object->scrub.Bind(object->tracker.table());
-  return MDPTRACK_OK;
+  if (corridor_arena == nullptr) return MDPTRACK_ERR_NO_CORRIDOR_ARENA;
+  Prepared prepared;
+  const mdptrack_status status =
+      Prepare(table_blob, table_bytes, MDPTRACK_CONTROLLER_CORRIDOR, obs_sigma_mm, &prepared);
+  if (status != MDPTRACK_OK) return status;
+  return Start(tracker, prepared, new (corridor_arena->opaque) CorridorArena());
 }
 
 mdptrack_status mdptrack_table_verify_step(mdptrack_tracker* tracker, uint32_t max_bytes,

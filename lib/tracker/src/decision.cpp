@@ -1,6 +1,25 @@
 #include "mdptrack/tracker/decision.hpp"
 
 namespace mdptrack::tracker {
+namespace {
+
+// The corridor engine's calls, bound by the CorridorArena constructor alone: only a program
+// that constructs an arena references them (and through them the corridor's code).
+refine::CorridorStatus InitCorridor(refine::StaticCorridorRefiner<>& refiner,
+                                    const model::ModelParams& params,
+                                    const refine::CorridorConfig& config) {
+  return refiner.Init(params, config);
+}
+
+refine::CorridorResult DecideCorridorStep(refine::StaticCorridorRefiner<>& refiner,
+                                          const refine::CorridorInput& input,
+                                          const refine::CoarseLookup& lookup) {
+  return refiner.Decide(input, lookup);
+}
+
+}  // namespace
+
+CorridorArena::CorridorArena() : init_(&InitCorridor), decide_(&DecideCorridorStep) {}
 
 void Decision::Begin(DecisionEngine engine, int32_t lookup_action) {
   engine_ = engine;
@@ -30,7 +49,8 @@ DecisionStatus ActionDecider::Init(const table::TableView& table, DecisionEngine
       break;
     case DecisionEngine::kCorridor:
       if (corridor == nullptr) return DecisionStatus::kNoCorridorArena;
-      if (corridor->Init(table.params, corridor_config) != refine::CorridorStatus::kOk) {
+      if (corridor->init_(corridor->refiner_, table.params, corridor_config) !=
+          refine::CorridorStatus::kOk) {
         return DecisionStatus::kBadCorridorConfig;
       }
       corridor_ = corridor;
@@ -86,7 +106,7 @@ void ActionDecider::DecideCorridor(const frame::TargetFrameState& state,
     input.y_q16 = state.y_m.raw();
     input.heading_index = grid.heading;
     input.speed_q16 = state.speed_m_s.raw();
-    decision->corridor_ = corridor_->Decide(input, lookup);
+    decision->corridor_ = corridor_->decide_(corridor_->refiner_, input, lookup);
   }
   decision->Settle(decision->corridor_.status == refine::CorridorStatus::kOk,
                    decision->corridor_.action);

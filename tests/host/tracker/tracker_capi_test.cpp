@@ -54,35 +54,67 @@ TEST(CApi, VersionMacrosAreTheLibraryVersion) {
 TEST(CApi, InitRefusesAnotherAbi) {
   const auto& blob = Shared().blob;
   LONGS_EQUAL(MDPTRACK_OK,
-              mdptrack_tracker_init_abi(&storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION,
-                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(
-                                    &storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION + 1,
-                                    blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(
-                                    &storage, sizeof storage - 8, nullptr, 0, MDPTRACK_ABI_VERSION,
-                                    blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
+              mdptrack_tracker_init_abi(&storage, sizeof storage, MDPTRACK_ABI_VERSION, blob.data(),
+                                        blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
   LONGS_EQUAL(MDPTRACK_ERR_ABI,
-              mdptrack_tracker_init_abi(&storage, sizeof storage, &arena, sizeof arena + 8,
-                                        MDPTRACK_ABI_VERSION, blob.data(), blob.size(),
-                                        MDPTRACK_CONTROLLER_CORRIDOR, 0));
+              mdptrack_tracker_init_abi(&storage, sizeof storage, MDPTRACK_ABI_VERSION + 1,
+                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
+  // ABI 1 passed the arena's address (NULL or 8-byte aligned) where the version is now.
+  for (const uint32_t other : std::array<uint32_t, 3>{0, 1, 8}) {
+    LONGS_EQUAL(MDPTRACK_ERR_ABI,
+                mdptrack_tracker_init_abi(&storage, sizeof storage, other, blob.data(), blob.size(),
+                                          MDPTRACK_CONTROLLER_LOOKUP, 0));
+  }
+  LONGS_EQUAL(MDPTRACK_ERR_ABI,
+              mdptrack_tracker_init_abi(&storage, sizeof storage - 8, MDPTRACK_ABI_VERSION,
+                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_LOOKUP, 0));
+  // The corridor's init checks the same two and its arena's size.
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_corridor_abi(
+                                    &storage, sizeof storage, MDPTRACK_ABI_VERSION + 1, &arena,
+                                    sizeof arena, blob.data(), blob.size(), 0));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_corridor_abi(
+                                    &storage, sizeof storage - 8, MDPTRACK_ABI_VERSION, &arena,
+                                    sizeof arena, blob.data(), blob.size(), 0));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_corridor_abi(
+                                    &storage, sizeof storage, MDPTRACK_ABI_VERSION, &arena,
+                                    sizeof arena + 8, blob.data(), blob.size(), 0));
   mdptrack_own_state own{0, 0, 0};
   mdptrack_command cmd{};
   LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
   // A table error after the ABI check leaves it as it was too.
   LONGS_EQUAL(MDPTRACK_ERR_TABLE_TOO_SMALL,
               mdptrack_tracker_init(&storage, blob.data(), 3, MDPTRACK_CONTROLLER_LOOKUP));
+  LONGS_EQUAL(MDPTRACK_ERR_TABLE_TOO_SMALL,
+              mdptrack_tracker_init_corridor(&storage, &arena, blob.data(), 3));
   LONGS_EQUAL(MDPTRACK_OK,
               mdptrack_tracker_update(&storage, 1000000, nullptr, &own, nullptr, &cmd));
 }
 
+// The corridor has an init of its own, with the arena: the other init refuses it, and so does
+// the corridor's without an arena, each leaving the working tracker as it was.
 TEST(CApi, CorridorNeedsItsArena) {
   const auto& blob = Shared().blob;
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
   LONGS_EQUAL(
       MDPTRACK_ERR_NO_CORRIDOR_ARENA,
       mdptrack_tracker_init(&storage, blob.data(), blob.size(), MDPTRACK_CONTROLLER_CORRIDOR));
+  LONGS_EQUAL(MDPTRACK_ERR_NO_CORRIDOR_ARENA,
+              mdptrack_tracker_init_corridor(&storage, nullptr, blob.data(), blob.size()));
+  LONGS_EQUAL(MDPTRACK_ERR_NULL,
+              mdptrack_tracker_init_corridor(nullptr, &arena, blob.data(), blob.size()));
+  LONGS_EQUAL(MDPTRACK_ERR_NULL, mdptrack_tracker_init_corridor(&storage, &arena, nullptr, 0));
+  const mdptrack_own_state own{0, 0, 0};
+  mdptrack_command cmd{};
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &cmd));
   LONGS_EQUAL(MDPTRACK_OK,
               mdptrack_tracker_init_corridor(&storage, &arena, blob.data(), blob.size()));
+  // A stated sigma outside [100, 100000] mm is refused as by the other init.
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG, mdptrack_tracker_init_corridor_abi(
+                                               &storage, sizeof storage, MDPTRACK_ABI_VERSION,
+                                               &arena, sizeof arena, blob.data(), blob.size(), 5));
+  LONGS_EQUAL(MDPTRACK_OK,
+              mdptrack_tracker_update(&storage, 1000000, nullptr, &own, nullptr, &cmd));
   // The other controllers take no arena: the tracker alone is their storage.
   CHECK(sizeof(mdptrack_tracker) < sizeof(mdptrack_corridor_arena));
 }
@@ -381,9 +413,9 @@ TEST(CApi, ARefusedReinitLeavesTheWorkingTrackerAsItWas) {
   LONGS_EQUAL(
       MDPTRACK_ERR_NO_CORRIDOR_ARENA,
       mdptrack_tracker_init(&storage, blob.data(), blob.size(), MDPTRACK_CONTROLLER_CORRIDOR));
-  LONGS_EQUAL(MDPTRACK_ERR_ABI, mdptrack_tracker_init_abi(
-                                    &storage, sizeof storage, nullptr, 0, MDPTRACK_ABI_VERSION + 1,
-                                    blob.data(), blob.size(), MDPTRACK_CONTROLLER_ONLINE, 0));
+  LONGS_EQUAL(MDPTRACK_ERR_ABI,
+              mdptrack_tracker_init_abi(&storage, sizeof storage, MDPTRACK_ABI_VERSION + 1,
+                                        blob.data(), blob.size(), MDPTRACK_CONTROLLER_ONLINE, 0));
   LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
               mdptrack_tracker_init_sensor(&storage, blob.data(), blob.size(),
                                            MDPTRACK_CONTROLLER_ONLINE, 5));  // sigma 5 mm

@@ -2,10 +2,11 @@
  *
  * Storage: the caller owns it (static, no heap). One mdptrack_tracker per tracked target,
  * e.g. `static mdptrack_tracker tracker;` (MDPTRACK_TRACKER_BYTES of RAM); the corridor
- * controller also needs one mdptrack_corridor_arena (MDPTRACK_CORRIDOR_ARENA_BYTES), which no
- * other controller uses or pays for. The table blob passed to init (normally the
- * flash-resident Table I set, mdptrack/tables/table1.h) and the arena must stay valid and
- * unmoved while the tracker is used.
+ * controller also needs one mdptrack_corridor_arena (MDPTRACK_CORRIDOR_ARENA_BYTES) and its
+ * own init, mdptrack_tracker_init_corridor(); no other controller pays for either, in RAM or
+ * in flash. The table blob passed to init (normally the flash-resident Table I set,
+ * mdptrack/tables/table1.h) and the arena must stay valid and unmoved while the tracker is
+ * used.
  *
  * Calls: init once, then mdptrack_tracker_update() at any rate with a monotonic time_us, from
  * a task or the main loop, never from a fast ISR: the worst update is about 1.3 M instructions
@@ -52,7 +53,7 @@ extern "C" {
 /* The binary interface of this header: the storage sizes, the struct layouts and the meaning
  * of the enum values. Raised whenever any of them changes; init refuses a caller compiled
  * against another value (MDPTRACK_ERR_ABI). */
-#define MDPTRACK_ABI_VERSION 1
+#define MDPTRACK_ABI_VERSION 2
 
 /* Bytes of opaque storage for one tracker, any controller but the corridor's arena; checked
  * against the C++ object at compile time (it is about 2 KB; the rest is headroom). */
@@ -78,7 +79,8 @@ typedef enum mdptrack_status {
   MDPTRACK_ERR_BAD_INPUT = 5,         /* own state NaN, inf or out of range: heading held */
   MDPTRACK_ERR_ABI = 6,               /* caller built against another MDPTRACK_ABI_VERSION or
                                          storage size than the library */
-  MDPTRACK_ERR_NO_CORRIDOR_ARENA = 7, /* corridor controller without an arena */
+  MDPTRACK_ERR_NO_CORRIDOR_ARENA = 7, /* corridor controller without an arena (or through
+                                         mdptrack_tracker_init_abi, which takes none) */
   /* The table blob was refused: MDPTRACK_ERR_TABLE + the lib/table TableStatus code. */
   MDPTRACK_ERR_TABLE = 64,
   MDPTRACK_ERR_TABLE_TOO_SMALL = 65,       /* shorter than the header */
@@ -188,11 +190,11 @@ typedef struct mdptrack_command {
  * below, which pass the caller's storage sizes and MDPTRACK_ABI_VERSION:
  *   tracker              storage to construct the tracker in (re-init is allowed)
  *   tracker_bytes        sizeof(mdptrack_tracker) as the caller compiled it
- *   corridor_arena       the corridor controller's arena, or NULL for the other controllers
- *   corridor_arena_bytes sizeof(mdptrack_corridor_arena) as the caller compiled it, 0 with NULL
  *   abi_version          MDPTRACK_ABI_VERSION as the caller compiled it
  *   table_blob, table_bytes  the packed table (flash); refusals are MDPTRACK_ERR_TABLE_*
- *   controller           an mdptrack_controller value (others: MDPTRACK_ERR_BAD_CONTROLLER)
+ *   controller           MDPTRACK_CONTROLLER_ONLINE, _LOOKUP or _ROLLOUT (another value:
+ *                        MDPTRACK_ERR_BAD_CONTROLLER; _CORRIDOR: MDPTRACK_ERR_NO_CORRIDOR_ARENA,
+ *                        its init is mdptrack_tracker_init_corridor_abi)
  *   obs_sigma_mm         the sensor's 1-sigma position error per axis in [100, 100000] mm,
  *                        when it is known (the estimator starts from it and still follows a
  *                        wrong one), or 0 = unknown (the noise is learned from a 2.236 m
@@ -205,26 +207,41 @@ typedef struct mdptrack_command {
  * rollouts cannot serve: MDPTRACK_ERR_TRACKER_CONFIG), which leaves the tracker not
  * initialised. */
 mdptrack_status mdptrack_tracker_init_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
-                                          mdptrack_corridor_arena* corridor_arena,
-                                          size_t corridor_arena_bytes, uint32_t abi_version,
-                                          const uint8_t* table_blob, size_t table_bytes,
-                                          int32_t controller, int32_t obs_sigma_mm);
+                                          uint32_t abi_version, const uint8_t* table_blob,
+                                          size_t table_bytes, int32_t controller,
+                                          int32_t obs_sigma_mm);
+
+/* The same for the corridor controller, with its arena; a separate function so that a
+ * program that never calls it links none of the corridor's code (about 11 KB of flash):
+ *   corridor_arena       the arena (MDPTRACK_ERR_NO_CORRIDOR_ARENA when NULL), valid and used
+ *                        by this tracker alone for as long as the tracker is used
+ *   corridor_arena_bytes sizeof(mdptrack_corridor_arena) as the caller compiled it
+ * the other arguments as above. Errors, checked in this order: MDPTRACK_ERR_NULL (tracker or
+ * blob), MDPTRACK_ERR_ABI (also for another corridor_arena_bytes),
+ * MDPTRACK_ERR_NO_CORRIDOR_ARENA, MDPTRACK_ERR_TABLE_*, MDPTRACK_ERR_TRACKER_CONFIG; a refusal
+ * leaves the tracker and the arena untouched, but for a valid table the corridor refuses. */
+mdptrack_status mdptrack_tracker_init_corridor_abi(mdptrack_tracker* tracker, size_t tracker_bytes,
+                                                   uint32_t abi_version,
+                                                   mdptrack_corridor_arena* corridor_arena,
+                                                   size_t corridor_arena_bytes,
+                                                   const uint8_t* table_blob, size_t table_bytes,
+                                                   int32_t obs_sigma_mm);
 
 /* Online, lookup and rollout controllers (no arena); the observation noise is learned. */
-#define mdptrack_tracker_init(tracker, table_blob, table_bytes, controller)                     \
-  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), NULL, 0, MDPTRACK_ABI_VERSION, \
+#define mdptrack_tracker_init(tracker, table_blob, table_bytes, controller)            \
+  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), MDPTRACK_ABI_VERSION, \
                             (table_blob), (table_bytes), (controller), 0)
 
 /* The same for a sensor whose position noise is known (obs_sigma_mm as above). */
 #define mdptrack_tracker_init_sensor(tracker, table_blob, table_bytes, controller, obs_sigma_mm) \
-  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), NULL, 0, MDPTRACK_ABI_VERSION,  \
+  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), MDPTRACK_ABI_VERSION,           \
                             (table_blob), (table_bytes), (controller), (obs_sigma_mm))
 
-/* The corridor controller, with its arena. */
-#define mdptrack_tracker_init_corridor(tracker, corridor_arena, table_blob, table_bytes)         \
-  mdptrack_tracker_init_abi((tracker), sizeof(mdptrack_tracker), (corridor_arena),               \
-                            sizeof(mdptrack_corridor_arena), MDPTRACK_ABI_VERSION, (table_blob), \
-                            (table_bytes), MDPTRACK_CONTROLLER_CORRIDOR, 0)
+/* The corridor controller, with its arena; the observation noise is learned. */
+#define mdptrack_tracker_init_corridor(tracker, corridor_arena, table_blob, table_bytes)        \
+  mdptrack_tracker_init_corridor_abi((tracker), sizeof(mdptrack_tracker), MDPTRACK_ABI_VERSION, \
+                                     (corridor_arena), sizeof(mdptrack_corridor_arena),         \
+                                     (table_blob), (table_bytes), 0)
 
 /* One call at time_us (monotonic microseconds). observation may be NULL (no fix in this
  * call), wind may be NULL (still air). On MDPTRACK_OK, *command holds the command; on an

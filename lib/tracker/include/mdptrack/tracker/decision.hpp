@@ -19,10 +19,30 @@ enum class DecisionEngine : uint8_t {
   kCorridor = 3,  ///< The fine-grid corridor (refine::CorridorRefiner in a caller's CorridorArena).
 };
 
-/// The corridor refinement's static arena (about 30 KB for the default shape). Only the
-/// corridor engine uses it, so the decision stage does not hold one: a caller that wants it
-/// gives Init() one in static storage, one per stage.
-using CorridorArena = refine::StaticCorridorRefiner<>;
+/// The corridor engine (refine::StaticCorridorRefiner<>, the default corridor shape) with its
+/// static arena, about 30 KB. Only the corridor engine uses it, so the decision stage does not
+/// hold one: a caller that wants it gives ActionDecider::Init() one in static storage, one per
+/// stage. The stage reaches the engine only through the two calls the arena binds when it is
+/// constructed, so a program that constructs no CorridorArena links none of the corridor's
+/// code (--gc-sections drops it: about 11 KB of flash on a Cortex-M4).
+class CorridorArena {
+ public:
+  CorridorArena();
+  CorridorArena(const CorridorArena&) = delete;
+  CorridorArena& operator=(const CorridorArena&) = delete;
+
+ private:
+  friend class ActionDecider;
+  using Refiner = refine::StaticCorridorRefiner<>;
+  using InitCall = refine::CorridorStatus (*)(Refiner&, const model::ModelParams&,
+                                              const refine::CorridorConfig&);
+  using DecideCall = refine::CorridorResult (*)(Refiner&, const refine::CorridorInput&,
+                                                const refine::CoarseLookup&);
+
+  Refiner refiner_;
+  InitCall init_;
+  DecideCall decide_;
+};
 
 /// One step's decision: the engine that ran and what it reported. Only the report of that
 /// engine can be read: rollout() and corridor() return nullptr for any other engine, so a

@@ -13,10 +13,20 @@ namespace {
 using fixed::Clamp;
 using fixed::RoundShiftRight;
 
-// Nearest coarse index of a position (um) on an axis of n vertices, clamped into the grid;
-// ties away from zero, the rule of lib/frame's grid state.
-constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t n) {
-  return Clamp(fixed::RoundDivInt32(pos_um, cell_um) + (n - 1) / 2, 0, n - 1);
+// Nearest coarse index of a position (um) on an axis whose centre vertex is `center` and last
+// vertex `last`, clamped into the grid; ties away from zero, the rule of lib/frame's grid state.
+constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t center, int32_t last) {
+  return Clamp(fixed::RoundDivInt32(pos_um, cell_um) + center, 0, last);
+}
+
+// pos_um + step_um clamped to +-kMaxRolloutPositionUm, the same as the int64 sum clamped: a sum
+// beyond int32 is beyond the clamp on the side of the step's sign.
+constexpr int32_t ClampedSumUm(int32_t pos_um, int32_t step_um) {
+  int32_t sum = 0;
+  if (__builtin_add_overflow(pos_um, step_um, &sum)) {
+    return step_um < 0 ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
+  }
+  return Clamp(sum, -kMaxRolloutPositionUm, kMaxRolloutPositionUm);
 }
 
 constexpr uint32_t NextRandom(uint32_t state) { return state * 1664525U + 1013904223U; }
@@ -166,6 +176,17 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
     step_speed_index[static_cast<size_t>(t)] =
         accel_q16 == 0 ? r.speed_index : NearestSpeedIndex(p, v_q16);
   }
+  // Per-decision invariants of the inner loop, in registers rather than reloaded per step.
+  // Init accepts only heading counts dividing 256, powers of two: k mod m is k & (m - 1).
+  const int32_t heading_mask = m - 1;
+  const int32_t cell_um = cell_um_;
+  const int32_t center_x = (p.grid_vertices_x - 1) / 2;
+  const int32_t center_y = (p.grid_vertices_y - 1) / 2;
+  const int32_t last_x = p.grid_vertices_x - 1;
+  const int32_t last_y = p.grid_vertices_y - 1;
+  const auto c_max_8um = static_cast<int32_t>(c_max_8um_);  // <= 1.25e9 (Init: C_max <= 10 km)
+  const uint32_t keep_threshold = keep_threshold_;
+  const uint32_t plus_threshold = plus_threshold_;
   for (int32_t a = -amax; a <= amax; ++a) {
     int64_t total = 0;
     uint32_t rng = config_.seed;  // Common random numbers: every action sees the same draws.
@@ -174,23 +195,27 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
       int32_t y = y0;
       int32_t k = WrapHeadingIndex(k0 + a, m);
       for (int32_t t = 0; t < steps; ++t) {
-        x = static_cast<int32_t>(Clamp<int64_t>(
-            int64_t{x} + dx_um[static_cast<size_t>(k)] - extra_travel_um[static_cast<size_t>(t)],
-            -kMaxRolloutPositionUm, kMaxRolloutPositionUm));
-        y = static_cast<int32_t>(Clamp<int64_t>(int64_t{y} + dy_um[static_cast<size_t>(k)],
-                                                -kMaxRolloutPositionUm, kMaxRolloutPositionUm));
-        const int64_t x8 = x / 8;
-        const int64_t y8 = y / 8;
-        const auto dist_8um = static_cast<int64_t>(fixed::IsqrtFloorBelow62(
-            static_cast<uint64_t>(x8 * x8) + static_cast<uint64_t>(y8 * y8)));
-        total += (c_max_8um_ - dist_8um) * discount_q30_[static_cast<size_t>(t)] >> 14;
+        // The x step is within int32 (|dx| <= u + v <= 1.1e9 um, |extra| <= 1e9 um: speeds
+        // <= 100 m/s, steps <= 10 s); the sums are clamped exactly as in int64.
+        x = ClampedSumUm(x,
+                         dx_um[static_cast<size_t>(k)] - extra_travel_um[static_cast<size_t>(t)]);
+        y = ClampedSumUm(y, dy_um[static_cast<size_t>(k)]);
+        const int32_t x8 = x / 8;
+        const int32_t y8 = y / 8;
+        const auto dist_8um = static_cast<int32_t>(fixed::IsqrtFloorBelow62(
+            static_cast<uint64_t>(int64_t{x8} * x8) + static_cast<uint64_t>(int64_t{y8} * y8)));
+        // C_max - |q| is within int32 (|q| <= 2.7e8 at the position clamp): one 32x32 product.
+        total += int64_t{c_max_8um - dist_8um} * discount_q30_[static_cast<size_t>(t)] >> 14;
         rng = NextRandom(rng);
         const uint32_t draw = rng >> 8;
-        if (draw >= keep_threshold_) k += draw < plus_threshold_ ? 1 : -1;
-        k = WrapHeadingIndex(k + look(step_speed_index[static_cast<size_t>(t)],
-                                      NearestIndex(x, cell_um_, p.grid_vertices_x),
-                                      NearestIndex(y, cell_um_, p.grid_vertices_y), k),
-                             m);
+        if (draw >= keep_threshold) k += draw < plus_threshold ? 1 : -1;
+        k &= heading_mask;
+        const int32_t ix = NearestIndex(x, cell_um, center_x, last_x);
+        const int32_t iy = NearestIndex(y, cell_um, center_y, last_y);
+        k = (k + ClampLookupResult(
+                     lookup.fn(lookup.context, step_speed_index[static_cast<size_t>(t)], ix, iy, k),
+                     amax, &r.flags)) &
+            heading_mask;
       }
     }
     r.return_sum[static_cast<size_t>(a + amax)] = total;

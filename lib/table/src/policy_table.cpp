@@ -266,7 +266,12 @@ TableStatus Load(std::span<const uint8_t> blob, uint64_t expected_model_hash, Ta
   return TableStatus::kOk;
 }
 
-int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
+namespace {
+
+// The decoder of Action(), inlined into both Action() and ActionOf() (the refinement's
+// callback, called thousands of times per decision: no second call there).
+__attribute__((always_inline)) inline int8_t DecodeAction(const TableView& t, int32_t speed_index,
+                                                          int32_t ix, int32_t iy, int32_t heading) {
   if (t.run_data == nullptr ||
       static_cast<uint32_t>(speed_index) >= static_cast<uint32_t>(t.speed_count) ||
       static_cast<uint32_t>(ix) >= static_cast<uint32_t>(t.grid_x) ||
@@ -324,10 +329,16 @@ int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, i
   return static_cast<int8_t>(mirrored ? -action : action);
 }
 
+}  // namespace
+
+int8_t Action(const TableView& t, int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
+  return DecodeAction(t, speed_index, ix, iy, heading);
+}
+
 int32_t ActionOf(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
                  int32_t heading) {
   if (context == nullptr) return 0;
-  return Action(*static_cast<const TableView*>(context), speed_index, ix, iy, heading);
+  return DecodeAction(*static_cast<const TableView*>(context), speed_index, ix, iy, heading);
 }
 
 }  // namespace mdptrack::table

@@ -2,8 +2,8 @@
 /// Integer square roots and hypot. All exact (floor) or correctly rounded, for every input
 /// in their stated range. IsqrtFloor / IsqrtRounded are the digit-by-digit reference (32 fixed
 /// iterations); IsqrtRoundedQ17 and IsqrtFloorBelow62 give the same results for a smaller
-/// range in a sixth of the Cortex-M4 instructions (a Newton iteration plus an exact correction),
-/// for the refinement's inner loops.
+/// range in a sixth to a tenth of the Cortex-M4 instructions (Newton iterations plus an exact
+/// correction), for the refinement's inner loops.
 
 #include <array>
 #include <bit>
@@ -87,19 +87,44 @@ inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
   return r;
 }
 
-/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 70 instead of
+namespace detail {
+
+/// floor(sqrt(a)) for a in [2^30, 2^32), exact: the Q30 reciprocal root of kInvSqrtQ30 gives
+/// sqrt(a) to 1.6%, two Newton steps s = (s + a / s) / 2 with 32-bit divisions bring it to
+/// floor(sqrt(a)) or one above (an integer Newton step from any start lands at or above the
+/// floor, and the error goes 1070 -> 9 -> 0.001), and one exact test removes the excess.
+/// Every sum and quotient stays below 2^18.
+[[nodiscard]] constexpr uint32_t IsqrtFloorNormalised32(uint32_t a) {
+  auto s = static_cast<uint32_t>((uint64_t{a} * kInvSqrtQ30[(a >> 26) - 16U]) >> 46);
+  s = (s + a / s) >> 1;
+  s = (s + a / s) >> 1;
+  return s > a / s ? s - 1U : s;  // s * s > a, without the 2^32 overflow of s * s.
+}
+
+}  // namespace detail
+
+/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 45 instead of
 /// about 450 Cortex-M4 instructions.
 /// Scaling and overflow: integer in, integer out (< 2^31). n >= 2^62 is clamped to 2^62 - 1.
-/// The top 32 bits of the even-normalised n give a Q30 root (detail::SqrtNormalisedQ30),
-/// scaled back and corrected exactly (at most 8 steps each way; (r + 1)^2 < 2^63).
+/// n is normalised by an even shift 2 h to m = a 2^32 + b in [2^62, 2^64); with s =
+/// floor(sqrt(a)) (detail::IsqrtFloorNormalised32) and rem = a - s^2 <= 2 s, one step of the
+/// Karatsuba square root, s 2^16 + q with q = (rem 2^15 + b / 2^17) / s (a 32-bit division: the
+/// dividend is below 2^32), overestimates sqrt(m) by at most 1 and underestimates it by less
+/// than 2. Scaled back in 32 bits as (s 2^15 + q / 2) / 2^(h - 1) (below 2^31 + 2^15; h >= 1),
+/// within 4 of floor(sqrt(n)), and corrected exactly (at most 8 steps each way; products of
+/// 32-bit factors, (r + 1)^2 < 2^64).
 [[nodiscard]] constexpr uint64_t IsqrtFloorBelow62(uint64_t n_in) {
   const uint64_t n = n_in < (uint64_t{1} << 62) ? n_in : (uint64_t{1} << 62) - 1U;
   if (n == 0) return 0;
   const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 2
-  const auto top = static_cast<uint32_t>((n << even_shift) >> 32);           // in [2^30, 2^32)
-  uint64_t r = (detail::SqrtNormalisedQ30(top) << 2) >> (even_shift / 2U);
-  for (int32_t i = 0; i < 8 && (r + 1) * (r + 1) <= n; ++i) ++r;
-  for (int32_t i = 0; i < 8 && r * r > n; ++i) --r;
+  const uint64_t m = n << even_shift;
+  const auto a = static_cast<uint32_t>(m >> 32);  // in [2^30, 2^32)
+  const uint32_t s = detail::IsqrtFloorNormalised32(a);
+  const uint32_t rem = a - s * s;  // <= 2 s < 2^17
+  const uint32_t q = ((rem << 15) + (static_cast<uint32_t>(m) >> 17)) / s;
+  uint32_t r = ((s << 15) + (q >> 1)) >> (even_shift / 2U - 1U);
+  for (int32_t i = 0; i < 8 && uint64_t{r + 1U} * (r + 1U) <= n; ++i) ++r;
+  for (int32_t i = 0; i < 8 && uint64_t{r} * r > n; ++i) --r;
   return r;
 }
 

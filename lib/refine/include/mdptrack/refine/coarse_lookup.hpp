@@ -39,14 +39,20 @@ inline constexpr int32_t kMaxActionsRefine = model::kMaxActions;
 /// Heading index k taken modulo m (m >= 1), in [0, m).
 [[nodiscard]] constexpr int32_t WrapHeadingIndex(int32_t k, int32_t m) { return ((k % m) + m) % m; }
 
+/// A lookup's returned action clamped into [-amax, amax]; sets kFlagLookupClamped in *flags
+/// when it had to clamp.
+[[nodiscard]] constexpr int32_t ClampLookupResult(int32_t a, int32_t amax, uint8_t* flags) {
+  if (a < -amax || a > amax) *flags |= kFlagLookupClamped;
+  return fixed::Clamp(a, -amax, amax);
+}
+
 /// The lookup action at (speed_index, ix, iy, heading wrapped mod m), clamped into
 /// [-amax, amax]; sets kFlagLookupClamped in *flags when it had to clamp. lookup.fn != nullptr.
 [[nodiscard]] inline int32_t ClampedLookupAction(const CoarseLookup& lookup, int32_t speed_index,
                                                  int32_t ix, int32_t iy, int32_t heading, int32_t m,
                                                  int32_t amax, uint8_t* flags) {
-  const int32_t a = lookup.fn(lookup.context, speed_index, ix, iy, WrapHeadingIndex(heading, m));
-  if (a < -amax || a > amax) *flags |= kFlagLookupClamped;
-  return fixed::Clamp(a, -amax, amax);
+  return ClampLookupResult(
+      lookup.fn(lookup.context, speed_index, ix, iy, WrapHeadingIndex(heading, m)), amax, flags);
 }
 
 /// value clamped into [lo, hi]; sets kFlagSpeedClamped in *flags when it had to clamp (the

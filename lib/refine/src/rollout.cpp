@@ -16,8 +16,18 @@ using fixed::RoundShiftRight;
 // Nearest coarse index of a position (um) on an axis whose centre vertex is `center` and last
 // vertex `last`, clamped into the grid; ties away from zero, the rule of lib/frame's grid state.
 constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t center, int32_t last) {
-  return Clamp(fixed::RoundDivInt32(pos_um, cell_um) + center, 0, last);
+  const int32_t index = fixed::RoundDivInt32(pos_um, cell_um) + center;
+  if (static_cast<uint32_t>(index) <= static_cast<uint32_t>(last)) return index;  // Inside.
+  return index < 0 ? 0 : last;
 }
+
+// value / 8 (truncated toward zero, as C++ divides) without a branch on the sign: a negative
+// value is biased by 7 before the arithmetic shift.
+constexpr int32_t DivideBy8(int32_t value) {
+  return (value + static_cast<int32_t>(static_cast<uint32_t>(value >> 31) >> 29)) >> 3;
+}
+static_assert(DivideBy8(-9) == -1 && DivideBy8(-8) == -1 && DivideBy8(-7) == 0 &&
+              DivideBy8(15) == 1 && DivideBy8(fixed::kInt32Min) == fixed::kInt32Min / 8);
 
 // pos_um + step_um clamped to +-kMaxRolloutPositionUm, the same as the int64 sum clamped: a sum
 // beyond int32 is beyond the clamp on the side of the step's sign.
@@ -26,7 +36,12 @@ constexpr int32_t ClampedSumUm(int32_t pos_um, int32_t step_um) {
   if (__builtin_add_overflow(pos_um, step_um, &sum)) {
     return step_um < 0 ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
   }
-  return Clamp(sum, -kMaxRolloutPositionUm, kMaxRolloutPositionUm);
+  // Inside the clamp (the usual case) in one unsigned comparison.
+  constexpr auto kSpanUm = static_cast<uint32_t>(kMaxRolloutPositionUm) * 2U;
+  if (static_cast<uint32_t>(sum) + static_cast<uint32_t>(kMaxRolloutPositionUm) <= kSpanUm) {
+    return sum;
+  }
+  return sum < 0 ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
 }
 
 constexpr uint32_t NextRandom(uint32_t state) { return state * 1664525U + 1013904223U; }
@@ -200,8 +215,8 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
         x = ClampedSumUm(x,
                          dx_um[static_cast<size_t>(k)] - extra_travel_um[static_cast<size_t>(t)]);
         y = ClampedSumUm(y, dy_um[static_cast<size_t>(k)]);
-        const int32_t x8 = x / 8;
-        const int32_t y8 = y / 8;
+        const int32_t x8 = DivideBy8(x);
+        const int32_t y8 = DivideBy8(y);
         const auto dist_8um = static_cast<int32_t>(fixed::IsqrtFloorBelow62(
             static_cast<uint64_t>(int64_t{x8} * x8) + static_cast<uint64_t>(int64_t{y8} * y8)));
         // C_max - |q| is within int32 (|q| <= 2.7e8 at the position clamp): one 32x32 product.

@@ -24,7 +24,8 @@ constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t center, 
 // value / 8 (truncated toward zero, as C++ divides) without a branch on the sign: a negative
 // value is biased by 7 before the arithmetic shift.
 constexpr int32_t DivideBy8(int32_t value) {
-  return (value + static_cast<int32_t>(static_cast<uint32_t>(value >> 31) >> 29)) >> 3;
+  const uint32_t bias = (0U - (static_cast<uint32_t>(value) >> 31)) >> 29;  // 7 or 0
+  return (value + static_cast<int32_t>(bias)) >> 3;
 }
 static_assert(DivideBy8(-9) == -1 && DivideBy8(-8) == -1 && DivideBy8(-7) == 0 &&
               DivideBy8(15) == 1 && DivideBy8(fixed::kInt32Min) == fixed::kInt32Min / 8);

@@ -103,7 +103,7 @@ namespace detail {
 
 }  // namespace detail
 
-/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 45 instead of
+/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 55 instead of
 /// about 450 Cortex-M4 instructions.
 /// Scaling and overflow: integer in, integer out (< 2^31). n >= 2^62 is clamped to 2^62 - 1.
 /// n is normalised by an even shift 2 h to m = a 2^32 + b in [2^62, 2^64); with s =

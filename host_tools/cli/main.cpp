@@ -21,10 +21,13 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {
     rc = e.get_exit_code();  // A command's own failure: it has said why (1 or 2).
+  } catch (const CLI::Success& e) {
+    rc = app.exit(e);  // --help, --version: printed on stdout, exit 0.
   } catch (const CLI::ParseError& e) {
-    // A refused command line (unknown option, bad value, missing option) is bad input: 2, not
-    // CLI11's own codes (105, 106, ...). --help and --version exit 0.
-    rc = app.exit(e) == 0 ? 0 : 2;
+    // A refused command line (unknown option, bad value, missing option) is bad input: one
+    // line naming the option and the reason, exit 2 (not CLI11's own codes, 105, 106, ...).
+    std::fprintf(stderr, "mdptrack: %s\n", e.what());
+    rc = 2;
   } catch (const std::bad_alloc&) {
     // Inputs are bounded and solve estimates its memory first, so this is a machine short
     // of memory for what it was asked: say so, exit 1 (never abort with 134).

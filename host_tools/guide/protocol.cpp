@@ -5,6 +5,7 @@
 #include <cmath>
 #include <ios>
 #include <istream>
+#include <limits>
 #include <system_error>
 
 #include "mdptrack/fixed/decimal.hpp"
@@ -56,16 +57,41 @@ std::optional<double> ParseNumber(std::string_view s, bool* not_finite, bool* ov
     while (i < n && IsDigit(s[i])) ++i, ++frac_digits;
   }
   if (int_digits + frac_digits == 0) return std::nullopt;
+  // The decimal exponent of the leading significant digit, roughly (saturating): its sign
+  // tells an overflow from an underflow when from_chars reports either as out of range.
+  const size_t mantissa_start = (s[0] == '+' || s[0] == '-') ? 1 : 0;
+  int64_t magnitude = 0;
+  {
+    size_t k = mantissa_start;
+    while (k < mantissa_start + int_digits && s[k] == '0') ++k;
+    magnitude = static_cast<int64_t>(mantissa_start + int_digits - k);
+    if (magnitude == 0 && frac_digits > 0) {
+      size_t z = mantissa_start + int_digits + 1;
+      while (z < mantissa_start + int_digits + 1 + frac_digits && s[z] == '0') ++z;
+      magnitude = -static_cast<int64_t>(z - (mantissa_start + int_digits + 1));
+    }
+  }
   if (i < n && (s[i] == 'e' || s[i] == 'E')) {
     ++i;
-    if (i < n && (s[i] == '+' || s[i] == '-')) ++i;
+    bool exp_negative = false;
+    if (i < n && (s[i] == '+' || s[i] == '-')) exp_negative = s[i++] == '-';
     size_t exp_digits = 0;
-    while (i < n && IsDigit(s[i])) ++i, ++exp_digits;
+    int64_t exp_value = 0;
+    for (; i < n && IsDigit(s[i]); ++i, ++exp_digits) {
+      if (exp_value < 100000) exp_value = exp_value * 10 + (s[i] - '0');
+    }
     if (exp_digits == 0) return std::nullopt;
+    magnitude += exp_negative ? -exp_value : exp_value;
   }
   if (i != n) return std::nullopt;
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(body.data(), body.data() + body.size(), v);
+  if (ec == std::errc::result_out_of_range && magnitude <= 0) {
+    // Below the smallest double: it rounds to 0 at every scale of the protocol, but keeps its
+    // sign, so that a tiny negative time or sigma is refused as the firmware refuses it.
+    return s[0] == '-' ? -std::numeric_limits<double>::denorm_min()
+                       : std::numeric_limits<double>::denorm_min();
+  }
   if (ec == std::errc::result_out_of_range) {
     if (overflow) *overflow = true;
     return std::nullopt;

@@ -13,6 +13,8 @@
 ///   - obs_x, obs_y in [-1e7, 1e7] m, or BOTH empty (no observation, a dropout);
 ///   - uav_x, uav_y in [-1e7, 1e7] m; uav_heading in [-1e4, 1e4] rad, CCW from +x (the
 ///     heading through the air);
+///   - positions are also within +-kMaxOffsetM of the stream's local origin (the session's
+///     check, session.hpp): out_of_range:<field> beyond it;
 ///   - wind_x, wind_y in [-100, 100] m/s, the air mass over the ground, world frame, or BOTH
 ///     empty (still air, as a 6-field line);
 ///   - obs_sigma in [0, 1e4] m, the observation's 1-sigma per axis; empty or 0: unknown;
@@ -42,6 +44,11 @@ namespace mdptrack::guide {
 inline constexpr size_t kMaxLineBytes = 1024;
 inline constexpr double kMaxTimeS = 1e9;
 inline constexpr double kMaxPositionM = 1e7;
+/// The local origin's grid: 100 km, in mm (session.hpp; README.md "Local origin").
+inline constexpr int64_t kOriginStepMm = 100000000;
+/// A position's largest distance from the local origin: the library's observation range
+/// (estimate::kMaxObservationMm, 1e6 m).
+inline constexpr double kMaxOffsetM = 1e6;
 inline constexpr double kMaxHeadingRad = 1e4;
 inline constexpr double kMaxWindMS = 100.0;  ///< The Tracker's own wind limit.
 inline constexpr double kMaxObsSigmaM = 1e4;

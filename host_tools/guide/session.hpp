@@ -11,6 +11,12 @@
 /// with the command in force, the last decision's heading change, in the same grammar. A
 /// caller at one line per step gets a decision on every line. Times are compared in integer
 /// microseconds (t rounded to the nearest us), as the Tracker does.
+///
+/// Positions are relative to a local origin (README.md, "Local origin"): the first line that
+/// parses fixes it per axis, its uav position rounded to a whole kOriginStepMm (ties away from
+/// zero); every position is then rounded to whole mm and the origin subtracted in integer mm.
+/// A position whose offset exceeds estimate::kMaxObservationMm (the library's range) is
+/// refused with out_of_range:<field>; the controllers see the offsets only.
 
 #include <cstdint>
 #include <iosfwd>
@@ -42,6 +48,9 @@ class GuideSession {
   double last_t_s_ = 0.0;
   uint64_t next_decision_us_ = 0;
   int32_t in_force_q16_ = 0;  ///< The heading change of the last decision, rad Q16.
+  bool have_origin_ = false;
+  int64_t origin_x_mm_ = 0;  ///< The local origin, world frame, whole kOriginStepMm.
+  int64_t origin_y_mm_ = 0;
 };
 
 }  // namespace mdptrack::guide

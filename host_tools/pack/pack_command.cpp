@@ -9,6 +9,8 @@
 #include "config/default_paths.hpp"
 #include "config/model_config.hpp"
 #include "io/output_file.hpp"
+#include "mdptrack/table/policy_table.hpp"
+#include "mdptrack/tracker/tracker.hpp"
 #include "pack/generated_cpp.hpp"
 
 namespace mdptrack::pack {
@@ -109,9 +111,10 @@ int RunPack(const PackArgs& a) {
   request.policy_name = std::filesystem::path(a.policy).filename().generic_string();
   request.config_name = a.config.empty() ? std::string("(none)") : SourceRelative(a.config);
   std::vector<uint8_t> blob;
-  if (!PackToFiles(*set, request, &blob, &error)) {
+  const PackFilesStatus packed = PackToFiles(*set, request, &blob, &error);
+  if (packed != PackFilesStatus::kOk) {
     std::fprintf(stderr, "mdptrack pack: %s\n", error.c_str());
-    return 1;
+    return packed == PackFilesStatus::kRefused ? 2 : 1;
   }
   std::printf("packed %zu speeds into %zu bytes, every state verified\n", set->speeds.size(),
               blob.size());
@@ -127,23 +130,53 @@ std::vector<SpeedActions> ActionsOf(const solve::PolicySet& set) {
   return out;
 }
 
-bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r, std::vector<uint8_t>* blob,
-                 std::string* error) {
+std::string UnservableReason(std::span<const uint8_t> blob, const model::ModelParams& params) {
+  table::TableView view;
+  const table::TableStatus load = table::Load(blob, model::ModelHash(params), &view);
+  if (load != table::TableStatus::kOk) {
+    return std::string("the table does not load: ") + table::StatusName(load);
+  }
+  // The Tracker is a few KB: on the heap, not on the command's stack.
+  auto tracker = std::make_unique<tracker::Tracker>();
+  const struct {
+    tracker::ControllerMode mode;
+    const char* name;
+  } modes[] = {{tracker::ControllerMode::kLookup, "lookup"},
+               {tracker::ControllerMode::kOnline, "online"}};
+  for (const auto& m : modes) {
+    tracker::TrackerConfig config = tracker::DefaultConfig(params);
+    config.mode = m.mode;
+    const tracker::InitStatus init = tracker->Init(view, config);
+    if (init != tracker::InitStatus::kOk) {
+      return std::string("the ") + m.name + " controller cannot fly this airframe (" +
+             tracker::InitStatusName(init) + ")";
+    }
+  }
+  return {};
+}
+
+PackFilesStatus PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r,
+                            std::vector<uint8_t>* blob, std::string* error) {
   const std::vector<SpeedActions> actions = ActionsOf(set);
   PackResult packed = EncodeTable(set.params, actions);
   if (packed.status != PackStatus::kOk) {
     *error = std::string("encoder refused the policy: ") + PackStatusName(packed.status) + ": " +
              packed.message;
-    return false;
+    return PackFilesStatus::kRefused;
   }
   const VerifyResult v = VerifyTable(packed.blob, set.params, actions);
   if (!v.Ok()) {
     *error = std::string("verification failed: load ") + table::StatusName(v.load_status) + ", " +
              std::to_string(v.mismatches) + " mismatching states";
-    return false;
+    return PackFilesStatus::kRefused;
+  }
+  const std::string unservable = UnservableReason(packed.blob, set.params);
+  if (!unservable.empty()) {
+    *error = unservable + "; nothing written";
+    return PackFilesStatus::kRefused;
   }
   if (!r.out_bin.empty() && !WriteFile(r.out_bin, packed.blob.data(), packed.blob.size(), error)) {
-    return false;
+    return PackFilesStatus::kWriteFailed;
   }
   if (!r.out_cpp.empty()) {
     GeneratedNames names;
@@ -156,7 +189,7 @@ bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r, std::ve
     const auto hpp_path = HeaderPathOf(r.out_cpp);
     if (!WriteFile(r.out_cpp, cpp.data(), cpp.size(), error) ||
         !WriteFile(hpp_path, hpp.data(), hpp.size(), error)) {
-      return false;
+      return PackFilesStatus::kWriteFailed;
     }
   }
   if (!r.out_c.empty()) {
@@ -166,17 +199,17 @@ bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& r, std::ve
     names.command = "mdptrack pack --policy " + r.policy_name + " --config " + r.config_name;
     if (!IsCTableName(names.stem)) {
       *error = "--out-c: '" + names.stem + "' is not a C table name";
-      return false;
+      return PackFilesStatus::kRefused;
     }
     const std::string c = GenerateTableC(packed.blob, names);
     const std::string h = GenerateTableH(names);
     if (!WriteFile(r.out_c, c.data(), c.size(), error) ||
         !WriteFile(CHeaderPathOf(r.out_c), h.data(), h.size(), error)) {
-      return false;
+      return PackFilesStatus::kWriteFailed;
     }
   }
   *blob = std::move(packed.blob);
-  return true;
+  return PackFilesStatus::kOk;
 }
 
 void RegisterPackCommand(CLI::App& app) {

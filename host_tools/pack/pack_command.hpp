@@ -2,10 +2,13 @@
 /// `mdptrack pack`: policy file -> packed table (.bin), generated C++ (.cpp + .hpp) and
 /// generated C (.c + .h, accessors mdptrack_<stem>_data/size).
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
+#include "mdptrack/model/model_params.hpp"
 #include "pack/encoder.hpp"
 #include "solve/policy_file.hpp"
 
@@ -30,9 +33,24 @@ struct PackFilesRequest {
   std::string config_name;        ///< Recorded in the generated notice.
 };
 
-/// Packs `set`, verifies every state through lib/table, and writes the requested files.
-/// Returns false with *error on any refusal or I/O error.
-[[nodiscard]] bool PackToFiles(const solve::PolicySet& set, const PackFilesRequest& request,
-                               std::vector<uint8_t>* blob, std::string* error);
+/// Whether the lib/ Tracker can fly a packed table in every controller mode `mdptrack guide`
+/// and the firmware offer (lookup and online): empty when it can, else the reason (the mode
+/// and the Tracker's InitStatusName, e.g. a heading count that does not divide 256, or more
+/// than 100 m flown per step, refused by the online refiner).
+[[nodiscard]] std::string UnservableReason(std::span<const uint8_t> blob,
+                                           const model::ModelParams& params);
+
+enum class PackFilesStatus {
+  kOk = 0,
+  kRefused,      ///< The encoder, the verification or UnservableReason refused the set.
+  kWriteFailed,  ///< An output could not be written.
+};
+
+/// Packs `set`, verifies every state through lib/table, checks that lookup and online can fly
+/// it (UnservableReason), and only then writes the requested files. *error says why on
+/// anything but kOk.
+[[nodiscard]] PackFilesStatus PackToFiles(const solve::PolicySet& set,
+                                          const PackFilesRequest& request,
+                                          std::vector<uint8_t>* blob, std::string* error);
 
 }  // namespace mdptrack::pack

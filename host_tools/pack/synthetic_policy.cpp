@@ -58,6 +58,20 @@ std::vector<uint8_t> SyntheticTableBlob(const model::ModelParams& params, uint32
   return EncodeTable(params, set).blob;
 }
 
+solve::PolicySet SyntheticPolicySet(const model::ModelParams& params, uint32_t seed) {
+  solve::PolicySet set;
+  set.params = params;
+  set.model_hash = model::ModelHash(params);
+  for (int32_t s = 0; s < params.target_speed_count; ++s) {
+    solve::SpeedSolution speed;
+    speed.target_speed_mm_s = params.target_speed_mm_s[s];
+    speed.action = SyntheticSpeedActions(params, s, seed);
+    speed.value.assign(speed.action.size(), 0.0);
+    set.speeds.push_back(std::move(speed));
+  }
+  return set;
+}
+
 model::ModelParams SmallTestParams() {
   model::ModelParams p = model::Table1Params();
   p.heading_count = 16;

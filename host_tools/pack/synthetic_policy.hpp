@@ -8,6 +8,7 @@
 
 #include "mdptrack/model/model_params.hpp"
 #include "pack/encoder.hpp"
+#include "solve/policy_file.hpp"
 
 namespace mdptrack::pack {
 
@@ -19,6 +20,10 @@ namespace mdptrack::pack {
 /// The packed table of every speed of `params` with SyntheticSpeedActions(params, s, seed).
 [[nodiscard]] std::vector<uint8_t> SyntheticTableBlob(const model::ModelParams& params,
                                                       uint32_t seed);
+
+/// A policy set as `mdptrack solve` would write it, with SyntheticSpeedActions(params, s, seed)
+/// for every speed and zero values (for tests of pack and of policy files).
+[[nodiscard]] solve::PolicySet SyntheticPolicySet(const model::ModelParams& params, uint32_t seed);
 
 /// A small valid model (for fast exhaustive tests): 15 x 11 grid, 16 headings, 5 actions,
 /// 3 speeds.

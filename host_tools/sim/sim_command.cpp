@@ -13,7 +13,9 @@
 
 #include "config/default_paths.hpp"
 #include "io/output_file.hpp"
+#include "mdptrack/table/policy_table.hpp"
 #include "sim/batch.hpp"
+#include "sim/lib_tracker.hpp"
 #include "sim/noise_sweep.hpp"
 #include "sim/output.hpp"
 #include "sim/progress.hpp"
@@ -21,6 +23,37 @@
 
 namespace mdptrack::sim {
 namespace {
+
+/// A number in [lo, hi]. Unlike CLI::Range it refuses NaN (which compares false both ways and
+/// would pass a range check) and infinities.
+CLI::Validator FiniteRange(double lo, double hi) {
+  return CLI::Validator(
+      [lo, hi](std::string& text) -> std::string {
+        double v = 0.0;
+        const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
+        if (ec != std::errc() || ptr != text.data() + text.size() || !std::isfinite(v)) {
+          return "'" + text + "' is not a finite number";
+        }
+        if (v < lo || v > hi) {
+          return "'" + text + "' is not in [" + CLI::detail::to_string(lo) + ", " +
+                 CLI::detail::to_string(hi) + "]";
+        }
+        return {};
+      },
+      "FINITE in [" + CLI::detail::to_string(lo) + ", " + CLI::detail::to_string(hi) + "]");
+}
+
+/// A whole number >= 0 (an unsigned option would otherwise take "-1" as 2^64 - 1).
+CLI::Validator WholeNumber() {
+  return CLI::Validator(
+      [](std::string& text) -> std::string {
+        if (text.empty() || text.find_first_not_of("0123456789") != std::string::npos) {
+          return "'" + text + "' is not a whole number >= 0";
+        }
+        return {};
+      },
+      "UINT");
+}
 
 struct SimOptions {
   std::vector<std::string> scenarios = {"cycloid", "arrowhead", "zigzag"};
@@ -247,6 +280,23 @@ int RunSim(const SimOptions& opt_in) {
       return 2;
     }
   }
+  if (!o.tables.empty()) {
+    // A table named on the command line is read and checked whatever the controllers: an
+    // unreadable or malformed one is an error, never silently skipped.
+    std::string table_error;
+    const std::vector<uint8_t> blob = ReadTableBlob(o.tables, &table_error);
+    if (blob.empty()) {
+      std::cerr << "sim: " << table_error << "\n";
+      return 2;
+    }
+    table::TableView view;
+    const table::TableStatus status = table::Load(blob, &view);
+    if (status != table::TableStatus::kOk) {
+      std::cerr << "sim: --tables " << o.tables << ": not a usable table ("
+                << table::StatusName(status) << ")\n";
+      return 2;
+    }
+  }
   ctx.oracle = {o.horizon, o.beam, o.merge_cell_m, o.tail};
   if (o.paper) {
     // 100 seeds: the best baseline's RMSE alone moves by 5-25 m between 20-seed sets (rafi on
@@ -356,13 +406,15 @@ void RegisterSimCommand(CLI::App& app) {
   sub->add_option("--steps", opt->max_steps, "truncate every scenario to N steps (0: full)")
       ->check(CLI::Range(0, 100000))
       ->capture_default_str();
-  sub->add_option("--seed", opt->first_seed, "first seed")->capture_default_str();
+  sub->add_option("--seed", opt->first_seed, "first seed")
+      ->check(WholeNumber())
+      ->capture_default_str();
   sub->add_option("--noise-var", opt->noise_var_m2, "observation noise variance per axis, m^2")
-      ->check(CLI::Range(0.0, 1e6))
+      ->check(FiniteRange(0.0, 1e6))
       ->capture_default_str();
   sub->add_option("--dropout-prob", opt->dropout_probability,
                   "probability per step that an observation dropout burst starts")
-      ->check(CLI::Range(0.0, 1.0))
+      ->check(FiniteRange(0.0, 1.0))
       ->capture_default_str();
   sub->add_option("--dropout-burst", opt->dropout_burst_steps, "steps per dropout burst")
       ->check(CLI::Range(1, 1000))
@@ -377,7 +429,7 @@ void RegisterSimCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000))
       ->capture_default_str();
   sub->add_option("--merge-cell", opt->merge_cell_m, "oracle merge grid, m")
-      ->check(CLI::Range(0.01, 100.0))
+      ->check(FiniteRange(0.01, 100.0))
       ->capture_default_str();
   sub->add_option("--policy", opt->policy,
                   "policy file from `mdptrack solve` for `lookup` (default: committed Table I)");
@@ -406,7 +458,7 @@ void RegisterSimCommand(CLI::App& app) {
                 "--sweep-sigma; baselines on their better estimator; prints "
                 "rmse_<controller>_<scenario>_sigma<s>_m (--noise-var is ignored)");
   sub->add_option("--sweep-sigma", opt->sweep_sigmas_m, "noise sigmas of --noise-sweep, m")
-      ->check(CLI::Range(0.0, 1000.0))
+      ->check(FiniteRange(0.0, 1000.0))
       ->capture_default_str();
   sub->callback([opt, sub] {
     opt->seeds_given = sub->count("--seeds") > 0;

@@ -20,7 +20,7 @@ set(table_sources
   ${src}/lib/table/src/table_scrub.cpp)
 set(pack_sources ${src}/host_tools/pack/encoder.cpp ${src}/host_tools/pack/synthetic_policy.cpp)
 file(GLOB_RECURSE fuzz_headers ${src}/lib/*.hpp ${src}/host_tools/*.hpp
-  ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
+  ${src}/firmware/apps/guide/*.hpp ${CMAKE_CURRENT_SOURCE_DIR}/*.hpp)
 set(fuzz_flags -std=c++20 -O1 -g -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=all)
 foreach(module fixed model table frame estimate refine tracker)
   list(APPEND fuzz_flags -I${src}/lib/${module}/include)
@@ -57,10 +57,12 @@ set(fuzz_targets)
 set(fuzz_bench_commands)
 set(fuzz_corpora)
 function(mdptrack_fuzz_target name)
-  cmake_parse_arguments(ARG "" "SEEDS" "SOURCES;DEFINES" ${ARGN})
+  cmake_parse_arguments(ARG "" "SEEDS" "SOURCES;DEFINES;INCLUDES" ${ARGN})
+  list(TRANSFORM ARG_INCLUDES PREPEND -I)
   set(exe ${CMAKE_BINARY_DIR}/bin/${name})
   add_custom_command(OUTPUT ${exe}
-    COMMAND ${MDPTRACK_CLANGXX} ${fuzz_flags} ${ARG_DEFINES} ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp
+    COMMAND ${MDPTRACK_CLANGXX} ${fuzz_flags} ${ARG_DEFINES} ${ARG_INCLUDES}
+      ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp
       ${ARG_SOURCES} -o ${exe}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/${name}.cpp ${ARG_SOURCES} ${fuzz_headers}
     COMMENT "clang++ libFuzzer ${name}" VERBATIM)
@@ -93,6 +95,22 @@ mdptrack_fuzz_target(fuzz_model_config SEEDS ${config_seeds}
   SOURCES ${src}/host_tools/config/model_config.cpp ${src}/host_tools/io/input_file.cpp
     ${src}/lib/model/src/model_params.cpp
   DEFINES -DMDPTRACK_FUZZ_CONFIGS_DIR="${config_seeds}")
+# The guide line seeds: one file per line of the firmware protocol test's input.
+set(guide_seeds ${CMAKE_CURRENT_BINARY_DIR}/seeds_guide)
+file(MAKE_DIRECTORY ${guide_seeds})
+file(STRINGS ${src}/tests/firmware/guide/guide_input.txt guide_lines)
+set(guide_seed_index 0)
+foreach(line IN LISTS guide_lines)
+  file(WRITE ${guide_seeds}/line_${guide_seed_index}.txt "${line}")
+  math(EXPR guide_seed_index "${guide_seed_index} + 1")
+endforeach()
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS
+  ${src}/tests/firmware/guide/guide_input.txt)
+# Differential: the host's and the firmware's guide line parsers on the same bytes.
+mdptrack_fuzz_target(fuzz_guide_line SEEDS ${guide_seeds}
+  SOURCES ${src}/host_tools/guide/protocol.cpp ${src}/firmware/apps/guide/guide_protocol.cpp
+    ${src}/lib/fixed/src/decimal.cpp
+  INCLUDES ${src}/firmware/apps/guide)
 mdptrack_fuzz_target(fuzz_csv_track SEEDS ${track_seeds}
   SOURCES ${src}/host_tools/sim/scenario.cpp ${src}/host_tools/io/input_file.cpp)
 

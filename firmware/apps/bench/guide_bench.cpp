@@ -80,12 +80,14 @@ int main() {
   std::uint64_t steps = 0;  // Lines of this run: the Tracker's clock.
   bool have_t = false;
   std::int64_t last_t_ns = 0;
+  guide_fw::LocalFrame frame;
   // One iteration per input line; the input is finite.
   while (true) {
     const platform::ReadLineResult read = platform::ReadLine(g_line, sizeof(g_line));
     if (read.status != platform::ReadLineStatus::kOk) break;
-    const guide_fw::ParsedLine p = guide_fw::ParseLine(g_line, read.length_bytes);
-    if (p.error != guide_fw::LineError::kNone) continue;
+    guide_fw::ParsedLine p = guide_fw::ParseLine(g_line, read.length_bytes);
+    guide_fw::LocalPositions local;
+    if (p.error != guide_fw::LineError::kNone || !guide_fw::ToLocal(&frame, &p, &local)) continue;
     if (have_t && p.t_ns <= last_t_ns) {
       if (!InitTracker()) return 1;
       ++runs;
@@ -93,9 +95,9 @@ int main() {
     }
     have_t = true;
     last_t_ns = p.t_ns;
-    const mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+    const mdptrack::estimate::Observation obs{local.obs_x_mm, local.obs_y_mm};
     const tracker::OwnState own{
-        p.uav_x_mm, p.uav_y_mm,
+        local.uav_x_mm, local.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
     const platform::StackPaint paint = platform::PaintStack(platform::StackPointer());
     // Each line of a run is one decision step: line k at k * step.

@@ -117,6 +117,7 @@ int main() {
   const char* const fault = BootFault();
   bool have_t = false;
   std::int64_t last_t_ns = 0;
+  guide_fw::LocalFrame frame;
   char number[32];
   // One iteration per input line; the input is finite (EOF ends the loop).
   while (true) {
@@ -133,6 +134,11 @@ int main() {
     if (p.error == guide_fw::LineError::kNone && have_t && p.t_ns <= last_t_ns) {
       p.error = guide_fw::LineError::kTimeNotIncreasing;
     }
+    // Positions relative to the local origin (fixed by the first line that parses), in the
+    // library's range.
+    guide_fw::LocalPositions local;
+    if (p.error == guide_fw::LineError::kNone)
+      static_cast<void>(guide_fw::ToLocal(&frame, &p, &local));
     if (p.error != guide_fw::LineError::kNone) {
       WriteError(p);
       continue;
@@ -148,10 +154,10 @@ int main() {
     // Every line goes to the Tracker with its timestamp: its decision clock decides on its
     // step (up to TrackerConfig::decision_tolerance_ms early) and answers a line between
     // decision instants with the command in force, having fused its fix.
-    mdptrack::estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
+    mdptrack::estimate::Observation obs{local.obs_x_mm, local.obs_y_mm};
     obs.sigma_mm = p.obs_sigma_mm;
     const tracker::OwnState own{
-        p.uav_x_mm, p.uav_y_mm,
+        local.uav_x_mm, local.uav_y_mm,
         mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(p.uav_heading_q16))};
     const tracker::Wind wind{p.wind_x_mm_s, p.wind_y_mm_s};
     tracker::UpdateInput input;

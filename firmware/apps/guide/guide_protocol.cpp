@@ -1,5 +1,7 @@
 #include "guide_protocol.hpp"
 
+#include "mdptrack/estimate/observation.hpp"
+
 namespace mdptrack::guide_fw {
 namespace {
 
@@ -207,10 +209,9 @@ FieldResult ConvertField(Span s, std::uint32_t scale, std::uint64_t limit, bool 
 }
 
 constexpr std::uint64_t kMaxTimeNs = 1000000000ULL * 1000000000ULL;  // 1e9 s.
-constexpr std::uint64_t kMaxPositionMm = 2147483647ULL;        // int32 mm (< the host's 1e7 m).
-constexpr std::uint64_t kMaxHeadingQ16 = 10000ULL * 65536ULL;  // 1e4 rad.
-constexpr std::uint64_t kMaxWindMmS = 100000ULL;               // 100 m/s, the Tracker's limit.
-constexpr std::uint64_t kMaxObsSigmaMm = 10000000ULL;          // 1e4 m.
+constexpr std::uint64_t kMaxHeadingQ16 = 10000ULL * 65536ULL;        // 1e4 rad.
+constexpr std::uint64_t kMaxWindMmS = 100000ULL;       // 100 m/s, the Tracker's limit.
+constexpr std::uint64_t kMaxObsSigmaMm = 10000000ULL;  // 1e4 m.
 
 }  // namespace
 
@@ -273,11 +274,13 @@ ParsedLine ParseLine(const char* text, std::size_t length_bytes) {
       line.error = LineError::kHalfWind;
       return line;
     }
-    const FieldResult r = i == 0    ? t
-                          : i == 5  ? ConvertField(fields[i], 65536U, kMaxHeadingQ16, false)
-                          : is_wind ? ConvertField(fields[i], 1000U, kMaxWindMmS, false)
-                          : i == 8  ? ConvertField(fields[i], 1000U, kMaxObsSigmaMm, true)
-                                    : ConvertField(fields[i], 1000U, kMaxPositionMm, false);
+    const FieldResult r =
+        i == 0    ? t
+        : i == 5  ? ConvertField(fields[i], 65536U, kMaxHeadingQ16, false)
+        : is_wind ? ConvertField(fields[i], 1000U, kMaxWindMmS, false)
+        : i == 8
+            ? ConvertField(fields[i], 1000U, kMaxObsSigmaMm, true)
+            : ConvertField(fields[i], 1000U, static_cast<std::uint64_t>(kMaxPositionMm), false);
     if (r.status != NumberStatus::kOk) {
       line.field = static_cast<Field>(i);
       line.error = r.status == NumberStatus::kNotFinite    ? LineError::kNotFinite
@@ -287,19 +290,55 @@ ParsedLine ParseLine(const char* text, std::size_t length_bytes) {
     }
     values[i] = r.value;
   }
-  // Every value is within int32 by the limits above (the rounded magnitude is at most the
-  // limit: a value just above a limit that rounds onto it is refused as exceeding).
+  // Every value but the positions is within int32 by the limits above (the rounded magnitude
+  // is at most the limit: a value just above a limit that rounds onto it is refused).
   line.has_obs = !dropout;
-  line.obs_x_mm = static_cast<std::int32_t>(values[1]);
-  line.obs_y_mm = static_cast<std::int32_t>(values[2]);
-  line.uav_x_mm = static_cast<std::int32_t>(values[3]);
-  line.uav_y_mm = static_cast<std::int32_t>(values[4]);
+  line.obs_x_mm = values[1];
+  line.obs_y_mm = values[2];
+  line.uav_x_mm = values[3];
+  line.uav_y_mm = values[4];
   line.uav_heading_q16 = static_cast<std::int32_t>(values[5]);
   line.has_wind = !still_air;
   line.wind_x_mm_s = static_cast<std::int32_t>(values[6]);
   line.wind_y_mm_s = static_cast<std::int32_t>(values[7]);
   line.obs_sigma_mm = static_cast<std::int32_t>(values[8]);
   return line;
+}
+
+namespace {
+
+std::int64_t LocalOrigin(std::int64_t uav_mm) {
+  const std::int64_t magnitude = uav_mm < 0 ? -uav_mm : uav_mm;  // <= kMaxPositionMm.
+  const std::int64_t steps = (magnitude + kOriginStepMm / 2) / kOriginStepMm;
+  return (uav_mm < 0 ? -steps : steps) * kOriginStepMm;
+}
+
+}  // namespace
+
+bool ToLocal(LocalFrame* frame, ParsedLine* line, LocalPositions* out) {
+  if (!frame->fixed) {
+    frame->fixed = true;
+    frame->origin_x_mm = LocalOrigin(line->uav_x_mm);
+    frame->origin_y_mm = LocalOrigin(line->uav_y_mm);
+  }
+  const std::int64_t position_mm[4] = {line->obs_x_mm, line->obs_y_mm, line->uav_x_mm,
+                                       line->uav_y_mm};
+  const std::int64_t origin_mm[4] = {frame->origin_x_mm, frame->origin_y_mm, frame->origin_x_mm,
+                                     frame->origin_y_mm};
+  std::int32_t* const targets[4] = {&out->obs_x_mm, &out->obs_y_mm, &out->uav_x_mm, &out->uav_y_mm};
+  constexpr std::int64_t kLimit = mdptrack::estimate::kMaxObservationMm;
+  *out = LocalPositions{};
+  for (int k = 0; k < 4; ++k) {  // In field order: the first bad field is reported.
+    if (k < 2 && !line->has_obs) continue;
+    const std::int64_t d = position_mm[k] - origin_mm[k];  // Both within +-kMaxPositionMm.
+    if (d < -kLimit || d > kLimit) {
+      line->error = LineError::kOutOfRange;
+      line->field = static_cast<Field>(static_cast<int>(Field::kObsX) + k);
+      return false;
+    }
+    *targets[k] = static_cast<std::int32_t>(d);
+  }
+  return true;
 }
 
 const char* FieldName(Field field) {

@@ -8,8 +8,8 @@
 /// i.e. truncated) and converted to the firmware's integer units, rounded to nearest with
 /// ties away from zero:
 ///   t            -> nanoseconds (int64), range [0, 1e9] s;
-///   obs_*, uav_* -> millimetres (int32), range [-1e7, 1e7] m AND within int32 mm
-///                   (+-2147483.647 m, the Tracker's own limit; beyond it: out_of_range);
+///   obs_*, uav_* -> millimetres (int64), range [-1e7, 1e7] m (the caller then makes them
+///                   relative to the stream's local origin: LocalOrigin, OffsetMm);
 ///   uav_heading  -> rad Q16 (int32), range [-1e4, 1e4] rad;
 ///   wind_*       -> mm/s (int32), range [-100, 100] m/s, both or neither empty (still air);
 ///   obs_sigma    -> mm (int32), range [0, 1e4] m, empty or 0: unknown.
@@ -61,18 +61,46 @@ struct ParsedLine {
   bool t_valid = false;          ///< t parsed and in range: echo t_text (else echo -1).
   const char* t_text = nullptr;  ///< The trimmed t field, inside the caller's buffer.
   std::size_t t_length = 0;
-  std::int64_t t_ns = 0;  ///< t in nanoseconds (rounded).
-  bool has_obs = false;   ///< false: both observation fields were empty (a dropout).
-  std::int32_t obs_x_mm = 0;
-  std::int32_t obs_y_mm = 0;
-  std::int32_t uav_x_mm = 0;
-  std::int32_t uav_y_mm = 0;
+  std::int64_t t_ns = 0;      ///< t in nanoseconds (rounded).
+  bool has_obs = false;       ///< false: both observation fields were empty (a dropout).
+  std::int64_t obs_x_mm = 0;  ///< World frame, |v| <= kMaxPositionMm.
+  std::int64_t obs_y_mm = 0;
+  std::int64_t uav_x_mm = 0;
+  std::int64_t uav_y_mm = 0;
   std::int32_t uav_heading_q16 = 0;  ///< rad Q16.16, not wrapped.
   bool has_wind = false;             ///< false: still air (no wind columns, or both empty).
   std::int32_t wind_x_mm_s = 0;
   std::int32_t wind_y_mm_s = 0;
   std::int32_t obs_sigma_mm = 0;  ///< 0: unknown.
 };
+
+/// The largest |position| a line may carry, mm (1e7 m, the host's kMaxPositionM).
+inline constexpr std::int64_t kMaxPositionMm = 10000000000LL;
+/// The local origin's grid, mm (100 km, the host's kOriginStepMm).
+inline constexpr std::int64_t kOriginStepMm = 100000000LL;
+
+/// The stream's local origin (host_tools/guide/README.md, "Local origin"): fixed per axis by
+/// the first accepted line's uav position, the nearest multiple of kOriginStepMm (ties away
+/// from zero).
+struct LocalFrame {
+  bool fixed = false;
+  std::int64_t origin_x_mm = 0;
+  std::int64_t origin_y_mm = 0;
+};
+
+/// A line's positions relative to the local origin, in the library's range.
+struct LocalPositions {
+  std::int32_t obs_x_mm = 0;  ///< 0 without an observation.
+  std::int32_t obs_y_mm = 0;
+  std::int32_t uav_x_mm = 0;
+  std::int32_t uav_y_mm = 0;
+};
+
+/// For a line that parsed (and passed the caller's time check): fixes the origin on the first
+/// such line, then writes the positions less the origin to *out. A difference beyond
+/// estimate::kMaxObservationMm (the library's range, 1e6 m) makes the line kOutOfRange with
+/// its first such field (obs_x, obs_y, uav_x, uav_y) and returns false.
+[[nodiscard]] bool ToLocal(LocalFrame* frame, ParsedLine* line, LocalPositions* out);
 
 /// Parses one line of `length_bytes` bytes (no '\n'; a trailing '\r' is ignored). Stateless:
 /// time_not_increasing is the caller's check. `text` may be nullptr only with length 0.

@@ -14,7 +14,7 @@ set(guide_fw_dir ${PROJECT_SOURCE_DIR}/firmware/apps/guide)
 # As mdptrack_add_host_test, but registered twice with CppUTest group filters.
 add_executable(e2e_test protocol_fw_test.cpp golden_test.cpp process_controller_test.cpp
   e2e_qemu_test.cpp protocol_tracker_controller.cpp
-  paper_requests_test.cpp ${MDPTRACK_SIM_FIXTURES} ${guide_fw_dir}/guide_protocol.cpp
+  paper_requests_test.cpp utm_positions_test.cpp utm_stream.cpp ${MDPTRACK_SIM_FIXTURES} ${guide_fw_dir}/guide_protocol.cpp
   ${guide_fw_dir}/guide_selftest.cpp ${PROJECT_SOURCE_DIR}/host_tools/sim/process_controller.cpp)
 target_link_libraries(e2e_test PRIVATE mdptrack_test_main mdptrack mdptrack_warnings
   mdptrack_tools mdptrack_table1)

@@ -31,6 +31,7 @@
 #include "sim/runner.hpp"
 #include "sim/scenario.hpp"
 #include "support/sim_fixtures.hpp"
+#include "utm_stream.hpp"
 
 // CppUTest last: its operator new macros must not reach the standard headers.
 #include <CppUTest/TestHarness.h>
@@ -283,6 +284,19 @@ TEST(E2eQemu, A10HzStreamGetsTheSameBytesFromHostAndFirmware) {
   CHECK(stream.size() >= 600);
   const std::vector<std::string> replies = SameBytesFromHostAndFirmware(zigzag, stream, {});
   CHECK(Turns(replies) > 0);
+}
+
+// UTM-sized positions (utm_stream.hpp): the firmware answers the stream at 5e6 m as it answers
+// it near the origin, and with the host's bytes.
+TEST(E2eQemu, AStreamAt5e6mGetsTheSameBytesFromHostAndFirmware) {
+  const std::string elf = GuideElf();
+  const std::vector<std::string> fw_argv = {QemuGuideScript(), "--controller", "online", "--elf",
+                                            elf};
+  const std::vector<std::string> r_fw = mdptrack::e2e::CheckSameRepliesAt5e6(fw_argv, "qemu");
+  const std::vector<std::string> r_host = mdptrack::e2e::CheckSameRepliesAt5e6(
+      {MDPTRACK_CLI_PATH, "guide", "--controller", "online"}, "qemu_host");
+  LONGS_EQUAL(r_host.size(), r_fw.size());
+  for (size_t i = 0; i < r_host.size(); ++i) STRCMP_EQUAL(r_host[i].c_str(), r_fw[i].c_str());
 }
 
 // The RMSE criterion on the host alone (QEMU is bit-identical to it, above): the

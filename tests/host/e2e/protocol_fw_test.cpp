@@ -75,12 +75,70 @@ TEST(GuideFwProtocol, RangesAreCheckedOnTheExactValue) {
   CHECK(fw::ParseScaled("10000000", 8, 1000, 10000000000ULL, &v) == fw::NumberStatus::kOk);
   CHECK(fw::ParseScaled("10000000.0000001", 16, 1000, 10000000000ULL, &v) ==
         fw::NumberStatus::kOutOfRange);
-  CHECK(Reason(Parse("0,,,2147483.647,0,0")) == "");
-  STRCMP_EQUAL("out_of_range:uav_x", Reason(Parse("0,,,2147483.648,0,0")).c_str());
+  // Positions up to 1e7 m (UTM-sized; beyond int32 mm: the local origin brings them into
+  // the library's range, ToLocal).
+  CHECK(Reason(Parse("0,-1e7,1e7,10000000,-10000000,0")) == "");
+  LONGS_EQUAL(-10000000000LL, Parse("0,-1e7,1e7,10000000,-10000000,0").obs_x_mm);
+  STRCMP_EQUAL("out_of_range:uav_x", Reason(Parse("0,,,10000000.0005,0,0")).c_str());
+  STRCMP_EQUAL("out_of_range:obs_y", Reason(Parse("0,1,-10000000.001,0,0,0")).c_str());
   STRCMP_EQUAL("out_of_range:uav_heading", Reason(Parse("0,,,0,0,10000.00001")).c_str());
   STRCMP_EQUAL("out_of_range:t", Reason(Parse("-1e-30,,,0,0,0")).c_str());
   CHECK(Parse("-0,,,0,0,0").error == fw::LineError::kNone);
   STRCMP_EQUAL("out_of_range:t", Reason(Parse("1000000000.000001,,,0,0,0")).c_str());
+}
+
+// The local origin: the nearest 100 km of the first line's uav position per axis (ties away
+// from zero), fixed once; every position then less it, within the library's +-1e6 m.
+TEST(GuideFwProtocol, TheFirstLineFixesTheLocalOriginToTheNearest100km) {
+  struct Case {
+    const char* first;
+    int64_t origin_x_mm;
+    int64_t origin_y_mm;
+  };
+  const Case cases[] = {
+      {"0,,,0,0,0", 0, 0},
+      {"0,,,49999.999,-49999.999,0", 0, 0},
+      {"0,,,50000,-50000,0", 100000000, -100000000},  // Ties away from zero.
+      {"0,,,5000040.2,-3000020,0", 5000000000LL, -3000000000LL},
+      {"0,,,9999999,-9950000.001,0", 10000000000LL, -10000000000LL},
+  };
+  for (const Case& c : cases) {
+    fw::LocalFrame frame;
+    fw::ParsedLine p = Parse(c.first);
+    fw::LocalPositions local;
+    CHECK_TRUE_TEXT(fw::ToLocal(&frame, &p, &local), c.first);
+    CHECK_TRUE(frame.fixed);
+    LONGS_EQUAL(c.origin_x_mm, frame.origin_x_mm);
+    LONGS_EQUAL(c.origin_y_mm, frame.origin_y_mm);
+    LONGS_EQUAL(p.uav_x_mm - c.origin_x_mm, local.uav_x_mm);
+    LONGS_EQUAL(p.uav_y_mm - c.origin_y_mm, local.uav_y_mm);
+  }
+  // Later lines keep the first origin, and the library's range is measured from it.
+  fw::LocalFrame frame;
+  fw::LocalPositions local;
+  fw::ParsedLine first = Parse("0,5000100,-3000000,5000040,-3000020,0");
+  CHECK_TRUE(fw::ToLocal(&frame, &first, &local));
+  LONGS_EQUAL(100000, local.obs_x_mm);
+  LONGS_EQUAL(40000, local.uav_x_mm);
+  const struct {
+    const char* line;
+    const char* reason;
+  } later[] = {
+      {"1,6000000,-2000000,4000000,-4000000,0", ""},  // Exactly 1e6 m off: in.
+      {"1,6000000.001,-3000000,5000000,-3000000,0", "out_of_range:obs_x"},
+      {"1,5000000,-1999999.999,5000000,-3000000,0", "out_of_range:obs_y"},
+      {"1,5000000,-3000000,3999999.999,-3000000,0", "out_of_range:uav_x"},
+      {"1,,,5000000,-4000000.001,0", "out_of_range:uav_y"},  // A dropout: uav checked.
+      {"1,1e7,1e7,1e7,1e7,0", "out_of_range:obs_x"},         // The first bad field.
+  };
+  for (const auto& l : later) {
+    fw::ParsedLine p = Parse(l.line);
+    CHECK(p.error == fw::LineError::kNone);
+    const bool ok = fw::ToLocal(&frame, &p, &local);
+    CHECK_EQUAL(std::string(l.reason).empty(), ok);
+    STRCMP_EQUAL(l.reason, Reason(p).c_str());
+  }
+  LONGS_EQUAL(5000000000LL, frame.origin_x_mm);
 }
 
 TEST(GuideFwProtocol, ErrorReasonsMatchTheHostGuide) {

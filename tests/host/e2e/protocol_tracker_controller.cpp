@@ -14,6 +14,7 @@ void ProtocolTrackerController::Reset(const sim::ControllerSetup& setup) {
   changes_q16_.clear();
   lines_.clear();
   error_.clear();
+  frame_ = guide_fw::LocalFrame{};
   const model::ModelParams params = model::Table1Params();
   if (table::Load(tables::Table1Blob(), model::ModelHash(params), &view_) !=
       table::TableStatus::kOk) {
@@ -30,14 +31,17 @@ void ProtocolTrackerController::Reset(const sim::ControllerSetup& setup) {
 double ProtocolTrackerController::Decide(const sim::StepInput& in) {
   const std::string line = sim::FormatStepLine(in);
   lines_.push_back(line);
-  const guide_fw::ParsedLine p = guide_fw::ParseLine(line.data(), line.size());
+  guide_fw::ParsedLine p = guide_fw::ParseLine(line.data(), line.size());
+  guide_fw::LocalPositions local;
+  if (p.error == guide_fw::LineError::kNone)
+    static_cast<void>(guide_fw::ToLocal(&frame_, &p, &local));
   if (p.error != guide_fw::LineError::kNone || !error_.empty() || !tracker_) {
     if (error_.empty()) error_ = std::string("refused line '") + line + "'";
     changes_q16_.push_back(0);
     return 0.0;
   }
-  const estimate::Observation obs{p.obs_x_mm, p.obs_y_mm};
-  const tracker::OwnState own{p.uav_x_mm, p.uav_y_mm,
+  const estimate::Observation obs{local.obs_x_mm, local.obs_y_mm};
+  const tracker::OwnState own{local.uav_x_mm, local.uav_y_mm,
                               fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(p.uav_heading_q16))};
   tracker::UpdateInput input;
   input.time_us = steps_ * static_cast<uint64_t>(view_.params.step_ms) * 1000U;

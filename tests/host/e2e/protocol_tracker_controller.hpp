@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "guide_protocol.hpp"
 #include "mdptrack/table/policy_table.hpp"
 #include "mdptrack/tracker/tracker.hpp"
 #include "sim/controller.hpp"
@@ -37,6 +38,7 @@ class ProtocolTrackerController final : public sim::Controller {
   std::vector<int32_t> changes_q16_;
   std::vector<std::string> lines_;
   std::string error_;
+  guide_fw::LocalFrame frame_;  ///< The stream's local origin, as the guide firmware keeps it.
 };
 
 }  // namespace mdptrack::e2e

@@ -8,7 +8,9 @@
 
 #include "io/process.hpp"
 #include "io/scratch.hpp"
+#include "pack/synthetic_policy.hpp"
 #include "sim/output.hpp"
+#include "solve/policy_file.hpp"
 
 // CppUTest last: its leak detector redefines operator new.
 #include <CppUTest/TestHarness.h>
@@ -154,6 +156,21 @@ TEST(PackCommand, OutputsOntoInputsOrEachOtherAreRefused) {
   }
   LONGS_EQUAL(
       2, Mdptrack({"pack", "--policy", "v.policy", "--out-bin", "/nonexistent/t.bin"}, dir.path()));
+}
+
+// A policy that solve can produce but the online controller cannot fly (48 headings: not a
+// divisor of the 256-step angle circle) is refused with the reason, exit 2, nothing written.
+TEST(PackCommand, AnAirframeTheOnlineControllerCannotFlyIsRefused) {
+  ScratchFolder dir;
+  model::ModelParams p = pack::SmallTestParams();
+  p.heading_count = 48;
+  const solve::PolicySet set = pack::SyntheticPolicySet(p, 1U);
+  std::string error;
+  CHECK_TRUE_TEXT(solve::WritePolicyFile(dir.path() / "h48.policy", set, &error), error.c_str());
+  LONGS_EQUAL(
+      2, Mdptrack({"pack", "--policy", "h48.policy", "--out-bin", "t.bin", "--out-cpp", "t.cpp"},
+                  dir.path()));
+  LONGS_EQUAL(1, CountEntries(dir.path()));  // only the policy
 }
 
 TEST_GROUP(BoundedInputs){};

@@ -1,4 +1,5 @@
 mdptrack_add_host_test(pack SOURCES generated_cpp_test.cpp committed_table_test.cpp
+  serve_check_test.cpp
   LIBS mdptrack_tools mdptrack_table1)
 target_compile_definitions(pack_test PRIVATE
   MDPTRACK_TABLE1_BIN="${PROJECT_SOURCE_DIR}/tables/generated/table1.bin")

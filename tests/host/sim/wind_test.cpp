@@ -213,6 +213,59 @@ TEST(SimOptions, BadWindGustAndRateAreRefusedWithExit2) {
   }
 }
 
+// Every option's bad values: exit 2, one line on stderr naming the option, nothing run (no
+// table on stdout).
+TEST(SimOptions, EveryOptionRefusesABadValueWithOneLineAndExit2) {
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--scenario nosuch", "nosuch"},
+      {"--scenario csv:/nonexistent.csv", "/nonexistent.csv"},
+      {"--controller nosuch", "nosuch"},
+      {"--seeds 0", "--seeds"},
+      {"--seeds -3", "--seeds"},
+      {"--seeds 1001", "--seeds"},
+      {"--steps -1", "--steps"},
+      {"--steps x", "--steps"},
+      {"--seed -1", "--seed"},
+      {"--seed 1.5", "--seed"},
+      {"--seed x", "--seed"},
+      {"--noise-var nan", "--noise-var"},
+      {"--noise-var -1", "--noise-var"},
+      {"--noise-var inf", "--noise-var"},
+      {"--dropout-prob nan", "--dropout-prob"},
+      {"--dropout-prob 1.5", "--dropout-prob"},
+      {"--dropout-burst 0", "--dropout-burst"},
+      {"--horizon 0", "--horizon"},
+      {"--horizon nan", "--horizon"},
+      {"--beam 0", "--beam"},
+      {"--tail -1", "--tail"},
+      {"--merge-cell nan", "--merge-cell"},
+      {"--merge-cell 0", "--merge-cell"},
+      {"--policy /nonexistent.policy", "/nonexistent.policy"},
+      {"--tables /nonexistent.bin", "/nonexistent.bin"},
+      {"--tables /etc/hostname", "--tables"},
+      {"--config /nonexistent.json", "/nonexistent.json"},
+      {"--jobs 0", "--jobs"},
+      {"--jobs 65", "--jobs"},
+      {"--wind nan", "--wind"},
+      {"--wind 5,nan", "--wind"},
+      {"--gust inf", "--gust"},
+      {"--obs-rate 0", "--obs-rate"},
+      {"--obs-rate -2", "--obs-rate"},
+      {"--obs-rate nan", "--obs-rate"},
+      {"--noise-sweep --sweep-sigma nan", "--sweep-sigma"},
+      {"--noise-sweep --sweep-sigma -1", "--sweep-sigma"},
+      {"--no-such-option", "--no-such-option"},
+  };
+  for (const auto& [args, names] : bad) {
+    const Command c =
+        RunSim("--scenario cycloid --controller heuristic --seeds 1 --steps 20 " + args);
+    const bool one_line = !c.output.empty() && c.output.find('\n') == c.output.size() - 1;
+    if (c.status != 2 || !one_line || c.output.find(names) == std::string::npos) {
+      FAIL((args + " gave " + std::to_string(c.status) + ": " + c.output).c_str());
+    }
+  }
+}
+
 TEST(SimOptions, WindAndRateRunAndSayWhatTheyFlew) {
   const Command c = RunSim(
       "--scenario cycloid --controller heuristic --controller npfg --seeds 1 --steps 30 "

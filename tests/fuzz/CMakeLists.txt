@@ -77,8 +77,10 @@ function(mdptrack_fuzz_target name)
   set_tests_properties(fuzz.${name} PROPERTIES TIMEOUT 120 FIXTURES_REQUIRED fuzz_corpus_dirs)
   set(fuzz_targets ${fuzz_targets} ${name} PARENT_SCOPE)
   set(fuzz_corpora ${fuzz_corpora} ${work} PARENT_SCOPE)
+  # The bench keys name the target without its fuzz_ prefix: fuzz_table_load_execs.
+  string(REGEX REPLACE "^fuzz_" "" key ${name})
   set(fuzz_bench_commands ${fuzz_bench_commands} COMMAND ${CMAKE_COMMAND} -DFUZZER=${exe}
-    -DNAME=${name} -DRUNS=${MDPTRACK_FUZZ_BENCH_RUNS}
+    -DNAME=${key} -DRUNS=${MDPTRACK_FUZZ_BENCH_RUNS}
     -DCORPUS=${CMAKE_CURRENT_BINARY_DIR}/${name}_bench_corpus -DSEEDS=${ARG_SEEDS}
     -P ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_bench.cmake PARENT_SCOPE)
 endfunction()
@@ -115,7 +117,8 @@ mdptrack_fuzz_target(fuzz_csv_track SEEDS ${track_seeds}
   SOURCES ${src}/host_tools/sim/scenario.cpp ${src}/host_tools/io/input_file.cpp)
 
 # `cmake --build --preset host --target bench_fuzz`: each target for MDPTRACK_FUZZ_BENCH_RUNS
-# executions, printing fuzz_<target>_execs and fuzz_<target>_findings.
+# executions, printing fuzz_<name>_execs and fuzz_<name>_findings (<name>: the target less its
+# fuzz_ prefix, e.g. fuzz_guide_line_execs).
 add_custom_target(bench_fuzz ${fuzz_bench_commands} WORKING_DIRECTORY ${CMAKE_BINARY_DIR}
   USES_TERMINAL COMMENT "benchmark fuzz")
 add_dependencies(bench_fuzz ${fuzz_targets})

@@ -14,7 +14,7 @@
 #     fw.c_app            the same sources as an in-tree image (c_app.elf, 4 KiB thread
 #                         stack) in QEMU: output byte for byte c_app_expect.txt, so the MCU
 #                         decides what the host decides
-#     gate.c_app.size     c_app.elf within 88 KiB of flash and 8 KiB of RAM, stacks included
+#     gate.c_app.size     c_app.elf within 100 KiB of flash and 8 KiB of RAM, stacks included
 #                         (bench_c_app_size prints the same figures)
 #     install.fw.*        `cmake --install` of this build into a scratch prefix, then the
 #                         out-of-tree project firmware_consumer (find_package(mdptrack), this
@@ -90,10 +90,11 @@ mdptrack_add_firmware(c_app SOURCES ${c_app_sources} ${c_app_dir}/console_qemu.c
   LIBS mdptrack_table1 mdptrack STACK_SIZE 4096)
 mdptrack_add_qemu_test(NAME fw.c_app ELF c_app EXPECT ${c_app_expect} TIMEOUT 60)
 # The flash ceiling is a regression gate, not the goal: the goal is 80 KB, and the online-only
-# app is 85 KB because the decision stage links the corridor engine (11 KB) whichever
-# controller runs. 88 KiB catches any further growth.
+# app is 96 KB because the decision stage links the corridor engine (11 KB) whichever
+# controller runs and the Table I set to 20 m/s is 61 KB (12.5 KB more than to 12 m/s).
+# 100 KiB catches any further growth.
 set(c_app_size_command ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:c_app>
-  -DFLASH_BUDGET=90112 -DRAM_BUDGET=8192 -DPREFIX=c_app_
+  -DFLASH_BUDGET=102400 -DRAM_BUDGET=8192 -DPREFIX=c_app_
   -P ${PROJECT_SOURCE_DIR}/firmware/apps/bench/size_gate.cmake)
 mdptrack_add_bench(c_app_size COMMAND ${c_app_size_command} DEPENDS c_app)
 add_test(NAME gate.c_app.size COMMAND ${c_app_size_command})

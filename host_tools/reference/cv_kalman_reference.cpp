@@ -137,6 +137,11 @@ TargetEstimateReference CvKalmanReference::Publish() {
   out.course_held = held_;
   out.fix_accepted = accepted_;
   out.position_only = quality_ == Quality::kPositionOnly;
+  if (out.valid) {
+    out.pos_var_m2 = p00_;
+    out.pos_vel_cov_m2_s = p01_;
+    out.vel_var_m2_s2 = p11_;
+  }
   return out;
 }
 

@@ -46,6 +46,11 @@ struct TargetEstimateReference {
   bool course_held = true;
   bool fix_accepted = false;   ///< This call's observation was taken (initialised or fused).
   bool position_only = false;  ///< One fix so far: no velocity yet.
+  /// The covariance per axis (lib/estimate's MotionCovariance), 0 when not valid or kept by
+  /// no filter: P00 m^2, P01 m^2/s, P11 m^2/s^2.
+  double pos_var_m2 = 0.0;
+  double pos_vel_cov_m2_s = 0.0;
+  double vel_var_m2_s2 = 0.0;
 };
 
 class CvKalmanReference {

@@ -20,6 +20,11 @@ struct RolloutReferenceInput {
   double theta_rad = 0.0;   ///< UAV heading relative to the target course, any value.
   double speed_m_s = 0.0;   ///< Estimated continuous target speed, m/s (clamped).
   double accel_m_s2 = 0.0;  ///< Estimated acceleration, m/s^2 (clamped to +-10).
+  /// The estimate's covariance per axis (P00 m^2, P01 m^2/s, P11 m^2/s^2): the start states
+  /// are drawn from it as lib/refine draws them (refine::RolloutStartSeed); zero: the point.
+  double pos_var_m2 = 0.0;
+  double pos_vel_cov_m2_s = 0.0;
+  double vel_var_m2_s2 = 0.0;
 };
 
 /// The same input the fixed-point rollout sees, converted exactly.

@@ -136,9 +136,10 @@ int32_t TrackerReference::Decide(double time_s, const std::optional<Vec2>& obs_m
   if (mode_ == TrackerReferenceMode::kLookup) {
     return lookup_(s.speed_index, s.ix, s.iy, s.heading);
   }
-  const reference::RolloutReferenceInput input{s.position_m.x, s.position_m.y,
-                                               uav_heading_rad - air.course_rad, air.speed_m_s,
-                                               air.accel_m_s2};
+  const reference::RolloutReferenceInput input{
+      s.position_m.x,     s.position_m.y, uav_heading_rad - air.course_rad,
+      air.speed_m_s,      air.accel_m_s2, e.pos_var_m2,
+      e.pos_vel_cov_m2_s, e.vel_var_m2_s2};
   return reference::RolloutReference(p, config_.rollout_config, input, lookup_).action;
 }
 

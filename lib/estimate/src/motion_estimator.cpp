@@ -91,9 +91,10 @@ MotionStep MotionEstimator::Step(const Observation* observation) {
 }
 
 MotionStep MotionEstimator::Step(const Observation* observation, uint64_t time_us) {
-  MotionStep step{StepEstimator(observation, Advance(time_us)), GroundMotion{}};
+  MotionStep step{StepEstimator(observation, Advance(time_us)), GroundMotion{}, MotionCovariance{}};
   const TargetEstimate& target = live_->estimate();
   if (target.quality == EstimateQuality::kNone) return step;
+  step.covariance = live_->covariance();
   step.motion = use_ == MotionTrendUse::kOn
                     ? trend_.Lead(target, trend_.Push(target), hold_below_speed_mm_s_)
                     : UnledMotion(target);

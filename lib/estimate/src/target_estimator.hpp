@@ -27,6 +27,8 @@ class TargetEstimator {
   virtual void Reset() = 0;
   /// The estimate after the last Step(), Predict() or Reset().
   [[nodiscard]] virtual const TargetEstimate& estimate() const = 0;
+  /// The covariance after the last call; all zero for an estimator that keeps none.
+  [[nodiscard]] virtual MotionCovariance covariance() const = 0;
 
  protected:
   TargetEstimator() = default;
@@ -46,6 +48,13 @@ class EstimatorBehindInterface final : public TargetEstimator {
   [[nodiscard]] EstimateStatus Predict(int64_t dt_us) override { return estimator_.Predict(dt_us); }
   void Reset() override { estimator_.Reset(); }
   [[nodiscard]] const TargetEstimate& estimate() const override { return estimator_.estimate(); }
+  [[nodiscard]] MotionCovariance covariance() const override {
+    if constexpr (requires { estimator_.covariance(); }) {
+      return estimator_.covariance();
+    } else {
+      return MotionCovariance{};
+    }
+  }
 
  private:
   Estimator estimator_;

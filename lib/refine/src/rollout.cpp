@@ -21,12 +21,100 @@ constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t n) {
 
 constexpr uint32_t NextRandom(uint32_t state) { return state * 1664525U + 1013904223U; }
 
+// One bounded normal draw of the start-state stream, raw: the sum of four 16-bit uniforms,
+// centred (variance 4 (2^32 - 1) / 12 in 2^-32 units), so z = raw * kStartNormalScaleQ16 /
+// 2^32 has unit variance and |z| <= 2 * 113512 / 65536 = 3.46.
+int64_t StartNormalRaw(uint32_t* state) {
+  int64_t sum = 0;
+  for (int32_t i = 0; i < 4; ++i) {
+    *state = NextRandom(*state);
+    sum += *state >> 16;
+  }
+  return sum - 131070;
+}
+
 // The table speed nearest speed_q16: lib/frame's one rule.
 int32_t NearestSpeedIndex(const model::ModelParams& p, int64_t speed_q16) {
   return frame::NearestSpeedIndex(fixed::Q16::FromRaw(static_cast<int32_t>(speed_q16)), p).index;
 }
 
+int32_t ClampPositionUm(int64_t um) {
+  return static_cast<int32_t>(Clamp<int64_t>(um, -kMaxRolloutPositionUm, kMaxRolloutPositionUm));
+}
+
+// The Cholesky factor of one axis' covariance, clamped and scaled: the position sigma in
+// Q20 m, the velocity factors in Q24 m/s (fine formats, computed from a Q24 sigma and the exact
+// Q48 rest P11 - l10^2, so that the start and the drift per step stay within a few um of the
+// double twin's).
+struct StartSpread {
+  int64_t pos_sigma_q20 = 0;  // sqrt(P00), m
+  int64_t l10_q24 = 0;        // P01 / sqrt(P00), m/s
+  int64_t l11_q24 = 0;        // sqrt(P11 - l10^2), m/s
+};
+
+StartSpread SpreadOf(const RolloutInput& in, int32_t scale_q16, int32_t min_sigma_q16) {
+  // Q16 variances below 2^31: sqrt(v << 32) is Q24 and v << 32 stays below 2^63.
+  const auto root_q24 = [](int64_t var_q48) {
+    return static_cast<int64_t>(
+        fixed::IsqrtRounded(static_cast<uint64_t>(std::max<int64_t>(var_q48, 0))));
+  };
+  constexpr int64_t kMaxPosQ24 = int64_t{kMaxStartPositionSigmaQ16} << 8;
+  constexpr int64_t kMaxVelQ24 = int64_t{kMaxStartVelocitySigmaQ16} << 8;
+  const int64_t sp_q24 =
+      std::min<int64_t>(root_q24(int64_t{std::max<int32_t>(in.pos_var_q16, 0)} << 32), kMaxPosQ24);
+  // P01 Q16 << 32 / sigma Q24 = Q24.
+  const int64_t l10_q24 =
+      sp_q24 == 0 ? 0
+                  : Clamp<int64_t>(fixed::RoundDiv(int64_t{in.pos_vel_cov_q16} << 32, sp_q24),
+                                   -kMaxVelQ24, kMaxVelQ24);
+  // P11 - l10^2 exactly, in Q48.
+  const int64_t rest_q48 =
+      (int64_t{std::max<int32_t>(in.vel_var_q16, 0)} << 32) - l10_q24 * l10_q24;
+  const int64_t l11_q24 = std::min<int64_t>(root_q24(rest_q48), kMaxVelQ24);
+  // The blend by covariance size: w = (sigma - min) / min in Q16, within [0, 1].
+  if (min_sigma_q16 > 0) {
+    const int64_t min_q24 = int64_t{min_sigma_q16} << 8;
+    const int64_t w_q16 =
+        Clamp<int64_t>(fixed::RoundDiv((sp_q24 - min_q24) << 16, min_q24), 0, int64_t{1} << 16);
+    scale_q16 = static_cast<int32_t>(RoundShiftRight(int64_t{scale_q16} * w_q16, 16));
+  }
+  StartSpread sp;
+  sp.pos_sigma_q20 = RoundShiftRight(sp_q24 * scale_q16, 20);
+  sp.l10_q24 = RoundShiftRight(l10_q24 * scale_q16, 16);
+  sp.l11_q24 = RoundShiftRight(l11_q24 * scale_q16, 16);
+  return sp;
+}
+
+struct StartOffset {
+  int64_t x_um = 0;
+  int64_t y_um = 0;
+  int64_t vx_um_step = 0;
+  int64_t vy_um_step = 0;
+};
+
+// One sample's target error: per axis z1, z2 (in this order, x then y), position sp z1,
+// velocity l10 z1 + l11 z2; positions in um, velocities in um per step of step_ms. Products
+// stay below 2^63: 50 m Q20 * 2^17 * 113512 < 2^60, 10 m/s Q24 * 2^17 * 113512 < 2^62 (and
+// the sum of two below 2^63).
+StartOffset DrawStartOffset(const StartSpread& sp, int32_t step_ms, uint32_t* state) {
+  StartOffset o;
+  const auto axis = [&](int64_t* pos_um, int64_t* vel_um_step) {
+    const int64_t z1 = StartNormalRaw(state) * kStartNormalScaleQ16;  // z * 2^32
+    const int64_t z2 = StartNormalRaw(state) * kStartNormalScaleQ16;
+    // sigma Q20 * z 2^32 >> 16 = Q36 m; * 10^6 / 2^36 = * 15625 / 2^30 um.
+    *pos_um = RoundShiftRight(RoundShiftRight(sp.pos_sigma_q20 * z1, 16) * 15625, 30);
+    // (l10 z1 + l11 z2) Q24 * 2^32 >> 32 = Q24 m/s; * step_ms * 1000 / 2^24 um per step.
+    const int64_t v_q24 = RoundShiftRight(sp.l10_q24 * z1 + sp.l11_q24 * z2, 32);
+    *vel_um_step = RoundShiftRight(v_q24 * step_ms * 1000, 24);
+  };
+  axis(&o.x_um, &o.vx_um_step);
+  axis(&o.y_um, &o.vy_um_step);
+  return o;
+}
+
 }  // namespace
+
+uint32_t RolloutStartSeed(uint32_t seed) { return seed ^ 0x9E3779B9U; }
 
 RolloutInput RolloutInputFromTargetFrame(int32_t x_q16, int32_t y_q16, fixed::Angle theta,
                                          int32_t speed_q16, int32_t accel_q16,
@@ -52,6 +140,8 @@ RolloutConfig DefaultRolloutConfig(const model::ModelParams& params) {
   c.max_speed_q16 = static_cast<int32_t>(Clamp<int64_t>(
       fixed::RoundDiv(int64_t{params.uav_speed_mm_s} << 17, 1000), 0, int64_t{100} << 16));
   c.accel_horizon_steps = 20;
+  c.posterior_scale_q16 = 1 << 15;
+  c.posterior_min_sigma_q16 = 2 << 16;
   return c;
 }
 
@@ -71,7 +161,9 @@ RolloutStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutCon
   if (config.samples < 1 || config.samples > kMaxRolloutSamples || config.steps < 1 ||
       config.steps > kMaxRolloutSteps || config.max_speed_q16 < 0 ||
       config.max_speed_q16 > (100 << 16) || config.accel_horizon_steps < 0 ||
-      config.accel_horizon_steps > kMaxRolloutSteps) {
+      config.accel_horizon_steps > kMaxRolloutSteps || config.posterior_scale_q16 < 0 ||
+      config.posterior_scale_q16 > (1 << 16) || config.posterior_min_sigma_q16 < 0 ||
+      config.posterior_min_sigma_q16 > kMaxStartPositionSigmaQ16) {
     return RolloutStatus::kBadConfig;
   }
   params_ = p;
@@ -134,6 +226,10 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   };
   const int32_t x0 = start_um(in.x_q16);
   const int32_t y0 = start_um(in.y_q16);
+  // The start-state spread per axis, Cholesky factor of [[P00, P01], [P01, P11]] (Q16):
+  // position error sp z1, velocity error l10 z1 + l11 z2, each scaled by posterior_scale.
+  const StartSpread spread =
+      SpreadOf(in, config_.posterior_scale_q16, config_.posterior_min_sigma_q16);
 
   // Displacement per lattice heading j (angle j * 2 pi / m + delta), um per step:
   // u * (cos, sin)(j + delta) - (v dt, 0), with the angle sum from the exact table.
@@ -169,16 +265,22 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   for (int32_t a = -amax; a <= amax; ++a) {
     int64_t total = 0;
     uint32_t rng = config_.seed;  // Common random numbers: every action sees the same draws.
+    uint32_t start_rng = RolloutStartSeed(config_.seed);
     for (int32_t s = 0; s < samples; ++s) {
-      int32_t x = x0;
-      int32_t y = y0;
+      // This sample's target error (position um, velocity um per step), the UAV relative to
+      // the drawn target: the start moves by -error, every step by -velocity error.
+      const StartOffset off = DrawStartOffset(spread, p.step_ms, &start_rng);
+      int32_t x = ClampPositionUm(int64_t{x0} - off.x_um);
+      int32_t y = ClampPositionUm(int64_t{y0} - off.y_um);
       int32_t k = WrapHeadingIndex(k0 + a, m);
       for (int32_t t = 0; t < steps; ++t) {
-        x = static_cast<int32_t>(Clamp<int64_t>(
-            int64_t{x} + dx_um[static_cast<size_t>(k)] - extra_travel_um[static_cast<size_t>(t)],
-            -kMaxRolloutPositionUm, kMaxRolloutPositionUm));
-        y = static_cast<int32_t>(Clamp<int64_t>(int64_t{y} + dy_um[static_cast<size_t>(k)],
+        x = static_cast<int32_t>(Clamp<int64_t>(int64_t{x} + dx_um[static_cast<size_t>(k)] -
+                                                    extra_travel_um[static_cast<size_t>(t)] -
+                                                    off.vx_um_step,
                                                 -kMaxRolloutPositionUm, kMaxRolloutPositionUm));
+        y = static_cast<int32_t>(
+            Clamp<int64_t>(int64_t{y} + dy_um[static_cast<size_t>(k)] - off.vy_um_step,
+                           -kMaxRolloutPositionUm, kMaxRolloutPositionUm));
         const int64_t x8 = x / 8;
         const int64_t y8 = y / 8;
         const auto dist_8um = static_cast<int64_t>(fixed::IsqrtFloorBelow62(

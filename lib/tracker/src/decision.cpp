@@ -45,7 +45,8 @@ DecisionStatus ActionDecider::Init(const table::TableView& table, DecisionEngine
 }
 
 void ActionDecider::Decide(const frame::TargetFrameState& state, const frame::GridState& grid,
-                           int32_t accel_q16, Decision* decision) {
+                           int32_t accel_q16, const estimate::MotionCovariance& covariance,
+                           Decision* decision) {
   const int32_t lookup_action =
       table::Action(table_, grid.speed_index, grid.ix, grid.iy, grid.heading);
   const refine::CoarseLookup lookup{&table::ActionOf, &table_};
@@ -58,6 +59,9 @@ void ActionDecider::Decide(const frame::TargetFrameState& state, const frame::Gr
       input.theta = state.theta;
       input.speed_q16 = state.speed_m_s.raw();
       input.accel_q16 = accel_q16;
+      input.pos_var_q16 = covariance.p00_m2.raw();
+      input.pos_vel_cov_q16 = covariance.p01_m2_s.raw();
+      input.vel_var_q16 = covariance.p11_m2_s2.raw();
       input.grid = grid;  // The frame stage's grid state, not quantised again.
       decision->rollout_ = rollout_.Decide(input, lookup);
       decision->Settle(decision->rollout_.status == refine::RolloutStatus::kOk,

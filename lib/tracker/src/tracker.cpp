@@ -233,6 +233,7 @@ Command Tracker::Decide(const UpdateInput& input, const frame::Wind& wind, uint3
   last_.decided = true;
   last_.estimate_status = step.estimate_status;
   last_.motion = step.motion;
+  last_.covariance = step.covariance;
   last_.air = frame::AirRelativeMotion{};
   last_.frame_state = frame::TargetFrameState{};
   last_.grid_state = frame::GridState{};
@@ -280,7 +281,8 @@ Command Tracker::Decide(const UpdateInput& input, const frame::Wind& wind, uint3
     return commands_.TurnTowardTarget(motion.x_mm, motion.y_mm, pose, status | kStatusOutsideGrid);
   }
 
-  decider_.Decide(last_.frame_state, last_.grid_state, air.accel_q16, &last_.decision);
+  decider_.Decide(last_.frame_state, last_.grid_state, air.accel_q16, last_.covariance,
+                  &last_.decision);
   const Decision& decision = last_.decision;
   if (decision.fell_back()) status |= kStatusRefineFallback;
   return commands_.ForAction(decision.action(), own.heading, status,

@@ -290,6 +290,18 @@ TEST(MotionEstimator, RunsTheChosenEstimatorBitForBit) {
       LONGS_EQUAL(alone.speed_m_s.raw(), step.motion.speed_m_s.raw());
       LONGS_EQUAL(0, step.motion.accel_q16);
       CHECK_FALSE(step.motion.velocity_led);
+      // The covariance is the Kalman filter's P (none from the finite difference), and none
+      // before the first fix.
+      const estimate::MotionCovariance expect_cov =
+          use_kalman && alone.quality != EstimateQuality::kNone ? kalman.covariance()
+                                                                : estimate::MotionCovariance{};
+      LONGS_EQUAL(expect_cov.p00_m2.raw(), step.covariance.p00_m2.raw());
+      LONGS_EQUAL(expect_cov.p01_m2_s.raw(), step.covariance.p01_m2_s.raw());
+      LONGS_EQUAL(expect_cov.p11_m2_s2.raw(), step.covariance.p11_m2_s2.raw());
+      if (use_kalman && alone.quality == EstimateQuality::kTracking) {
+        CHECK(step.covariance.p00_m2.raw() > 0);
+        CHECK(step.covariance.p11_m2_s2.raw() > 0);
+      }
     }
     LONGS_EQUAL(1, rejected);
   }

@@ -273,6 +273,21 @@ TEST(Rollout, InitRefusesBadModelsAndConfigs) {
     bc.accel_horizon_steps = horizon;
     CHECK(r.Init(coarse.params, bc) == RolloutStatus::kBadConfig);
   }
+  for (const int32_t scale : std::array<int32_t, 2>{-1, (1 << 16) + 1}) {
+    RolloutConfig bc = config;
+    bc.posterior_scale_q16 = scale;
+    CHECK(r.Init(coarse.params, bc) == RolloutStatus::kBadConfig);
+  }
+  for (const int32_t min_sigma : std::array<int32_t, 2>{-1, kMaxStartPositionSigmaQ16 + 1}) {
+    RolloutConfig bc = config;
+    bc.posterior_min_sigma_q16 = min_sigma;
+    CHECK(r.Init(coarse.params, bc) == RolloutStatus::kBadConfig);
+  }
+  for (const int32_t scale : std::array<int32_t, 2>{0, 1 << 16}) {
+    RolloutConfig ok_scale = config;
+    ok_scale.posterior_scale_q16 = scale;
+    CHECK(r.Init(coarse.params, ok_scale) == RolloutStatus::kOk);
+  }
   // The range ends are accepted.
   RolloutConfig edge = config;
   edge.samples = kMaxRolloutSamples;

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <limits>
 #include <random>
 
 #include "mdptrack/fixed/angle.hpp"
@@ -51,7 +52,10 @@ constexpr double kReturnErrorBoundM = 0.02;  // 0.0198 m derived above, rounded 
 constexpr double kPositionErrorM = 1e-4;
 
 // The evaluated derivation above, for the test's model and config (the constant must cover it).
-double DerivedReturnBoundM(const ModelParams& p, const RolloutConfig& c) {
+// start_um and drift_um add a start-state spread's error per axis (see
+// kSpreadStartErrorUm below): at the start, and per step.
+double DerivedReturnBoundM(const ModelParams& p, const RolloutConfig& c, double start_um = 0.0,
+                           double drift_um = 0.0) {
   const double gamma = p.discount_ppm / 1e6;
   const double lsb = std::ldexp(1.0, -30);
   const double trig_um = 5.5 * lsb * p.uav_speed_mm_s * p.step_ms;
@@ -59,7 +63,9 @@ double DerivedReturnBoundM(const ModelParams& p, const RolloutConfig& c) {
   double gt = 1.0;
   for (int32_t t = 0; t < c.steps; ++t) {
     const double n = t + 1.0;
-    const double pos_m = std::hypot(0.5 + n * (1.0 + trig_um), 0.5 + n * (0.5 + trig_um)) * 1e-6;
+    const double pos_m = std::hypot(0.5 + start_um + n * (1.0 + trig_um + drift_um),
+                                    0.5 + start_um + n * (0.5 + trig_um + drift_um)) *
+                         1e-6;
     const double dist_m = (std::sqrt(2.0) + 1.0) * 8e-6;
     const double disc = ((t > 0 ? t * std::pow(gamma, t - 1) : 0.0) + 0.5 / (1.0 - gamma)) * lsb;
     sum += gt * (pos_m + dist_m) + disc * 1000.0 + 8e-6 / 65536.0;
@@ -169,4 +175,151 @@ TEST(RolloutHost, FixedAgreesWithDoubleOnRandomStates) {
   CHECK(checked * 10 >= 7 * kStates);
   // The rollouts must change the lookup choice somewhere (else agreement says little).
   CHECK(refined_differs * 100 >= kStates);
+}
+
+// Start states drawn from the estimate's covariance (RolloutInput::pos_var_q16 ...): the fixed
+// point draws the same bounded normals z as the double twin, exactly (integer sums times
+// kStartNormalScaleQ16). Per axis:
+// - start: sigma = sqrt(P00) in Q24, times the scale rounded to Q20 (0.5 / 2^20 m = 0.48 um,
+//   times |z| <= 3.46: 1.65 um), the product rounded to Q36 and then to 1 um (0.5 um):
+//   <= 2.2 um; kSpreadStartErrorUm = 3.8 leaves room (1.7 um seen in a 20000-draw check).
+// - velocity: l10 = P01 / sigma and l11 = sqrt(P11 - l10^2) in Q24 (the rest exact in Q48),
+//   each rounded twice with the scale (0.5 / 2^24 m/s, times |z|: 4 * 0.1 um/s, plus l10's
+//   error through sigma, l10 / sigma * 3e-8 m/s, below 0.05 um/s for sigma >= 1 m), the sum
+//   rounded to Q24 (0.03 um/s), then to 1 um per step (0.5 um): <= 0.93 um per step of 1 s,
+//   kSpreadDriftErrorUm. Position sigmas below 1 m are not covered by this bound (l10's error
+//   grows as 1 / sigma): the test draws sigma >= 1 m (the Kalman filter's at sigma_obs >= 1 m).
+// With the point start's error this is |ex| <= 4.3 + 2.0 n um, |ey| <= 4.3 + 1.5 n um: at n = 40
+// hypot 105 um, below kSpreadPositionErrorM; the return bound is DerivedReturnBoundM with these.
+constexpr double kSpreadStartErrorUm = 3.8;
+constexpr double kSpreadDriftErrorUm = 0.93;
+constexpr double kSpreadPositionErrorM = 1.1e-4;
+constexpr double kSpreadReturnErrorBoundM = 0.03;  // DerivedReturnBoundM (checked), rounded up.
+
+TEST(RolloutHost, SpreadBoundIsCoveredByTheConstant) {
+  const double derived =
+      DerivedReturnBoundM(coarse.params, config, kSpreadStartErrorUm, kSpreadDriftErrorUm);
+  std::printf("\nrollout return error bound with a start spread derived %g m, stated %g m\n",
+              derived, kSpreadReturnErrorBoundM);
+  CHECK(derived <= kSpreadReturnErrorBoundM);
+  const double trig_um = 5.5 * std::ldexp(1.0, -30) * coarse.params.uav_speed_mm_s * 1000.0;
+  const double n = config.steps;
+  CHECK(std::hypot(0.5 + kSpreadStartErrorUm + n * (1.0 + trig_um + kSpreadDriftErrorUm),
+                   0.5 + kSpreadStartErrorUm + n * (0.5 + trig_um + kSpreadDriftErrorUm)) *
+            1e-6 <
+        kSpreadPositionErrorM);
+}
+
+TEST(RolloutHost, FixedAgreesWithDoubleWithStartSpread) {
+  std::mt19937 rng(23);
+  constexpr int kStates = 400;
+  const int32_t amax = mdptrack::model::MaxActionSteps(coarse.params);
+  std::uniform_real_distribution<double> pos_sigma_m(1.0, 12.0);
+  std::uniform_real_distribution<double> vel_sigma_m_s(0.0, 1.5);
+  std::uniform_real_distribution<double> correlation(-0.9, 0.9);
+  int agree = 0;
+  int checked = 0;
+  int spread_changes = 0;  // states where the spread changes the refined action
+  double worst_err_m = 0.0;
+  for (int i = 0; i < kStates; ++i) {
+    RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
+    const RolloutResult point = rollout.Decide(in, coarse.lookup);
+    const double sp = pos_sigma_m(rng);
+    const double sv = vel_sigma_m_s(rng);
+    const double rho = correlation(rng);
+    in.pos_var_q16 = static_cast<int32_t>(std::lround(sp * sp * 65536.0));
+    in.pos_vel_cov_q16 = static_cast<int32_t>(std::lround(rho * sp * sv * 65536.0));
+    in.vel_var_q16 = static_cast<int32_t>(std::lround(sv * sv * 65536.0));
+    const RolloutResult fx = rollout.Decide(in, coarse.lookup);
+    const ref::RolloutReferenceResult db =
+        ref::RolloutReference(coarse.params, config, ref::FromFixed(in), reference_lookup);
+    CHECK(fx.status == RolloutStatus::kOk);
+    CHECK(db.status == RolloutStatus::kOk);
+    LONGS_EQUAL(db.lookup_action, fx.lookup_action);
+    if (fx.action != point.action) ++spread_changes;
+    const bool same_paths = db.min_boundary_margin_m > kSpreadPositionErrorM;
+    if (same_paths) {
+      ++checked;
+      for (int32_t a = -amax; a <= amax; ++a) {
+        const auto ai = static_cast<size_t>(a + amax);
+        const double e = std::fabs(static_cast<double>(fx.return_sum[ai]) /
+                                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
+                                   db.return_m[ai]);
+        worst_err_m = std::max(worst_err_m, e);
+        DOUBLES_EQUAL(0.0, e, kSpreadReturnErrorBoundM);
+      }
+    }
+    if (fx.action == db.action) {
+      ++agree;
+    } else {
+      const double gap = db.return_m[static_cast<size_t>(db.action + amax)] -
+                         db.return_m[static_cast<size_t>(fx.action + amax)];
+      CHECK(gap >= 0.0);
+      if (gap > 2.0 * kSpreadReturnErrorBoundM) CHECK(!same_paths);
+    }
+  }
+  std::printf(
+      "\nrollout fixed vs double with a start spread: agree %d / %d, return error max %g m over "
+      "%d states with margin > %g m; spread changes the action %d\n",
+      agree, kStates, worst_err_m, checked, kSpreadPositionErrorM, spread_changes);
+  CHECK(agree * 100 >= 99 * kStates);
+  // As for the point start: ~10% of the states expected within the margin of a boundary.
+  CHECK(checked * 10 >= 7 * kStates);
+  // The spread must change the decision somewhere (else the draws are not used).
+  CHECK(spread_changes * 100 >= kStates);
+}
+
+TEST(RolloutHost, ZeroScaleOrZeroCovarianceIsThePointEstimate) {
+  std::mt19937 rng(29);
+  RolloutConfig point_config = config;
+  point_config.posterior_scale_q16 = 0;
+  RolloutRefiner point_rollout;
+  CHECK(point_rollout.Init(coarse.params, point_config) == RolloutStatus::kOk);
+  for (int i = 0; i < 50; ++i) {
+    RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
+    const RolloutResult point = rollout.Decide(in, coarse.lookup);
+    // Negative variances count as zero: the point estimate's returns, exactly.
+    in.pos_var_q16 = -(1 << 20);
+    in.vel_var_q16 = -(1 << 16);
+    in.pos_vel_cov_q16 = 1 << 18;  // ignored without a position sigma
+    const RolloutResult negative = rollout.Decide(in, coarse.lookup);
+    // A real covariance with the scale at 0: the point estimate's returns too.
+    in.pos_var_q16 = 100 << 16;
+    in.vel_var_q16 = 1 << 16;
+    in.pos_vel_cov_q16 = 5 << 16;
+    const RolloutResult scaled_out = point_rollout.Decide(in, coarse.lookup);
+    for (size_t a = 0; a < point.return_sum.size(); ++a) {
+      CHECK(point.return_sum[a] == negative.return_sum[a]);
+      CHECK(point.return_sum[a] == scaled_out.return_sum[a]);
+    }
+    LONGS_EQUAL(point.action, negative.action);
+    LONGS_EQUAL(point.action, scaled_out.action);
+  }
+}
+
+TEST(RolloutHost, HugeCovarianceIsClampedAndMatchesTheTwin) {
+  std::mt19937 rng(31);
+  for (int i = 0; i < 20; ++i) {
+    RolloutInput in = RandomRolloutInput(rng, coarse.params, 14.0);
+    in.pos_var_q16 = std::numeric_limits<int32_t>::max();  // 32768 m^2: sigma clamped to 50 m
+    in.vel_var_q16 = std::numeric_limits<int32_t>::max();  // clamped to 10 m/s
+    in.pos_vel_cov_q16 = std::numeric_limits<int32_t>::min();
+    const RolloutResult fx = rollout.Decide(in, coarse.lookup);
+    const ref::RolloutReferenceResult db =
+        ref::RolloutReference(coarse.params, config, ref::FromFixed(in), reference_lookup);
+    CHECK(fx.status == RolloutStatus::kOk);
+    CHECK(db.status == RolloutStatus::kOk);
+    // The clamped spread is the same in both, and its error bound does not grow with the
+    // sigmas (the roundings are in fixed units): the same bound as above.
+    const int32_t amax = mdptrack::model::MaxActionSteps(coarse.params);
+    if (db.min_boundary_margin_m > kSpreadPositionErrorM) {
+      for (int32_t a = -amax; a <= amax; ++a) {
+        const auto ai = static_cast<size_t>(a + amax);
+        const double e = std::fabs(static_cast<double>(fx.return_sum[ai]) /
+                                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
+                                   db.return_m[ai]);
+        DOUBLES_EQUAL(0.0, e, kSpreadReturnErrorBoundM);
+      }
+    }
+  }
 }

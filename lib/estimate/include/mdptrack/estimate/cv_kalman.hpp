@@ -63,12 +63,8 @@ class CvKalmanFilter : public EstimatorBase<CvKalmanFilter> {
   /// Forgets everything (back to kNone).
   void Reset();
 
-  /// Covariance, for tests and diagnostics.
-  struct Covariance {
-    fixed::Q16 p00_m2;
-    fixed::Q16 p01_m2_s;
-    fixed::Q16 p11_m2_s2;
-  };
+  /// Covariance per axis (the motion stage publishes it with each step, MotionStep).
+  using Covariance = MotionCovariance;
   [[nodiscard]] Covariance covariance() const { return {p00_, p01_, p11_}; }
   /// The learned observation noise (see observation_noise.hpp).
   [[nodiscard]] const ObservationNoise& observation_noise() const { return noise_; }

@@ -132,6 +132,16 @@ struct TargetEstimate {
   int32_t obs_sigma_mm;
 };
 
+/// The estimate's covariance per axis (x and y independent with the same covariance, so it is
+/// isotropic and the same in any rotated frame): position variance, position-velocity
+/// covariance and velocity variance. The Kalman filter's P; all zero from an estimator that
+/// keeps none (the finite difference): a point estimate.
+struct MotionCovariance {
+  fixed::Q16 p00_m2;
+  fixed::Q16 p01_m2_s;
+  fixed::Q16 p11_m2_s2;
+};
+
 /// The stale time, microseconds: stale_after_missed * step_ms * 1000.
 [[nodiscard]] int64_t StaleAfterUs(const EstimatorConfig& config);
 

@@ -45,6 +45,9 @@ enum class MotionEstimatorStatus : uint8_t {
 struct MotionStep {
   EstimateStatus estimate_status;  ///< What the estimator did with this step's observation.
   GroundMotion motion;             ///< The motion after the step (quality kNone: no target).
+  /// The estimator's covariance after the step (all zero with no target, or from the finite
+  /// difference): how far the decision's start state may be off.
+  MotionCovariance covariance;
 };
 
 class MotionEstimator {

@@ -38,6 +38,11 @@ inline constexpr int32_t kMaxRolloutSteps = 64;
 inline constexpr int32_t kMaxRolloutPositionUm = 1'500'000'000;
 /// Accelerations beyond +-10 m/s^2 (1 g; no ground vehicle) are clamped.
 inline constexpr int32_t kMaxRolloutAccelQ16 = 10 << 16;
+/// The start-state spread: position sigmas above 50 m and velocity sigmas above 10 m/s (from
+/// the estimate's covariance, RolloutInput) are clamped; so a start moves at most 3.47 sigma =
+/// 174 m and a rollout's velocity offset at most 35 m/s.
+inline constexpr int32_t kMaxStartPositionSigmaQ16 = 50 << 16;
+inline constexpr int32_t kMaxStartVelocitySigmaQ16 = 10 << 16;
 
 /// Why the rollouts did not run. On anything but kOk the result's action is the lookup action
 /// (the defined fallback), or 0 if even the lookup was impossible.
@@ -60,12 +65,36 @@ struct RolloutConfig {
   /// The rollouts extrapolate the speed by the input acceleration for this many steps, then
   /// hold it, 0..kMaxRolloutSteps (0: constant speed, the paper's model).
   int32_t accel_horizon_steps = 20;
+  /// How much of the estimate's covariance the start states are drawn from, Q16, 0..1 << 16:
+  /// 0 starts every rollout at the point estimate; 1 << 16 draws them from the posterior.
+  int32_t posterior_scale_q16 = 1 << 15;
+  /// The blend by covariance size, m Q16, 0..kMaxStartPositionSigmaQ16: at a position sigma
+  /// sqrt(P00) at or below it every rollout starts at the point estimate; above it the
+  /// weight w = (sigma - min) / min (Q16, rounded, at most 1) multiplies posterior_scale, so
+  /// the full scale applies from twice it on. 0: w = 1 always.
+  int32_t posterior_min_sigma_q16 = 2 << 16;
 };
 
 /// 16 samples of 40 steps (1 - gamma^40 = 87% of the discounted horizon for gamma 0.95),
-/// speed clamp 2 u, acceleration extrapolated for 20 steps. Chosen with
-/// host_tools/study/refine_study and `mdptrack sim`.
+/// speed clamp 2 u, acceleration extrapolated for 20 steps, start states drawn from half the
+/// posterior's sigmas once the position sigma is above 2 m (full from 4 m; the Kalman filter's
+/// steady sigma is 1.6 m at the paper's noise, variance 5 m^2, and 5.2 m at 100 m^2). Chosen
+/// with host_tools/study/refine_study and `mdptrack sim`.
 [[nodiscard]] RolloutConfig DefaultRolloutConfig(const model::ModelParams& params);
+
+/// sqrt(3) in Q16 (113511.68 rounded): the scale of the start-state draws, part of the
+/// algorithm (the double twin uses the same value).
+inline constexpr int64_t kStartNormalScaleQ16 = 113512;
+
+/// The seed of the start-state stream (a second LCG, restarted at every first action so that
+/// sample s of each action starts from the same draw). Per sample it draws, for x then y,
+/// z1 and z2, each the sum of four 16-bit uniforms (the LCG state's top 16 bits) minus 131070,
+/// times kStartNormalScaleQ16 / 2^32: a bounded (|z| <= 3.46) unit-variance normal. The
+/// target's error on that axis is position sp z1 and velocity l10 z1 + l11 z2, with
+/// sp = sqrt(P00), l10 = P01 / sp, l11 = sqrt(P11 - l10^2) (the Cholesky factor, clamped,
+/// times posterior_scale and the blend weight); the rollout starts at the UAV's position minus the
+/// position error and every step moves the UAV by minus the velocity error times the step as well.
+[[nodiscard]] uint32_t RolloutStartSeed(uint32_t seed);
 
 /// One decision's input: the continuous target-frame state.
 struct RolloutInput {
@@ -81,6 +110,15 @@ struct RolloutInput {
   /// lookup's vertex (ix, iy), heading index and table speed, and in_grid (false: kOutsideGrid).
   /// The value-initialised default is outside the grid.
   frame::GridState grid{};
+  /// The target estimate's covariance per axis (estimate::MotionCovariance, isotropic, so the
+  /// same in the target frame): position variance m^2, position-velocity covariance m^2/s,
+  /// velocity variance m^2/s^2, all Q16. Sample s of every first action starts from the same
+  /// draw of the target's position and velocity error (see RolloutRefiner::Decide); all zero
+  /// (the default) is the point estimate. Negative variances count as 0; the sigmas are
+  /// clamped to kMaxStartPositionSigmaQ16 and kMaxStartVelocitySigmaQ16.
+  int32_t pos_var_q16 = 0;
+  int32_t pos_vel_cov_q16 = 0;
+  int32_t vel_var_q16 = 0;
 };
 
 /// The input for a target-frame state given directly (benchmarks, tests, generators, studies:

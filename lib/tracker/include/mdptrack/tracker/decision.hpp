@@ -4,6 +4,7 @@
 /// fallback whenever the engine cannot decide.
 #include <cstdint>
 
+#include "mdptrack/estimate/estimate_types.hpp"
 #include "mdptrack/frame/target_frame.hpp"
 #include "mdptrack/refine/corridor.hpp"
 #include "mdptrack/refine/rollout.hpp"
@@ -95,9 +96,10 @@ class ActionDecider {
   /// The decision for one in-grid step (grid.in_grid and !state.q16_saturated; the caller
   /// turns toward the target otherwise), written into *decision in place (the reports are
   /// large, and the rollouts' deep stack sits below this call). accel_q16 (m/s^2 Q16) goes to
-  /// the rollouts only. Needs a successful Init().
+  /// the rollouts only, and so does `covariance` (the estimate's, from which the rollouts draw
+  /// their start states). Needs a successful Init().
   void Decide(const frame::TargetFrameState& state, const frame::GridState& grid, int32_t accel_q16,
-              Decision* decision);
+              const estimate::MotionCovariance& covariance, Decision* decision);
 
   [[nodiscard]] const table::TableView& table() const { return table_; }
   [[nodiscard]] DecisionEngine engine() const { return engine_; }

@@ -142,6 +142,8 @@ struct StepInfo {
   /// The motion stage's output: motion.accel_q16 is the acceleration the rollouts get when
   /// they run (0 outside kOnline), motion.velocity_led whether the frame took the led velocity.
   estimate::GroundMotion motion{};
+  /// The estimator's covariance after the step (the rollouts' start-state spread).
+  estimate::MotionCovariance covariance{};
   /// The motion the frame and the decision used: the ground motion relative to the air mass
   /// (equal to `motion`'s course, speed and acceleration in still air).
   frame::AirRelativeMotion air{};

@@ -17,8 +17,13 @@ target_compile_features(mdptrack PUBLIC cxx_std_20)
 target_link_libraries(mdptrack PRIVATE
   $<BUILD_INTERFACE:mdptrack_warnings> $<BUILD_INTERFACE:mdptrack_embedded>)
 set_target_properties(mdptrack PROPERTIES EXPORT_NAME mdptrack)
+# Coverage: unoptimised so that lines and branches map to the source; atomic counters because
+# the simulator and the solver call lib/ from several threads (plain counters lose updates and
+# gcov then derives negative branch counts); absolute source paths because ccache (with
+# CCACHE_BASEDIR) compiles with relative ones, which gcov resolves from the wrong folder.
 if(MDPTRACK_COVERAGE)
-  target_compile_options(mdptrack PRIVATE --coverage -O0)
+  target_compile_options(mdptrack PRIVATE --coverage -O0 -fprofile-update=atomic
+    -fprofile-abs-path)
 endif()
 
 foreach(module IN LISTS MDPTRACK_LIB_MODULES)

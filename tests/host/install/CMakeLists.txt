@@ -1,8 +1,8 @@
 # cmake --install of this build into a scratch prefix, then a separate project that uses
 # find_package(mdptrack) and the C ABI.
-# Packaging is checked in the plain host build only: a sanitizer build installs an
-# instrumented archive that an integrator would never link.
-if(MDPTRACK_SANITIZE)
+# Packaging is checked in the plain host build only: a sanitizer or coverage build installs an
+# instrumented archive that an integrator would never link (and that needs the gcov runtime).
+if(MDPTRACK_SANITIZE OR MDPTRACK_COVERAGE)
   return()
 endif()
 

@@ -1,8 +1,10 @@
 # Structural coverage of lib/ (the host-coverage preset): every host test runs on the
 # gcov-instrumented library, then gcovr reports lib/'s line and branch coverage.
-#   cmake --preset host-coverage && cmake --build --preset host-coverage --target bench_coverage
-# prints lib_line_coverage_pct and lib_branch_coverage_pct (and the per-file table with
-# -DMDPTRACK_COVERAGE_DETAIL=ON, or in build/host-coverage/coverage/lib.txt).
+#   cmake --preset host-coverage && cmake --build --preset host-coverage &&
+#     cmake --build --preset host-coverage --target bench_coverage
+# prints lib_line_coverage_pct and lib_branch_coverage_pct, a coverage_file line per lib/ file
+# not fully covered, and writes the per-file reports in build/host-coverage/coverage/
+# (coverage_bench.cmake).
 find_program(MDPTRACK_GCOVR gcovr REQUIRED)
 add_custom_target(bench_coverage
   COMMAND ${CMAKE_COMMAND} -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}

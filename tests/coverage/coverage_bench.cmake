@@ -1,11 +1,12 @@
 # bench_coverage: zero the counters, run the host unit tests (the host.* CTest tests), then
-# print lib/'s coverage as bench keys. Branch outcomes are gcov's, without the ones gcov marks
+# print lib/'s coverage as bench keys: lib/'s lines as run from lib/'s objects and from the
+# tests' own (inline functions of lib/'s headers). Branch outcomes are gcov's, without the ones gcov marks
 # unreachable (gcovr --exclude-unreachable-branches); lib/ is compiled with -fno-exceptions and
 # throws nothing, so no exception branches exist to exclude.
 # Reports in ${BUILD_DIR}/coverage/: lib.txt (per file: lines, and the lines never run),
 # lib_branches.txt (per file: branch outcomes, and the lines with an outcome never taken),
 # lib.json (every line and branch), and the summary the keys come from.
-file(GLOB_RECURSE old_counts ${BUILD_DIR}/lib/*.gcda)
+file(GLOB_RECURSE old_counts ${BUILD_DIR}/lib/*.gcda ${BUILD_DIR}/tests/*.gcda)
 if(old_counts)
   file(REMOVE ${old_counts})
 endif()
@@ -15,7 +16,7 @@ if(NOT tests_rc EQUAL 0)
   message(FATAL_ERROR "coverage: host tests failed, coverage not measured:\n${tests_out}")
 endif()
 file(MAKE_DIRECTORY ${BUILD_DIR}/coverage)
-set(gcovr_common --root ${SOURCE_DIR} --object-directory ${BUILD_DIR} ${BUILD_DIR}/lib
+set(gcovr_common --root ${SOURCE_DIR} --object-directory ${BUILD_DIR} ${BUILD_DIR}/lib ${BUILD_DIR}/tests
   --filter ${SOURCE_DIR}/lib/ --exclude-unreachable-branches)
 execute_process(
   COMMAND ${GCOVR} ${gcovr_common}

@@ -9,6 +9,13 @@ target_link_libraries(mdptrack_test_main PUBLIC CppUTest::CppUTest mdptrack_host
 target_include_directories(mdptrack_test_main PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 set(MDPTRACK_SIM_FIXTURES ${CMAKE_CURRENT_SOURCE_DIR}/support/sim_fixtures.cpp)
 target_compile_definitions(mdptrack_test_main PUBLIC MDPTRACK_PROJECT_VERSION="${PROJECT_VERSION}")
+# Coverage build: the tests are instrumented too, unoptimised like lib/. A test that calls an
+# inline lib/ function (a constructor, a fixed-point operator) emits its own copy, and the linker
+# keeps that copy rather than lib/'s: uninstrumented, it would hide what the tests run.
+if(MDPTRACK_COVERAGE)
+  target_compile_options(mdptrack_test_main PUBLIC --coverage -O0 -fprofile-update=atomic
+    -fprofile-abs-path)
+endif()
 
 # mdptrack_add_host_test(<name> SOURCES <files...> [LIBS <targets...>])
 # Builds bin/<name>_test and registers it as the CTest test host.<name>.

@@ -11,21 +11,17 @@ namespace {
 MmResult ScaledToMm(bool negative, uint64_t significand, int exponent) {
   // significand * 1000 < 2^63, exact.
   const uint64_t n = significand * 1000U;
+  // A non-negative exponent comes only with a normal number, whose significand is >= 2^23: the
+  // value is then >= 2^23 m, beyond the range.
+  static_assert(int64_t{kMaxObservationMm} < (int64_t{1} << 23) * 1000);
+  if (exponent >= 0) return {ObservationStatus::kOutOfRange, 0};
   uint64_t mm = 0;
-  if (exponent >= 0) {
-    // n != 0 and a shift >= 20 exceed 1e9 mm; n <= 1e9 with a shift < 20 stays below 2^50.
-    if (n != 0 && (exponent >= 20 || n > static_cast<uint64_t>(kMaxObservationMm))) {
-      return {ObservationStatus::kOutOfRange, 0};
-    }
-    mm = n << exponent;
+  const int shift = -exponent;
+  if (shift > 62) {
+    mm = 0;  // below 2^-62 * 2^63 / 2 mm: rounds to 0 (n < 2^63)
+    if (shift == 63 && n >= (uint64_t{1} << 62)) mm = 1;
   } else {
-    const int shift = -exponent;
-    if (shift > 62) {
-      mm = 0;  // below 2^-62 * 2^63 / 2 mm: rounds to 0 (n < 2^63)
-      if (shift == 63 && n >= (uint64_t{1} << 62)) mm = 1;
-    } else {
-      mm = (n + (uint64_t{1} << (shift - 1))) >> shift;  // n + half < 2^64
-    }
+    mm = (n + (uint64_t{1} << (shift - 1))) >> shift;  // n + half < 2^64
   }
   if (mm > static_cast<uint64_t>(kMaxObservationMm)) return {ObservationStatus::kOutOfRange, 0};
   const auto value = static_cast<int32_t>(mm);

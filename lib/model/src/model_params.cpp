@@ -34,13 +34,10 @@ ModelStatus Validate(const ModelParams& p) {
       !InRange(p.grid_vertices_y, 3, kMaxGridVertices) || p.grid_vertices_y % 2 != 1) {
     return ModelStatus::kBadGrid;
   }
-  // Half the grid extent must stay below 2^31 um-scale products: 1023 * 1e6 mm fits int32.
-  if (!InRange(p.cell_mm, 100, 1000000) ||
-      static_cast<int64_t>(p.cell_mm) *
-              (p.grid_vertices_x > p.grid_vertices_y ? p.grid_vertices_x : p.grid_vertices_y) >
-          2000000000LL) {
-    return ModelStatus::kBadCell;
-  }
+  // The grid extent stays below 2^31 mm by the two ranges alone: cell_mm * vertices fits
+  // int32 for every valid grid.
+  static_assert(int64_t{1000000} * kMaxGridVertices <= 2000000000LL);
+  if (!InRange(p.cell_mm, 100, 1000000)) return ModelStatus::kBadCell;
   if (!InRange(p.c_max_mm, 1, 100000000)) return ModelStatus::kBadRange;
   if (!InRange(p.discount_ppm, 0, 999999)) return ModelStatus::kBadDiscount;
   if (!InRange(p.heading_keep_ppm, 0, 1000000)) return ModelStatus::kBadHeadingKeep;

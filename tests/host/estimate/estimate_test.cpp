@@ -60,6 +60,15 @@ TEST(Observation, NonFiniteOutOfRangeAndEdgeValues) {
   CHECK(estimate::MmFromMetres(std::numeric_limits<double>::signaling_NaN()).status ==
         estimate::ObservationStatus::kNotFinite);
   CHECK(estimate::MmFromMetres(3.0e38F).status == estimate::ObservationStatus::kOutOfRange);
+  // The smallest values with a non-negative binary exponent (2^23 m as a float, 2^52 m as a
+  // double), and the range's edge, 1e6 m, which is exact in both.
+  CHECK(estimate::MmFromMetres(8388608.0F).status == estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::MmFromMetres(-8388608.0F).status == estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::MmFromMetres(4503599627370496.0).status ==
+        estimate::ObservationStatus::kOutOfRange);
+  CHECK(estimate::MmFromMetres(1.0e6F).status == estimate::ObservationStatus::kOk);
+  LONGS_EQUAL(1000000000, estimate::MmFromMetres(1.0e6F).mm);
+  LONGS_EQUAL(-1000000000, estimate::MmFromMetres(-1.0e6).mm);
   CHECK(estimate::MmFromMetres(-1.0e300).status == estimate::ObservationStatus::kOutOfRange);
   CHECK(estimate::MmFromMetres(1000001.0F).status == estimate::ObservationStatus::kOutOfRange);
   LONGS_EQUAL(1000000000, estimate::MmFromMetres(1000000.0F).mm);
@@ -90,6 +99,17 @@ TEST(Config, ValidationRefusesEachBadField) {
   c = estimate::DefaultConfig();
   c.stale_after_missed = 0;
   CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadStale);
+  // The gate: each bound of each of its two fields.
+  for (const int32_t millisigma : {999, 20001}) {
+    c = estimate::DefaultConfig();
+    c.gate_millisigma = millisigma;
+    CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadGate);
+  }
+  for (const int32_t distance_mm : {0, 100000001}) {
+    c = estimate::DefaultConfig();
+    c.gate_distance_mm = distance_mm;
+    CHECK(estimate::Validate(c) == estimate::ConfigStatus::kBadGate);
+  }
   c = estimate::DefaultConfig();
   c.step_ms = 10000;
   c.accel_sigma_mm_s2 = 20000;  // each in range, but Q00 = 400 * 10^4 / 4 m^2 would saturate

@@ -176,6 +176,19 @@ TEST(GridState, InvalidParamsGiveDefinedResults) {
       frame::ToTargetFrame({0, 0, fixed::Angle()}, {0, 0, fixed::Angle(), fixed::Q16::FromInt(5)}),
       p);
   CHECK(g2.speed_index < mdptrack::model::kMaxTargetSpeeds);
+  // A grid beyond kMaxGridVertices on either axis is clamped to it: a UAV 10 km out on each
+  // axis (beyond the clamped grid's 6.1 km half extent) is outside, at the last vertex.
+  for (const bool along_x : {true, false}) {
+    p = mdptrack::model::Table1Params();
+    (along_x ? p.grid_vertices_x : p.grid_vertices_y) = 5001;
+    const frame::GridState g3 =
+        frame::ToGridState(frame::ToTargetFrame({10000000, 10000000, fixed::Angle()},
+                                                {0, 0, fixed::Angle(), fixed::Q16()}),
+                           p);
+    CHECK_FALSE(g3.in_grid);
+    LONGS_EQUAL(along_x ? mdptrack::model::kMaxGridVertices - 1 : p.grid_vertices_x - 1, g3.ix);
+    LONGS_EQUAL(along_x ? p.grid_vertices_y - 1 : mdptrack::model::kMaxGridVertices - 1, g3.iy);
+  }
 }
 
 TEST_GROUP(AirRelativeMotion){};

@@ -40,24 +40,30 @@ struct Coarse {
   mdptrack::solve::PolicySet set;
 };
 
+// Solves `params` (call it inside a leak-accounting pause: the solver allocates).
+Coarse SolveCoarse(const ModelParams& params) {
+  Coarse c;
+  c.params = params;
+  mdptrack::solve::SolveOptions options;
+  options.threads = 2;
+  std::string error;
+  auto set = mdptrack::solve::SolveAll(c.params, options, &error);
+  if (!set) FAIL(("solver failed: " + error).c_str());
+  c.set = std::move(*set);
+  return c;
+}
+
 const Coarse& SolvedCoarse() {
   // Solved once for all tests; kept out of CppUTest's per-test leak accounting.
   MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
   static const Coarse coarse = [] {
-    Coarse c;
-    c.params = mdptrack::model::Table1Params();
-    c.params.grid_vertices_x = 31;
-    c.params.grid_vertices_y = 31;
-    c.params.target_speed_count = 5;
-    for (int32_t& v : c.params.target_speed_mm_s) v = 0;
-    for (int32_t i = 0; i < 5; ++i) c.params.target_speed_mm_s[i] = 3000 * i;
-    mdptrack::solve::SolveOptions options;
-    options.threads = 2;
-    std::string error;
-    auto set = mdptrack::solve::SolveAll(c.params, options, &error);
-    if (!set) FAIL(("solver failed: " + error).c_str());
-    c.set = std::move(*set);
-    return c;
+    ModelParams p = mdptrack::model::Table1Params();
+    p.grid_vertices_x = 31;
+    p.grid_vertices_y = 31;
+    p.target_speed_count = 5;
+    for (int32_t& v : p.target_speed_mm_s) v = 0;
+    for (int32_t i = 0; i < 5; ++i) p.target_speed_mm_s[i] = 3000 * i;
+    return SolveCoarse(p);
   }();
   MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
   return coarse;
@@ -275,4 +281,49 @@ TEST(RefineHost, ReferenceRefusesTheBadSetupsLibRefineRefuses) {
   CHECK(ref::CorridorReference(coarse.params, bad_config, kDefaultCorridorShape, {},
                                ref::LookupFromPolicySet(coarse.set))
             .status == CorridorStatus::kBadConfig);
+}
+
+// The backup's general path (any action count other than Table I's 5, which is unrolled):
+// a 3-action airframe, solved on the same small grid, agrees with the double reference within
+// the same Q-value bound, and its Q-values fill exactly the first 3 slots.
+TEST(RefineHost, ThreeActionAirframeAgreesWithDouble) {
+  MemoryLeakWarningPlugin::saveAndDisableNewDeleteOverloads();
+  static const Coarse three = [] {
+    ModelParams p = SolvedCoarse().params;
+    p.action_count = 3;
+    return SolveCoarse(p);
+  }();
+  MemoryLeakWarningPlugin::restoreNewDeleteOverloads();
+  static StaticCorridorRefiner<> three_refiner;  // ~20 KB: keep it off the stack.
+  const CorridorConfig three_config = UngatedConfig(three.params);
+  CHECK(three_refiner.Init(three.params, three_config) == CorridorStatus::kOk);
+  const CoarseLookup three_lookup{&PolicyLookup, &three.set};
+  std::mt19937 rng(17);
+  constexpr int kStates = 100;
+  int agree = 0;
+  for (int i = 0; i < kStates; ++i) {
+    const CorridorInput in = RandomInput(rng, three.params, 12.5);
+    const CorridorResult fx = three_refiner.Decide(in, three_lookup);
+    const ref::CorridorReferenceResult db =
+        ref::CorridorReference(three.params, three_config, kDefaultCorridorShape,
+                               ref::FromFixed(in), ref::LookupFromPolicySet(three.set));
+    CHECK(fx.status == CorridorStatus::kOk);
+    CHECK(db.status == CorridorStatus::kOk);
+    LONGS_EQUAL(db.lookup_action, fx.lookup_action);
+    CHECK(fx.action >= -1 && fx.action <= 1);
+    LONGS_EQUAL(3, static_cast<long>(db.q_m.size()));
+    for (size_t a = 0; a < db.q_m.size(); ++a) {
+      CHECK(std::fabs(fx.q_q16[a] / 65536.0 - db.q_m[a]) <= kQErrorBoundM);
+    }
+    for (size_t a = db.q_m.size(); a < fx.q_q16.size(); ++a) LONGS_EQUAL(0, fx.q_q16[a]);
+    if (fx.action == db.action) {
+      ++agree;
+    } else {
+      // A disagreement must be a near-tie in the double Q-values.
+      const double gap =
+          db.q_m[static_cast<size_t>(db.action + 1)] - db.q_m[static_cast<size_t>(fx.action + 1)];
+      CHECK(gap >= 0.0 && gap <= 2.0 * kQErrorBoundM);
+    }
+  }
+  CHECK(agree * 100 >= 95 * kStates);
 }

@@ -164,6 +164,8 @@ TEST(TableScrub, AnUnboundScrubSaysSo) {
   STRCMP_EQUAL("corrupt", ScrubStatusName(ScrubStatus::kCorrupt));
   STRCMP_EQUAL("pass_ok", ScrubStatusName(ScrubStatus::kPassOk));
   STRCMP_EQUAL("in_progress", ScrubStatusName(ScrubStatus::kInProgress));
+  // A value outside the enum (a C caller's garbage) still gets a name.
+  STRCMP_EQUAL("unknown", ScrubStatusName(static_cast<ScrubStatus>(200)));
 }
 
 }  // namespace mdptrack::table

@@ -140,6 +140,22 @@ TEST(TableCorruption, NonzeroLeadPaddingIsRefused) {
   }
 }
 
+// Run data too short to hold its closing read padding, inside the blob and with valid CRCs.
+TEST(TableCorruption, RunDataShorterThanItsReadPaddingIsRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const uint32_t run_size_at =
+      offsets::kSections + 8 * static_cast<uint32_t>(Section::kRunData) + 4;
+  for (uint32_t size = 0; size < kReadPadBytes; ++size) {
+    std::vector<uint8_t> bad = blob;
+    StoreU32(bad.data() + run_size_at, size);
+    RepairHashAndCrcs(&bad);
+    CHECK(RunData(bad).size == size);
+    TableView view;
+    ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadSection), static_cast<int>(Load(bad, &view)));
+    POINTERS_EQUAL(nullptr, view.run_data);
+  }
+}
+
 TEST(TableCorruption, CountAreaReachingIntoTheLeadPaddingIsRefused) {
   const std::vector<uint8_t> blob = SmallBlob();
   TableHeader h{};

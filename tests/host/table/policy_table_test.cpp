@@ -1,7 +1,10 @@
 #include "mdptrack/table/policy_table.hpp"
+#include "mdptrack/table/table_format.hpp"
 
 #include <CppUTest/TestHarness.h>
 
+#include <algorithm>
+#include <span>
 #include <vector>
 
 #include "pack/encoder.hpp"
@@ -134,6 +137,31 @@ TEST(PolicyTable, EncoderRefusesBadPolicies) {
   big.grid_vertices_y = 65;  // 33 folded rows > kMaxFoldedRows
   ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kUnsupportedGeometry),
                   static_cast<int>(pack::EncodeTable(big, set).status));
+}
+
+// The header codec on a span shorter than a header: refused (false, or CRC 0), nothing read
+// or written outside the span; a null output is refused too.
+TEST(PolicyTable, HeaderCodecRefusesShortSpansAndNullOutput) {
+  const model::ModelParams p = model::Table1Params();
+  const std::vector<uint8_t> blob = pack::EncodeTable(p, SyntheticSet(p, 3)).blob;
+  CHECK(blob.size() > kHeaderBytes);
+  const std::span<const uint8_t> all(blob);
+  const std::span<const uint8_t> short_span = all.subspan(0, kHeaderBytes - 1);
+  TableHeader h{};
+  CHECK(ParseHeader(all, &h));
+  CHECK(h.total_bytes == blob.size());
+  CHECK(h.header_crc == HeaderCrc(all));
+  CHECK_FALSE(ParseHeader(all, nullptr));
+  TableHeader untouched{};
+  CHECK_FALSE(ParseHeader(short_span, &untouched));
+  LONGS_EQUAL(0, untouched.total_bytes);
+  LONGS_EQUAL(0, HeaderCrc(short_span));
+  std::vector<uint8_t> out(kHeaderBytes, 0xA5);
+  CHECK_FALSE(SerializeHeader(h, std::span<uint8_t>(out).subspan(0, kHeaderBytes - 1)));
+  for (const uint8_t byte : out) LONGS_EQUAL(0xA5, byte);
+  // At full size it writes the same header back.
+  CHECK(SerializeHeader(h, std::span<uint8_t>(out)));
+  CHECK(std::equal(out.begin(), out.end(), blob.begin()));
 }
 
 }  // namespace mdptrack::table

@@ -8,8 +8,10 @@
 #include <string>
 #include <vector>
 
+#include "mdptrack/mdptrack.h"
 #include "mdptrack/tracker/tracker.hpp"
 #include "pack/encoder.hpp"
+#include "pack/synthetic_policy.hpp"
 #include "solve/solver.hpp"
 #include "support/small_models.hpp"
 #include "tracker_test_table.hpp"
@@ -190,4 +192,27 @@ TEST(TrackerLookupAgreement, FixedMatchesDoubleOnRandomStates) {
       "lookup_agreement_samples: %d\n",
       agreement_pct, boundary, kSamples);
   CHECK(agreement_pct >= 99.9);
+}
+
+TEST_GROUP(CApiEngineRefusal){};
+
+// A table that loads but that the corridor cannot serve (48 headings: 256 is no multiple of
+// 48) is refused by the C init with MDPTRACK_ERR_TRACKER_CONFIG, and the tracker is left
+// uninitialised; the lookup controller serves the same table.
+TEST(CApiEngineRefusal, ATableTheCorridorCannotServeIsATrackerConfigError) {
+  mdptrack::model::ModelParams p = mdptrack::pack::SmallTestParams();
+  p.heading_count = 48;
+  const std::vector<uint8_t> blob = mdptrack::pack::SyntheticTableBlob(p, 5);
+  CHECK(!blob.empty());
+  static mdptrack_tracker storage;
+  static mdptrack_corridor_arena arena;
+  LONGS_EQUAL(MDPTRACK_ERR_TRACKER_CONFIG,
+              mdptrack_tracker_init_corridor(&storage, &arena, blob.data(), blob.size()));
+  const mdptrack_own_state own{};
+  mdptrack_command command{};
+  LONGS_EQUAL(MDPTRACK_ERR_NOT_INITIALISED,
+              mdptrack_tracker_update(&storage, 0, nullptr, &own, nullptr, &command));
+  CHECK((command.status_flags & MDPTRACK_FLAG_NOT_INITIALISED) != 0U);
+  LONGS_EQUAL(MDPTRACK_OK, mdptrack_tracker_init(&storage, blob.data(), blob.size(),
+                                                 MDPTRACK_CONTROLLER_LOOKUP));
 }

@@ -529,6 +529,22 @@ TEST(TrackerRefineChoice, CorridorModeNeedsTheCallersArenaAndNoOtherModeDoes) {
   CHECK(sizeof(tracker::CorridorArena) > 16384);
 }
 
+// The decision stage on its own: kNone, or a value that is no engine, is refused, and a
+// refused stage reports no engine (the Tracker never asks it for a decision then).
+TEST(TrackerRefineChoice, DecisionStageRefusesNoEngineAndUnknownEngines) {
+  const auto config = tracker::DefaultConfig(Shared().params);
+  tracker::ActionDecider decider;
+  for (const auto engine :
+       {tracker::DecisionEngine::kNone, static_cast<tracker::DecisionEngine>(9)}) {
+    CHECK(decider.Init(Shared().view, tracker::DecisionEngine::kLookup, config.corridor_config,
+                       config.rollout_config, nullptr) == tracker::DecisionStatus::kOk);
+    CHECK(decider.engine() == tracker::DecisionEngine::kLookup);
+    CHECK(decider.Init(Shared().view, engine, config.corridor_config, config.rollout_config,
+                       nullptr) == tracker::DecisionStatus::kBadEngine);
+    CHECK(decider.engine() == tracker::DecisionEngine::kNone);
+  }
+}
+
 TEST(TrackerRefineChoice, BadVelocityLeadIsRefused) {
   auto config = tracker::DefaultConfig(Shared().params);
   for (const int32_t lead : std::array<int32_t, 2>{-1, mdptrack::estimate::kMaxSteadyWindow + 1}) {
@@ -571,6 +587,8 @@ TEST(TrackerRefineChoice, InitNamesTheCauseOfEachRefusal) {
     }
   }
   STRCMP_EQUAL("bad_motion_config", tracker::InitStatusName(tracker::InitStatus::kBadMotionConfig));
+  // A value outside the enum (a C caller's garbage) still gets a name.
+  STRCMP_EQUAL("unknown", tracker::InitStatusName(static_cast<tracker::InitStatus>(200)));
 }
 
 namespace {

@@ -67,7 +67,7 @@ double LimitOf(size_t field) {
 }
 
 size_t FieldIndex(std::string_view name) {
-  constexpr const char* kNames[] = {"t",     "obs_x",       "obs_y",  "uav_x",    "uav_y",
+  constexpr const char* kNames[] = {"t",           "obs_x",  "obs_y",  "uav_x",    "uav_y",
                                     "uav_heading", "wind_x", "wind_y", "obs_sigma"};
   for (size_t i = 0; i < 9; ++i) {
     if (name == kNames[i]) return i;
@@ -77,8 +77,9 @@ size_t FieldIndex(std::string_view name) {
 
 // The host's double of field `i` of an accepted line.
 double HostValue(const guide::GuideLine& g, size_t i) {
-  const double v[] = {g.t_s,     g.obs_x_m,        g.obs_y_m,    g.uav_x_m,  g.uav_y_m,
-                      g.uav_heading_rad, g.wind_x_m_s, g.wind_y_m_s, g.obs_sigma_m};
+  const double v[] = {g.t_s,        g.obs_x_m,    g.obs_y_m,
+                      g.uav_x_m,    g.uav_y_m,    g.uav_heading_rad,
+                      g.wind_x_m_s, g.wind_y_m_s, g.obs_sigma_m};
   return v[i];
 }
 

@@ -11,8 +11,8 @@
 // Cases: random continuous states in the grid (exact BAM32 headings, speeds 0..12 m/s, a
 // quarter of them steady, the rest accelerating at up to +-1 m/s^2, so that over the 20-step
 // acceleration horizon many reach 0 or the table's top speed), then one in ten adversarial:
-// grid edge and just outside it, speeds at the table's speeds (12, 14, 20 m/s) and below it
-// (negative), headings at the wrap (-pi, just below +pi) and on the half-index rounding
+// grid edge and just outside it, speeds at, between and beyond the table (12, 14, 20 m/s,
+// negative), headings at the wrap (-pi, just below +pi) and on the half-index rounding
 // boundaries, accelerations beyond the clamp (+-12 m/s^2), ones that reach a speed limit
 // within a few steps (+-2 m/s^2), one LSB and none.
 #include <cstdint>

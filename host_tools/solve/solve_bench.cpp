@@ -1,4 +1,4 @@
-// Benchmark of the offline solver: the Table I set (16 speeds) and one 6 m-grid speed.
+// Benchmark of the offline solver: the Table I set (13 speeds) and one 6 m-grid speed.
 // Prints per-speed figures and the headline keys solve_table1_total_s and
 // solve_6m_grid_per_speed_s. Optional argument: worker threads (default: all cores).
 #include <chrono>

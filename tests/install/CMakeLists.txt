@@ -14,7 +14,7 @@
 #     fw.c_app            the same sources as an in-tree image (c_app.elf, 4 KiB thread
 #                         stack) in QEMU: output byte for byte c_app_expect.txt, so the MCU
 #                         decides what the host decides
-#     gate.c_app.size     c_app.elf (the online controller on Table I) within 90 KiB of flash
+#     gate.c_app.size     c_app.elf (the online controller on Table I) within 80 KB of flash
 #                         and 8 KiB of RAM, stacks included, and linking no corridor code
 #                         (bench_c_app_size prints the same figures)
 #     install.fw.*        `cmake --install` of this build into a scratch prefix, then the
@@ -90,10 +90,8 @@ endif()
 mdptrack_add_firmware(c_app SOURCES ${c_app_sources} ${c_app_dir}/console_qemu.c
   LIBS mdptrack_table1 mdptrack STACK_SIZE 4096)
 mdptrack_add_qemu_test(NAME fw.c_app ELF c_app EXPECT ${c_app_expect} TIMEOUT 60)
-# The integrator's footprint goal for the online controller: lib plus Table I in at most
-# 80 KB (81 920 B) of flash and 8 KiB of RAM. The flash ceiling here is a regression gate above
-# the goal: Table I to 20 m/s relative speed is 61 KB, 12.5 KB more than to 12 m/s, which puts
-# the app near 88 KB; 90 KiB catches any further growth. Flash is the image from the vector table to the
+# The integrator's footprint target for the online controller: lib plus Table I in at most
+# 80 KB (81 920 B) of flash and 8 KiB of RAM. Flash is the image from the vector table to the
 # end of the .data load image (code, rodata, .tables). RAM is every byte the image reserves in
 # RAM, from its linker symbols: .data + .bss (c_app_static_ram_bytes, the 2 560 B tracker among
 # them) plus the whole .stack block (c_app_stack_reserved_bytes: the 4 KiB thread stack given
@@ -102,7 +100,7 @@ mdptrack_add_qemu_test(NAME fw.c_app ELF c_app EXPECT ${c_app_expect} TIMEOUT 60
 # shows the 4 KiB are enough: an overflow faults at the guard and fails it. The online-only
 # image links no corridor code (FORBID: the corridor has its own init).
 set(c_app_size_command ${CMAKE_COMMAND} -DNM=${CMAKE_NM} -DELF=$<TARGET_FILE:c_app>
-  -DFLASH_BUDGET=92160 -DRAM_BUDGET=8192 -DPREFIX=c_app_ -DFORBID=CorridorRefiner
+  -DFLASH_BUDGET=81920 -DRAM_BUDGET=8192 -DPREFIX=c_app_ -DFORBID=CorridorRefiner
   -P ${PROJECT_SOURCE_DIR}/firmware/apps/bench/size_gate.cmake)
 mdptrack_add_bench(c_app_size COMMAND ${c_app_size_command} DEPENDS c_app)
 add_test(NAME gate.c_app.size COMMAND ${c_app_size_command})

@@ -77,11 +77,8 @@ ModelParams Table1Params() {
   p.discount_ppm = 950000;
   p.heading_keep_ppm = 800000;
   p.distance_epsilon_um = 100;
-  // 0..12 m/s in 1 m/s steps, then 14, 17, 20 m/s: relative speeds up to the airspeed + 8 m/s.
-  constexpr int32_t kSpeedsMmS[] = {0,    1000, 2000,  3000,  4000,  5000,  6000,  7000,
-                                    8000, 9000, 10000, 11000, 12000, 14000, 17000, 20000};
-  p.target_speed_count = static_cast<int32_t>(sizeof(kSpeedsMmS) / sizeof(kSpeedsMmS[0]));
-  for (int32_t i = 0; i < p.target_speed_count; ++i) p.target_speed_mm_s[i] = kSpeedsMmS[i];
+  p.target_speed_count = 13;
+  for (int32_t i = 0; i < 13; ++i) p.target_speed_mm_s[i] = 1000 * i;
   return p;
 }
 

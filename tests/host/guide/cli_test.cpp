@@ -165,7 +165,7 @@ TEST(GuideCli, ConfigIsReadSensorSigmaUsedBadOnesRefused) {
                      << ", \"grid\": \"" << (configs / "grids/table1_grid.json").string()
                      << "\", \"mdp\": {\"step_s\": 1.0, \"heading_count\": 64, \"action_count\": 5,"
                      << " \"discount\": 0.95, \"heading_keep_p\": 0.8, \"distance_epsilon_m\": "
-                     << "0.0001, \"target_speeds_m_s\": [0,1,2,3,4,5,6,7,8,9,10,11,12,14,17,20]}}";
+                     << "0.0001, \"target_speeds_m_s\": [0,1,2,3,4,5,6,7,8,9,10,11,12]}}";
     return p;
   };
   const std::string table1_uav = "{\"speed_m_s\": 12.0, \"min_turn_radius_m\": 60.0}";

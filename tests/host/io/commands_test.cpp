@@ -228,7 +228,7 @@ TEST(BoundedInputs, GuideWithAFolderAsStandardInputExitsOne) {
 TEST(SolveCommand, AModelAboveTheMemoryLimitIsRefusedBeforeAnythingIsAllocated) {
   ScratchFolder dir;
   const std::string config = std::string(MDPTRACK_CONFIGS_DIR) + "/table1.json";
-  // Table I needs about 0.15 GiB by the estimate (16 speeds of 222 784 states): 10 MiB is
+  // Table I needs about 0.12 GiB by the estimate (13 speeds of 222 784 states): 10 MiB is
   // refused at once, before the solve, and nothing is written.
   LONGS_EQUAL(2, Mdptrack({"solve", "--config", config, "--out", "t.policy", "--max-memory", "10M"},
                           dir.path()));

@@ -59,12 +59,9 @@ TEST(ModelParams, Table1MatchesThePaper) {
   LONGS_EQUAL(950000, p.discount_ppm);
   LONGS_EQUAL(800000, p.heading_keep_ppm);  // Our documented default p = 0.8.
   LONGS_EQUAL(100, p.distance_epsilon_um);
-  // 0..12 m/s every 1 m/s, then 14, 17, 20 m/s (the airspeed + 8 m/s); unused slots 0.
-  const int32_t speeds_mm_s[] = {0,    1000, 2000,  3000,  4000,  5000,  6000,  7000,
-                                 8000, 9000, 10000, 11000, 12000, 14000, 17000, 20000};
-  LONGS_EQUAL(16, p.target_speed_count);
+  LONGS_EQUAL(13, p.target_speed_count);
   for (int32_t i = 0; i < mdptrack::model::kMaxTargetSpeeds; ++i) {
-    LONGS_EQUAL(i < 16 ? speeds_mm_s[i] : 0, p.target_speed_mm_s[i]);
+    LONGS_EQUAL(i < 13 ? 1000 * i : 0, p.target_speed_mm_s[i]);
   }
   LONGS_EQUAL(64 * 59 * 59, mdptrack::model::StatesPerSpeed(p));
   LONGS_EQUAL(2, mdptrack::model::MaxActionSteps(p));

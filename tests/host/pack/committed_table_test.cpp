@@ -32,7 +32,7 @@ TEST(CommittedTable, LoadsForTheTable1Model) {
   const table::TableStatus status =
       table::Load(tables::Table1Blob(), model::ModelHash(model::Table1Params()), &view);
   STRCMP_EQUAL("ok", table::StatusName(status));
-  LONGS_EQUAL(16, view.speed_count);
+  LONGS_EQUAL(13, view.speed_count);
   LONGS_EQUAL(64, view.heading_count);
   LONGS_EQUAL(59, view.grid_x);
   LONGS_EQUAL(59, view.grid_y);

@@ -28,7 +28,7 @@ json Table1Inline() {
     "grid": {"extent_m": 700.0, "cell_m": 12.0},
     "mdp": {"step_s": 1.0, "heading_count": 64, "action_count": 5, "discount": 0.95,
             "heading_keep_p": 0.8, "distance_epsilon_m": 0.0001,
-            "target_speeds_m_s": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 14, 17, 20]}})");
+            "target_speeds_m_s": [0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]}})");
 }
 
 // Parses `config` and expects failure with an error containing every needle.

@@ -43,7 +43,7 @@ TEST(PolicyTable, Table1GeometryRoundTripsAtEveryState) {
   ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kOk), static_cast<int>(packed.status));
   const pack::VerifyResult v = pack::VerifyTable(packed.blob, p, set);
   ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(v.load_status));
-  UNSIGNED_LONGS_EQUAL(model::StatesPerSpeed(p) * 16U, v.states_checked);  // 16 speeds
+  UNSIGNED_LONGS_EQUAL(model::StatesPerSpeed(p) * 13U, v.states_checked);
   UNSIGNED_LONGS_EQUAL(0U, v.mismatches);
 }
 

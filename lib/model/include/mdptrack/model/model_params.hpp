@@ -107,7 +107,7 @@ enum class ModelStatus : uint8_t {
   return (p.action_count - 1) / 2;
 }
 
-/// The paper's Table I model, heading_keep p = 0.8 (p open in the paper); 0..12, 14, 17, 20 m/s.
+/// The paper's Table I model with heading_keep p = 0.8 (the paper leaves p open).
 [[nodiscard]] ModelParams Table1Params();
 
 }  // namespace mdptrack::model

@@ -9,7 +9,7 @@
  * used.
  *
  * Calls: init once, then mdptrack_tracker_update() at any rate with a monotonic time_us, from
- * a task or the main loop, never from a fast ISR: the worst update is about 1.3 M instructions
+ * a task or the main loop, never from a fast ISR: the worst update is over a million instructions
  * (README.md, "Memory and time"). It decides once per decision step (ModelParams::step_ms,
  * 1 s for Table I; the first call decides), fuses the fixes of calls in between and returns
  * the command in force for them (FLAG_BETWEEN_DECISIONS), predicts across gaps

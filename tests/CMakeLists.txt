@@ -18,11 +18,18 @@ add_subdirectory(install)  # the integrator's routes: the C app, installed and f
 # preset must equal what its benchmark prints now. MDPTRACK_PRESET is set by CMakePresets.json.
 find_package(Python3 COMPONENTS Interpreter REQUIRED)
 set(check_figures ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_figures)
-if(MDPTRACK_PRESET MATCHES "^(host|f405|m3|m7)$")
+if(MDPTRACK_PRESET MATCHES "^(host|f405|f405-soft|m3|m7)$")
   add_test(NAME docs.figures
     COMMAND ${check_figures} --preset ${MDPTRACK_PRESET} --build-dir ${CMAKE_BINARY_DIR})
   # The benches run under QEMU -icount or replay the paper's paths: minutes, not seconds.
-  set_tests_properties(docs.figures PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE LABELS docs)
+  # f405-soft's figures are its worst update, which the float ABI's calling convention can
+  # change: they belong to the preset's float_abi subset.
+  set(figure_labels docs)
+  if(MDPTRACK_PRESET STREQUAL "f405-soft")
+    set(figure_labels "docs;float_abi")
+  endif()
+  set_tests_properties(docs.figures PROPERTIES TIMEOUT 1800 RUN_SERIAL TRUE
+    LABELS "${figure_labels}")
 endif()
 if(MDPTRACK_PRESET STREQUAL "host")
   # Code examples in the docs are copies of tested files (tests/check_examples); the canary

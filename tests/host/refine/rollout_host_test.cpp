@@ -74,6 +74,13 @@ double DerivedReturnBoundM(const ModelParams& p, const RolloutConfig& c, double 
   return sum * c.samples;
 }
 
+// |fixed - double| of one action's summed return, in metres.
+double ReturnErrorM(const RolloutResult& fx, const ref::RolloutReferenceResult& db, size_t ai) {
+  return std::fabs(static_cast<double>(fx.return_sum[ai]) /
+                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
+                   db.return_m[ai]);
+}
+
 // A uniformly random state inside the coarse grid, any exact heading, speed in [0, max].
 RolloutInput RandomRolloutInput(std::mt19937& rng, const ModelParams& p, double speed_max_m_s) {
   const CorridorInput base = mdptrack::test::RandomInput(rng, p, speed_max_m_s);
@@ -141,9 +148,7 @@ TEST(RolloutHost, FixedAgreesWithDoubleOnRandomStates) {
       ++checked;
       for (int32_t a = -amax; a <= amax; ++a) {
         const auto ai = static_cast<size_t>(a + amax);
-        const double e = std::fabs(static_cast<double>(fx.return_sum[ai]) /
-                                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
-                                   db.return_m[ai]);
+        const double e = ReturnErrorM(fx, db, ai);
         worst_err_m = std::max(worst_err_m, e);
         CHECK(e <= kReturnErrorBoundM);
       }
@@ -242,9 +247,7 @@ TEST(RolloutHost, FixedAgreesWithDoubleWithStartSpread) {
       ++checked;
       for (int32_t a = -amax; a <= amax; ++a) {
         const auto ai = static_cast<size_t>(a + amax);
-        const double e = std::fabs(static_cast<double>(fx.return_sum[ai]) /
-                                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
-                                   db.return_m[ai]);
+        const double e = ReturnErrorM(fx, db, ai);
         worst_err_m = std::max(worst_err_m, e);
         DOUBLES_EQUAL(0.0, e, kSpreadReturnErrorBoundM);
       }
@@ -315,9 +318,7 @@ TEST(RolloutHost, HugeCovarianceIsClampedAndMatchesTheTwin) {
     if (db.min_boundary_margin_m > kSpreadPositionErrorM) {
       for (int32_t a = -amax; a <= amax; ++a) {
         const auto ai = static_cast<size_t>(a + amax);
-        const double e = std::fabs(static_cast<double>(fx.return_sum[ai]) /
-                                       static_cast<double>(kRolloutReturnUnitsPerMetre) -
-                                   db.return_m[ai]);
+        const double e = ReturnErrorM(fx, db, ai);
         DOUBLES_EQUAL(0.0, e, kSpreadReturnErrorBoundM);
       }
     }

@@ -24,3 +24,10 @@ mdptrack_add_bench(sim_noise COMMAND $<TARGET_FILE:mdptrack_cli> sim --noise-swe
 # path; 10 seeds take a few minutes on two cores, 100 about twenty.
 mdptrack_add_bench(sim_wind COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --wind 6 --gust 1
   --seeds 10 --out sim_wind DEPENDS mdptrack_cli)
+
+# `bench_sim_obs_rate`: online at 1 Hz and at 10 Hz observations (the same noise on each), the
+# paper's three paths, 100 seeds: keys rmse_online_<path>_obs_<n>hz_m and
+# obs_10hz_minus_1hz_<path>_m (obs_rate_bench.cmake). No oracle runs, so it takes well under a
+# minute.
+mdptrack_add_bench(sim_obs_rate COMMAND ${CMAKE_COMMAND} -DMDPTRACK=$<TARGET_FILE:mdptrack_cli>
+  -DSEEDS=100 -P ${CMAKE_CURRENT_SOURCE_DIR}/obs_rate_bench.cmake DEPENDS mdptrack_cli)

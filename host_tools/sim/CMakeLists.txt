@@ -24,3 +24,11 @@ mdptrack_add_bench(sim_noise COMMAND $<TARGET_FILE:mdptrack_cli> sim --noise-swe
 # path; 10 seeds take a few minutes on two cores, 100 about twenty.
 mdptrack_add_bench(sim_wind COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --wind 6 --gust 1
   --seeds 10 --out sim_wind DEPENDS mdptrack_cli)
+
+# `bench_sim_heldout`: the held-out set (parked, walker, stopgo, circle, scurve, turn90,
+# wander) on its own seeds 1001-1010, every controller; keys `rmse_*`,
+# `<controller>_over_oracle_<scenario>`, `heldout_<controller>_over_oracle`,
+# `heldout_<controller>_over_best_baseline`. A judge of controllers tuned on the paper's six
+# scenarios (seeds 1-20), never a set to tune on.
+mdptrack_add_bench(sim_heldout COMMAND $<TARGET_FILE:mdptrack_cli> sim --heldout
+  DEPENDS mdptrack_cli)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <limits>
 #include <mutex>
@@ -26,6 +27,15 @@ std::string Fixed(double v, int digits) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*f", digits, v);
   return buf;
+}
+
+/// The lowest mean RMSE of BaselineNames() on scenario s; infinity when none ran.
+double BestBaselineRmse(const BatchResult& r, const std::string& s) {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& name : BaselineNames()) {
+    if (const CellResult* c = r.Find(s, name)) best = std::min(best, c->rmse_m.mean);
+  }
+  return best;
 }
 
 }  // namespace
@@ -173,16 +183,56 @@ std::string FormatHeadlines(const BatchResult& r, const std::vector<std::string>
     }
   }
   for (const auto& s : scenarios) {
-    double best = std::numeric_limits<double>::infinity();
-    for (const auto& name : BaselineNames()) {
-      if (const CellResult* c = r.Find(s, name)) best = std::min(best, c->rmse_m.mean);
-    }
+    const double best = BestBaselineRmse(r, s);
     const CellResult* oracle = r.Find(s, "oracle");
     if (oracle == nullptr || !std::isfinite(best)) continue;
     for (const auto& c : r.cells) {
       if (c.scenario != s || c.role == ControllerRole::kOracle) continue;
       os << "gap_closed_" << c.controller << "_" << s << ": "
          << Fixed(GapClosed(best, c.rmse_m.mean, oracle->rmse_m.mean), 4) << "\n";
+    }
+  }
+  return os.str();
+}
+
+std::string FormatHeldoutSummary(const BatchResult& r, const std::vector<std::string>& scenarios) {
+  std::ostringstream os;
+  std::vector<std::string> mdp;
+  for (const auto& c : r.cells) {
+    if (c.role == ControllerRole::kMdp &&
+        std::find(mdp.begin(), mdp.end(), c.controller) == mdp.end()) {
+      mdp.push_back(c.controller);
+    }
+  }
+  for (const auto& name : mdp) {
+    double over_oracle_sum = 0.0;
+    double over_baseline_sum = 0.0;
+    int32_t over_oracle_n = 0;
+    int32_t over_baseline_n = 0;
+    for (const auto& s : scenarios) {
+      const CellResult* c = r.Find(s, name);
+      if (c == nullptr) continue;
+      if (const CellResult* oracle = r.Find(s, "oracle"); oracle && oracle->rmse_m.mean > 0.0) {
+        const double ratio = c->rmse_m.mean / oracle->rmse_m.mean;
+        os << name << "_over_oracle_" << s << ": " << Fixed(ratio, 4) << "\n";
+        over_oracle_sum += ratio;
+        ++over_oracle_n;
+      }
+      const double best = BestBaselineRmse(r, s);
+      if (std::isfinite(best) && best > 0.0) {
+        const double ratio = c->rmse_m.mean / best;
+        os << name << "_over_best_baseline_" << s << ": " << Fixed(ratio, 4) << "\n";
+        over_baseline_sum += ratio;
+        ++over_baseline_n;
+      }
+    }
+    if (over_oracle_n > 0) {
+      os << "heldout_" << name << "_over_oracle: " << Fixed(over_oracle_sum / over_oracle_n, 4)
+         << "\n";
+    }
+    if (over_baseline_n > 0) {
+      os << "heldout_" << name
+         << "_over_best_baseline: " << Fixed(over_baseline_sum / over_baseline_n, 4) << "\n";
     }
   }
   return os.str();

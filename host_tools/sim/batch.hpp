@@ -64,4 +64,12 @@ struct BatchResult {
 [[nodiscard]] std::string FormatHeadlines(const BatchResult& result,
                                           const std::vector<std::string>& scenarios);
 
+/// The held-out summary of the given scenarios: per scenario `<controller>_over_oracle_<s>`
+/// and `<controller>_over_best_baseline_<s>` for every MDP controller, then their means over
+/// the scenarios, `heldout_<controller>_over_oracle` and `heldout_<controller>_over_best_baseline`
+/// (ratios of RMSE; the best baseline is the lowest of BaselineNames() on that scenario). A
+/// scenario without the oracle or a baseline is left out of that ratio's mean.
+[[nodiscard]] std::string FormatHeldoutSummary(const BatchResult& result,
+                                               const std::vector<std::string>& scenarios);
+
 }  // namespace mdptrack::sim

@@ -113,6 +113,148 @@ bool ParseDouble(std::string_view text, double& out) {
   return ec == std::errc() && ptr == text.data() + text.size();
 }
 
+/// Speed and heading rate of a kinematic target at time t.
+struct Motion {
+  double speed_m_s = 0.0;
+  double heading_rate_rad_s = 0.0;
+};
+
+/// A target from its speed and heading rate over time, starting at the origin heading +x:
+/// midpoint steps of 10 ms, `steps` samples at t = 0, step_s, ... with the velocity of t.
+template <typename MotionAt>
+std::vector<TargetSample> SampleKinematic(int32_t steps, double step_s, MotionAt motion_at) {
+  constexpr int32_t kSubsteps = 100;
+  const double h = step_s / kSubsteps;
+  std::vector<TargetSample> track;
+  Vec2 p_m{};
+  double heading_rad = 0.0;
+  for (int32_t k = 0; k < steps; ++k) {
+    const double t = k * step_s;
+    track.push_back({t, p_m, motion_at(t).speed_m_s * UnitFromAngle(heading_rad)});
+    for (int32_t j = 0; j < kSubsteps; ++j) {
+      const Motion mid = motion_at(t + (j + 0.5) * h);
+      const double mid_heading_rad = heading_rad + 0.5 * h * mid.heading_rate_rad_s;
+      p_m = p_m + (h * mid.speed_m_s) * UnitFromAngle(mid_heading_rad);
+      heading_rad += h * mid.heading_rate_rad_s;
+    }
+  }
+  return track;
+}
+
+/// A uniform draw in [lo, hi) from the raw 53 top bits of std::mt19937_64 (its output is fixed
+/// by the standard; the distributions' are not).
+double Uniform(std::mt19937_64& rng, double lo, double hi) {
+  const double unit = static_cast<double>(rng() >> 11) * 0x1.0p-53;
+  return lo + (hi - lo) * unit;
+}
+
+Scenario KinematicScenario(std::string name, std::vector<TargetSample> track) {
+  Scenario sc;
+  sc.name = std::move(name);
+  sc.track = std::move(track);
+  sc.uav_start = StartSouthOf(sc.track.front().position_m);
+  return sc;
+}
+
+Scenario ParkedScenario() {
+  return KinematicScenario("parked", SampleKinematic(300, 1.0, [](double) { return Motion{}; }));
+}
+
+Scenario WalkerScenario() {
+  constexpr int32_t kSteps = 300;
+  constexpr double kTurnS = 5.0;
+  // The turns: start time and heading rate, drawn once from the generator seed.
+  struct Turn {
+    double start_s;
+    double rate_rad_s;
+  };
+  std::vector<Turn> turns;
+  std::mt19937_64 rng(0x5741);
+  for (double t = Uniform(rng, 15.0, 40.0); t < kSteps; t += Uniform(rng, 15.0, 40.0)) {
+    const double sign = Uniform(rng, 0.0, 1.0) < 0.5 ? -1.0 : 1.0;
+    turns.push_back({t, sign * Uniform(rng, 30.0, 150.0) * kDegToRad / kTurnS});
+  }
+  return KinematicScenario("walker", SampleKinematic(kSteps, 1.0, [&turns](double t) {
+                             Motion m{0.75 + 0.25 * std::sin(2.0 * std::numbers::pi * t / 47.0)};
+                             for (const Turn& turn : turns) {
+                               if (t >= turn.start_s && t < turn.start_s + kTurnS) {
+                                 m.heading_rate_rad_s = turn.rate_rad_s;
+                               }
+                             }
+                             return m;
+                           }));
+}
+
+Scenario StopGoScenario() {
+  constexpr double kCruiseMS = 9.0;
+  constexpr double kAccelMS2 = 1.5;
+  constexpr double kBrakeMS2 = 2.0;
+  constexpr double kCruiseS = 20.0;
+  constexpr double kStandS = 20.0;
+  constexpr double kUpS = kCruiseMS / kAccelMS2;
+  constexpr double kDownS = kCruiseMS / kBrakeMS2;
+  constexpr double kCycleS = kUpS + kCruiseS + kDownS + kStandS;
+  return KinematicScenario("stopgo", SampleKinematic(400, 1.0, [](double t) {
+                             const double c = std::fmod(t, kCycleS);
+                             double v = 0.0;
+                             if (c < kUpS) {
+                               v = kAccelMS2 * c;
+                             } else if (c < kUpS + kCruiseS) {
+                               v = kCruiseMS;
+                             } else if (c < kUpS + kCruiseS + kDownS) {
+                               v = kCruiseMS - kBrakeMS2 * (c - kUpS - kCruiseS);
+                             }
+                             return Motion{v};
+                           }));
+}
+
+Scenario CircleScenario() {
+  constexpr double kSpeedMS = 8.0;
+  constexpr double kRadiusM = 150.0;
+  return KinematicScenario("circle", SampleKinematic(360, 1.0, [](double) {
+                             return Motion{kSpeedMS, kSpeedMS / kRadiusM};
+                           }));
+}
+
+Scenario SCurveScenario() {
+  constexpr double kSpeedMS = 9.0;
+  constexpr double kAmplitudeRad = 70.0 * kDegToRad;
+  constexpr double kPeriodS = 150.0;
+  constexpr double kW = 2.0 * std::numbers::pi / kPeriodS;
+  // heading(t) = A sin(w t): its rate A w cos(w t).
+  return KinematicScenario("scurve", SampleKinematic(360, 1.0, [](double t) {
+                             return Motion{kSpeedMS, kAmplitudeRad * kW * std::cos(kW * t)};
+                           }));
+}
+
+Scenario Turn90Scenario() {
+  constexpr double kSpeedMS = 11.0;
+  constexpr double kLegM = 150.0 * kSpeedMS;
+  const std::vector<Leg> legs = {{0.0, kLegM, false}, {-90.0, kLegM, false}};
+  Scenario sc = PolylineScenario("turn90", legs, kSpeedMS, kSpeedMS, 1.0, false);
+  sc.track.resize(std::min<size_t>(sc.track.size(), 300));
+  return sc;
+}
+
+Scenario WanderScenario() {
+  std::mt19937_64 rng(0x57A4);
+  const double speed_w1 = 2.0 * std::numbers::pi / Uniform(rng, 40.0, 120.0);
+  const double speed_w2 = 2.0 * std::numbers::pi / Uniform(rng, 40.0, 120.0);
+  const double speed_p1 = Uniform(rng, 0.0, 2.0 * std::numbers::pi);
+  const double speed_p2 = Uniform(rng, 0.0, 2.0 * std::numbers::pi);
+  const double turn_w1 = 2.0 * std::numbers::pi / Uniform(rng, 30.0, 90.0);
+  const double turn_w2 = 2.0 * std::numbers::pi / Uniform(rng, 30.0, 90.0);
+  const double turn_p1 = Uniform(rng, 0.0, 2.0 * std::numbers::pi);
+  const double turn_p2 = Uniform(rng, 0.0, 2.0 * std::numbers::pi);
+  constexpr double kMaxRateRadS = 6.0 * kDegToRad;
+  return KinematicScenario("wander", SampleKinematic(360, 1.0, [=](double t) {
+                             return Motion{5.5 + 2.0 * std::sin(speed_w1 * t + speed_p1) +
+                                               1.5 * std::sin(speed_w2 * t + speed_p2),
+                                           kMaxRateRadS * (0.6 * std::sin(turn_w1 * t + turn_p1) +
+                                                           0.4 * std::sin(turn_w2 * t + turn_p2))};
+                           }));
+}
+
 }  // namespace
 
 Scenario StraightScenario(double speed_m_s, int32_t steps) {
@@ -155,6 +297,23 @@ Scenario ZigzagScenario(int32_t legs, double leg_m, double speed_m_s) {
   std::vector<Leg> path;
   for (int32_t i = 0; i < legs; ++i) path.push_back({i % 2 == 0 ? 45.0 : -45.0, leg_m, false});
   return PolylineScenario("zigzag", path, speed_m_s, speed_m_s, 1.0, false);
+}
+
+const std::vector<std::string>& HeldoutScenarioNames() {
+  static const std::vector<std::string> names = {"parked", "walker", "stopgo", "circle",
+                                                 "scurve", "turn90", "wander"};
+  return names;
+}
+
+std::optional<Scenario> HeldoutScenario(const std::string& name) {
+  if (name == "parked") return ParkedScenario();
+  if (name == "walker") return WalkerScenario();
+  if (name == "stopgo") return StopGoScenario();
+  if (name == "circle") return CircleScenario();
+  if (name == "scurve") return SCurveScenario();
+  if (name == "turn90") return Turn90Scenario();
+  if (name == "wander") return WanderScenario();
+  return std::nullopt;
 }
 
 CsvTrackResult ReadCsvTrack(const std::filesystem::path& path, double step_s) {
@@ -257,11 +416,14 @@ CsvTrackResult MakeScenario(const std::string& name) {
     r.scenario = ArrowheadScenario();
   } else if (name == "zigzag") {
     r.scenario = ZigzagScenario();
+  } else if (std::optional<Scenario> heldout = HeldoutScenario(name)) {
+    r.scenario = std::move(heldout);
   } else if (name.rfind("csv:", 0) == 0) {
     return ReadCsvTrack(name.substr(4));
   } else {
     r.error = "unknown scenario '" + name +
-              "' (straight1.3, straight4.0, straight11.0, cycloid, arrowhead, zigzag, csv:FILE)";
+              "' (straight1.3, straight4.0, straight11.0, cycloid, arrowhead, zigzag, parked, "
+              "walker, stopgo, circle, scurve, turn90, wander, csv:FILE)";
   }
   return r;
 }

@@ -53,6 +53,34 @@ struct Scenario {
 [[nodiscard]] Scenario ZigzagScenario(int32_t legs = 6, double leg_m = 630.0,
                                       double speed_m_s = 10.5);
 
+/// The held-out set: target paths unlike the paper's, flown only to judge a controller that
+/// was tuned on the paper's six scenarios (seeds 1-20), never to tune one. Written down before
+/// any tuning against it, each deterministic (its random draws come from a fixed generator
+/// seed, the raw std::mt19937_64 stream, the same on every platform), sampled at 1 Hz, the UAV
+/// starting 150 m south of the target heading +x:
+/// - `parked`: a target standing at the origin, 300 steps.
+/// - `walker`: a walker at 0.5-1 m/s (0.75 + 0.25 sin(2 pi t / 47 s)) who turns every 15-40 s
+///   by 30-150 deg left or right over 5 s (drawn from generator seed 0x5741), 300 steps.
+/// - `stopgo`: stop-and-go traffic along +x: 1.5 m/s^2 up to 9 m/s, 20 s at 9 m/s, 2 m/s^2
+///   down to a stop, 20 s standing, again; 400 steps.
+/// - `circle`: a counter-clockwise circle of radius 150 m at 8 m/s (118 s a lap), 360 steps.
+/// - `scurve`: an S-curve road at 9 m/s, heading 70 deg sin(2 pi t / 150 s) (turn radius
+///   down to 176 m), 360 steps.
+/// - `turn90`: a fast straight at 11 m/s along +x for 150 s, then a sharp right turn of 90
+///   deg at speed and 150 s along -y; 300 steps.
+/// - `wander`: a random smooth path: speed 5.5 m/s plus two sinusoids (2 and 1.5 m/s, periods
+///   40-120 s), heading rate two sinusoids (at most 0.6 * 6 + 0.4 * 6 = 6 deg/s, periods
+///   30-90 s), periods and phases drawn from generator seed 0x57A4; 360 steps.
+/// Their observation seeds are their own, kHeldoutFirstSeed onwards (1001-1010), apart from
+/// the tuning seeds (1-20; `--seeds` is at most 1000, so the default first seed 1 never reaches
+/// them); `mdptrack sim --heldout` flies the set.
+[[nodiscard]] const std::vector<std::string>& HeldoutScenarioNames();
+inline constexpr uint64_t kHeldoutFirstSeed = 1001;
+inline constexpr int32_t kHeldoutSeeds = 10;
+
+/// The held-out scenario of that name, std::nullopt for any other name.
+[[nodiscard]] std::optional<Scenario> HeldoutScenario(const std::string& name);
+
 /// Outcome of reading a CSV track.
 struct CsvTrackResult {
   std::optional<Scenario> scenario;  ///< Set on success.
@@ -70,7 +98,8 @@ struct CsvTrackResult {
                                            double step_s = 1.0);
 
 /// Scenario by name: straight1.3, straight4.0, straight11.0 (each 300 steps), cycloid,
-/// arrowhead, zigzag, or csv:<path>. Unknown names and CSV errors set `error`.
+/// arrowhead, zigzag, a held-out one (HeldoutScenarioNames), or csv:<path>. Unknown names and CSV
+/// errors set `error`.
 [[nodiscard]] CsvTrackResult MakeScenario(const std::string& name);
 
 /// Observation noise and dropouts.

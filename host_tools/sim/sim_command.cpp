@@ -74,8 +74,10 @@ struct SimOptions {
   std::string out;
   int32_t jobs = 2;
   bool paper = false;
-  bool seeds_given = false;      ///< --seeds was on the command line (else --paper uses 20).
-  bool scenarios_given = false;  ///< --scenario was on the command line.
+  bool seeds_given = false;       ///< --seeds was on the command line (else --paper uses 20).
+  bool scenarios_given = false;   ///< --scenario was on the command line.
+  bool first_seed_given = false;  ///< --seed was on the command line.
+  bool heldout = false;           ///< --heldout: the held-out set on its own seeds.
   bool oracle_check = false;
   bool noise_sweep = false;
   std::vector<double> sweep_sigmas_m = {1.0, 2.24, 5.0, 10.0, 20.0};
@@ -307,6 +309,28 @@ int RunSim(const SimOptions& opt_in) {
     o.scenarios = kSixScenarios;
     if (o.out.empty()) o.out = "mdptrack_paper";
   }
+  if (o.heldout) {
+    // The held-out set is flown on its own seeds only (scenario.hpp): never the tuning seeds,
+    // never another scenario.
+    if (o.paper || o.noise_sweep || o.oracle_check) {
+      std::cerr << "sim: --heldout runs alone (not with --paper, --noise-sweep or "
+                   "--oracle-check)\n";
+      return 2;
+    }
+    if (o.scenarios_given || o.first_seed_given) {
+      std::cerr << "sim: --heldout flies its own scenarios on seeds " << kHeldoutFirstSeed << "-"
+                << kHeldoutFirstSeed + kHeldoutSeeds - 1 << " (no --scenario or --seed)\n";
+      return 2;
+    }
+    if (o.seeds_given && o.seeds > kHeldoutSeeds) {
+      std::cerr << "sim: --seeds: the held-out set has " << kHeldoutSeeds << " seeds ("
+                << kHeldoutFirstSeed << "-" << kHeldoutFirstSeed + kHeldoutSeeds - 1 << ")\n";
+      return 2;
+    }
+    if (!o.seeds_given) o.seeds = kHeldoutSeeds;
+    o.scenarios = HeldoutScenarioNames();
+    o.first_seed = kHeldoutFirstSeed;
+  }
   if (o.noise_sweep) {
     if (!o.scenarios_given) o.scenarios = kSixScenarios;
     if (!o.out.empty()) {
@@ -367,12 +391,18 @@ int RunSim(const SimOptions& opt_in) {
   }
   std::fputs(FormatTable(r).c_str(), stdout);
   std::vector<std::string> headline;
-  for (const auto& s : kPaperPaths) {
+  for (const auto& s : o.heldout ? o.scenarios : kPaperPaths) {
     for (const auto& have : o.scenarios) {
       if (have == s) headline.push_back(s);
     }
   }
+  if (o.heldout) {
+    std::printf("# held-out set: seeds %llu-%llu, never used for tuning\n",
+                static_cast<unsigned long long>(o.first_seed),
+                static_cast<unsigned long long>(o.first_seed + static_cast<uint64_t>(o.seeds) - 1));
+  }
   std::fputs(FormatHeadlines(r, headline).c_str(), stdout);
+  if (o.heldout) std::fputs(FormatHeldoutSummary(r, headline).c_str(), stdout);
   std::printf("sim_wall_s: %.2f\n", wall_s);
   if (o.paper || o.oracle_check) OracleCheck(o, ctx, r, b);
   if (!o.out.empty()) {
@@ -396,7 +426,8 @@ void RegisterSimCommand(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "sim", "Closed-loop simulation: scenarios x controllers x seeds (Table II, Figs. 6-10)");
   sub->add_option("--scenario", opt->scenarios,
-                  "straight1.3 straight4.0 straight11.0 cycloid arrowhead zigzag csv:FILE")
+                  "straight1.3 straight4.0 straight11.0 cycloid arrowhead zigzag, the held-out "
+                  "parked walker stopgo circle scurve turn90 wander, csv:FILE")
       ->capture_default_str();
   sub->add_option("--controller", opt->controllers,
                   "registered controllers (default: every one available)");
@@ -443,6 +474,10 @@ void RegisterSimCommand(CLI::App& app) {
       "--paper", opt->paper,
       "the paper's set: Figs. 6-10 scenarios, every controller, 100 seeds unless --seeds, "
       "plots (default --out mdptrack_paper), oracle convergence check");
+  sub->add_flag("--heldout", opt->heldout,
+                "the held-out set (parked, walker, stopgo, circle, scurve, turn90, wander) on "
+                "its own seeds 1001-1010 (--seeds up to 10), every controller; prints "
+                "heldout_<controller>_over_oracle and heldout_<controller>_over_best_baseline");
   sub->add_option("--wind", opt->wind,
                   "steady wind SPEED[,FROM_DEG]: m/s, and the direction it comes from, degrees "
                   "clockwise from north (meteorological; default 0, from the north)");
@@ -463,6 +498,7 @@ void RegisterSimCommand(CLI::App& app) {
   sub->callback([opt, sub] {
     opt->seeds_given = sub->count("--seeds") > 0;
     opt->scenarios_given = sub->count("--scenario") > 0;
+    opt->first_seed_given = sub->count("--seed") > 0;
     const int rc = RunSim(*opt);
     if (rc != 0) throw CLI::RuntimeError(rc);
   });

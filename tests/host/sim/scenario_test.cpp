@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -116,6 +117,121 @@ TEST(Scenario, ZigzagConstantSpeedAndRightAngles) {
     CHECK(std::abs(h - 45.0) < 1e-6 || std::abs(h - 315.0) < 1e-6);
   }
   CHECK(straight >= 350);
+}
+
+TEST_GROUP(HeldoutScenario){};
+
+namespace {
+
+Scenario Heldout(const std::string& name) {
+  const CsvTrackResult r = MakeScenario(name);
+  if (!r.scenario) FAIL(("held-out scenario " + name + ": " + r.error).c_str());
+  return *r.scenario;
+}
+
+double MaxSpeed(const Scenario& s) {
+  double v = 0.0;
+  for (const auto& k : s.track) v = std::max(v, Norm(k.velocity_m_s));
+  return v;
+}
+
+double MinSpeed(const Scenario& s) {
+  double v = 1e9;
+  for (const auto& k : s.track) v = std::min(v, Norm(k.velocity_m_s));
+  return v;
+}
+
+}  // namespace
+
+// Every name of the set is a scenario of its own: none is a paper scenario, none repeats, each
+// starts the UAV 150 m south of the target heading +x, and each is the same on every call.
+TEST(HeldoutScenario, EveryNameResolvesDeterministicallyAndDiffersFromThePaper) {
+  const std::vector<std::string>& names = HeldoutScenarioNames();
+  LONGS_EQUAL(7, names.size());
+  const std::set<std::string> paper = {"straight1.3", "straight4.0", "straight11.0",
+                                       "cycloid",     "arrowhead",   "zigzag"};
+  std::set<std::string> seen;
+  for (const auto& name : names) {
+    CHECK_FALSE(paper.count(name) > 0);
+    CHECK_TRUE(seen.insert(name).second);
+    const Scenario a = Heldout(name);
+    const Scenario b = Heldout(name);
+    STRCMP_EQUAL(name.c_str(), a.name.c_str());
+    CHECK(a.track.size() >= 300);
+    LONGS_EQUAL(a.track.size(), b.track.size());
+    for (size_t k = 0; k < a.track.size(); ++k) {
+      DOUBLES_EQUAL(static_cast<double>(k), a.track[k].t_s, 0.0);
+      DOUBLES_EQUAL(a.track[k].position_m.x, b.track[k].position_m.x, 0.0);
+      DOUBLES_EQUAL(a.track[k].position_m.y, b.track[k].position_m.y, 0.0);
+    }
+    DOUBLES_EQUAL(a.track.front().position_m.x, a.uav_start.position_m.x, 0.0);
+    DOUBLES_EQUAL(a.track.front().position_m.y - 150.0, a.uav_start.position_m.y, 0.0);
+    DOUBLES_EQUAL(0.0, a.uav_start.heading_rad, 0.0);
+  }
+  CHECK_FALSE(HeldoutScenario("zigzag").has_value());
+  // Apart from the tuning seeds (1-20, and any --seeds <= 1000 from seed 1).
+  CHECK(kHeldoutFirstSeed > 1000);
+}
+
+TEST(HeldoutScenario, SpeedsAndShapesAreAsDocumented) {
+  const Scenario parked = Heldout("parked");
+  DOUBLES_EQUAL(0.0, MaxSpeed(parked), 0.0);
+  DOUBLES_EQUAL(0.0, Norm(parked.track.back().position_m), 0.0);
+
+  // The walker: 0.5-1 m/s, and it turns (its heading spans more than a quarter turn).
+  const Scenario walker = Heldout("walker");
+  CHECK(MinSpeed(walker) >= 0.5 - 1e-9);
+  CHECK(MaxSpeed(walker) <= 1.0 + 1e-9);
+  double min_h = 1e9;
+  double max_h = -1e9;
+  for (const auto& k : walker.track) {
+    const double h = std::atan2(k.velocity_m_s.y, k.velocity_m_s.x);
+    min_h = std::min(min_h, h);
+    max_h = std::max(max_h, h);
+  }
+  CHECK(max_h - min_h > std::numbers::pi / 2.0);
+
+  // Stop-and-go: standing still and at 9 m/s, never faster; along +x only.
+  const Scenario stopgo = Heldout("stopgo");
+  DOUBLES_EQUAL(9.0, MaxSpeed(stopgo), 1e-9);
+  size_t standing = 0;
+  for (const auto& k : stopgo.track) {
+    DOUBLES_EQUAL(0.0, k.position_m.y, 0.0);
+    if (Norm(k.velocity_m_s) == 0.0) ++standing;
+  }
+  CHECK(standing >= 100);  // 20 s of every 50.5 s cycle, over 400 s
+
+  // The circle: 8 m/s at 150 m from its centre (0, 150). The 10 ms midpoint steps fly arcs of
+  // 8 cm as chords of the same length: a polygon whose radius is 150 (w h)^2 / 24 = 1.8e-6 m
+  // larger (w = 8 / 150 rad/s, h = 10 ms), hence 1e-5 m.
+  const Scenario circle = Heldout("circle");
+  for (const auto& k : circle.track) {
+    DOUBLES_EQUAL(150.0, Norm(k.position_m - Vec2{0.0, 150.0}), 1e-5);
+    DOUBLES_EQUAL(8.0, Norm(k.velocity_m_s), 1e-9);
+  }
+
+  // The S-curve: 9 m/s, heading within +-70 deg of +x.
+  const Scenario scurve = Heldout("scurve");
+  for (const auto& k : scurve.track) {
+    DOUBLES_EQUAL(9.0, Norm(k.velocity_m_s), 1e-9);
+    CHECK(std::abs(std::atan2(k.velocity_m_s.y, k.velocity_m_s.x)) <= 70.0 / kRadToDeg + 1e-9);
+  }
+
+  // turn90: 11 m/s, +x then -y, one corner.
+  const Scenario turn = Heldout("turn90");
+  LONGS_EQUAL(300, turn.track.size());
+  size_t corners = 0;
+  for (size_t k = 0; k + 1 < turn.track.size(); ++k) {
+    DOUBLES_EQUAL(11.0, Norm(turn.track[k].velocity_m_s), 1e-9);
+    if (Dot(turn.track[k].velocity_m_s, turn.track[k + 1].velocity_m_s) < 1.0) ++corners;
+  }
+  LONGS_EQUAL(1, corners);
+  DOUBLES_EQUAL(-11.0, turn.track.back().velocity_m_s.y, 1e-9);
+
+  // wander: 2-9 m/s by construction (5.5 +- 3.5).
+  const Scenario wander = Heldout("wander");
+  CHECK(MinSpeed(wander) >= 2.0 - 1e-9);
+  CHECK(MaxSpeed(wander) <= 9.0 + 1e-9);
 }
 
 TEST(Scenario, UnknownNameIsAnError) {

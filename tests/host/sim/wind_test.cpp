@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <numbers>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "sim/baselines.hpp"
@@ -262,6 +263,38 @@ TEST(SimOptions, EveryOptionRefusesABadValueWithOneLineAndExit2) {
     const bool one_line = !c.output.empty() && c.output.find('\n') == c.output.size() - 1;
     if (c.status != 2 || !one_line || c.output.find(names) == std::string::npos) {
       FAIL((args + " gave " + std::to_string(c.status) + ": " + c.output).c_str());
+    }
+  }
+}
+
+// The held-out set: a short smoke run (1 seed, 30 steps) prints every scenario's RMSE and the
+// summary keys; the set refuses another scenario, another seed range and the other modes.
+TEST(SimOptions, HeldoutRunsItsOwnSetAndSeedsAndPrintsTheSummary) {
+  const Command c = RunSim(
+      "--heldout --seeds 1 --steps 30 --controller online --controller l1 --controller oracle");
+  LONGS_EQUAL(0, c.status);
+  CHECK_TRUE(c.output.find("# held-out set: seeds 1001-1001") != std::string::npos);
+  for (const auto& s : HeldoutScenarioNames()) {
+    for (const char* controller : {"online", "l1", "oracle"}) {
+      const std::string key = std::string("rmse_") + controller + "_" + s + "_m: ";
+      if (c.output.find(key) == std::string::npos) FAIL((key + " missing").c_str());
+    }
+    const std::string ratio = "online_over_oracle_" + s + ": ";
+    if (c.output.find(ratio) == std::string::npos) FAIL((ratio + " missing").c_str());
+  }
+  CHECK_TRUE(c.output.find("heldout_online_over_oracle: ") != std::string::npos);
+  CHECK_TRUE(c.output.find("heldout_online_over_best_baseline: ") != std::string::npos);
+
+  const std::vector<std::pair<std::string, std::string>> bad = {
+      {"--heldout --seeds 11", "--seeds"},           {"--heldout --seed 1", "--seed"},
+      {"--heldout --scenario zigzag", "--scenario"}, {"--heldout --paper", "--paper"},
+      {"--heldout --noise-sweep", "--noise-sweep"},
+  };
+  for (const auto& [args, names] : bad) {
+    const Command r = RunSim(args + " --controller l1 --steps 20");
+    const bool one_line = !r.output.empty() && r.output.find('\n') == r.output.size() - 1;
+    if (r.status != 2 || !one_line || r.output.find(names) == std::string::npos) {
+      FAIL((args + " gave " + std::to_string(r.status) + ": " + r.output).c_str());
     }
   }
 }

@@ -31,3 +31,11 @@ mdptrack_add_bench(sim_wind COMMAND $<TARGET_FILE:mdptrack_cli> sim --paper --wi
 # minute.
 mdptrack_add_bench(sim_obs_rate COMMAND ${CMAKE_COMMAND} -DMDPTRACK=$<TARGET_FILE:mdptrack_cli>
   -DSEEDS=100 -P ${CMAKE_CURRENT_SOURCE_DIR}/obs_rate_bench.cmake DEPENDS mdptrack_cli)
+
+# `bench_sim_heldout`: the held-out set (parked, walker, stopgo, circle, scurve, turn90,
+# wander) on its own seeds 1001-1010, every controller; keys `rmse_*`,
+# `<controller>_over_oracle_<scenario>`, `heldout_<controller>_over_oracle`,
+# `heldout_<controller>_over_best_baseline`. A judge of controllers tuned on the paper's six
+# scenarios (seeds 1-20), never a set to tune on.
+mdptrack_add_bench(sim_heldout COMMAND $<TARGET_FILE:mdptrack_cli> sim --heldout
+  DEPENDS mdptrack_cli)

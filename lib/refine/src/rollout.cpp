@@ -6,6 +6,7 @@
 #include "mdptrack/fixed/rounding.hpp"
 #include "mdptrack/fixed/sqrt.hpp"
 #include "mdptrack/fixed/trig.hpp"
+#include "mdptrack/refine/lookup_memo.hpp"
 
 namespace mdptrack::refine {
 namespace {
@@ -257,37 +258,44 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const StartSpread spread =
       SpreadOf(in, config_.posterior_scale_q16, config_.posterior_min_sigma_q16);
 
-  // Displacement per lattice heading j (angle j * 2 pi / m + delta), um per step:
-  // u * (cos, sin)(j + delta) - (v dt, 0), with the angle sum from the exact table.
-  const int64_t v_step_um = RoundShiftRight(int64_t{speed_q16} * p.step_ms * 1000, 16);
-  std::array<int32_t, model::kMaxHeadings> dx_um{};
-  std::array<int32_t, model::kMaxHeadings> dy_um{};
+  // UAV displacement per lattice heading j (angle j * 2 pi / m + delta), um per step, with the
+  // angle sum from the exact table: y is u sin(j + delta), x is u cos(j + delta) = u sin(j + m/4
+  // + delta), the same number (the table's sin at j + m/4 is its cos at j, and its cos at j +
+  // m/4 is minus its sin at j, exactly: both are the rounded value; the rounding is odd). So one
+  // array of u sin gives both steps: the y step at k, the x step at k + m/4, read straight from
+  // the array when its first m/4 entries fit again after the m (every m but 256), else at
+  // (k + m/4) mod m.
+  std::array<int32_t, model::kMaxHeadings> u_sin_um{};
   for (int32_t j = 0; j < m; ++j) {
     const fixed::SinCos<30> sc_j = fixed::HeadingSinCosQ30(j, m);
     const int64_t cj = sc_j.cos.raw();
     const int64_t sj = sc_j.sin.raw();
-    const int64_t cos_q30 = RoundShiftRight(cj * cos_d - sj * sin_d, 30);
     const int64_t sin_q30 = RoundShiftRight(sj * cos_d + cj * sin_d, 30);
-    dx_um[static_cast<size_t>(j)] =
-        static_cast<int32_t>(RoundShiftRight(cos_q30 * u_step_um_, 30) - v_step_um);
-    dy_um[static_cast<size_t>(j)] = static_cast<int32_t>(RoundShiftRight(sin_q30 * u_step_um_, 30));
+    u_sin_um[static_cast<size_t>(j)] =
+        static_cast<int32_t>(RoundShiftRight(sin_q30 * u_step_um_, 30));
   }
+  const int32_t quarter_turn = m / 4;  // Validate: m is a multiple of 4.
+  const bool cos_follows_sin = m + quarter_turn <= model::kMaxHeadings;
+  if (cos_follows_sin) std::copy_n(u_sin_um.begin(), quarter_turn, u_sin_um.begin() + m);
+  const int32_t* const dy_um = u_sin_um.data();
+  const int32_t* const dx_plus_travel_um = u_sin_um.data() + quarter_turn;  // cos_follows_sin
 
   const int32_t samples = config_.samples;
   const int32_t steps = config_.steps;
-  // Per step t: the target's extra travel against the start speed (um, subtracted from x) and
-  // the table speed of the lookups, from v(t) = clamp(v + a min(t + 1, T), 0, max).
-  std::array<int32_t, kMaxRolloutSteps> extra_travel_um{};
-  std::array<int32_t, kMaxRolloutSteps> step_speed_index{};
+  // Per step t: the target's travel (um, subtracted from x) and the table speed of the lookups
+  // from v(t) = clamp(v + a min(t + 1, T), 0, max).
+  std::array<int32_t, kMaxRolloutSteps> travel_um{};
+  std::array<uint8_t, kMaxRolloutSteps> step_speed_index{};  // < kMaxTargetSpeeds
   for (int32_t t = 0; t < steps; ++t) {
     const int64_t ramp_steps = std::min(t + 1, config_.accel_horizon_steps);
     const int64_t v_q16 = Clamp<int64_t>(int64_t{speed_q16} + int64_t{accel_q16} * ramp_steps, 0,
                                          config_.max_speed_q16);
-    extra_travel_um[static_cast<size_t>(t)] =
-        static_cast<int32_t>(RoundShiftRight(v_q16 * p.step_ms * 1000, 16) - v_step_um);
+    travel_um[static_cast<size_t>(t)] =
+        static_cast<int32_t>(RoundShiftRight(v_q16 * p.step_ms * 1000, 16));
     step_speed_index[static_cast<size_t>(t)] =
-        accel_q16 == 0 ? r.speed_index : NearestSpeedIndex(p, v_q16);
+        static_cast<uint8_t>(accel_q16 == 0 ? r.speed_index : NearestSpeedIndex(p, v_q16));
   }
+  LookupMemo memo;
   // Per-decision invariants of the inner loop, in registers rather than reloaded per step.
   // Init accepts only heading counts dividing 256, powers of two: k mod m is k & (m - 1).
   const int32_t heading_mask = m - 1;
@@ -299,6 +307,17 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const auto c_max_8um = static_cast<int32_t>(c_max_8um_);  // <= 1.25e9 (Init: C_max <= 10 km)
   const uint32_t keep_threshold = keep_threshold_;
   const uint32_t plus_threshold = plus_threshold_;
+  // The largest UAV step and target travel: a sample whose drift fits beside their sum in int32
+  // steps in 32 bits (|u| <= 100 m and |v dt| <= 1000 m per step, so every sample without drift
+  // and every Table I sample); only extreme models and spreads need the int64 sums.
+  uint64_t max_u_um = 0;
+  uint64_t max_travel_um = 0;
+  for (int32_t j = 0; j < m; ++j) {
+    max_u_um = std::max(max_u_um, fixed::Magnitude(dy_um[j]));
+  }
+  for (int32_t t = 0; t < steps; ++t) {
+    max_travel_um = std::max(max_travel_um, fixed::Magnitude(travel_um[static_cast<size_t>(t)]));
+  }
   for (int32_t a = -amax; a <= amax; ++a) {
     int64_t total = 0;
     uint32_t rng = config_.seed;  // Common random numbers: every action sees the same draws.
@@ -309,26 +328,22 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
       const StartOffset off = DrawStartOffset(spread, p.step_ms, &start_rng);
       int32_t x = ClampPositionUm(int64_t{x0} - off.x_um);
       int32_t y = ClampPositionUm(int64_t{y0} - off.y_um);
-      const bool drifting = off.vx_um_step != 0 || off.vy_um_step != 0;
       int32_t k = WrapHeadingIndex(k0 + a, m);
-      for (int32_t t = 0; t < steps; ++t) {
-        if (drifting) {
-          // The drawn velocity error moves the target every step: the sums in int64, the same
-          // clamp (|error| <= 3.46 * 10 m/s per step of at most 10 s would not fit beside dx).
-          x = ClampPositionUm(int64_t{x} + dx_um[static_cast<size_t>(k)] -
-                              extra_travel_um[static_cast<size_t>(t)] - off.vx_um_step);
-          y = ClampPositionUm(int64_t{y} + dy_um[static_cast<size_t>(k)] - off.vy_um_step);
-        } else {
-          // The x step is within int32 (|dx| <= u + v <= 1.1e9 um, |extra| <= 1e9 um: speeds
-          // <= 100 m/s, steps <= 10 s); the sums are clamped exactly as in int64.
-          x = ClampedSumUm(x,
-                           dx_um[static_cast<size_t>(k)] - extra_travel_um[static_cast<size_t>(t)]);
-          y = ClampedSumUm(y, dy_um[static_cast<size_t>(k)]);
-        }
+      // Every step's x and y displacement, drift included, within int32: the sums in 32 bits,
+      // no partial sum overflowing (each is bounded by the whole's bound).
+      const bool narrow = cos_follows_sin &&
+                          max_u_um + max_travel_um + fixed::Magnitude(off.vx_um_step) <=
+                              uint64_t{fixed::kInt32Max} &&
+                          max_u_um + fixed::Magnitude(off.vy_um_step) <= uint64_t{fixed::kInt32Max};
+      // The rest of step t once the UAV has moved: the reward, the heading noise and the lookup.
+      const auto reward_noise_lookup = [&](int32_t t) __attribute__((always_inline)) {
         const int32_t x8 = DivideBy8(x);
         const int32_t y8 = DivideBy8(y);
-        const auto dist_8um = static_cast<int32_t>(fixed::IsqrtFloorBelow62(
-            static_cast<uint64_t>(int64_t{x8} * x8) + static_cast<uint64_t>(int64_t{y8} * y8)));
+        // |x8|, |y8| <= 1.875e8: the square is below 2^57.
+        const uint64_t dist2_64um2 =
+            static_cast<uint64_t>(int64_t{x8} * x8) + static_cast<uint64_t>(int64_t{y8} * y8);
+        const auto dist_8um = static_cast<int32_t>(
+            dist2_64um2 == 0 ? 0U : fixed::IsqrtFloorPositiveBelow62(dist2_64um2));
         // C_max - |q| is within int32 (|q| <= 2.7e8 at the position clamp): one 32x32 product.
         total += int64_t{c_max_8um - dist_8um} * discount_q30_[static_cast<size_t>(t)] >> 14;
         rng = NextRandom(rng);
@@ -337,10 +352,28 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
         k &= heading_mask;
         const int32_t ix = NearestIndex(x, cell_um, center_x, last_x);
         const int32_t iy = NearestIndex(y, cell_um, center_y, last_y);
-        k = (k + ClampLookupResult(
-                     lookup.fn(lookup.context, step_speed_index[static_cast<size_t>(t)], ix, iy, k),
-                     amax, &r.flags)) &
+        k = (k + memo.Action(lookup, step_speed_index[static_cast<size_t>(t)], ix, iy, k, amax,
+                             &r.flags)) &
             heading_mask;
+      };
+      if (narrow) {
+        const auto vx_um = static_cast<int32_t>(off.vx_um_step);
+        const auto vy_um = static_cast<int32_t>(off.vy_um_step);
+        for (int32_t t = 0; t < steps; ++t) {
+          // The sums are clamped exactly as in int64.
+          x = ClampedSumUm(x, dx_plus_travel_um[k] - travel_um[static_cast<size_t>(t)] - vx_um);
+          y = ClampedSumUm(y, dy_um[k] - vy_um);
+          reward_noise_lookup(t);
+        }
+      } else {
+        for (int32_t t = 0; t < steps; ++t) {
+          // The sums in int64 (a drift up to 2 * 3.46 * 10 m/s per step of up to 10 s need not
+          // fit beside the step), the same clamp.
+          x = ClampPositionUm(int64_t{x} + dy_um[(k + quarter_turn) & heading_mask] -
+                              travel_um[static_cast<size_t>(t)] - off.vx_um_step);
+          y = ClampPositionUm(int64_t{y} + dy_um[k] - off.vy_um_step);
+          reward_noise_lookup(t);
+        }
       }
     }
     r.return_sum[static_cast<size_t>(a + amax)] = total;

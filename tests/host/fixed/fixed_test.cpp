@@ -361,6 +361,9 @@ TEST(FixedSqrt, FloorAndFastRootsAreExact) {
     const uint64_t root = rng() >> 33;
     const uint64_t n = (i % 2 == 0) ? (rng() >> 2) >> (rng() % 62) : root * root - (i % 4 == 1);
     CHECK(mdptrack::fixed::IsqrtFloor(n) == mdptrack::fixed::IsqrtFloorBelow62(n));
+    // The unchecked form is the same in its range (n > 0).
+    if (n > 0)
+      CHECK(mdptrack::fixed::IsqrtFloor(n) == mdptrack::fixed::IsqrtFloorPositiveBelow62(n));
   }
 }
 

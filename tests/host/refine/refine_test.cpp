@@ -16,6 +16,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/corridor.hpp"
+#include "mdptrack/refine/lookup_memo.hpp"
 #include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
@@ -181,18 +182,24 @@ int32_t Recording(const void* context, int32_t speed_index, int32_t ix, int32_t 
   return r->inner.fn(r->inner.context, speed_index, ix, iy, heading);
 }
 
-// A lookup returning out-of-range actions, cycling through kWildValues from `calls`; with
-// clamp_to > 0 the same values clamped to +-clamp_to (what the rollouts must use).
+// A lookup returning out-of-range actions, a function of its arguments (CoarseLookupFn's
+// contract): kWildValues at (offset + speed + ix + iy + heading) mod 5; with clamp_to > 0 the same
+// values clamped to +-clamp_to (what the rollouts must use). Counts its calls.
 constexpr std::array<int32_t, 5> kWildValues{7, -9, std::numeric_limits<int32_t>::max(),
                                              std::numeric_limits<int32_t>::min(), 3};
 struct WildLookup {
-  mutable uint32_t calls = 0;
+  uint32_t offset = 0;
   int32_t clamp_to = 0;
+  mutable uint32_t calls = 0;
 };
-int32_t Wild(const void* context, int32_t, int32_t, int32_t, int32_t) {
+int32_t WildValue(const WildLookup& w, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
+  const int32_t v = kWildValues[(w.offset + static_cast<uint32_t>(speed + ix + iy + heading)) % 5U];
+  return w.clamp_to > 0 ? std::clamp(v, -w.clamp_to, w.clamp_to) : v;
+}
+int32_t Wild(const void* context, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
   const auto* w = static_cast<const WildLookup*>(context);
-  const int32_t v = kWildValues[w->calls++ % kWildValues.size()];
-  return w->clamp_to > 0 ? std::clamp(v, -w->clamp_to, w->clamp_to) : v;
+  ++w->calls;
+  return WildValue(*w, speed, ix, iy, heading);
 }
 
 // Keeps the heading (the extreme-position test flies straight into the position clamp).
@@ -472,11 +479,15 @@ TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {
     const RolloutResult r = rollout.Decide(in, CoarseLookup{&Wild, &wild});
     CHECK(r.status == RolloutStatus::kOk);
     CHECK((r.flags & kFlagLookupClamped) != 0);
-    // The start lookup is value i of the cycle, clamped.
-    LONGS_EQUAL(std::clamp(kWildValues[i], -amax, amax), r.lookup_action);
+    // The start lookup is the value at the start's grid state, clamped.
+    LONGS_EQUAL(std::clamp(WildValue(wild, r.speed_index, in.grid.ix, in.grid.iy, r.start_heading),
+                           -amax, amax),
+                r.lookup_action);
     CHECK(r.action >= -amax && r.action <= amax);
-    // Every rollout lookup was made: 1 + (2 amax + 1) * samples * steps.
-    LONGS_EQUAL(1 + (2 * amax + 1) * config.samples * config.steps, wild.calls - i);
+    // At most 1 + (2 amax + 1) * samples * steps lookups, and fewer: the rollouts revisit argument
+    // sets, which the memo answers.
+    CHECK(wild.calls >= 2U);
+    CHECK(static_cast<int32_t>(wild.calls) < 1 + (2 * amax + 1) * config.samples * config.steps);
     // The rollouts used the clamped actions: the same result as a lookup that clamps itself.
     WildLookup tame{i, amax};
     const RolloutResult expect = rollout.Decide(in, CoarseLookup{&Wild, &tame});
@@ -562,4 +573,62 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
     ++checked;
   }
   CHECK(checked == 300);
+}
+
+// The rollouts' lookup memo answers every query with the lookup's own (clamped) value, over the
+// whole argument range (ix and iy up to 1022, so the tag's high ix bits matter; headings to 255;
+// speeds to 31) and a pool larger than the memo (so entries are displaced and slots shared).
+namespace {
+struct CountedHash {
+  mutable uint32_t calls = 0;
+  int32_t spread = 0;  // values in [-spread, spread]
+};
+int32_t HashValue(int32_t spread, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
+  uint32_t h = static_cast<uint32_t>(speed) * 0x85EBCA6BU ^
+               static_cast<uint32_t>(ix) * 0xC2B2AE35U ^ static_cast<uint32_t>(iy) * 0x27D4EB2FU ^
+               static_cast<uint32_t>(heading) * 0x165667B1U;
+  h ^= h >> 15;
+  return static_cast<int32_t>(h % static_cast<uint32_t>(2 * spread + 1)) - spread;
+}
+int32_t Hashed(const void* context, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
+  const auto* c = static_cast<const CountedHash*>(context);
+  ++c->calls;
+  return HashValue(c->spread, speed, ix, iy, heading);
+}
+}  // namespace
+
+TEST_GROUP(LookupMemo){};
+
+TEST(LookupMemo, EveryAnswerIsTheLookupsOwnOverTheWholeRange) {
+  std::mt19937 rng(5);
+  constexpr int32_t kPool = 700;
+  std::array<std::array<int32_t, 4>, kPool> pool{};
+  for (auto& q : pool) {
+    q = {static_cast<int32_t>(rng() % 32U), static_cast<int32_t>(rng() % 1023U),
+         static_cast<int32_t>(rng() % 1023U), static_cast<int32_t>(rng() % 256U)};
+  }
+  // Neighbours that differ in one argument only (ix by 256: the same slot bits).
+  pool[1] = pool[0];
+  pool[1][1] = (pool[0][1] + 256) % 1023;
+  pool[2] = pool[0];
+  pool[2][3] = (pool[0][3] + 1) % 256;
+  for (const int32_t amax : {2, 4}) {
+    for (const int32_t spread : {amax, amax + 3}) {
+      CountedHash lookup{0, spread};
+      LookupMemo memo;
+      uint8_t flags = 0;
+      constexpr int32_t kQueries = 20000;
+      for (int32_t i = 0; i < kQueries; ++i) {
+        // Mostly a small working set (hits), sometimes anywhere in the pool (misses, displacing).
+        const auto& q = pool[static_cast<size_t>(i % 7 == 0 ? rng() % kPool : rng() % 64U)];
+        const int32_t got = memo.Action(CoarseLookup{&Hashed, &lookup}, static_cast<uint32_t>(q[0]),
+                                        q[1], q[2], q[3], amax, &flags);
+        LONGS_EQUAL(std::clamp(HashValue(spread, q[0], q[1], q[2], q[3]), -amax, amax), got);
+      }
+      CHECK(lookup.calls > 64U);                                   // Misses happened ...
+      CHECK(lookup.calls < static_cast<uint32_t>(kQueries) / 2U);  // ... and hits.
+      // Out-of-range answers (spread > amax) are flagged, in-range ones are not.
+      LONGS_EQUAL(spread > amax ? kFlagLookupClamped : 0, flags);
+    }
+  }
 }

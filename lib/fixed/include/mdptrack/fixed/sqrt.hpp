@@ -103,19 +103,17 @@ namespace detail {
 
 }  // namespace detail
 
-/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 55 instead of
-/// about 450 Cortex-M4 instructions.
-/// Scaling and overflow: integer in, integer out (< 2^31). n >= 2^62 is clamped to 2^62 - 1.
-/// n is normalised by an even shift 2 h to m = a 2^32 + b in [2^62, 2^64); with s =
-/// floor(sqrt(a)) (detail::IsqrtFloorNormalised32) and rem = a - s^2 <= 2 s, one step of the
-/// Karatsuba square root, s 2^16 + q with q = (rem 2^15 + b / 2^17) / s (a 32-bit division: the
-/// dividend is below 2^32), overestimates sqrt(m) by at most 1 and underestimates it by less
-/// than 2. Scaled back in 32 bits as (s 2^15 + q / 2) / 2^(h - 1) (below 2^31 + 2^15; h >= 1),
-/// within 4 of floor(sqrt(n)), and corrected exactly (at most 8 steps each way; products of
-/// 32-bit factors, (r + 1)^2 < 2^64).
-[[nodiscard]] constexpr uint64_t IsqrtFloorBelow62(uint64_t n_in) {
-  const uint64_t n = n_in < (uint64_t{1} << 62) ? n_in : (uint64_t{1} << 62) - 1U;
-  if (n == 0) return 0;
+/// floor(sqrt(n)) for 0 < n < 2^62 (undefined outside it: no clamp, no zero test), for inner
+/// loops whose squares are bounded (the rollouts': below 2^57); IsqrtFloorBelow62 is the
+/// checked form. About 50 Cortex-M4 instructions.
+/// Scaling and overflow: integer in, integer out (< 2^31). n is normalised by an even shift 2 h
+/// to m = a 2^32 + b in [2^62, 2^64); with s = floor(sqrt(a)) (detail::IsqrtFloorNormalised32)
+/// and rem = a - s^2 <= 2 s, one step of the Karatsuba square root, s 2^16 + q with q = (rem
+/// 2^15 + b / 2^17) / s (a 32-bit division: the dividend is below 2^32), overestimates sqrt(m) by
+/// at most 1 and underestimates it by less than 2. Scaled back in 32 bits as (s 2^15 + q / 2) /
+/// 2^(h - 1) (below 2^31 + 2^15; h >= 1), within 4 of floor(sqrt(n)), and corrected exactly (at
+/// most 8 steps each way; products of 32-bit factors, (r + 1)^2 < 2^64).
+[[nodiscard]] constexpr uint32_t IsqrtFloorPositiveBelow62(uint64_t n) {
   const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 2
   const uint64_t m = n << even_shift;
   const auto a = static_cast<uint32_t>(m >> 32);  // in [2^30, 2^32)
@@ -126,6 +124,14 @@ namespace detail {
   for (int32_t i = 0; i < 8 && uint64_t{r + 1U} * (r + 1U) <= n; ++i) ++r;
   for (int32_t i = 0; i < 8 && uint64_t{r} * r > n; ++i) --r;
   return r;
+}
+
+/// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 55 instead of
+/// about 450 Cortex-M4 instructions. n >= 2^62 is clamped to 2^62 - 1; 0 gives 0; the rest is
+/// IsqrtFloorPositiveBelow62.
+[[nodiscard]] constexpr uint64_t IsqrtFloorBelow62(uint64_t n_in) {
+  const uint64_t n = n_in < (uint64_t{1} << 62) ? n_in : (uint64_t{1} << 62) - 1U;
+  return n == 0 ? 0 : IsqrtFloorPositiveBelow62(n);
 }
 
 /// round(sqrt(x^2 + y^2)) for any int32 pair in the same unit: exact integer arithmetic, no
@@ -164,5 +170,6 @@ static_assert(IsqrtRoundedQ17(4) == (2U << 17));
 static_assert(IsqrtRoundedQ17((1U << 24) - 1) == IsqrtRounded(uint64_t{(1U << 24) - 1} << 34));
 static_assert(IsqrtFloorBelow62(0) == 0 && IsqrtFloorBelow62(1) == 1 && IsqrtFloorBelow62(99) == 9);
 static_assert(IsqrtFloorBelow62((uint64_t{1} << 62) - 1) == (uint64_t{1} << 31) - 1);
+static_assert(IsqrtFloorPositiveBelow62(1) == 1 && IsqrtFloorPositiveBelow62(99) == 9);
 
 }  // namespace mdptrack::fixed

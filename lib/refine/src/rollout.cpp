@@ -300,6 +300,8 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   // Init accepts only heading counts dividing 256, powers of two: k mod m is k & (m - 1).
   const int32_t heading_mask = m - 1;
   const int32_t cell_um = cell_um_;
+  // Init accepts only cells of 0.1 mm and more: RoundDivInt32's zero-divisor case never arises.
+  if (cell_um <= 0) __builtin_unreachable();
   const int32_t center_x = (p.grid_vertices_x - 1) / 2;
   const int32_t center_y = (p.grid_vertices_y - 1) / 2;
   const int32_t last_x = p.grid_vertices_x - 1;

@@ -16,7 +16,9 @@ namespace mdptrack::refine {
 /// The coarse lookup a refinement starts from. Must return the table action in
 /// [-(A-1)/2, (A-1)/2] for table speed index speed_index in [0, target_speed_count), coarse
 /// vertex (ix, iy) in the grid and heading in [0, heading_count) (the engines clamp and wrap
-/// the arguments before calling). Out-of-range returns are clamped and flagged.
+/// the arguments before calling). Out-of-range returns are clamped and flagged. Must be a
+/// function of its arguments for the duration of a decision: the rollouts memoise it
+/// (lookup_memo.hpp) and call it again only for argument sets they have not kept.
 using CoarseLookupFn = int32_t (*)(const void* context, int32_t speed_index, int32_t ix, int32_t iy,
                                    int32_t heading);
 

@@ -19,7 +19,8 @@
 /// +-kMaxRolloutPositionUm), displacements per heading precomputed once per decision from the exact
 /// heading sine table rotated by the sub-index heading offset (Q30), distances in 8 um units
 /// (floor square root), discounts gamma^t in Q30, returns int64 in 8 um * 2^-16 units.
-/// No heap, no float; the work is fixed: (2A+1) * samples * steps lookups.
+/// No heap, no float; the work is bounded: (2A+1) * samples * steps rollout steps, each with a
+/// lookup answered by the decision's memo of the lookup (lookup_memo.hpp) or by the lookup.
 
 #include <array>
 #include <cstdint>
@@ -155,7 +156,7 @@ class RolloutRefiner {
   [[nodiscard]] RolloutStatus Init(const model::ModelParams& params, const RolloutConfig& config);
 
   /// One decision; always a defined action (see RolloutResult). At most
-  /// 1 + (2A+1) * samples * steps lookups.
+  /// 1 + (2A+1) * samples * steps lookups (fewer: repeated argument sets come from the memo).
   [[nodiscard]] RolloutResult Decide(const RolloutInput& input, const CoarseLookup& lookup) const;
 
   /// The config in use after a successful Init() (max_speed_q16 0 replaced by its default).

@@ -295,7 +295,7 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
     step_speed_index[static_cast<size_t>(t)] =
         static_cast<uint8_t>(accel_q16 == 0 ? r.speed_index : NearestSpeedIndex(p, v_q16));
   }
-  LookupMemo memo;
+  LookupMemo memo(p.grid_vertices_x, p.grid_vertices_y, m, p.target_speed_count, amax);
   // Per-decision invariants of the inner loop, in registers rather than reloaded per step.
   // Init accepts only heading counts dividing 256, powers of two: k mod m is k & (m - 1).
   const int32_t heading_mask = m - 1;

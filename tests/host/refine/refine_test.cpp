@@ -575,9 +575,10 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
   CHECK(checked == 300);
 }
 
-// The rollouts' lookup memo answers every query with the lookup's own (clamped) value, over the
-// whole argument range (ix and iy up to 1022, so the tag's high ix bits matter; headings to 255;
-// speeds to 31) and a pool larger than the memo (so entries are displaced and slots shared).
+// The rollouts' lookup memo answers every query with the lookup's own (clamped) value, on models
+// from Table I's size to the largest it serves (where the tag's every bit matters) and on models
+// it does not serve (every query then goes to the lookup), with a pool of argument sets larger
+// than the memo (so entries are displaced and slots shared).
 namespace {
 struct CountedHash {
   mutable uint32_t calls = 0;
@@ -595,40 +596,90 @@ int32_t Hashed(const void* context, int32_t speed, int32_t ix, int32_t iy, int32
   ++c->calls;
   return HashValue(c->spread, speed, ix, iy, heading);
 }
+struct MemoModel {
+  int32_t grid_x, grid_y, headings, speeds, amax;
+  bool served;
+};
 }  // namespace
 
 TEST_GROUP(LookupMemo){};
 
-TEST(LookupMemo, EveryAnswerIsTheLookupsOwnOverTheWholeRange) {
+TEST(LookupMemo, EveryAnswerIsTheLookupsOwn) {
+  constexpr std::array<MemoModel, 6> kModels{{
+      {59, 59, 64, 13, 2, true},        // Table I
+      {127, 127, 256, 1, 3, true},      // 4.13 M argument sets, 7 actions: the largest kind served
+      {3, 3, 4, 1, 0, true},            // the smallest
+      {59, 59, 64, 13, 4, false},       // 9 actions
+      {1023, 1023, 256, 32, 2, false},  // the largest model
+      {129, 127, 256, 1, 2, false},     // just above the state limit
+  }};
   std::mt19937 rng(5);
-  constexpr int32_t kPool = 700;
-  std::array<std::array<int32_t, 4>, kPool> pool{};
-  for (auto& q : pool) {
-    q = {static_cast<int32_t>(rng() % 32U), static_cast<int32_t>(rng() % 1023U),
-         static_cast<int32_t>(rng() % 1023U), static_cast<int32_t>(rng() % 256U)};
-  }
-  // Neighbours that differ in one argument only (ix by 256: the same slot bits).
-  pool[1] = pool[0];
-  pool[1][1] = (pool[0][1] + 256) % 1023;
-  pool[2] = pool[0];
-  pool[2][3] = (pool[0][3] + 1) % 256;
-  for (const int32_t amax : {2, 4}) {
-    for (const int32_t spread : {amax, amax + 3}) {
+  for (const MemoModel& mm : kModels) {
+    constexpr int32_t kPool = 1024;
+    static std::array<std::array<int32_t, 4>, kPool> pool;  // 16 KiB: static on firmware
+    const auto draw = [&](int32_t n) {
+      return static_cast<int32_t>(rng() % static_cast<uint32_t>(n));
+    };
+    for (auto& q : pool) q = {draw(mm.speeds), draw(mm.grid_x), draw(mm.grid_y), draw(mm.headings)};
+    // The extreme corners.
+    pool[0] = {mm.speeds - 1, mm.grid_x - 1, mm.grid_y - 1, mm.headings - 1};
+    pool[1] = {0, 0, 0, 0};
+    // Pairs that share a slot, their numbers' tags one bit apart (each pair queried in turn in
+    // the working set below): a tag compare that dropped a bit would answer one with the other's.
+    const auto sets = static_cast<uint32_t>(mm.grid_x * mm.grid_y * mm.headings * mm.speeds);
+    const auto args_of = [&](uint32_t state) {
+      std::array<int32_t, 4> q{};
+      q[3] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.headings));
+      state /= static_cast<uint32_t>(mm.headings);
+      q[1] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.grid_x));
+      state /= static_cast<uint32_t>(mm.grid_x);
+      q[2] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.grid_y));
+      q[0] = static_cast<int32_t>(state / static_cast<uint32_t>(mm.grid_y));
+      return q;
+    };
+    size_t next = 2;
+    for (uint32_t bit = 0; bit < 13 && next + 1 < 128; ++bit) {
+      for (int32_t tries = 0; tries < 4 && next + 1 < 128; ++tries) {
+        const auto first = static_cast<uint32_t>(rng() % sets);
+        const uint32_t tag = (first >> kLookupMemoSlotBits) ^ (1U << bit);
+        // The number with that tag in first's slot.
+        const uint32_t low =
+            (LookupMemo::Slot(tag << kLookupMemoSlotBits) ^ LookupMemo::Slot(first)) &
+            (kLookupMemoSlots - 1U);
+        const uint32_t second = tag << kLookupMemoSlotBits | low;
+        if (second >= sets) continue;
+        CHECK(LookupMemo::Slot(second) == LookupMemo::Slot(first));
+        pool[next++] = args_of(first);
+        pool[next++] = args_of(second);
+      }
+    }
+    for (const int32_t spread : {mm.amax, mm.amax + 3}) {
       CountedHash lookup{0, spread};
-      LookupMemo memo;
+      LookupMemo memo(mm.grid_x, mm.grid_y, mm.headings, mm.speeds, mm.amax);
+      CHECK(memo.enabled() == mm.served);
       uint8_t flags = 0;
       constexpr int32_t kQueries = 20000;
       for (int32_t i = 0; i < kQueries; ++i) {
         // Mostly a small working set (hits), sometimes anywhere in the pool (misses, displacing).
-        const auto& q = pool[static_cast<size_t>(i % 7 == 0 ? rng() % kPool : rng() % 64U)];
-        const int32_t got = memo.Action(CoarseLookup{&Hashed, &lookup}, static_cast<uint32_t>(q[0]),
-                                        q[1], q[2], q[3], amax, &flags);
-        LONGS_EQUAL(std::clamp(HashValue(spread, q[0], q[1], q[2], q[3]), -amax, amax), got);
+        // Two of five queries walk the same-slot pairs.
+        const auto i_z = static_cast<size_t>(i);
+        const size_t at = i % 5 == 0              ? rng() % kPool
+                          : i % 5 < 3 && next > 2 ? 2 + i_z % (next - 2)
+                                                  : rng() % 128U;
+        const auto& q = pool[at];
+        const int32_t got =
+            memo.Action(CoarseLookup{&Hashed, &lookup}, q[0], q[1], q[2], q[3], mm.amax, &flags);
+        LONGS_EQUAL(std::clamp(HashValue(spread, q[0], q[1], q[2], q[3]), -mm.amax, mm.amax), got);
       }
-      CHECK(lookup.calls > 64U);                                   // Misses happened ...
-      CHECK(lookup.calls < static_cast<uint32_t>(kQueries) / 2U);  // ... and hits.
+      if (mm.served) {
+        // Misses happened (on the smallest model, once per argument set), and hits.
+        CHECK(lookup.calls >= std::min<uint32_t>(sets / 2U, 128U));
+        CHECK(lookup.calls < static_cast<uint32_t>(kQueries) * 4U / 5U);
+      } else {
+        LONGS_EQUAL(kQueries, lookup.calls);
+      }
       // Out-of-range answers (spread > amax) are flagged, in-range ones are not.
-      LONGS_EQUAL(spread > amax ? kFlagLookupClamped : 0, flags);
+      LONGS_EQUAL(spread > mm.amax ? kFlagLookupClamped : 0, flags);
     }
   }
 }

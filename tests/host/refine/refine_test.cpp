@@ -626,7 +626,10 @@ TEST(LookupMemo, EveryAnswerIsTheLookupsOwn) {
     pool[1] = {0, 0, 0, 0};
     // Pairs that share a slot, their numbers' tags one bit apart (each pair queried in turn in
     // the working set below): a tag compare that dropped a bit would answer one with the other's.
-    const auto sets = static_cast<uint32_t>(mm.grid_x * mm.grid_y * mm.headings * mm.speeds);
+    // Argument sets: below 2^32 on the served models (the pairs are built on those only).
+    const uint64_t sets = uint64_t{static_cast<uint32_t>(mm.grid_x)} *
+                          static_cast<uint32_t>(mm.grid_y) * static_cast<uint32_t>(mm.headings) *
+                          static_cast<uint32_t>(mm.speeds);
     const auto args_of = [&](uint32_t state) {
       std::array<int32_t, 4> q{};
       q[3] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.headings));
@@ -638,7 +641,7 @@ TEST(LookupMemo, EveryAnswerIsTheLookupsOwn) {
       return q;
     };
     size_t next = 2;
-    for (uint32_t bit = 0; bit < 13 && next + 1 < 128; ++bit) {
+    for (uint32_t bit = 0; mm.served && bit < 13 && next + 1 < 128; ++bit) {
       for (int32_t tries = 0; tries < 4 && next + 1 < 128; ++tries) {
         const auto first = static_cast<uint32_t>(rng() % sets);
         const uint32_t tag = (first >> kLookupMemoSlotBits) ^ (1U << bit);
@@ -673,7 +676,7 @@ TEST(LookupMemo, EveryAnswerIsTheLookupsOwn) {
       }
       if (mm.served) {
         // Misses happened (on the smallest model, once per argument set), and hits.
-        CHECK(lookup.calls >= std::min<uint32_t>(sets / 2U, 128U));
+        CHECK(lookup.calls >= std::min<uint64_t>(sets / 2U, 128U));
         CHECK(lookup.calls < static_cast<uint32_t>(kQueries) * 4U / 5U);
       } else {
         LONGS_EQUAL(kQueries, lookup.calls);

@@ -310,8 +310,9 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const uint32_t keep_threshold = keep_threshold_;
   const uint32_t plus_threshold = plus_threshold_;
   // The largest UAV step and target travel: a sample whose drift fits beside their sum in int32
-  // steps in 32 bits (|u| <= 100 m and |v dt| <= 1000 m per step, so every sample without drift
-  // and every Table I sample); only extreme models and spreads need the int64 sums.
+  // steps in 32 bits. With |u| <= 100 m and |v dt| <= 1000 m per step (Init, the speed clamp)
+  // and a drift of at most 2 * 3.46 * 10 m/s for at most 10 s, every sample does for every m
+  // but 256, which steps with the wrapped index and the int64 sums.
   uint64_t max_u_um = 0;
   uint64_t max_travel_um = 0;
   for (int32_t j = 0; j < m; ++j) {

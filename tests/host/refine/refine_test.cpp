@@ -16,6 +16,7 @@
 #include "mdptrack/fixed/angle.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/refine/corridor.hpp"
+#include "mdptrack/refine/lookup_memo.hpp"
 #include "mdptrack/refine/result_checksum.hpp"
 #include "mdptrack/refine/rollout.hpp"
 #include "mdptrack/table/policy_table.hpp"
@@ -181,18 +182,24 @@ int32_t Recording(const void* context, int32_t speed_index, int32_t ix, int32_t 
   return r->inner.fn(r->inner.context, speed_index, ix, iy, heading);
 }
 
-// A lookup returning out-of-range actions, cycling through kWildValues from `calls`; with
-// clamp_to > 0 the same values clamped to +-clamp_to (what the rollouts must use).
+// A lookup returning out-of-range actions, a function of its arguments (CoarseLookupFn's
+// contract): kWildValues at (offset + speed + ix + iy + heading) mod 5; with clamp_to > 0 the same
+// values clamped to +-clamp_to (what the rollouts must use). Counts its calls.
 constexpr std::array<int32_t, 5> kWildValues{7, -9, std::numeric_limits<int32_t>::max(),
                                              std::numeric_limits<int32_t>::min(), 3};
 struct WildLookup {
-  mutable uint32_t calls = 0;
+  uint32_t offset = 0;
   int32_t clamp_to = 0;
+  mutable uint32_t calls = 0;
 };
-int32_t Wild(const void* context, int32_t, int32_t, int32_t, int32_t) {
+int32_t WildValue(const WildLookup& w, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
+  const int32_t v = kWildValues[(w.offset + static_cast<uint32_t>(speed + ix + iy + heading)) % 5U];
+  return w.clamp_to > 0 ? std::clamp(v, -w.clamp_to, w.clamp_to) : v;
+}
+int32_t Wild(const void* context, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
   const auto* w = static_cast<const WildLookup*>(context);
-  const int32_t v = kWildValues[w->calls++ % kWildValues.size()];
-  return w->clamp_to > 0 ? std::clamp(v, -w->clamp_to, w->clamp_to) : v;
+  ++w->calls;
+  return WildValue(*w, speed, ix, iy, heading);
 }
 
 // Keeps the heading (the extreme-position test flies straight into the position clamp).
@@ -472,11 +479,15 @@ TEST(Rollout, OutOfRangeLookupActionsAreClampedAndFlagged) {
     const RolloutResult r = rollout.Decide(in, CoarseLookup{&Wild, &wild});
     CHECK(r.status == RolloutStatus::kOk);
     CHECK((r.flags & kFlagLookupClamped) != 0);
-    // The start lookup is value i of the cycle, clamped.
-    LONGS_EQUAL(std::clamp(kWildValues[i], -amax, amax), r.lookup_action);
+    // The start lookup is the value at the start's grid state, clamped.
+    LONGS_EQUAL(std::clamp(WildValue(wild, r.speed_index, in.grid.ix, in.grid.iy, r.start_heading),
+                           -amax, amax),
+                r.lookup_action);
     CHECK(r.action >= -amax && r.action <= amax);
-    // Every rollout lookup was made: 1 + (2 amax + 1) * samples * steps.
-    LONGS_EQUAL(1 + (2 * amax + 1) * config.samples * config.steps, wild.calls - i);
+    // At most 1 + (2 amax + 1) * samples * steps lookups, and fewer: the rollouts revisit argument
+    // sets, which the memo answers.
+    CHECK(wild.calls >= 2U);
+    CHECK(static_cast<int32_t>(wild.calls) < 1 + (2 * amax + 1) * config.samples * config.steps);
     // The rollouts used the clamped actions: the same result as a lookup that clamps itself.
     WildLookup tame{i, amax};
     const RolloutResult expect = rollout.Decide(in, CoarseLookup{&Wild, &tame});
@@ -562,4 +573,116 @@ TEST(Refine, CommittedBenchmarkCasesMatchThisLibrary) {
     ++checked;
   }
   CHECK(checked == 300);
+}
+
+// The rollouts' lookup memo answers every query with the lookup's own (clamped) value, on models
+// from Table I's size to the largest it serves (where the tag's every bit matters) and on models
+// it does not serve (every query then goes to the lookup), with a pool of argument sets larger
+// than the memo (so entries are displaced and slots shared).
+namespace {
+struct CountedHash {
+  mutable uint32_t calls = 0;
+  int32_t spread = 0;  // values in [-spread, spread]
+};
+int32_t HashValue(int32_t spread, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
+  uint32_t h = static_cast<uint32_t>(speed) * 0x85EBCA6BU ^
+               static_cast<uint32_t>(ix) * 0xC2B2AE35U ^ static_cast<uint32_t>(iy) * 0x27D4EB2FU ^
+               static_cast<uint32_t>(heading) * 0x165667B1U;
+  h ^= h >> 15;
+  return static_cast<int32_t>(h % static_cast<uint32_t>(2 * spread + 1)) - spread;
+}
+int32_t Hashed(const void* context, int32_t speed, int32_t ix, int32_t iy, int32_t heading) {
+  const auto* c = static_cast<const CountedHash*>(context);
+  ++c->calls;
+  return HashValue(c->spread, speed, ix, iy, heading);
+}
+struct MemoModel {
+  int32_t grid_x, grid_y, headings, speeds, amax;
+  bool served;
+};
+}  // namespace
+
+TEST_GROUP(LookupMemo){};
+
+TEST(LookupMemo, EveryAnswerIsTheLookupsOwn) {
+  constexpr std::array<MemoModel, 6> kModels{{
+      {59, 59, 64, 13, 2, true},        // Table I
+      {127, 127, 256, 1, 3, true},      // 4.13 M argument sets, 7 actions: the largest kind served
+      {3, 3, 4, 1, 0, true},            // the smallest
+      {59, 59, 64, 13, 4, false},       // 9 actions
+      {1023, 1023, 256, 32, 2, false},  // the largest model
+      {129, 127, 256, 1, 2, false},     // just above the state limit
+  }};
+  std::mt19937 rng(5);
+  for (const MemoModel& mm : kModels) {
+    constexpr int32_t kPool = 1024;
+    static std::array<std::array<int32_t, 4>, kPool> pool;  // 16 KiB: static on firmware
+    const auto draw = [&](int32_t n) {
+      return static_cast<int32_t>(rng() % static_cast<uint32_t>(n));
+    };
+    for (auto& q : pool) q = {draw(mm.speeds), draw(mm.grid_x), draw(mm.grid_y), draw(mm.headings)};
+    // The extreme corners.
+    pool[0] = {mm.speeds - 1, mm.grid_x - 1, mm.grid_y - 1, mm.headings - 1};
+    pool[1] = {0, 0, 0, 0};
+    // Pairs that share a slot, their numbers' tags one bit apart (each pair queried in turn in
+    // the working set below): a tag compare that dropped a bit would answer one with the other's.
+    // Argument sets: below 2^32 on the served models (the pairs are built on those only).
+    const uint64_t sets = uint64_t{static_cast<uint32_t>(mm.grid_x)} *
+                          static_cast<uint32_t>(mm.grid_y) * static_cast<uint32_t>(mm.headings) *
+                          static_cast<uint32_t>(mm.speeds);
+    const auto args_of = [&](uint32_t state) {
+      std::array<int32_t, 4> q{};
+      q[3] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.headings));
+      state /= static_cast<uint32_t>(mm.headings);
+      q[1] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.grid_x));
+      state /= static_cast<uint32_t>(mm.grid_x);
+      q[2] = static_cast<int32_t>(state % static_cast<uint32_t>(mm.grid_y));
+      q[0] = static_cast<int32_t>(state / static_cast<uint32_t>(mm.grid_y));
+      return q;
+    };
+    size_t next = 2;
+    for (uint32_t bit = 0; mm.served && bit < 13 && next + 1 < 128; ++bit) {
+      for (int32_t tries = 0; tries < 4 && next + 1 < 128; ++tries) {
+        const auto first = static_cast<uint32_t>(rng() % sets);
+        const uint32_t tag = (first >> kLookupMemoSlotBits) ^ (1U << bit);
+        // The number with that tag in first's slot.
+        const uint32_t low =
+            (LookupMemo::Slot(tag << kLookupMemoSlotBits) ^ LookupMemo::Slot(first)) &
+            (kLookupMemoSlots - 1U);
+        const uint32_t second = tag << kLookupMemoSlotBits | low;
+        if (second >= sets) continue;
+        CHECK(LookupMemo::Slot(second) == LookupMemo::Slot(first));
+        pool[next++] = args_of(first);
+        pool[next++] = args_of(second);
+      }
+    }
+    for (const int32_t spread : {mm.amax, mm.amax + 3}) {
+      CountedHash lookup{0, spread};
+      LookupMemo memo(mm.grid_x, mm.grid_y, mm.headings, mm.speeds, mm.amax);
+      CHECK(memo.enabled() == mm.served);
+      uint8_t flags = 0;
+      constexpr int32_t kQueries = 20000;
+      for (int32_t i = 0; i < kQueries; ++i) {
+        // Mostly a small working set (hits), sometimes anywhere in the pool (misses, displacing).
+        // Two of five queries walk the same-slot pairs.
+        const auto i_z = static_cast<size_t>(i);
+        const size_t at = i % 5 == 0              ? rng() % kPool
+                          : i % 5 < 3 && next > 2 ? 2 + i_z % (next - 2)
+                                                  : rng() % 128U;
+        const auto& q = pool[at];
+        const int32_t got =
+            memo.Action(CoarseLookup{&Hashed, &lookup}, q[0], q[1], q[2], q[3], mm.amax, &flags);
+        LONGS_EQUAL(std::clamp(HashValue(spread, q[0], q[1], q[2], q[3]), -mm.amax, mm.amax), got);
+      }
+      if (mm.served) {
+        // Misses happened (on the smallest model, once per argument set), and hits.
+        CHECK(lookup.calls >= std::min<uint64_t>(sets / 2U, 128U));
+        CHECK(lookup.calls < static_cast<uint32_t>(kQueries) * 4U / 5U);
+      } else {
+        LONGS_EQUAL(kQueries, lookup.calls);
+      }
+      // Out-of-range answers (spread > amax) are flagged, in-range ones are not.
+      LONGS_EQUAL(spread > mm.amax ? kFlagLookupClamped : 0, flags);
+    }
+  }
 }

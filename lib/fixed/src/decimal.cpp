@@ -10,14 +10,17 @@ std::size_t FormatQ16Decimal(int32_t value_q16, char* out, std::size_t capacity_
   const uint32_t magnitude =
       negative ? 0U - static_cast<uint32_t>(value_q16) : static_cast<uint32_t>(value_q16);
   if (negative) out[n++] = '-';
+  // The integer part, at most 32768: five digits, written without its leading zeros (one
+  // digit at least).
   uint32_t integer = magnitude >> 16U;
   char digits[5];
-  std::size_t d = 0;
-  do {  // <= 5 digits: integer <= 32768.
-    digits[d++] = static_cast<char>('0' + integer % 10U);
+  for (int k = 4; k >= 0; --k) {
+    digits[k] = static_cast<char>('0' + integer % 10U);
     integer /= 10U;
-  } while (integer != 0 && d < sizeof digits);
-  while (d > 0) out[n++] = digits[--d];
+  }
+  std::size_t first = 0;
+  while (first < 4 && digits[first] == '0') ++first;
+  for (std::size_t k = first; k < 5; ++k) out[n++] = digits[k];
   out[n++] = '.';
   // frac / 2^16 = frac * 5^16 / 10^16: exactly 16 decimal digits.
   uint64_t frac = uint64_t{magnitude & 0xffffU} * 152587890625ULL;

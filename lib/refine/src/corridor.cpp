@@ -86,11 +86,12 @@ CorridorStatus CorridorRefiner::Init(const model::ModelParams& p, const Corridor
   initialised_ = false;
   if (model::Validate(p) != model::ModelStatus::kOk) return CorridorStatus::kBadModel;
   if (256 % p.heading_count != 0) return CorridorStatus::kBadModel;
+  // Every valid model has MaxActionSteps >= 0, so a negative shape max_action_steps is
+  // refused here too.
   if (model::MaxActionSteps(p) > shape_.max_action_steps) return CorridorStatus::kBadModel;
   const CorridorShape& s = shape_;
   if (s.horizon_steps < 1 || s.horizon_steps > 64 || s.half_width_cells < 1 ||
-      s.half_width_cells > 32 || s.half_band_headings < 1 || s.half_band_headings > 32 ||
-      s.max_action_steps < 0) {
+      s.half_width_cells > 32 || s.half_band_headings < 1 || s.half_band_headings > 32) {
     return CorridorStatus::kBadConfig;
   }
   const auto cells = Idx((2 * s.half_width_cells + 1) * (2 * s.half_width_cells + 1));

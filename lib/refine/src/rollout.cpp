@@ -175,10 +175,12 @@ RolloutStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutCon
   initialised_ = false;
   if (model::Validate(p) != model::ModelStatus::kOk) return RolloutStatus::kBadModel;
   if (256 % p.heading_count != 0) return RolloutStatus::kBadModel;
-  if (model::MaxActionSteps(p) > (kMaxActionsRefine - 1) / 2) return RolloutStatus::kBadModel;
+  // A valid model has at most kMaxActions actions, which the rollouts' arrays hold; and a
+  // positive UAV step and cell (model::Validate: speed >= 1 m/s, step >= 10 ms, cell >= 0.1 m).
+  static_assert(kMaxActionsRefine == model::kMaxActions);
   const int64_t u_step_um = int64_t{p.uav_speed_mm_s} * p.step_ms;
   const int64_t cell_um = int64_t{p.cell_mm} * 1000;
-  if (u_step_um <= 0 || u_step_um > 100'000'000 || cell_um <= 0 || cell_um > 100'000'000) {
+  if (u_step_um > 100'000'000 || cell_um > 100'000'000) {
     return RolloutStatus::kBadModel;  // > 100 m per step or per cell: outside the um ranges.
   }
   // A sensor range above 10 km could overflow reward * gamma^t (int64, 8 um * Q30); the

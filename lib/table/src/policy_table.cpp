@@ -84,9 +84,6 @@ TableStatus CheckHeader(std::span<const uint8_t> blob, TableHeader* h) {
   if (h->total_bytes != blob.size()) return TableStatus::kBadTotalSize;
   if (HeaderCrc(blob) != h->header_crc) return TableStatus::kBadHeaderCrc;
   if (Crc32(blob.subspan(kHeaderBytes)) != h->payload_crc) return TableStatus::kBadPayloadCrc;
-  for (uint32_t i = offsets::kReservedBegin; i < kHeaderBytes; ++i) {
-    if (blob[i] != 0U) return TableStatus::kBadHeaderSize;
-  }
   if (model::Validate(h->params) != model::ModelStatus::kOk) return TableStatus::kBadModel;
   if (model::ModelHash(h->params) != h->model_hash) return TableStatus::kBadModelHash;
   const model::ModelParams& p = h->params;

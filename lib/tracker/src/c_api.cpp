@@ -137,11 +137,10 @@ mdptrack_status Prepare(const uint8_t* table_blob, size_t table_bytes, int32_t c
     config.estimator_config.obs_noise_mode = mdptrack::estimate::ObsNoiseMode::kStated;
   }
   // Every refusal is MDPTRACK_ERR_TRACKER_CONFIG, whichever stage refused (InitStatus names
-  // it on the C++ side).
+  // it on the C++ side). The stated sigma is the only setting a caller gives; the motion
+  // trend is DefaultConfig's, which Tracker::Init accepts in every mode.
   if (mdptrack::estimate::Validate(config.estimator_config) !=
-          mdptrack::estimate::ConfigStatus::kOk ||
-      mdptrack::estimate::Validate(config.motion_trend) !=
-          mdptrack::estimate::MotionTrendStatus::kOk) {
+      mdptrack::estimate::ConfigStatus::kOk) {
     return MDPTRACK_ERR_TRACKER_CONFIG;
   }
   return MDPTRACK_OK;

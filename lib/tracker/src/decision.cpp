@@ -100,18 +100,14 @@ void ActionDecider::Decide(const frame::TargetFrameState& state, const frame::Gr
 void ActionDecider::DecideCorridor(const frame::TargetFrameState& state,
                                    const frame::GridState& grid, const refine::CoarseLookup& lookup,
                                    Decision* decision) {
-  if (corridor_ == nullptr) {
-    // Init() refused kCorridor without an arena; a default report (kNotInitialised) falls back
-    // to the lookup action anyway.
-    decision->corridor_ = refine::CorridorResult{};
-  } else {
-    refine::CorridorInput input;
-    input.x_q16 = state.x_m.raw();
-    input.y_q16 = state.y_m.raw();
-    input.heading_index = grid.heading;
-    input.speed_q16 = state.speed_m_s.raw();
-    decision->corridor_ = corridor_->decide_(corridor_->refiner_, input, lookup);
-  }
+  // engine_ is kCorridor only with an arena: Init() sets both together, after refusing
+  // kCorridor without one, and resets both first.
+  refine::CorridorInput input;
+  input.x_q16 = state.x_m.raw();
+  input.y_q16 = state.y_m.raw();
+  input.heading_index = grid.heading;
+  input.speed_q16 = state.speed_m_s.raw();
+  decision->corridor_ = corridor_->decide_(corridor_->refiner_, input, lookup);
   decision->Settle(decision->corridor_.status == refine::CorridorStatus::kOk,
                    decision->corridor_.action);
 }

@@ -1,6 +1,8 @@
 #include "mdptrack/tracker/tracker.hpp"
 
 #include <algorithm>
+#include <cstddef>
+#include <iterator>
 
 #include "mdptrack/fixed/rounding.hpp"
 
@@ -37,25 +39,32 @@ constexpr InitStatus FromMotion(estimate::MotionEstimatorStatus status) {
     case estimate::MotionEstimatorStatus::kBadEstimatorConfig:
       return InitStatus::kBadEstimatorConfig;
     case estimate::MotionEstimatorStatus::kBadTrendConfig:
+    default:  // MotionEstimator::Init returns only the values above.
       return InitStatus::kBadMotionConfig;
   }
-  return InitStatus::kBadMotionConfig;
 }
 
+// Every known mode has an engine, so the decision stage never refuses the engine of a mode
+// that Init() let through (kBadEngine cannot come back from it).
+static_assert(StagesOf(ControllerMode::kOnline).engine != DecisionEngine::kNone &&
+              StagesOf(ControllerMode::kLookup).engine != DecisionEngine::kNone &&
+              StagesOf(ControllerMode::kCorridor).engine != DecisionEngine::kNone &&
+              StagesOf(ControllerMode::kRollout).engine != DecisionEngine::kNone);
+
+/// The InitStatus of each DecisionStatus, indexed by its value (kBadEngine's is the mode's,
+/// for completeness: it cannot occur, above).
+constexpr InitStatus kFromDecision[] = {
+    InitStatus::kOk, InitStatus::kBadControllerMode, InitStatus::kNoCorridorArena,
+    InitStatus::kBadCorridorConfig, InitStatus::kBadRolloutConfig};
+static_assert(static_cast<int>(DecisionStatus::kOk) == 0 &&
+              static_cast<int>(DecisionStatus::kBadEngine) == 1 &&
+              static_cast<int>(DecisionStatus::kNoCorridorArena) == 2 &&
+              static_cast<int>(DecisionStatus::kBadCorridorConfig) == 3 &&
+              static_cast<int>(DecisionStatus::kBadRolloutConfig) == 4 &&
+              std::size(kFromDecision) == 5);
+
 constexpr InitStatus FromDecision(DecisionStatus status) {
-  switch (status) {
-    case DecisionStatus::kOk:
-      return InitStatus::kOk;
-    case DecisionStatus::kBadEngine:
-      return InitStatus::kBadControllerMode;
-    case DecisionStatus::kNoCorridorArena:
-      return InitStatus::kNoCorridorArena;
-    case DecisionStatus::kBadCorridorConfig:
-      return InitStatus::kBadCorridorConfig;
-    case DecisionStatus::kBadRolloutConfig:
-      return InitStatus::kBadRolloutConfig;
-  }
-  return InitStatus::kBadControllerMode;
+  return kFromDecision[static_cast<size_t>(status)];
 }
 
 /// The flags the estimator's step raises.

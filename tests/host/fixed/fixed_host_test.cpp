@@ -55,6 +55,9 @@ TEST(FixedDecimal, EveryQ16ReadsBackExactlyAndTheEdgesAreSpelledOut) {
   STRCMP_EQUAL("32767.9999847412109375", text(INT32_MAX).c_str());
   STRCMP_EQUAL("-32768.0", text(INT32_MIN).c_str());
   STRCMP_EQUAL("0.19635009765625", text(12868).c_str());  // 2 actions of 2 pi / 64
+  // Only leading zeros of the integer part are dropped.
+  STRCMP_EQUAL("100.5", text(100 * 65536 + 32768).c_str());
+  STRCMP_EQUAL("-7.25", text(-(7 * 65536 + 16384)).c_str());
   std::mt19937 rng(5);
   for (int i = 0; i < 20000; ++i) {
     const auto v = static_cast<int32_t>(rng());

@@ -21,7 +21,8 @@ std::vector<uint8_t> Table1Copy() {
   return std::vector<uint8_t>(blob.begin(), blob.end());
 }
 
-/// Decodes every state of every speed; every action must stay in the model's range.
+/// Decodes every state of every speed; every action must stay in the model's range, and the
+/// refinement's entry point (ActionOf, a second copy of the decoder) must agree.
 void DecodeEverything(const TableView& view) {
   const int32_t limit = (view.action_count - 1) / 2;
   for (int32_t s = 0; s < view.speed_count; ++s) {
@@ -30,6 +31,7 @@ void DecodeEverything(const TableView& view) {
         for (int32_t ix = 0; ix < view.grid_x; ++ix) {
           const int32_t a = Action(view, s, ix, iy, k);
           if (a < -limit || a > limit) FAIL("action out of range");
+          if (ActionOf(&view, s, ix, iy, k) != a) FAIL("ActionOf differs from Action");
         }
       }
     }
@@ -159,6 +161,13 @@ TEST(TableScrub, AnUnboundScrubSaysSo) {
   TableScrub scrub;
   ENUMS_EQUAL_INT(static_cast<int>(ScrubStatus::kNotBound), static_cast<int>(scrub.Step(64)));
   scrub.Bind(TableView{});
+  ENUMS_EQUAL_INT(static_cast<int>(ScrubStatus::kNotBound), static_cast<int>(scrub.Step(64)));
+  // A view shorter than a header (never a loaded one) is not bound either.
+  const std::vector<uint8_t> copy = Table1Copy();
+  TableView short_view;
+  ENUMS_EQUAL_INT(0, static_cast<int>(Load(copy, &short_view)));
+  short_view.total_bytes = kHeaderBytes - 1;
+  scrub.Bind(short_view);
   ENUMS_EQUAL_INT(static_cast<int>(ScrubStatus::kNotBound), static_cast<int>(scrub.Step(64)));
   STRCMP_EQUAL("not_bound", ScrubStatusName(ScrubStatus::kNotBound));
   STRCMP_EQUAL("corrupt", ScrubStatusName(ScrubStatus::kCorrupt));

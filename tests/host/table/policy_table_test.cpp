@@ -113,9 +113,15 @@ TEST(PolicyTable, OutOfRangeArgumentsAndEmptyViewGiveZero) {
   ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(packed.blob, &view)));
   const int32_t bad[][4] = {{-1, 0, 0, 0}, {3, 0, 0, 0},  {0, -1, 0, 0}, {0, 15, 0, 0},
                             {0, 0, -1, 0}, {0, 0, 11, 0}, {0, 0, 0, -1}, {0, 0, 0, 16}};
-  for (const auto& b : bad) LONGS_EQUAL(0, Action(view, b[0], b[1], b[2], b[3]));
+  // The refinement's entry point (ActionOf) has the same guards: it is a second copy of the
+  // decoder.
+  for (const auto& b : bad) {
+    LONGS_EQUAL(0, Action(view, b[0], b[1], b[2], b[3]));
+    LONGS_EQUAL(0, ActionOf(&view, b[0], b[1], b[2], b[3]));
+  }
   const TableView empty;
   LONGS_EQUAL(0, Action(empty, 0, 0, 0, 0));
+  LONGS_EQUAL(0, ActionOf(&empty, 0, 0, 0, 0));
 }
 
 TEST(PolicyTable, EncoderRefusesBadPolicies) {

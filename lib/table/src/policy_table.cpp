@@ -84,6 +84,9 @@ TableStatus CheckHeader(std::span<const uint8_t> blob, TableHeader* h) {
   if (h->total_bytes != blob.size()) return TableStatus::kBadTotalSize;
   if (HeaderCrc(blob) != h->header_crc) return TableStatus::kBadHeaderCrc;
   if (Crc32(blob.subspan(kHeaderBytes)) != h->payload_crc) return TableStatus::kBadPayloadCrc;
+  // Format v4 reserves no header bytes (step_bits, its last field, ends the header), so there
+  // are none to check here; a version that reserves some must check them zero.
+  static_assert(offsets::kReservedBegin == kHeaderBytes);
   if (model::Validate(h->params) != model::ModelStatus::kOk) return TableStatus::kBadModel;
   if (model::ModelHash(h->params) != h->model_hash) return TableStatus::kBadModelHash;
   const model::ModelParams& p = h->params;

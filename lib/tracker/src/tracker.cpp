@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstddef>
-#include <iterator>
 
 #include "mdptrack/fixed/rounding.hpp"
 
@@ -61,7 +60,7 @@ static_assert(static_cast<int>(DecisionStatus::kOk) == 0 &&
               static_cast<int>(DecisionStatus::kNoCorridorArena) == 2 &&
               static_cast<int>(DecisionStatus::kBadCorridorConfig) == 3 &&
               static_cast<int>(DecisionStatus::kBadRolloutConfig) == 4 &&
-              std::size(kFromDecision) == 5);
+              sizeof kFromDecision / sizeof kFromDecision[0] == 5);
 
 constexpr InitStatus FromDecision(DecisionStatus status) {
   return kFromDecision[static_cast<size_t>(status)];

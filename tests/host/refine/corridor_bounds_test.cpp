@@ -79,47 +79,27 @@ TEST(CorridorBounds, ShapeOutsideItsRangesIsRefused) {
 // Each span of the arena one element short is refused (kBadConfig).
 TEST(CorridorBounds, EachArenaSpanTooSmallIsRefused) {
   Arena arena(kShape);
-  for (int span = 0; span < 11; ++span) {
+  using Span = std::span<int32_t> CorridorArenaView::*;
+  const Span spans[] = {
+      &CorridorArenaView::value,    &CorridorArenaView::blur,    &CorridorArenaView::spread,
+      &CorridorArenaView::reward,   &CorridorArenaView::tail,    &CorridorArenaView::center_x,
+      &CorridorArenaView::center_y, &CorridorArenaView::heading, &CorridorArenaView::action};
+  for (const Span span : spans) {
     CorridorArenaView view = arena.View();
-    switch (span) {
-      case 0:
-        view.value = view.value.first(view.value.size() - 1);
-        break;
-      case 1:
-        view.blur = view.blur.first(view.blur.size() - 1);
-        break;
-      case 2:
-        view.spread = view.spread.first(view.spread.size() - 1);
-        break;
-      case 3:
-        view.reward = view.reward.first(view.reward.size() - 1);
-        break;
-      case 4:
-        view.tail = view.tail.first(view.tail.size() - 1);
-        break;
-      case 5:
-        view.center_x = view.center_x.first(view.center_x.size() - 1);
-        break;
-      case 6:
-        view.center_y = view.center_y.first(view.center_y.size() - 1);
-        break;
-      case 7:
-        view.heading = view.heading.first(view.heading.size() - 1);
-        break;
-      case 8:
-        view.action = view.action.first(view.action.size() - 1);
-        break;
-      case 9:
-        view.stencil = view.stencil.first(static_cast<size_t>(params.heading_count) - 1);
-        break;
-      default:
-        view.stencil_valid =
-            view.stencil_valid.first(static_cast<size_t>(params.heading_count) - 1);
-        break;
-    }
+    view.*span = (view.*span).first((view.*span).size() - 1);
     CorridorRefiner refiner(kShape, view);
     CHECK(refiner.Init(params, config) == CorridorStatus::kBadConfig);
   }
+  // The stencils need one entry per model heading.
+  const auto headings = static_cast<size_t>(params.heading_count);
+  CorridorArenaView view = arena.View();
+  view.stencil = view.stencil.first(headings - 1);
+  CorridorRefiner short_stencil(kShape, view);
+  CHECK(short_stencil.Init(params, config) == CorridorStatus::kBadConfig);
+  view = arena.View();
+  view.stencil_valid = view.stencil_valid.first(headings - 1);
+  CorridorRefiner short_valid(kShape, view);
+  CHECK(short_valid.Init(params, config) == CorridorStatus::kBadConfig);
 }
 
 // Each config bound, one beyond it (kBadConfig); the bounds themselves are accepted.

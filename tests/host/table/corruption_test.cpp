@@ -173,6 +173,17 @@ TEST(TableCorruption, CountAreaReachingIntoTheLeadPaddingIsRefused) {
   }
 }
 
+// A header whose CRC was recomputed over a changed model hash: the model is valid, its hash
+// is not the stored one.
+TEST(TableCorruption, AModelHashThatDoesNotMatchIsRefused) {
+  std::vector<uint8_t> bad = SmallBlob();
+  bad[offsets::kModelHash] = static_cast<uint8_t>(bad[offsets::kModelHash] ^ 0x01);
+  StoreU32(bad.data() + offsets::kHeaderCrc, HeaderCrc(std::span<const uint8_t>(bad)));
+  TableView view;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadModelHash), static_cast<int>(Load(bad, &view)));
+  POINTERS_EQUAL(nullptr, view.run_data);
+}
+
 // Crafted blobs that pass both CRCs and the hash: either refused (with an empty view) or
 // every lookup stays in range (and, under ASan, inside the buffer).
 TEST(TableCorruption, CraftedBlobsWithValidCrcsStayInBounds) {

@@ -36,6 +36,23 @@ TEST(PolicyTable, SmallSetRoundTripsAtEveryState) {
   UNSIGNED_LONGS_EQUAL(0U, v.mismatches);
 }
 
+// One action (no turn): runs carry no step bits (StepBits is 0 below three actions), and the
+// table still round-trips.
+TEST(PolicyTable, OneActionModelRoundTrips) {
+  model::ModelParams p = pack::SmallTestParams();
+  p.action_count = 1;
+  ENUMS_EQUAL_INT(static_cast<int>(model::ModelStatus::kOk), static_cast<int>(model::Validate(p)));
+  const auto set = SyntheticSet(p, 1);
+  const pack::PackResult packed = pack::EncodeTable(p, set);
+  ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kOk), static_cast<int>(packed.status));
+  const pack::VerifyResult v = pack::VerifyTable(packed.blob, p, set);
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(v.load_status));
+  UNSIGNED_LONGS_EQUAL(0U, v.mismatches);
+  TableView view;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(packed.blob, &view)));
+  LONGS_EQUAL(0, Action(view, 1, 3, 4, 5));
+}
+
 TEST(PolicyTable, Table1GeometryRoundTripsAtEveryState) {
   const model::ModelParams p = model::Table1Params();
   const auto set = SyntheticSet(p, 3);

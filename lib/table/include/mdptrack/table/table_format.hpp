@@ -79,10 +79,9 @@ inline constexpr uint32_t kSections = 72;      ///< kSectionCount x (offset u32,
 inline constexpr uint32_t kModelParams = 104;  ///< 45 x i32 in ModelParams declaration order.
 inline constexpr uint32_t kModelParamsWords = model::kParamFieldCount;
 inline constexpr uint32_t kStepBits = kModelParams + 4 * kModelParamsWords;
+inline constexpr uint32_t kReservedBegin = kStepBits + 4;  ///< Zeros up to kHeaderBytes.
 }  // namespace offsets
-// Format v4 reserves no bytes: step_bits, its last field, ends the header (so Load has no
-// reserved bytes to check; a version that reserves some must check them).
-static_assert(offsets::kStepBits + 4 == kHeaderBytes);
+static_assert(offsets::kReservedBegin <= kHeaderBytes);
 
 struct SectionExtent {
   uint32_t offset;  ///< Bytes from the blob start.
@@ -135,7 +134,7 @@ struct TableHeader {
 /// false only when `bytes` is shorter than kHeaderBytes).
 [[nodiscard]] bool ParseHeader(std::span<const uint8_t> bytes, TableHeader* out);
 
-/// Writes `h` into the first kHeaderBytes of `bytes` (every byte a field). The CRC fields are
+/// Writes `h` into the first kHeaderBytes of `bytes` (reserved bytes zero). The CRC fields are
 /// written as given; use HeaderCrc to compute header_crc after the rest is written.
 /// Returns false when `bytes` is shorter than kHeaderBytes.
 [[nodiscard]] bool SerializeHeader(const TableHeader& h, std::span<uint8_t> bytes);

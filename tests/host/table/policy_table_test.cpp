@@ -36,6 +36,23 @@ TEST(PolicyTable, SmallSetRoundTripsAtEveryState) {
   UNSIGNED_LONGS_EQUAL(0U, v.mismatches);
 }
 
+// One action (no turn): runs carry no step bits (StepBits is 0 below three actions), and the
+// table still round-trips.
+TEST(PolicyTable, OneActionModelRoundTrips) {
+  model::ModelParams p = pack::SmallTestParams();
+  p.action_count = 1;
+  ENUMS_EQUAL_INT(static_cast<int>(model::ModelStatus::kOk), static_cast<int>(model::Validate(p)));
+  const auto set = SyntheticSet(p, 1);
+  const pack::PackResult packed = pack::EncodeTable(p, set);
+  ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kOk), static_cast<int>(packed.status));
+  const pack::VerifyResult v = pack::VerifyTable(packed.blob, p, set);
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(v.load_status));
+  UNSIGNED_LONGS_EQUAL(0U, v.mismatches);
+  TableView view;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(packed.blob, &view)));
+  LONGS_EQUAL(0, Action(view, 1, 3, 4, 5));
+}
+
 TEST(PolicyTable, Table1GeometryRoundTripsAtEveryState) {
   const model::ModelParams p = model::Table1Params();
   const auto set = SyntheticSet(p, 3);
@@ -113,9 +130,15 @@ TEST(PolicyTable, OutOfRangeArgumentsAndEmptyViewGiveZero) {
   ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(packed.blob, &view)));
   const int32_t bad[][4] = {{-1, 0, 0, 0}, {3, 0, 0, 0},  {0, -1, 0, 0}, {0, 15, 0, 0},
                             {0, 0, -1, 0}, {0, 0, 11, 0}, {0, 0, 0, -1}, {0, 0, 0, 16}};
-  for (const auto& b : bad) LONGS_EQUAL(0, Action(view, b[0], b[1], b[2], b[3]));
+  // The refinement's entry point (ActionOf) has the same guards: it is a second copy of the
+  // decoder.
+  for (const auto& b : bad) {
+    LONGS_EQUAL(0, Action(view, b[0], b[1], b[2], b[3]));
+    LONGS_EQUAL(0, ActionOf(&view, b[0], b[1], b[2], b[3]));
+  }
   const TableView empty;
   LONGS_EQUAL(0, Action(empty, 0, 0, 0, 0));
+  LONGS_EQUAL(0, ActionOf(&empty, 0, 0, 0, 0));
 }
 
 TEST(PolicyTable, EncoderRefusesBadPolicies) {

@@ -324,3 +324,52 @@ TEST(RolloutHost, HugeCovarianceIsClampedAndMatchesTheTwin) {
     }
   }
 }
+
+// A policy that is a function of its arguments only (the rollouts memoise lookups within a
+// decision): the heading change -1, 0 or +1 from the cell and the heading.
+static int32_t PatternLookup(const void* /*context*/, int32_t speed_index, int32_t ix, int32_t iy,
+                             int32_t heading) {
+  return (ix * 7 + iy * 3 + heading + speed_index) % 3 - 1;
+}
+
+// 256 headings: the one heading count whose quarter turn does not fit the shared sin array,
+// so every sample steps with the wrapped index and the int64 sums. That path must decide like
+// the double twin, within the same derived bound (the bound's terms do not depend on m).
+TEST(RolloutHost, TwoHundredFiftySixHeadingsMatchTheTwin) {
+  ModelParams p = coarse.params;
+  p.heading_count = 256;
+  const RolloutConfig c = DefaultRolloutConfig(p);
+  RolloutRefiner fine;
+  CHECK(fine.Init(p, c) == RolloutStatus::kOk);
+  CHECK(DerivedReturnBoundM(p, c) <= kReturnErrorBoundM);
+  const CoarseLookup lookup{&PatternLookup, nullptr};
+  const ref::LookupCallback twin_lookup = [](int32_t s, int32_t ix, int32_t iy, int32_t k) {
+    return PatternLookup(nullptr, s, ix, iy, k);
+  };
+  std::mt19937 rng(41);
+  constexpr int kStates = 40;
+  const int32_t amax = mdptrack::model::MaxActionSteps(p);
+  int checked = 0;
+  for (int i = 0; i < kStates; ++i) {
+    RolloutInput in = RandomRolloutInput(rng, p, 14.0);
+    if (i % 2 == 1) in.pos_var_q16 = 25 << 16;  // every other state with a 5 m start spread
+    if (i % 2 == 1) in.vel_var_q16 = 1 << 16;
+    const RolloutResult fx = fine.Decide(in, lookup);
+    const ref::RolloutReferenceResult db =
+        ref::RolloutReference(p, c, ref::FromFixed(in), twin_lookup);
+    CHECK(fx.status == RolloutStatus::kOk);
+    CHECK(db.status == RolloutStatus::kOk);
+    LONGS_EQUAL(db.start_heading, fx.start_heading);
+    LONGS_EQUAL(db.lookup_action, fx.lookup_action);
+    // The spread's bound when a state has one (kSpreadPositionErrorM covers both).
+    if (db.min_boundary_margin_m > kSpreadPositionErrorM) {
+      ++checked;
+      for (int32_t a = -amax; a <= amax; ++a) {
+        const double e = ReturnErrorM(fx, db, static_cast<size_t>(a + amax));
+        DOUBLES_EQUAL(0.0, e, i % 2 == 1 ? kSpreadReturnErrorBoundM : kReturnErrorBoundM);
+      }
+    }
+  }
+  // Most states are away from every rounding boundary (as in the random-state test above).
+  CHECK(checked * 10 >= 7 * kStates);
+}

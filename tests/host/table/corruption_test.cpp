@@ -184,6 +184,150 @@ TEST(TableCorruption, AModelHashThatDoesNotMatchIsRefused) {
   POINTERS_EQUAL(nullptr, view.run_data);
 }
 
+// `blob` with a header claiming a grid of gx x gy vertices: the model's grid, the header's
+// grid, folded rows and start bits all consistent with it, hash and CRCs repaired (the records
+// are the small table's).
+std::vector<uint8_t> WithGrid(const std::vector<uint8_t>& blob, uint32_t gx, uint32_t gy) {
+  TableHeader h{};
+  CHECK(ParseHeader(blob, &h));
+  h.params.grid_vertices_x = static_cast<int32_t>(gx);
+  h.params.grid_vertices_y = static_cast<int32_t>(gy);
+  h.grid_x = gx;
+  h.grid_y = gy;
+  h.folded_rows = FoldedRows(gy);
+  h.start_bits = BitWidth(gx - 1U);
+  std::vector<uint8_t> out = blob;
+  CHECK(SerializeHeader(h, out));
+  RepairHashAndCrcs(&out);
+  return out;
+}
+
+// A valid model whose grid the format cannot hold (nx > 256, or more than 32 folded rows:
+// ny > 63) is refused by the geometry check; the largest odd grids inside the limits pass it.
+TEST(TableCorruption, AGridBeyondTheFormatLimitsIsRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  const auto nx_over = static_cast<uint32_t>(kMaxGridX) + 1U;            // 257
+  const auto ny_over = 2U * static_cast<uint32_t>(kMaxFoldedRows) + 1U;  // 65: 33 folded rows
+  const struct {
+    uint32_t gx;
+    uint32_t gy;
+    bool refused;
+  } cases[] = {{nx_over, 11U, true},
+               {nx_over - 2U, 11U, false},
+               {15U, ny_over, true},
+               {15U, ny_over - 2U, false}};
+  for (const auto& c : cases) {
+    const std::vector<uint8_t> bad = WithGrid(blob, c.gx, c.gy);
+    TableHeader h{};
+    CHECK(ParseHeader(bad, &h));
+    ENUMS_EQUAL_INT(static_cast<int>(model::ModelStatus::kOk),
+                    static_cast<int>(model::Validate(h.params)));
+    TableView view;
+    const TableStatus status = Load(bad, &view);
+    if (c.refused) {
+      ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadGeometry), static_cast<int>(status));
+      POINTERS_EQUAL(nullptr, view.run_data);
+    } else {
+      CHECK(status != TableStatus::kBadGeometry);
+    }
+  }
+}
+
+// With fewer than 32 folded rows, a bitmap bit beyond the rows (any of them, in the first and
+// the last slice) is refused.
+TEST(TableCorruption, RowBitmapBitsBeyondTheFoldedRowsAreRefused) {
+  const std::vector<uint8_t> blob = SmallBlob();
+  TableHeader h{};
+  CHECK(ParseHeader(blob, &h));
+  const uint32_t rows = h.folded_rows;
+  CHECK(rows < 32U);
+  const SectionExtent bitmaps = h.sections[static_cast<int>(Section::kRowBitmaps)];
+  const uint32_t slices = bitmaps.size / 4U;
+  CHECK(slices > 1U);
+  int refused = 0;
+  for (const uint32_t slice : {0U, slices - 1U}) {
+    for (uint32_t bit = rows; bit < 32U; ++bit) {
+      std::vector<uint8_t> bad = blob;
+      uint8_t* word = bad.data() + bitmaps.offset + 4U * slice;
+      StoreU32(word, LoadU32(word) | (1U << bit));
+      RepairHashAndCrcs(&bad);
+      TableView view;
+      ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadSliceMap),
+                      static_cast<int>(Load(bad, &view)));
+      POINTERS_EQUAL(nullptr, view.run_data);
+      ++refused;
+    }
+  }
+  LONGS_EQUAL(2 * static_cast<int>(32U - rows), refused);
+}
+
+// Sets `bits` bits of the LSB-first bit stream at `data` from bit `pos` to `value`.
+void StoreBits(uint8_t* data, uint32_t pos, uint32_t bits, uint32_t value) {
+  for (uint32_t i = 0; i < bits; ++i) {
+    const uint32_t at = pos + i;
+    const auto mask = static_cast<uint8_t>(1U << (at & 7U));
+    if ((value >> i) & 1U) {
+      data[at >> 3] = static_cast<uint8_t>(data[at >> 3] | mask);
+    } else {
+      data[at >> 3] = static_cast<uint8_t>(data[at >> 3] & ~mask);
+    }
+  }
+}
+
+// 7 actions: steps take 3 bits but only 0..5 exist (code = previous + 1 + step, mod 7), so the
+// step codes 6 and 7 of a run field are refused; every step in range loads (it still names an
+// action that differs from the previous run's).
+TEST(TableCorruption, AStepBeyondTheActionCountIsRefused) {
+  model::ModelParams p = pack::SmallTestParams();
+  p.action_count = 7;
+  std::vector<pack::SpeedActions> set;
+  for (int32_t s = 0; s < p.target_speed_count; ++s) {
+    set.push_back(pack::SyntheticSpeedActions(p, s, 5));
+  }
+  const pack::PackResult packed = pack::EncodeTable(p, set);
+  ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kOk), static_cast<int>(packed.status));
+  CHECK(pack::VerifyTable(packed.blob, p, set).Ok());
+  const std::vector<uint8_t>& blob = packed.blob;
+  TableView view;
+  ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(blob, &view)));
+  UNSIGNED_LONGS_EQUAL(3U, view.step_bits);
+  // The first slice whose row 0 has a second run: its first run field follows row 0's first
+  // action code at the stream start.
+  const auto run_data_at = static_cast<uint32_t>(view.run_data - blob.data());
+  uint32_t stream_at = 0;
+  for (int32_t s = 0; s < view.speed_count && stream_at == 0U; ++s) {
+    for (int32_t k = 0; k < view.heading_count && stream_at == 0U; ++k) {
+      const auto slice = static_cast<uint32_t>(s * view.heading_count + k);
+      const uint32_t at =
+          LoadU32(view.speed_bases + 4 * s) + LoadU16(view.slice_offsets + 2U * slice);
+      const uint32_t below = view.run_data[at - 1U];
+      const uint32_t more_runs = view.count_bits == 4U ? below >> 4 : below;
+      if (more_runs > 0U) stream_at = run_data_at + at;
+    }
+  }
+  CHECK(stream_at != 0U);
+  const uint32_t step_pos = view.action_bits;  // the field's low step_bits bits
+  int refused = 0;
+  int loaded = 0;
+  for (uint32_t step = 0; step < (1U << view.step_bits); ++step) {
+    std::vector<uint8_t> bad = blob;
+    StoreBits(bad.data() + stream_at, step_pos, view.step_bits, step);
+    RepairHashAndCrcs(&bad);
+    TableView crafted;
+    const TableStatus status = Load(bad, &crafted);
+    if (step + 2U > static_cast<uint32_t>(p.action_count)) {
+      ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kBadRowData), static_cast<int>(status));
+      POINTERS_EQUAL(nullptr, crafted.run_data);
+      ++refused;
+    } else {
+      ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(status));
+      ++loaded;
+    }
+  }
+  LONGS_EQUAL(2, refused);
+  LONGS_EQUAL(6, loaded);
+}
+
 // Crafted blobs that pass both CRCs and the hash: either refused (with an empty view) or
 // every lookup stays in range (and, under ASan, inside the buffer).
 TEST(TableCorruption, CraftedBlobsWithValidCrcsStayInBounds) {

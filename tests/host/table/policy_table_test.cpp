@@ -4,6 +4,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include <algorithm>
+#include <bit>
 #include <span>
 #include <vector>
 
@@ -19,6 +20,71 @@ std::vector<pack::SpeedActions> SyntheticSet(const model::ModelParams& p, uint32
     set.push_back(pack::SyntheticSpeedActions(p, s, seed));
   }
   return set;
+}
+
+// Random-like mirror-symmetric policies (no structure: almost every row literal, up to grid_x
+// runs per row), actions spread over the model's whole range.
+std::vector<pack::SpeedActions> UnstructuredSet(const model::ModelParams& p, uint32_t seed) {
+  const auto actions = static_cast<uint32_t>(p.action_count);
+  const int32_t offset = (p.action_count - 1) / 2;
+  std::vector<pack::SpeedActions> set;
+  uint32_t state = seed;
+  for (int32_t s = 0; s < p.target_speed_count; ++s) {
+    pack::SpeedActions a(model::StatesPerSpeed(p));
+    for (auto& v : a) {
+      state = state * 1664525U + 1013904223U;
+      v = static_cast<int8_t>(static_cast<int32_t>((state >> 24) % actions) - offset);
+    }
+    const int32_t c = (p.grid_vertices_y - 1) / 2;
+    for (int32_t k = 0; k < p.heading_count; ++k) {
+      for (int32_t iy = 0; iy < c; ++iy) {
+        for (int32_t ix = 0; ix < p.grid_vertices_x; ++ix) {
+          a[model::StateIndex(p, ix, iy, k)] = static_cast<int8_t>(-a[model::StateIndex(
+              p, ix, p.grid_vertices_y - 1 - iy, k == 0 ? 0 : p.heading_count - k)]);
+        }
+      }
+    }
+    set.push_back(std::move(a));
+  }
+  return set;
+}
+
+struct DecodeCheck {
+  size_t mismatches = 0;     // states where Action or ActionOf differs from the policy
+  uint32_t max_rank = 0;     // highest literal-row rank looked up
+  size_t rank_at_least = 0;  // lookups of a literal row whose rank is >= the given one
+};
+
+// Decodes every state through both copies of the decoder (Action, and ActionOf, the
+// refinement's callback) against the policy, and counts the lookups of folded rows whose
+// literal row has rank >= `rank` (the literal rows of its slice at or below it, minus one).
+DecodeCheck DecodeEveryState(const TableView& view, const model::ModelParams& p,
+                             const std::vector<pack::SpeedActions>& set, uint32_t rank) {
+  DecodeCheck out;
+  const int32_t c = (p.grid_vertices_y - 1) / 2;
+  for (int32_t s = 0; s < p.target_speed_count; ++s) {
+    for (int32_t k = 0; k < p.heading_count; ++k) {
+      const uint32_t bitmap =
+          LoadU32(view.row_bitmaps + 4U * static_cast<uint32_t>(s * p.heading_count + k));
+      for (int32_t iy = 0; iy < p.grid_vertices_y; ++iy) {
+        uint32_t literal_rank = 0;
+        if (iy >= c) {
+          const auto row = static_cast<uint32_t>(iy - c);
+          const uint64_t at_or_below = (uint64_t{2} << row) - 1U;
+          literal_rank = static_cast<uint32_t>(std::popcount(bitmap & at_or_below)) - 1U;
+          out.max_rank = std::max(out.max_rank, literal_rank);
+        }
+        for (int32_t ix = 0; ix < p.grid_vertices_x; ++ix) {
+          const int8_t want = set[static_cast<size_t>(s)][model::StateIndex(p, ix, iy, k)];
+          if (Action(view, s, ix, iy, k) != want || ActionOf(&view, s, ix, iy, k) != want) {
+            ++out.mismatches;
+          }
+          if (iy >= c && literal_rank >= rank) ++out.rank_at_least;
+        }
+      }
+    }
+  }
+  return out;
 }
 
 }  // namespace
@@ -65,34 +131,59 @@ TEST(PolicyTable, Table1GeometryRoundTripsAtEveryState) {
 }
 
 // Random-like policies (no structure at all) exercise the 8-bit run counts and every start.
+// 8-bit counts hold 4 rows per word: a literal row of rank >= 4 sums whole count words below
+// its stream before its own (10 folded rows: ranks up to 9, two whole words), in both copies of
+// the decoder.
 TEST(PolicyTable, UnstructuredPolicyRoundTripsWithWideCounts) {
   model::ModelParams p = pack::SmallTestParams();
   p.grid_vertices_x = 31;  // room for more than 16 runs per row
-  std::vector<pack::SpeedActions> set;
-  uint32_t state = 12345U;
-  for (int32_t s = 0; s < p.target_speed_count; ++s) {
-    pack::SpeedActions a(model::StatesPerSpeed(p));
-    for (auto& v : a) {
-      state = state * 1664525U + 1013904223U;
-      v = static_cast<int8_t>(static_cast<int32_t>((state >> 24) % 5U) - 2);
-    }
-    const int32_t c = (p.grid_vertices_y - 1) / 2;
-    for (int32_t k = 0; k < p.heading_count; ++k) {
-      for (int32_t iy = 0; iy < c; ++iy) {
-        for (int32_t ix = 0; ix < p.grid_vertices_x; ++ix) {
-          a[model::StateIndex(p, ix, iy, k)] = static_cast<int8_t>(-a[model::StateIndex(
-              p, ix, p.grid_vertices_y - 1 - iy, k == 0 ? 0 : p.heading_count - k)]);
-        }
-      }
-    }
-    set.push_back(std::move(a));
-  }
+  p.grid_vertices_y = 19;  // 10 folded rows
+  const auto set = UnstructuredSet(p, 12345U);
   const pack::PackResult packed = pack::EncodeTable(p, set);
   ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kOk), static_cast<int>(packed.status));
   TableView view;
   ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(packed.blob, &view)));
   UNSIGNED_LONGS_EQUAL(8U, view.count_bits);
   UNSIGNED_LONGS_EQUAL(0U, pack::VerifyTable(packed.blob, p, set).mismatches);
+  const DecodeCheck check = DecodeEveryState(view, p, set, 8U);
+  UNSIGNED_LONGS_EQUAL(0U, check.mismatches);
+  UNSIGNED_LONGS_EQUAL(9U, check.max_rank);  // every row literal in some slice
+  CHECK(check.rank_at_least > 0U);           // rows past two whole count words were looked up
+}
+
+// ny = 63 folds to exactly kMaxFoldedRows = 32 rows: every bit of the u32 row bitmap is a row
+// (no bits beyond the rows to refuse), and ranks reach 31, with 4-bit counts (15 columns: at
+// most 15 runs per row) and with 8-bit counts (31 columns).
+TEST(PolicyTable, SixtyThreeRowsUseEveryBitmapBit) {
+  const struct {
+    int32_t grid_x;
+    uint32_t count_bits;
+  } cases[] = {{15, 4U}, {31, 8U}};
+  for (const auto& c : cases) {
+    model::ModelParams p = pack::SmallTestParams();
+    p.grid_vertices_x = c.grid_x;
+    p.grid_vertices_y = 2 * kMaxFoldedRows - 1;
+    ENUMS_EQUAL_INT(static_cast<int>(model::ModelStatus::kOk),
+                    static_cast<int>(model::Validate(p)));
+    UNSIGNED_LONGS_EQUAL(32U, FoldedRows(static_cast<uint32_t>(p.grid_vertices_y)));
+    const auto set = UnstructuredSet(p, 4242U);
+    const pack::PackResult packed = pack::EncodeTable(p, set);
+    ENUMS_EQUAL_INT(static_cast<int>(pack::PackStatus::kOk), static_cast<int>(packed.status));
+    TableView view;
+    ENUMS_EQUAL_INT(static_cast<int>(TableStatus::kOk), static_cast<int>(Load(packed.blob, &view)));
+    UNSIGNED_LONGS_EQUAL(c.count_bits, view.count_bits);
+    int full_bitmaps = 0;
+    for (int32_t slice = 0; slice < p.target_speed_count * p.heading_count; ++slice) {
+      if (LoadU32(view.row_bitmaps + 4 * slice) == 0xFFFFFFFFU) ++full_bitmaps;
+    }
+    CHECK(full_bitmaps > 0);  // bit 31 (the top row) is a literal row somewhere
+    const DecodeCheck check = DecodeEveryState(view, p, set, 31U);
+    UNSIGNED_LONGS_EQUAL(0U, check.mismatches);
+    UNSIGNED_LONGS_EQUAL(31U, check.max_rank);
+    CHECK(check.rank_at_least > 0U);
+    const pack::VerifyResult v = pack::VerifyTable(packed.blob, p, set);
+    CHECK(v.Ok());
+  }
 }
 
 TEST(PolicyTable, HeaderCarriesTheModel) {

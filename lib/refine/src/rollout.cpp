@@ -280,7 +280,7 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const bool cos_follows_sin = m + quarter_turn <= model::kMaxHeadings;
   if (cos_follows_sin) std::copy_n(u_sin_um.begin(), quarter_turn, u_sin_um.begin() + m);
   const int32_t* const dy_um = u_sin_um.data();
-  const int32_t* const dx_plus_travel_um = u_sin_um.data() + quarter_turn;  // cos_follows_sin
+  const int32_t* const dx_um = u_sin_um.data() + quarter_turn;  // cos_follows_sin
 
   const int32_t samples = config_.samples;
   const int32_t steps = config_.steps;
@@ -366,7 +366,7 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
         const auto vy_um = static_cast<int32_t>(off.vy_um_step);
         for (int32_t t = 0; t < steps; ++t) {
           // The sums are clamped exactly as in int64.
-          x = ClampedSumUm(x, dx_plus_travel_um[k] - travel_um[static_cast<size_t>(t)] - vx_um);
+          x = ClampedSumUm(x, dx_um[k] - travel_um[static_cast<size_t>(t)] - vx_um);
           y = ClampedSumUm(y, dy_um[k] - vy_um);
           reward_noise_lookup(t);
         }

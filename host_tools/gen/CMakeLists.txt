@@ -8,7 +8,7 @@
 # tests/firmware/guide/paper_requests.txt is written by the e2e test's closed loop (it records
 # what the simulator sent the firmware), see tests/host/e2e/paper_requests_test.cpp.
 add_library(mdptrack_gen_support STATIC gen_support.cpp)
-target_link_libraries(mdptrack_gen_support PUBLIC mdptrack mdptrack_table1
+target_link_libraries(mdptrack_gen_support PUBLIC mdptrack mdptrack_table1 mdptrack_table_wind
   PRIVATE mdptrack_warnings mdptrack_host)
 target_include_directories(mdptrack_gen_support PUBLIC ${PROJECT_SOURCE_DIR}/host_tools)
 

@@ -8,18 +8,34 @@
 
 #include "mdptrack/table/crc32.hpp"
 #include "table1.hpp"
+#include "table_wind.hpp"
 
 namespace mdptrack::gen {
 
+const CommittedSet& Table1Set() {
+  static const CommittedSet set{"table1", "tables/configs/table1.json",
+                                "tables/generated/table1.bin", tables::Table1Blob,
+                                model::Table1Params};
+  return set;
+}
+
+const CommittedSet& TableWindSet() {
+  static const CommittedSet set{"table_wind", "tables/configs/table_wind.json",
+                                "tables/generated/table_wind.bin", tables::TableWindBlob,
+                                model::TableWindParams};
+  return set;
+}
+
 void WriteGeneratedHeader(std::ostream& out, const std::string& command,
-                          const char* generator_source, const table::TableView& view) {
-  const std::span<const uint8_t> blob = tables::Table1Blob();
+                          const char* generator_source, const CommittedSet& set,
+                          const table::TableView& view) {
+  const std::span<const uint8_t> blob = set.blob();
   char hashes[96];
   std::snprintf(hashes, sizeof(hashes), "model hash 0x%016llx, CRC-32 0x%08x",
                 static_cast<unsigned long long>(view.model_hash),
                 static_cast<unsigned>(table::Crc32(blob)));
   out << "// GENERATED FILE, DO NOT EDIT. Made by `" << command << "` (" << generator_source
-      << ")\n// from config " << kTable1ConfigPath << " and table " << kTable1TablePath << " ("
+      << ")\n// from config " << set.config_path << " and table " << set.table_path << " ("
       << blob.size() << " bytes, " << hashes << ").\n";
 }
 
@@ -30,15 +46,14 @@ void WriteBenchCasesHeader(std::ostream& out, const std::string& tool,
   WriteGeneratedHeader(out,
                        "build/host/bin/" + tool + " firmware/apps/bench/generated/" + cases_file +
                            " " + std::to_string(samples),
-                       source.c_str(), view);
+                       source.c_str(), Table1Set(), view);
 }
 
-std::optional<table::TableView> LoadTable1(const char* tool) {
+std::optional<table::TableView> LoadSet(const CommittedSet& set, const char* tool) {
   table::TableView view;
-  const table::TableStatus status =
-      table::Load(tables::Table1Blob(), model::ModelHash(model::Table1Params()), &view);
+  const table::TableStatus status = table::Load(set.blob(), model::ModelHash(set.params()), &view);
   if (status != table::TableStatus::kOk) {
-    std::fprintf(stderr, "%s: table1 load failed: %s\n", tool, table::StatusName(status));
+    std::fprintf(stderr, "%s: %s load failed: %s\n", tool, set.name, table::StatusName(status));
     return std::nullopt;
   }
   return view;
@@ -65,7 +80,7 @@ std::optional<BenchCaseSetup> SetupBenchCases(int argc, char** argv, const char*
     return std::nullopt;
   }
   const std::optional<int> samples = ParseSamples(argc, argv, 2, 400, tool);
-  const std::optional<table::TableView> view = LoadTable1(tool);
+  const std::optional<table::TableView> view = LoadSet(Table1Set(), tool);
   if (!samples || !view) return std::nullopt;
   return BenchCaseSetup{*samples, *view, model::Table1Params()};
 }

@@ -1,12 +1,14 @@
 #pragma once
 /// What the generators of host_tools/gen share: the first lines of every file they write
 /// (what made it, from what, and the hashes that pin the inputs, in the style of
-/// tables/generated/table1.cpp), and the committed Table I table they read.
+/// tables/generated/table1.cpp), and the committed tables they read: the benchmark cases use
+/// Table I, the guide firmware's goldens the default set it ships.
 
 #include <cstdint>
 #include <optional>
 #include <ostream>
 #include <random>
+#include <span>
 #include <string>
 
 #include "mdptrack/model/model_params.hpp"
@@ -15,15 +17,27 @@
 
 namespace mdptrack::gen {
 
-/// The committed Table I config and table the generators read (source-tree paths).
-inline constexpr const char* kTable1ConfigPath = "tables/configs/table1.json";
-inline constexpr const char* kTable1TablePath = "tables/generated/table1.bin";
+/// A committed table set (tables/generated) as the generators read it.
+struct CommittedSet {
+  const char* name;         ///< For messages, e.g. "table1".
+  const char* config_path;  ///< Source-tree path of its config.
+  const char* table_path;   ///< Source-tree path of its .bin.
+  std::span<const uint8_t> (*blob)();
+  model::ModelParams (*params)();
+};
+
+/// Table I (tables/generated/table1.*), 0..12 m/s: the benchmark cases' table.
+[[nodiscard]] const CommittedSet& Table1Set();
+
+/// The default set (tables/generated/table_wind.*), 0..20 m/s: the guide firmware's table.
+[[nodiscard]] const CommittedSet& TableWindSet();
 
 /// Writes "// GENERATED FILE, DO NOT EDIT. Made by `<command>` (<generator source>)" and a
-/// second line naming the config and table with the table's size, model hash and CRC-32.
-/// `command` is the source-tree-relative command line that rewrites the committed file.
+/// second line naming the set's config and table with the table's size, model hash and
+/// CRC-32. `command` is the source-tree-relative command line that rewrites the committed file.
 void WriteGeneratedHeader(std::ostream& out, const std::string& command,
-                          const char* generator_source, const table::TableView& view);
+                          const char* generator_source, const CommittedSet& set,
+                          const table::TableView& view);
 
 /// WriteGeneratedHeader for a benchmark-case file of firmware/apps/bench/generated, made by
 /// `build/host/bin/<tool> firmware/apps/bench/generated/<cases_file> <samples>` from
@@ -32,9 +46,9 @@ void WriteBenchCasesHeader(std::ostream& out, const std::string& tool,
                            const std::string& cases_file, int samples,
                            const table::TableView& view);
 
-/// The committed Table I table, validated against Table1Params()' model hash; nullopt (and a
-/// message on stderr naming `tool`) if it does not load.
-[[nodiscard]] std::optional<table::TableView> LoadTable1(const char* tool);
+/// The set's table, validated against its model's hash; nullopt (and a message on stderr
+/// naming `tool`) if it does not load.
+[[nodiscard]] std::optional<table::TableView> LoadSet(const CommittedSet& set, const char* tool);
 
 /// The table's lookup as the double references take it (host_tools/reference).
 [[nodiscard]] reference::LookupCallback ReferenceLookup(const table::TableView& view);

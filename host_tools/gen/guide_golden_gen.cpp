@@ -1,5 +1,5 @@
 // Generates firmware/apps/guide/generated/guide_golden.hpp: golden decisions of the guide
-// firmware's boot self-test, taken from the committed Table I set with the host-built
+// firmware's boot self-test, taken from the committed default set (table_wind) with the host-built
 // lib/table. For each target speed, a fixed pseudo-random walk over grid states (64-bit LCG,
 // seed 1) keeps the first two states with a non-zero action and the first with action 0.
 // Usage: build/host/bin/guide_golden_gen > firmware/apps/guide/generated/guide_golden.hpp
@@ -15,13 +15,14 @@
 namespace table = mdptrack::table;
 
 int main() {
-  const std::optional<table::TableView> loaded = mdptrack::gen::LoadTable1("guide_golden_gen");
+  const mdptrack::gen::CommittedSet& set = mdptrack::gen::TableWindSet();
+  const std::optional<table::TableView> loaded = mdptrack::gen::LoadSet(set, "guide_golden_gen");
   if (!loaded) return 1;
   const table::TableView& view = *loaded;
   std::ostringstream header;
   mdptrack::gen::WriteGeneratedHeader(
       header, "build/host/bin/guide_golden_gen > firmware/apps/guide/generated/guide_golden.hpp",
-      "host_tools/gen/guide_golden_gen.cpp", view);
+      "host_tools/gen/guide_golden_gen.cpp", set, view);
   std::fputs(header.str().c_str(), stdout);
   std::printf(
       "#pragma once\n\n#include \"guide_selftest.hpp\"\n\n"

@@ -122,10 +122,13 @@ void RegisterGuideCommand(CLI::App& app) {
   sub->add_option("--controller", opt->controller, "guidance law")
       ->check(CLI::IsMember({"online", "lookup", "rafi", "heuristic", "lgvf", "l1", "npfg"}))
       ->capture_default_str();
-  sub->add_option("--tables", opt->tables, "packed table set (default: committed Table I)");
-  sub->add_option("--config", opt->config,
-                  "model config: the airframe of every controller and the sensor's obs_sigma_m "
-                  "(default: committed Table I; the table must be of its model)");
+  sub->add_option(
+      "--tables", opt->tables,
+      "packed table set (default: the committed default set, tables/generated/table_wind.bin)");
+  sub->add_option(
+      "--config", opt->config,
+      "model config: the airframe of every controller and the sensor's obs_sigma_m "
+      "(default: the committed default set, table_wind; the table must be of its model)");
   sub->add_option("--policy", opt->policy,
                   "policy file from `mdptrack solve`, for the double reference lookup");
   sub->add_flag("--reference", opt->reference,

@@ -130,6 +130,16 @@ int32_t TrackerReference::Decide(double time_s, const std::optional<Vec2>& obs_m
                              config_.estimator_config.hold_below_speed_mm_s / 1000.0)
                        : AirRelativeMotionReference{motion.course_rad, motion.speed_m_s,
                                                     motion.accel_m_s2, false};
+  const double top_speed_m_s = p.target_speed_mm_s[p.target_speed_count - 1] / 1000.0;
+  if (air.speed_m_s > top_speed_m_s) {
+    // Above the table: toward the target predicted tau = range / airspeed ahead (at most
+    // kChaseLeadMaxMs) with its air-relative velocity (tracker::CommandBuilder::Chase).
+    const double range_m = Norm(e.position_m - uav_m);
+    const double lead_s =
+        std::min(range_m * 1000.0 / p.uav_speed_mm_s, tracker::kChaseLeadMaxMs / 1000.0);
+    return TurnToward(e.position_m + lead_s * air.speed_m_s * UnitFromAngle(air.course_rad), uav_m,
+                      uav_heading_rad);
+  }
   const GridStateReference s =
       NearestGridState(p, uav_m, uav_heading_rad, e.position_m, air.course_rad, air.speed_m_s);
   if (!s.in_grid) return TurnToward(e.position_m, uav_m, uav_heading_rad);

@@ -6,7 +6,8 @@
 ///   frame      NearestGridState (lib/frame)
 ///   decide     the table action at the grid state (lookup), or the rollout refinement's
 ///              double reference (online: reference/rollout_reference.hpp)
-/// Off the grid it turns toward the target (the nearest action), as the Tracker does; the frame
+/// Off the grid it turns toward the target (the nearest action), and above the table's top
+/// speed it chases (lead pursuit, tracker::CommandBuilder::Chase), as the Tracker does; the frame
 /// takes the target's motion relative to the air mass (RelativeToAirMassReference); the timing
 /// is the Tracker's (decision instants, calls between them, gaps, time not increasing, the
 /// lost target's loiter). So the fixed-point Tracker and its twin differ by fixed-point

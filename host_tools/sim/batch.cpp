@@ -49,7 +49,7 @@ const CellResult* BatchResult::Find(const std::string& scenario,
 }
 
 Airframe BatchAirframe(const ControllerContext& ctx) {
-  return AirframeFromModel(ctx.policy ? ctx.policy->params : model::Table1Params());
+  return AirframeFromModel(ctx.policy ? ctx.policy->params : model::TableWindParams());
 }
 
 BatchResult RunBatch(const BatchOptions& options, const ControllerRegistry& registry) {

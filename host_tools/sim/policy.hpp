@@ -43,8 +43,8 @@ struct PolicyLoadResult {
 /// Checks a policy already in memory (the checks of LoadPolicy); empty string when fine.
 [[nodiscard]] std::string CheckPolicy(const DoublePolicy& policy);
 
-/// The default policy: the committed Table I set (config::DefaultTablePath(),
-/// tables/generated/table1.bin) if it exists, else empty.
+/// The default policy: the committed default set (config::DefaultTablePath(),
+/// tables/generated/table_wind.bin) if it exists, else empty.
 [[nodiscard]] std::filesystem::path DefaultPolicyPath();
 
 }  // namespace mdptrack::sim

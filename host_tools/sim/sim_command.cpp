@@ -463,9 +463,14 @@ void RegisterSimCommand(CLI::App& app) {
       ->check(FiniteRange(0.01, 100.0))
       ->capture_default_str();
   sub->add_option("--policy", opt->policy,
-                  "policy file from `mdptrack solve` for `lookup` (default: committed Table I)");
-  sub->add_option("--tables", opt->tables, "packed table set (default: committed Table I)");
-  sub->add_option("--config", opt->config, "model config (default: committed Table I)");
+                  "policy file from `mdptrack solve` for `lookup` (default: the committed default "
+                  "set, table_wind)");
+  sub->add_option(
+      "--tables", opt->tables,
+      "packed table set (default: the committed default set, tables/generated/table_wind.bin)");
+  sub->add_option(
+      "--config", opt->config,
+      "model config (default: tables/configs/table_wind.json, the default set's model)");
   sub->add_option("--out", opt->out, "write CSV tracks, table2.csv and PNG plots here");
   sub->add_option("--jobs", opt->jobs, "worker threads")
       ->check(CLI::Range(1, 64))

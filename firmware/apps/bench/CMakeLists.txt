@@ -2,8 +2,8 @@
 # <firmware preset> --target bench` runs them (with the other registered benches); each prints
 # `key: value` lines.
 #   platform_bench      the instruction counter's calibration
-#   table_lookup_bench  lib/table: instructions per Action() and per Load
-#   refine_bench        lib/refine: both engines on the committed cases of generated/, with
+#   table_lookup_bench  lib/table: instructions per Action() and per Load (the default set)
+#   refine_bench        lib/refine: both engines on the committed cases of generated/ (Table I), with
 #                       agreement against the double reference and bit-exactness against the
 #                       host (refine_stack_static, rollout_stack_static: -fstack-usage sums)
 #   guide_bench         the guide firmware's code path on tests/firmware/guide/
@@ -16,7 +16,7 @@ mdptrack_add_firmware_bench(platform ELF platform_bench)
 
 
 mdptrack_add_firmware(table_lookup_bench SOURCES table_lookup_bench.cpp
-  LIBS mdptrack_table1 mdptrack)
+  LIBS mdptrack_table_wind mdptrack)
 mdptrack_add_firmware_bench(table_lookup ELF table_lookup_bench)
 
 mdptrack_add_firmware(refine_bench SOURCES refine_bench.cpp LIBS mdptrack_table1 mdptrack)
@@ -38,7 +38,7 @@ mdptrack_add_bench(rollout_stack_static
 set(guide_dir ${PROJECT_SOURCE_DIR}/firmware/apps/guide)
 mdptrack_add_firmware(guide_bench
   SOURCES guide_bench.cpp ${guide_dir}/guide_protocol.cpp ${guide_dir}/guide_selftest.cpp
-  LIBS mdptrack_table1 mdptrack)
+  LIBS mdptrack_table_wind mdptrack)
 target_include_directories(guide_bench PRIVATE ${guide_dir} ${guide_dir}/generated)
 target_compile_definitions(guide_bench PRIVATE
   MDPTRACK_GUIDE_FLASH_BUDGET_BYTES=131072 MDPTRACK_GUIDE_RAM_BUDGET_BYTES=65536

@@ -35,7 +35,7 @@
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/tracker/tracker.hpp"
-#include "table1.hpp"
+#include "table_wind.hpp"
 
 namespace bench = mdptrack::bench;
 namespace platform = mdptrack::platform;
@@ -50,7 +50,7 @@ mdptrack::table::TableView g_view;
 char g_line[guide_fw::kMaxLineBytes + 2];
 
 bool InitTracker() {
-  tracker::TrackerConfig config = tracker::DefaultConfig(mdptrack::model::Table1Params());
+  tracker::TrackerConfig config = tracker::DefaultConfig(mdptrack::model::TableWindParams());
   config.mode = tracker::ControllerMode::kOnline;
   return g_tracker.Init(g_view, config) == tracker::InitStatus::kOk &&
          g_windy.Init(g_view, config) == tracker::InitStatus::kOk;
@@ -59,9 +59,9 @@ bool InitTracker() {
 }  // namespace
 
 int main() {
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  const mdptrack::model::ModelParams params = mdptrack::model::TableWindParams();
   const guide_fw::SelfTestResult st =
-      guide_fw::RunSelfTest(mdptrack::tables::Table1Blob(), mdptrack::model::ModelHash(params),
+      guide_fw::RunSelfTest(mdptrack::tables::TableWindBlob(), mdptrack::model::ModelHash(params),
                             guide_fw::kGoldenDecisions, &g_view);
   if (st.status != guide_fw::SelfTestStatus::kOk || !InitTracker()) {
     platform::WriteLine("guide_bench: self-test or tracker init failed");

@@ -1,12 +1,12 @@
-// Firmware benchmark of lib/table's decoder on the committed Table I set: instructions per
-// Action() over a large pseudo-random sample of states (QEMU -icount), plus the one-time Load.
+// Firmware benchmark of lib/table's decoder on the committed default set (table_wind): instructions
+// per Action() over a large pseudo-random sample of states (QEMU -icount), plus the one-time Load.
 // Prints `key: value` lines: lookup_insn_mean (two decimals), lookup_insn_max, ...
 #include <cstdint>
 
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/table/policy_table.hpp"
-#include "table1.hpp"
+#include "table_wind.hpp"
 
 namespace platform = mdptrack::platform;
 namespace table = mdptrack::table;
@@ -26,8 +26,8 @@ int main() {
   table::TableView view;
   platform::InsnCounterStart();
   const table::TableStatus status =
-      table::Load(mdptrack::tables::Table1Blob(),
-                  mdptrack::model::ModelHash(mdptrack::model::Table1Params()), &view);
+      table::Load(mdptrack::tables::TableWindBlob(),
+                  mdptrack::model::ModelHash(mdptrack::model::TableWindParams()), &view);
   const uint64_t load_insn = platform::InsnCounterElapsed();
   if (status != table::TableStatus::kOk) {
     platform::Write("table load failed: ");
@@ -55,7 +55,7 @@ int main() {
     max = insn > max ? insn : max;
     checksum += a;
   }
-  platform::WriteKeyValue("table1_bytes", static_cast<int64_t>(view.total_bytes));
+  platform::WriteKeyValue("table_wind_bytes", static_cast<int64_t>(view.total_bytes));
   platform::WriteKeyValue("lookup_samples", kSamples);
   platform::WriteKeyValueX100("lookup_insn_mean", (total * 100U + kSamples / 2U) / kSamples);
   platform::WriteKeyValue("lookup_insn_max", static_cast<int64_t>(max));

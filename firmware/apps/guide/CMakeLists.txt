@@ -1,5 +1,6 @@
 # The guide firmware: the `mdptrack guide` protocol over the semihosting console,
-# the whole tracker (lib/) and the committed Table I set in flash, with a boot self-test.
+# the whole tracker (lib/) and the committed default set (table_wind) in flash, with a boot
+# self-test.
 #   guide.elf          online controller (the Tracker's default)
 #   guide_lookup.elf   lookup controller
 #   guide_fault_*.elf  fault injection for the tests (truncated table, wrong golden decision)
@@ -8,13 +9,13 @@
 # host_tools/gen/guide_golden_gen.
 set(guide_common guide_protocol.cpp guide_selftest.cpp)
 mdptrack_add_firmware(guide SOURCES guide_main.cpp ${guide_common}
-  LIBS mdptrack_table1 mdptrack)
+  LIBS mdptrack_table_wind mdptrack)
 mdptrack_add_firmware(guide_lookup SOURCES guide_main.cpp ${guide_common}
-  LIBS mdptrack_table1 mdptrack)
+  LIBS mdptrack_table_wind mdptrack)
 target_compile_definitions(guide_lookup PRIVATE MDPTRACK_GUIDE_LOOKUP)
 foreach(fault 1 2)
   mdptrack_add_firmware(guide_fault_${fault} SOURCES guide_main.cpp ${guide_common}
-    LIBS mdptrack_table1 mdptrack)
+    LIBS mdptrack_table_wind mdptrack)
   target_compile_definitions(guide_fault_${fault} PRIVATE MDPTRACK_GUIDE_INJECT_FAULT=${fault})
 endforeach()
 # The sensor's observation sigma is a build-time setting of the image (a flight controller

@@ -1,5 +1,5 @@
 // The guide firmware: the `mdptrack guide` line protocol served over the semihosting
-// console, with the whole tracker (lib/) and the committed Table I set from flash.
+// console, with the whole tracker (lib/) and the committed default set (table_wind) from flash.
 //
 // Boot: table::Load validates the flash-resident table (header, model hash, geometry,
 // CRC-32) and the golden decisions of guide_golden.hpp are replayed (guide_selftest.hpp);
@@ -31,7 +31,7 @@
 #include "mdptrack/model/model_params.hpp"
 #include "mdptrack/platform/platform.hpp"
 #include "mdptrack/tracker/tracker.hpp"
-#include "table1.hpp"
+#include "table_wind.hpp"
 
 namespace platform = mdptrack::platform;
 namespace guide_fw = mdptrack::guide_fw;
@@ -73,8 +73,8 @@ void WriteError(const guide_fw::ParsedLine& p) {
 
 // The fault text of a failed boot, or nullptr when the tracker is usable.
 const char* BootFault() {
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
-  std::span<const std::uint8_t> blob = mdptrack::tables::Table1Blob();
+  const mdptrack::model::ModelParams params = mdptrack::model::TableWindParams();
+  std::span<const std::uint8_t> blob = mdptrack::tables::TableWindBlob();
   std::span<const guide_fw::GoldenDecision> goldens{guide_fw::kGoldenDecisions};
 #if MDPTRACK_GUIDE_INJECT_FAULT == 1
   blob = blob.first(blob.size() - 1);

@@ -34,6 +34,19 @@ Axis NearestVertex(int32_t coordinate_mm, int32_t cell_mm, int32_t vertices) {
   return {static_cast<int32_t>(index), true};
 }
 
+// The table's speed count clamped to [0, kMaxTargetSpeeds].
+int32_t SpeedCount(const model::ModelParams& params) {
+  const int32_t count = params.target_speed_count;
+  return count > model::kMaxTargetSpeeds ? model::kMaxTargetSpeeds : count;
+}
+
+// Speeds are compared exactly in mm/s * 2^16: |speed| * 1000 < 2^41 and |table speed| * 2^16
+// < 2^47.
+int64_t SpeedMmSQ16(fixed::Q16 speed_m_s) { return int64_t{speed_m_s.raw()} * 1000; }
+int64_t TableSpeedMmSQ16(const model::ModelParams& params, int32_t i) {
+  return int64_t{params.target_speed_mm_s[i]} << 16;
+}
+
 }  // namespace
 
 TargetFrameState ToTargetFrame(const UavPose& uav, const TargetMotion& target) {
@@ -102,12 +115,10 @@ TargetFrameState TargetFrameFromMetres(fixed::Q16 x_m, fixed::Q16 y_m, fixed::An
 }
 
 SpeedIndex NearestSpeedIndex(fixed::Q16 speed_m_s, const model::ModelParams& params) {
-  int32_t count = params.target_speed_count;
-  if (count > model::kMaxTargetSpeeds) count = model::kMaxTargetSpeeds;
+  const int32_t count = SpeedCount(params);
   if (count <= 0) return {0, true};
-  // Compared exactly in mm/s * 2^16: |speed| * 1000 < 2^41 and |table speed| * 2^16 < 2^47.
-  const int64_t speed = int64_t{speed_m_s.raw()} * 1000;
-  const auto table = [&params](int32_t i) { return int64_t{params.target_speed_mm_s[i]} << 16; };
+  const int64_t speed = SpeedMmSQ16(speed_m_s);
+  const auto table = [&params](int32_t i) { return TableSpeedMmSQ16(params, i); };
   int32_t best = 0;
   uint64_t best_distance = fixed::Magnitude(speed - table(0));
   for (int32_t i = 1; i < count; ++i) {  // <= kMaxTargetSpeeds iterations
@@ -118,6 +129,11 @@ SpeedIndex NearestSpeedIndex(fixed::Q16 speed_m_s, const model::ModelParams& par
     }
   }
   return {best, speed < table(0) || speed > table(count - 1)};
+}
+
+bool AboveTableSpeed(fixed::Q16 speed_m_s, const model::ModelParams& params) {
+  const int32_t count = SpeedCount(params);
+  return count > 0 && SpeedMmSQ16(speed_m_s) > TableSpeedMmSQ16(params, count - 1);
 }
 
 GridState ToGridState(const TargetFrameState& state, const model::ModelParams& params) {

@@ -82,4 +82,13 @@ ModelParams Table1Params() {
   return p;
 }
 
+ModelParams TableWindParams() {
+  ModelParams p = Table1Params();
+  constexpr int32_t kSpeedsMmS[] = {0,    1000, 2000,  3000,  4000,  5000,  6000,  7000,
+                                    8000, 9000, 10000, 11000, 12000, 14000, 17000, 20000};
+  p.target_speed_count = static_cast<int32_t>(sizeof(kSpeedsMmS) / sizeof(kSpeedsMmS[0]));
+  for (int32_t i = 0; i < p.target_speed_count; ++i) p.target_speed_mm_s[i] = kSpeedsMmS[i];
+  return p;
+}
+
 }  // namespace mdptrack::model

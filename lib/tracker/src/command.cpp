@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "mdptrack/fixed/rounding.hpp"
+#include "mdptrack/fixed/sqrt.hpp"
 #include "mdptrack/fixed/trig.hpp"
 
 namespace mdptrack::tracker {
@@ -11,11 +12,12 @@ namespace {
 /// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
 constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
 
-// The bearing of the offset (dx, dy) mm, any int64 pair within twice the int32 range: Atan2
-// takes int32, so both are halved until they fit (the angle is unchanged). At most 1 pass.
+// The bearing of the offset (dx, dy) mm, any int64 pair within eight times the int32 range:
+// Atan2 takes int32, so both are halved until they fit (the angle is unchanged). At most 3
+// passes (the chase's aim: an offset below 2^32 plus a lead below 2^32).
 fixed::Angle BearingOf(int64_t dx_mm, int64_t dy_mm) {
   for (int i = 0;
-       i < 2 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
+       i < 4 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
        ++i) {
     dx_mm /= 2;
     dy_mm /= 2;
@@ -49,6 +51,7 @@ Command ActionKinematics(int32_t action_steps, const model::ModelParams& params,
 void CommandBuilder::Init(const model::ModelParams& params, int32_t heading_count) {
   heading_count_ = heading_count > 0 ? heading_count : 1;
   loiter_radius_mm_ = params.min_turn_radius_mm > 0 ? params.min_turn_radius_mm : 1;
+  uav_speed_mm_s_ = params.uav_speed_mm_s > 0 ? params.uav_speed_mm_s : 1;
   // Twice the turn of one step on the circle, u * dT / R rad, at most a quarter turn.
   const int64_t step_ms = params.step_ms > 0 ? params.step_ms : 1000;
   const fixed::Q16 lead_rad = fixed::Q16::FromRatio(2 * int64_t{params.uav_speed_mm_s} * step_ms,
@@ -74,13 +77,35 @@ Command CommandBuilder::ForAction(int32_t action_steps, fixed::Angle heading, ui
 
 Command CommandBuilder::TurnTowardTarget(int32_t target_x_mm, int32_t target_y_mm,
                                          const frame::UavPose& uav, uint32_t status) const {
-  const fixed::Angle bearing =
-      BearingOf(int64_t{target_x_mm} - uav.x_mm, int64_t{target_y_mm} - uav.y_mm);
+  return TurnToBearing(BearingOf(int64_t{target_x_mm} - uav.x_mm, int64_t{target_y_mm} - uav.y_mm),
+                       uav, status, CommandSource::kTurnToTarget);
+}
+
+Command CommandBuilder::TurnToBearing(fixed::Angle bearing, const frame::UavPose& uav,
+                                      uint32_t status, CommandSource source) const {
   const fixed::Angle error = bearing - uav.heading;
   const int64_t step_bam32 = (int64_t{1} << 32) / heading_count_;
   const auto steps = static_cast<int32_t>(fixed::RoundDiv(error.raw_bam32(), step_bam32));
-  return ForAction(std::clamp(steps, -max_steps_, max_steps_), uav.heading, status,
-                   CommandSource::kTurnToTarget);
+  return ForAction(std::clamp(steps, -max_steps_, max_steps_), uav.heading, status, source);
+}
+
+Command CommandBuilder::Chase(int32_t target_x_mm, int32_t target_y_mm,
+                              const frame::TargetMotion& air, const frame::UavPose& uav,
+                              uint32_t status) const {
+  const int64_t dx_mm = int64_t{target_x_mm} - uav.x_mm;  // |d| < 2^32
+  const int64_t dy_mm = int64_t{target_y_mm} - uav.y_mm;
+  const uint32_t range_mm =
+      fixed::Hypot(fixed::SaturateToInt32(dx_mm), fixed::SaturateToInt32(dy_mm));
+  const int64_t lead_ms = std::min<int64_t>(
+      fixed::RoundDiv(int64_t{range_mm} * 1000, uav_speed_mm_s_), kChaseLeadMaxMs);
+  // speed <= 2^15 m/s = 2^25 mm/s; times lead_ms <= 60000 < 2^41, so the lead < 2^32 mm and
+  // each rotated product < 2^62.
+  const int64_t speed_mm_s = std::max<int64_t>(air.speed_m_s.ToMilli(), 0);
+  const int64_t lead_mm = fixed::RoundDiv(speed_mm_s * lead_ms, 1000);
+  const fixed::SinCos<30> course = fixed::SinCosQ30(air.course);
+  const int64_t aim_x_mm = dx_mm + fixed::RoundShiftRight(lead_mm * course.cos.raw(), 30);
+  const int64_t aim_y_mm = dy_mm + fixed::RoundShiftRight(lead_mm * course.sin.raw(), 30);
+  return TurnToBearing(BearingOf(aim_x_mm, aim_y_mm), uav, status, CommandSource::kChase);
 }
 
 Command CommandBuilder::Loiter(int32_t centre_x_mm, int32_t centre_y_mm, const frame::UavPose& uav,

@@ -285,6 +285,11 @@ Command Tracker::Decide(const UpdateInput& input, const frame::Wind& wind, uint3
   last_.frame_state = frame::ToTargetFrame(pose, air.motion);
   last_.grid_state = frame::ToGridState(last_.frame_state, decider_.table().params);
   if (last_.grid_state.speed_clamped) status |= kStatusSpeedClamped;
+  if (frame::AboveTableSpeed(air.motion.speed_m_s, decider_.table().params)) {
+    // No table speed serves it, on the grid or off it: lead pursuit in the air mass.
+    return commands_.Chase(motion.x_mm, motion.y_mm, air.motion, pose,
+                           status | kStatusAboveTableSpeed);
+  }
   if (!last_.grid_state.in_grid || last_.frame_state.q16_saturated) {
     return commands_.TurnTowardTarget(motion.x_mm, motion.y_mm, pose, status | kStatusOutsideGrid);
   }

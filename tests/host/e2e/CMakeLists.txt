@@ -17,7 +17,7 @@ add_executable(e2e_test protocol_fw_test.cpp golden_test.cpp process_controller_
   paper_requests_test.cpp utm_positions_test.cpp utm_stream.cpp ${MDPTRACK_SIM_FIXTURES} ${guide_fw_dir}/guide_protocol.cpp
   ${guide_fw_dir}/guide_selftest.cpp ${PROJECT_SOURCE_DIR}/host_tools/sim/process_controller.cpp)
 target_link_libraries(e2e_test PRIVATE mdptrack_test_main mdptrack mdptrack_warnings
-  mdptrack_tools mdptrack_table1)
+  mdptrack_tools mdptrack_table1 mdptrack_table_wind)
 add_test(NAME host.e2e COMMAND e2e_test -v -xg E2e)
 target_include_directories(e2e_test PRIVATE ${guide_fw_dir} ${guide_fw_dir}/generated
   ${CMAKE_CURRENT_SOURCE_DIR})

@@ -138,7 +138,7 @@ void RunPaperScenarios(const std::string& controller, mdptrack::tracker::Control
   const std::string bin_dir = DirOf(GuideElf());
   const std::string elf = bin_dir + (controller == "lookup" ? "/guide_lookup.elf" : "/guide.elf");
   CHECK_TRUE_TEXT(Exists(elf), elf.c_str());
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  const mdptrack::model::ModelParams params = mdptrack::model::TableWindParams();
   sim::ControllerSetup setup;
   setup.airframe = sim::AirframeFromModel(params);
   setup.noise_variance_m2 = 5.0;
@@ -203,7 +203,7 @@ TEST(E2eQemu, DropoutsBitExact) {
   for (const auto& o : obs) dropouts += !o.has_value();
   CHECK(dropouts > 10);  // The run must actually exercise the dropout path.
   sim::ControllerSetup setup;
-  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::TableWindParams());
   static_cast<void>(RunBoth("online", mdptrack::tracker::ControllerMode::kOnline,
                             "cycloid-dropouts", obs, *made.scenario, setup, elf, nullptr));
 }
@@ -218,7 +218,7 @@ TEST(E2eQemu, LearnedNoiseBitExact) {
   model.noise_variance_m2 = 100.0;
   const std::vector<std::optional<sim::Vec2>> obs = sim::Observe(made.scenario->track, model, 5);
   sim::ControllerSetup setup;
-  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::TableWindParams());
   setup.noise_variance_m2 = model.noise_variance_m2;
   static_cast<void>(RunBoth("online", mdptrack::tracker::ControllerMode::kOnline, "zigzag-sigma10",
                             obs, *made.scenario, setup, elf, nullptr));
@@ -234,7 +234,7 @@ std::vector<std::string> SameBytesFromHostAndFirmware(
     const sim::WindSeries& wind) {
   const std::string elf = GuideElf();
   sim::ControllerSetup setup;
-  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::TableWindParams());
   sim::ProcessOptions host_options;
   host_options.argv = {MDPTRACK_CLI_PATH, "guide", "--controller", "online"};
   sim::ProcessController host(host_options, "host-guide");
@@ -305,7 +305,7 @@ TEST(E2eQemu, AStreamAt5e6mGetsTheSameBytesFromHostAndFirmware) {
 TEST_GROUP(E2eReference){};
 
 TEST(E2eReference, LookupWithinOnePercentOfTheDoubleLookup) {
-  const mdptrack::model::ModelParams params = mdptrack::model::Table1Params();
+  const mdptrack::model::ModelParams params = mdptrack::model::TableWindParams();
   sim::ControllerSetup setup;
   setup.airframe = sim::AirframeFromModel(params);
   const sim::ControllerContext ctx = mdptrack::test::CommittedTableContext();

@@ -8,7 +8,7 @@
 #include "guide_golden.hpp"
 #include "guide_selftest.hpp"
 #include "mdptrack/model/model_params.hpp"
-#include "table1.hpp"
+#include "table_wind.hpp"
 
 // CppUTest last: its operator new macros must not reach the standard headers.
 #include <CppUTest/TestHarness.h>
@@ -17,7 +17,7 @@ namespace fw = mdptrack::guide_fw;
 namespace table = mdptrack::table;
 
 namespace {
-uint64_t Hash() { return mdptrack::model::ModelHash(mdptrack::model::Table1Params()); }
+uint64_t Hash() { return mdptrack::model::ModelHash(mdptrack::model::TableWindParams()); }
 }  // namespace
 
 TEST_GROUP(GuideSelfTest){};
@@ -25,7 +25,7 @@ TEST_GROUP(GuideSelfTest){};
 TEST(GuideSelfTest, CommittedGoldensMatchTheCommittedTable) {
   table::TableView view;
   const fw::SelfTestResult r =
-      fw::RunSelfTest(mdptrack::tables::Table1Blob(), Hash(), fw::kGoldenDecisions, &view);
+      fw::RunSelfTest(mdptrack::tables::TableWindBlob(), Hash(), fw::kGoldenDecisions, &view);
   // On failure: regenerate with the command in the first line of guide_golden.hpp.
   CHECK(r.status == fw::SelfTestStatus::kOk);
   CHECK(view.speed_count > 0);
@@ -35,7 +35,7 @@ TEST(GuideSelfTest, CommittedGoldensMatchTheCommittedTable) {
 }
 
 TEST(GuideSelfTest, CorruptTableFails) {
-  const std::span<const uint8_t> blob = mdptrack::tables::Table1Blob();
+  const std::span<const uint8_t> blob = mdptrack::tables::TableWindBlob();
   std::vector<uint8_t> copy(blob.begin(), blob.end());
   copy[copy.size() / 2] ^= 0x10U;
   table::TableView view;
@@ -57,10 +57,10 @@ TEST(GuideSelfTest, WrongGoldenOrNoGoldenFails) {
   goldens.back().action_steps = static_cast<int8_t>(goldens.back().action_steps + 1);
   table::TableView view;
   const fw::SelfTestResult r =
-      fw::RunSelfTest(mdptrack::tables::Table1Blob(), Hash(), goldens, &view);
+      fw::RunSelfTest(mdptrack::tables::TableWindBlob(), Hash(), goldens, &view);
   CHECK(r.status == fw::SelfTestStatus::kGolden);
   LONGS_EQUAL(goldens.size() - 1, r.failed_index);
   LONGS_EQUAL(0, view.speed_count);
-  CHECK(fw::RunSelfTest(mdptrack::tables::Table1Blob(), Hash(), {}, &view).status ==
+  CHECK(fw::RunSelfTest(mdptrack::tables::TableWindBlob(), Hash(), {}, &view).status ==
         fw::SelfTestStatus::kNoGolden);
 }

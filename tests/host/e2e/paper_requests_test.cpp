@@ -32,7 +32,7 @@ TEST(GuideBenchInput, PaperRequestsAreTheOnlineClosedLoopLines) {
 
   // The same setup as RunPaperScenarios (e2e_qemu_test.cpp).
   sim::ControllerSetup setup;
-  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::TableWindParams());
   setup.noise_variance_m2 = 5.0;
   std::vector<std::string> made;
   for (const char* name : {"cycloid", "arrowhead", "zigzag"}) {

@@ -3,7 +3,7 @@
 #include "guide_protocol.hpp"
 #include "mdptrack/model/model_params.hpp"
 #include "sim/process_controller.hpp"
-#include "table1.hpp"
+#include "table_wind.hpp"
 
 namespace mdptrack::e2e {
 
@@ -15,8 +15,8 @@ void ProtocolTrackerController::Reset(const sim::ControllerSetup& setup) {
   lines_.clear();
   error_.clear();
   frame_ = guide_fw::LocalFrame{};
-  const model::ModelParams params = model::Table1Params();
-  if (table::Load(tables::Table1Blob(), model::ModelHash(params), &view_) !=
+  const model::ModelParams params = model::TableWindParams();
+  if (table::Load(tables::TableWindBlob(), model::ModelHash(params), &view_) !=
       table::TableStatus::kOk) {
     error_ = "table load failed";
     return;

@@ -69,7 +69,7 @@ std::vector<std::string> NearOriginStream() {
   noise.dropout_probability = 0.05;  // Dropout lines too (empty observation fields).
   const std::vector<std::optional<sim::Vec2>> obs = sim::Observe(made.scenario->track, noise, 2);
   sim::ControllerSetup setup;
-  setup.airframe = sim::AirframeFromModel(mdptrack::model::Table1Params());
+  setup.airframe = sim::AirframeFromModel(mdptrack::model::TableWindParams());
   mdptrack::e2e::ProtocolTrackerController host(mdptrack::tracker::ControllerMode::kOnline);
   static_cast<void>(sim::RunClosedLoop(*made.scenario, obs, host, setup));
   STRCMP_EQUAL("", host.error().c_str());

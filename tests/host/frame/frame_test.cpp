@@ -124,32 +124,47 @@ TEST(GridState, HeadingsAroundZeroAndTwoPi) {
 }
 
 TEST(GridState, SpeedsAtZeroBetweenAndBeyondTheTable) {
-  const mdptrack::model::ModelParams p = mdptrack::model::Table1Params();  // 0..12 m/s
+  // The default set: 0..12 m/s every 1 m/s, then 14, 17, 20 m/s.
+  const mdptrack::model::ModelParams p = mdptrack::model::TableWindParams();
   const int32_t last = p.target_speed_count - 1;
+  LONGS_EQUAL(15, last);
   struct Case {
     int32_t speed_q16;
     int32_t index;
     bool clamped;
+    bool above;  // frame::AboveTableSpeed
   };
   const Case cases[] = {
-      {0, 0, false},
-      {-1, 0, true},
-      {32767, 0, false},  // 0.49998 m/s
-      {32768, 0, false},  // 0.5 m/s exactly: tie, lower speed
-      {32769, 1, false},
-      {32794, 1, false},  // 0.5004 m/s: nearer 1 m/s (compared exactly, not in whole mm/s)
-      {fixed::Q16::FromMilli(6400).raw(), 6, false},
-      {12 << 16, last, false},
-      {(12 << 16) + 1, last, true},
-      {40 << 16, last, true},
-      {fixed::Q16::Max().raw(), last, true},
-      {fixed::Q16::Min().raw(), 0, true},
+      {0, 0, false, false},
+      {-1, 0, true, false},
+      {32767, 0, false, false},  // 0.49998 m/s
+      {32768, 0, false, false},  // 0.5 m/s exactly: tie, lower speed
+      {32769, 1, false, false},
+      {32794, 1, false, false},  // 0.5004 m/s: nearer 1 m/s (compared exactly, not in whole mm/s)
+      {fixed::Q16::FromMilli(6400).raw(), 6, false, false},
+      {12 << 16, 12, false, false},
+      {(12 << 16) + 1, 12, false, false},
+      {13 << 16, 12, false, false},  // tie between 12 and 14 m/s: the slower, as before 14 existed
+      {(13 << 16) + 1, 13, false, false},
+      {fixed::Q16::FromMilli(15500).raw(), 13, false, false},  // tie between 14 and 17 m/s
+      {fixed::Q16::FromMilli(15501).raw(), 14, false, false},
+      {fixed::Q16::FromMilli(18500).raw(), 14, false, false},  // tie between 17 and 20 m/s
+      {20 << 16, last, false, false},
+      {(20 << 16) + 1, last, true, true},
+      {40 << 16, last, true, true},
+      {fixed::Q16::Max().raw(), last, true, true},
+      {fixed::Q16::Min().raw(), 0, true, false},
   };
   for (const Case& c : cases) {
     const frame::SpeedIndex s = frame::NearestSpeedIndex(fixed::Q16::FromRaw(c.speed_q16), p);
     LONGS_EQUAL(c.index, s.index);
     CHECK_EQUAL(c.clamped, s.clamped);
+    CHECK_EQUAL(c.above, frame::AboveTableSpeed(fixed::Q16::FromRaw(c.speed_q16), p));
   }
+  // An empty table serves no speed, and none is above it.
+  mdptrack::model::ModelParams empty = p;
+  empty.target_speed_count = 0;
+  CHECK_FALSE(frame::AboveTableSpeed(fixed::Q16::FromInt(30), empty));
   // Through ToGridState with a Q16 speed.
   const frame::GridState g = frame::ToGridState(
       frame::ToTargetFrame({0, 0, fixed::Angle()}, {0, 0, fixed::Angle(), fixed::Q16::FromInt(30)}),

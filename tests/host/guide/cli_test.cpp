@@ -72,7 +72,7 @@ std::string MakeInput() {
     if (k % 17 == 5) os << "oops,1,2\n";
     if (k % 23 == 7) os << sc.track[k].t_s + 0.5 << ",nan,0,0,0,0\n";
     // The UAV flies straight in this file; the guide only answers.
-    uav = sim::StepUav(uav, 0.0, sim::AirframeFromModel(model::Table1Params()));
+    uav = sim::StepUav(uav, 0.0, sim::AirframeFromModel(model::TableWindParams()));
   }
   os << std::string(5000, ',') << "\n";
   return os.str();
@@ -90,7 +90,7 @@ TEST(GuideCli, EveryLineAnsweredLikeTheInProcessSession) {
     const Piped got = PipeThrough(std::string("--controller ") + name, path);
     LONGS_EQUAL_TEXT(0, got.status, name);
     sim::ControllerSetup setup;
-    setup.airframe = sim::AirframeFromModel(model::Table1Params());
+    setup.airframe = sim::AirframeFromModel(model::TableWindParams());
     guide::GuideSession session(sim::DefaultRegistry().Make(name, {}, nullptr), setup);
     std::istringstream in(input);
     std::ostringstream want_text;
@@ -165,7 +165,7 @@ TEST(GuideCli, ConfigIsReadSensorSigmaUsedBadOnesRefused) {
                      << ", \"grid\": \"" << (configs / "grids/table1_grid.json").string()
                      << "\", \"mdp\": {\"step_s\": 1.0, \"heading_count\": 64, \"action_count\": 5,"
                      << " \"discount\": 0.95, \"heading_keep_p\": 0.8, \"distance_epsilon_m\": "
-                     << "0.0001, \"target_speeds_m_s\": [0,1,2,3,4,5,6,7,8,9,10,11,12]}}";
+                     << "0.0001, \"target_speeds_m_s\": [0,1,2,3,4,5,6,7,8,9,10,11,12,14,17,20]}}";
     return p;
   };
   const std::string table1_uav = "{\"speed_m_s\": 12.0, \"min_turn_radius_m\": 60.0}";
@@ -186,7 +186,7 @@ TEST(GuideCli, ConfigIsReadSensorSigmaUsedBadOnesRefused) {
     for (size_t k = 0; k < sc.track.size(); ++k) {
       os << sc.track[k].t_s << ',' << obs[k]->x << ',' << obs[k]->y << ',' << uav.position_m.x
          << ',' << uav.position_m.y << ',' << uav.heading_rad << '\n';
-      uav = sim::StepUav(uav, 0.0, sim::AirframeFromModel(model::Table1Params()));
+      uav = sim::StepUav(uav, 0.0, sim::AirframeFromModel(model::TableWindParams()));
     }
   }
   const Piped refused = PipeThrough("--config '" + bad.string() + "'", input);

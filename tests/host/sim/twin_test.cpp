@@ -68,6 +68,18 @@ double OpenLoopAgreementPct(const std::string& lib_name, const std::string& twin
   return pct;
 }
 
+// The committed table set of `ctx`, read and loaded (its bytes outlive the view).
+struct LoadedTable {
+  explicit LoadedTable(const ControllerContext& ctx) {
+    std::string why;
+    blob = ReadTableBlob(ctx.tables_path.string(), &why);
+    CHECK_TRUE_TEXT(mdptrack::table::Load(blob, &view) == mdptrack::table::TableStatus::kOk,
+                    why.c_str());
+  }
+  std::vector<uint8_t> blob;
+  mdptrack::table::TableView view;
+};
+
 }  // namespace
 
 TEST_GROUP(TrackerTwin){};
@@ -101,10 +113,8 @@ TEST(TrackerTwin, TimingMatchesTheLibTrackerOpenLoop) {
   namespace table = mdptrack::table;
   namespace fixed = mdptrack::fixed;
   const ControllerContext ctx = mdptrack::test::CommittedTableContext();
-  std::string why;
-  const std::vector<uint8_t> blob = ReadTableBlob(ctx.tables_path.string(), &why);
-  table::TableView view;
-  CHECK(table::Load(blob, &view) == table::TableStatus::kOk);
+  const LoadedTable loaded(ctx);
+  const table::TableView& view = loaded.view;
   const auto lib = std::make_unique<tracker::Tracker>();
   tracker::TrackerConfig config = tracker::DefaultConfig(view.params);
   config.mode = tracker::ControllerMode::kLookup;
@@ -171,4 +181,94 @@ TEST(TrackerTwin, TimingMatchesTheLibTrackerOpenLoop) {
   CHECK(decisions > 80);
   CHECK(lost_calls >= 4);
   CHECK(pct >= 98.0);
+}
+
+// The chase against its twin, open loop on one stream both see: a target at 25 m/s through the
+// air (19 m/s east over the ground, weaving 40 m across, into a 6 m/s headwind), fixes at 1 Hz
+// with the paper's noise, the UAV flying the lib's command, in lookup and online modes. Both
+// must chase on every decision once the velocity is known, and choose the same action except
+// where the two estimators' roundings straddle an action boundary (measured 100% in both
+// modes, so 97% leaves room for two straddles); pure pursuit toward the same estimate, a chase
+// without the lead, agrees on 18% (lookup) and 25% (online) only, so under 50% shows the lead
+// is what the twin and the lib share.
+TEST(TrackerTwin, ChaseMatchesTheLibTrackerOpenLoop) {
+  namespace tracker = mdptrack::tracker;
+  namespace table = mdptrack::table;
+  namespace fixed = mdptrack::fixed;
+  namespace reference = mdptrack::reference;
+  const ControllerContext ctx = mdptrack::test::CommittedTableContext();
+  const LoadedTable loaded(ctx);
+  const table::TableView& view = loaded.view;
+  const DoublePolicy& policy = *ctx.policy;
+  const auto lookup = [&policy](int32_t speed_index, int32_t ix, int32_t iy, int32_t heading) {
+    return int32_t{policy.speeds[static_cast<size_t>(speed_index)]
+                       .action[mdptrack::model::StateIndex(policy.params, ix, iy, heading)]};
+  };
+  for (const bool online : {false, true}) {
+    const auto lib = std::make_unique<tracker::Tracker>();
+    tracker::TrackerConfig config = tracker::DefaultConfig(view.params);
+    config.mode = online ? tracker::ControllerMode::kOnline : tracker::ControllerMode::kLookup;
+    CHECK(lib->Init(view, config) == tracker::InitStatus::kOk);
+    reference::TrackerReference twin(policy.params,
+                                     online ? reference::TrackerReferenceMode::kOnline
+                                            : reference::TrackerReferenceMode::kLookup,
+                                     lookup);
+    std::mt19937_64 rng(11);
+    std::normal_distribution<double> noise_m(0.0, 2.236);
+    const tracker::Wind wind{-6000, 0};
+    const Vec2 wind_m_s{-6.0, 0.0};
+    const double step_rad = 2.0 * M_PI / view.heading_count;
+    Vec2 uav_m{-80.0, 150.0};
+    double heading_rad = -0.5;
+    int32_t decisions = 0;
+    int32_t chased = 0;
+    int32_t agree = 0;
+    int32_t pursuit_agree = 0;
+    for (int32_t k = 0; k < 90; ++k) {
+      const double t_s = k;
+      const Vec2 truth{19.0 * t_s, 20.0 * std::sin(t_s / 8.0)};
+      const mdptrack::estimate::Observation obs{
+          static_cast<int32_t>(std::lround((truth.x + noise_m(rng)) * 1000.0)),
+          static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
+      tracker::UpdateInput input;
+      input.time_us = static_cast<uint64_t>(k) * 1000000U;
+      input.observation = &obs;
+      const auto x_mm = static_cast<int32_t>(std::lround(uav_m.x * 1000.0));
+      const auto y_mm = static_cast<int32_t>(std::lround(uav_m.y * 1000.0));
+      const auto heading_q16 =
+          static_cast<int32_t>(std::lround(std::remainder(heading_rad, 2 * M_PI) * 65536.0));
+      input.own = {x_mm, y_mm, fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(heading_q16))};
+      input.wind = &wind;
+      const tracker::Command c = lib->Update(input);
+      const auto r = twin.Update(t_s, Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0},
+                                 {x_mm / 1000.0, y_mm / 1000.0}, heading_q16 / 65536.0, wind_m_s);
+      CHECK(r.decided);
+      if (k >= 5) {
+        ++decisions;
+        if ((c.status & tracker::kStatusAboveTableSpeed) != 0 &&
+            c.source == tracker::CommandSource::kChase) {
+          ++chased;
+        }
+        if (r.action == c.action_steps) ++agree;
+        // Pure pursuit toward the lib's own estimate: what a chase without the lead would do.
+        tracker::CommandBuilder builder;
+        builder.Init(view.params, view.heading_count);
+        const tracker::Command pursuit =
+            builder.TurnTowardTarget(lib->last_step().motion.x_mm, lib->last_step().motion.y_mm,
+                                     {x_mm, y_mm, input.own.heading}, 0);
+        if (pursuit.action_steps == c.action_steps) ++pursuit_agree;
+      }
+      heading_rad += c.action_steps * step_rad;
+      uav_m = uav_m + (12.0 * mdptrack::reference::UnitFromAngle(heading_rad) + wind_m_s);
+    }
+    const double pct = 100.0 * agree / decisions;
+    const double pursuit_pct = 100.0 * pursuit_agree / decisions;
+    std::printf(
+        "\nchase twin vs lib (%s): %d/%d decisions agree (%.2f%%), %d chased, pure pursuit"
+        " agrees on %.2f%%\n",
+        online ? "online" : "lookup", agree, decisions, pct, chased, pursuit_pct);
+    LONGS_EQUAL(decisions, chased);
+    CHECK(pct >= 97.0);
+    CHECK(pursuit_pct < 50.0);
+  }
 }

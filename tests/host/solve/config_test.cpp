@@ -50,11 +50,15 @@ bool SameParams(const ModelParams& a, const ModelParams& b) {
 
 TEST_GROUP(Config){};
 
-TEST(Config, CommittedTable1ConfigIsTable1Params) {
+TEST(Config, CommittedConfigsAreTheirParams) {
   std::string error;
-  const auto p = LoadModelConfig(mdptrack::config::DefaultConfigPath(), &error);
+  const auto p = LoadModelConfig(mdptrack::config::Table1ConfigPath(), &error);
   CHECK_TRUE_TEXT(p.has_value(), error.c_str());
   CHECK(SameParams(mdptrack::model::Table1Params(), *p));
+  // The default config is the default set's model (every field, by the hash).
+  const auto d = LoadModelConfig(mdptrack::config::DefaultConfigPath(), &error);
+  CHECK_TRUE_TEXT(d.has_value(), error.c_str());
+  CHECK(SameParams(mdptrack::model::TableWindParams(), *d));
   // The 6 m grid config gives the bench grid: 117 x 117 vertices.
   json fine = Table1Inline();
   fine["grid"] = "grids/fine_6m_grid.json";

@@ -127,16 +127,38 @@ TEST(TrackerBehaviour, OutsideGridTurnsTowardTarget) {
   LONGS_EQUAL(0, c.action_steps);
 }
 
-TEST(TrackerBehaviour, SpeedBeyondTableIsClampedAndFlagged) {
+// 5 m/s beyond the table's top speed (any table: the host's reduced one ends at 12 m/s, the
+// committed Table I at 12 m/s, the default set at 20 m/s): the nearest (top) table speed is flagged
+// as clamped, and the Tracker chases instead of reading the table.
+TEST(TrackerBehaviour, SpeedAboveTheTableIsClampedFlaggedAndChased) {
   InitLookup();
-  // 20 m/s target, beyond the 12 m/s table end.
+  const int32_t top_mm_s =
+      Shared().params.target_speed_mm_s[Shared().params.target_speed_count - 1];
+  const int32_t speed_mm_s = top_mm_s + 5000;
   tracker::Command c{};
   for (int step = 0; step < 6; ++step) {
-    const mdptrack::estimate::Observation obs{20000 * step, 0};
-    c = Feed(&obs, {20000 * step - 30000, 30000, Angle()});
+    const mdptrack::estimate::Observation obs{speed_mm_s * step, 0};
+    c = Feed(&obs, {speed_mm_s * step - 30000, 30000, Angle()});
   }
   CHECK(c.status & tracker::kStatusSpeedClamped);
+  CHECK(c.status & tracker::kStatusAboveTableSpeed);
+  CHECK(c.source == tracker::CommandSource::kChase);
   LONGS_EQUAL(Shared().params.target_speed_count - 1, t->last_step().grid_state.speed_index);
+}
+
+// 1 m/s below the top table speed the table serves it: no chase, no flag.
+TEST(TrackerBehaviour, SpeedBelowTheTopIsLookedUp) {
+  InitLookup();
+  const int32_t top_mm_s =
+      Shared().params.target_speed_mm_s[Shared().params.target_speed_count - 1];
+  const int32_t speed_mm_s = top_mm_s - 1000;
+  tracker::Command c{};
+  for (int step = 0; step < 6; ++step) {
+    const mdptrack::estimate::Observation obs{speed_mm_s * step, 0};
+    c = Feed(&obs, {speed_mm_s * step - 30000, 30000, Angle()});
+  }
+  CHECK_EQUAL(0U, c.status & (tracker::kStatusSpeedClamped | tracker::kStatusAboveTableSpeed));
+  CHECK(c.source == tracker::CommandSource::kLookup);
 }
 
 TEST(TrackerBehaviour, OutOfRangeObservationIsIgnoredAndEstimateKept) {
@@ -213,15 +235,20 @@ TEST_GROUP(TrackerRefineChoice) {
   }
   // One step: the target at (x_mm, 0), the UAV 50 m behind it and 60 m to its left, flying +x
   // (inside the coarse grid at every speed here). Sets `reached` when the step reached the
-  // refinement, and then checks the command came from the engine StepInfo::decision names. (void:
-  // the firmware shim's checks `return` on failure.)
+  // refinement, and then checks the command came from the engine StepInfo::decision names; sets
+  // `chased` instead when the speed was above the table's top (no refinement runs). (void: the
+  // firmware shim's checks `return` on failure.)
   bool reached = false;
+  bool chased = false;
   void Step(int32_t x_mm) {
     reached = false;
     const mdptrack::estimate::Observation obs{x_mm, 0};
     const tracker::Command c = Feed(&obs, {x_mm - 50000, 60000, Angle()});
     const tracker::StepInfo& info = t->last_step();
-    if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading) return;
+    chased = c.source == tracker::CommandSource::kChase;
+    if (!info.grid_state.in_grid || c.source == tracker::CommandSource::kHoldHeading || chased) {
+      return;
+    }
     reached = true;
     const mdptrack::refine::RolloutResult* rollout = info.decision.rollout();
     const mdptrack::refine::CorridorResult* corridor = info.decision.corridor();
@@ -388,7 +415,9 @@ TEST(TrackerRefineChoice, DefaultLeadIsTheKalmanLagOnARamp) {
   for (int32_t step = 0; step < 30; ++step) {
     Step(AcceleratingXmm(step));
     if (step < 20) continue;
-    CHECK(reached);
+    // Past the top table speed (12 m/s on the host's reduced table) the Tracker chases; the
+    // frame has still seen the led speed.
+    CHECK(reached || chased);
     const double truth_m_s = kAccelM_s2 * step;
     const double estimate_m_s = t->estimate().speed_m_s.raw() / 65536.0;
     const double frame_m_s = t->last_step().frame_state.speed_m_s.raw() / 65536.0;
@@ -737,6 +766,49 @@ TEST(TrackerWind, TheWindChangesTheDecisions) {
     if (a.action_steps != b.action_steps) ++differ;
   }
   CHECK(differ > 0);
+}
+
+// A target at 25 m/s through the air (19 m/s east over the ground into a 6 m/s headwind),
+// above every table's top speed: the Tracker chases, leading the target. The UAV flies 200 m to
+// the target's left and 50 m behind it, heading 50 deg right of east: straight at the target
+// is 26 deg further right (pure pursuit turns right, -2), the target predicted
+// tau = 206 m / 12 m/s = 17 s ahead lies 27 deg to the left (the chase turns left, +2). Both
+// margins exceed the largest turn (11.25 deg) by far more than the estimate's error after 20
+// noise-free fixes, so the signs cannot flip by rounding.
+TEST(TrackerWind, AboveTheTableSpeedTheTrackerChasesAndLeads) {
+  for (const tracker::ControllerMode mode :
+       {tracker::ControllerMode::kLookup, tracker::ControllerMode::kOnline}) {
+    Init(mode);
+    const tracker::Wind headwind{-6000, 0};
+    const Angle heading =
+        Angle::FromRadQ16(Q16::FromRaw(static_cast<int32_t>(-50.0 * kPi / 180.0 * 65536.0)));
+    tracker::Command c{};
+    tracker::OwnState own{};
+    constexpr int32_t kSteps = 20;
+    for (int32_t k = 0; k < kSteps; ++k) {
+      const mdptrack::estimate::Observation obs{19000 * k, 0};
+      tracker::UpdateInput input;
+      input.time_us = static_cast<uint64_t>(k) * 1000000U;
+      input.observation = &obs;
+      own = {19000 * k - 50000, 200000, heading};
+      input.own = own;
+      input.wind = &headwind;
+      c = windy->Update(input);
+      if (k >= 5) {  // The velocity is known from the second fix; 5 leaves the filter time.
+        CHECK(c.status & tracker::kStatusAboveTableSpeed);
+        CHECK(c.source == tracker::CommandSource::kChase);
+      }
+    }
+    // Noise-free fixes at a constant velocity: the filter's speed is within 0.25 m/s by now.
+    DOUBLES_EQUAL(25.0, windy->last_step().air.motion.speed_m_s.raw() / 65536.0, 0.25);
+    LONGS_EQUAL(2, c.action_steps);
+    // Pure pursuit from the same pose turns the other way.
+    tracker::CommandBuilder builder;
+    builder.Init(Shared().params, Shared().view.heading_count);
+    const tracker::Command pursuit =
+        builder.TurnTowardTarget(19000 * (kSteps - 1), 0, {own.x_mm, own.y_mm, own.heading}, 0);
+    LONGS_EQUAL(-2, pursuit.action_steps);
+  }
 }
 
 // A wind beyond frame::kMaxWindMmS is ignored (still air) and flagged.

@@ -1,5 +1,5 @@
 // GENERATED FILE, DO NOT EDIT. Made by `build/host/bin/guide_golden_gen > firmware/apps/guide/generated/guide_golden.hpp` (host_tools/gen/guide_golden_gen.cpp)
-// from config tables/configs/table1.json and table tables/generated/table1.bin (48768 bytes, model hash 0xd875e4a983cc4668, CRC-32 0xa12d8988).
+// from config tables/configs/table_wind.json and table tables/generated/table_wind.bin (61314 bytes, model hash 0x85be0e09b0ee334f, CRC-32 0xeca67e5b).
 #pragma once
 
 #include "guide_selftest.hpp"
@@ -47,6 +47,15 @@ inline constexpr GoldenDecision kGoldenDecisions[] = {
     {12, 41, 54, 17, -2},
     {12, 2, 9, 32, -2},
     {12, 49, 54, 48, 0},
+    {13, 54, 27, 29, 2},
+    {13, 45, 5, 18, -2},
+    {13, 28, 3, 14, 0},
+    {14, 9, 34, 7, -2},
+    {14, 25, 34, 32, 2},
+    {14, 45, 56, 52, 0},
+    {15, 15, 24, 62, 2},
+    {15, 5, 30, 63, -2},
+    {15, 13, 46, 57, 0},
 };
 
 }  // namespace mdptrack::guide_fw

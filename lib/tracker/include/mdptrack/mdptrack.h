@@ -14,7 +14,11 @@
  * 1 s for Table I; the first call decides), fuses the fixes of calls in between and returns
  * the command in force for them (FLAG_BETWEEN_DECISIONS), predicts across gaps
  * (FLAG_GAP_PREDICTED), ignores a time not after the previous one (FLAG_TIME_NOT_INCREASING),
- * and loiters after 10 s without a fix (FLAG_TARGET_LOST).
+ * and loiters after 10 s without a fix (FLAG_TARGET_LOST). A target faster through the air
+ * than the table's top speed (20 m/s for the default set table_wind, the airspeed + 8 m/s;
+ * 12 m/s for Table I) is chased
+ * (FLAG_ABOVE_TABLE_SPEED, source 5): the UAV turns toward the target's position predicted
+ * tau = range / airspeed ahead (at most 60 s) with its velocity relative to the air mass.
  *
  * Threads and interrupts: the library has no global or static mutable state and calls no
  * OS, so different trackers may be used from different threads or interrupt priorities at
@@ -158,7 +162,8 @@ typedef struct mdptrack_command {
   int32_t turn_rate_q16;      /* constant turn rate over the step, rad/s Q16, CCW positive */
   int32_t bank_angle_q16;     /* coordinated-turn bank, rad Q16, positive for a left turn */
   uint32_t status_flags;      /* MDPTRACK_FLAG_* bits */
-  uint32_t source; /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target, 4 loiter */
+  uint32_t source;            /* 0 hold heading, 1 lookup, 2 refine, 3 turn toward target, 4 loiter,
+                                 5 chase (above the table's top speed) */
   /* heading through the air to reach by the end of the step, rad Q16 in [-pi, pi), CCW from
    * world +x: the own heading of the decision plus the heading change */
   int32_t heading_setpoint_q16;

@@ -138,4 +138,10 @@ struct SpeedIndex {
 /// params.target_speed_count is clamped to [0, kMaxTargetSpeeds].
 [[nodiscard]] SpeedIndex NearestSpeedIndex(fixed::Q16 speed_m_s, const model::ModelParams& params);
 
+/// True when speed_m_s (m/s Q16) is above the table's top speed
+/// (target_speed_mm_s[target_speed_count - 1]), compared exactly as NearestSpeedIndex compares:
+/// the table cannot serve it (the Tracker chases). False for an empty table (count clamped to
+/// [0, kMaxTargetSpeeds] as there).
+[[nodiscard]] bool AboveTableSpeed(fixed::Q16 speed_m_s, const model::ModelParams& params);
+
 }  // namespace mdptrack::frame

@@ -110,4 +110,10 @@ enum class ModelStatus : uint8_t {
 /// The paper's Table I model with heading_keep p = 0.8 (the paper leaves p open).
 [[nodiscard]] ModelParams Table1Params();
 
+/// The default set's model: Table I's, with the target speeds 0..12 m/s every 1 m/s, then 14,
+/// 17 and 20 m/s. Seen from the air mass a wind adds to the target's speed, so the set serves
+/// relative speeds up to the airspeed + 8 m/s (a 13 m/s target into a 7 m/s headwind); still
+/// air decides as on Table I except where a noisy estimate exceeds 12.5 m/s.
+[[nodiscard]] ModelParams TableWindParams();
+
 }  // namespace mdptrack::model

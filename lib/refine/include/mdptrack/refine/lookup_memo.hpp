@@ -17,8 +17,8 @@ namespace mdptrack::refine {
 /// state / kLookupMemoSlots, so slot and tag give the state back and a hit is the lookup's own
 /// answer. An entry is tag << 3 | (action + amax). So the memo serves models with at most
 /// kLookupMemoMaxStates argument sets (tags below 2^13 - 1; the empty entry's tag, 2^13 - 1, is
-/// none of them; Table I has 2.9 M) and at most 7 actions (amax <= 3); for any other model every
-/// lookup goes to the lookup.
+/// none of them; Table I has 2.9 M, the default set 3.6 M) and at most 7 actions (amax <= 3); for
+/// any other model every lookup goes to the lookup.
 inline constexpr uint32_t kLookupMemoSlotBits = 9;
 inline constexpr uint32_t kLookupMemoSlots = 1U << kLookupMemoSlotBits;
 inline constexpr uint32_t kLookupMemoMaxStates = ((1U << 13) - 1U) << kLookupMemoSlotBits;

@@ -52,7 +52,12 @@ enum class CommandSource : uint8_t {
   kRefine = 2,        ///< The online refinement.
   kTurnToTarget = 3,  ///< Outside the coarse grid.
   kLoiter = 4,        ///< The target is lost: loitering around its last estimate.
+  kChase = 5,         ///< Above the table's top speed: lead pursuit (CommandBuilder::Chase).
 };
+
+/// The chase's longest lead time, ms: CommandBuilder::Chase predicts the target at most this
+/// far ahead (it bounds the aim point; a minute covers any range the grid holds).
+inline constexpr int32_t kChaseLeadMaxMs = 60000;
 
 /// One step's guidance output.
 struct Command {
@@ -113,6 +118,17 @@ class CommandBuilder {
   [[nodiscard]] Command Loiter(int32_t centre_x_mm, int32_t centre_y_mm, const frame::UavPose& uav,
                                uint32_t status) const;
 
+  /// The target's speed relative to the air mass is above the table's top speed: lead
+  /// pursuit in the air mass. The aim point is the target's position (target_x_mm,
+  /// target_y_mm, world mm) plus its air-relative velocity (`air`: course and speed, m/s Q16)
+  /// times a lead time tau = range / airspeed (the time the UAV needs to fly the present
+  /// range, rounded to ms), at most kChaseLeadMaxMs; the command is the TurnTowardTarget action
+  /// toward that point, source kChase. The offsets seen from the UAV are the same in the world
+  /// and in the air mass at one instant, so no wind enters. Needs Init().
+  [[nodiscard]] Command Chase(int32_t target_x_mm, int32_t target_y_mm,
+                              const frame::TargetMotion& air, const frame::UavPose& uav,
+                              uint32_t status) const;
+
   /// Action 0, all zero but `status` and the heading setpoint (`heading`), source
   /// kHoldHeading: the only command that needs no table (the same as ForAction(0, heading,
   /// ...) of any model, whose action 0 changes nothing).
@@ -122,6 +138,12 @@ class CommandBuilder {
   int32_t heading_count_ = 1;
   int32_t max_steps_ = 0;
   int32_t loiter_radius_mm_ = 0;
+  int32_t uav_speed_mm_s_ = 1;
+
+  /// The action nearest the bearing error from the UAV's heading to `bearing`, clamped to
+  /// +-MaxActionSteps, with `status` and `source`.
+  [[nodiscard]] Command TurnToBearing(fixed::Angle bearing, const frame::UavPose& uav,
+                                      uint32_t status, CommandSource source) const;
   fixed::Angle loiter_lead_;
   /// ActionKinematics at index action + max_steps_; all zero (= action 0) before Init().
   std::array<Command, model::kMaxActions> by_action_{};

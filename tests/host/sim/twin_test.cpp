@@ -68,6 +68,21 @@ double OpenLoopAgreementPct(const std::string& lib_name, const std::string& twin
   return pct;
 }
 
+// The lib's own state for a UAV at uav_m (m) heading heading_rad (rad), rounded to nearest:
+// the pose and the heading in rad Q16 it was made from (the twin takes that value).
+struct LibOwnState {
+  mdptrack::tracker::OwnState pose;
+  int32_t heading_q16;
+};
+LibOwnState OwnStateOf(const Vec2& uav_m, double heading_rad) {
+  const auto heading_q16 =
+      static_cast<int32_t>(std::lround(std::remainder(heading_rad, 2 * M_PI) * 65536.0));
+  return {{static_cast<int32_t>(std::lround(uav_m.x * 1000.0)),
+           static_cast<int32_t>(std::lround(uav_m.y * 1000.0)),
+           mdptrack::fixed::Angle::FromRadQ16(mdptrack::fixed::Q16::FromRaw(heading_q16))},
+          heading_q16};
+}
+
 // The committed table set of `ctx`, read and loaded (its bytes outlive the view).
 struct LoadedTable {
   explicit LoadedTable(const ControllerContext& ctx) {
@@ -151,11 +166,11 @@ TEST(TrackerTwin, TimingMatchesTheLibTrackerOpenLoop) {
     tracker::UpdateInput input;
     input.time_us = static_cast<uint64_t>(t_us);
     input.observation = fix ? &obs : nullptr;
-    const auto x_mm = static_cast<int32_t>(std::lround(uav_m.x * 1000.0));
-    const auto y_mm = static_cast<int32_t>(std::lround(uav_m.y * 1000.0));
-    const auto heading_q16 =
-        static_cast<int32_t>(std::lround(std::remainder(heading_rad, 2 * M_PI) * 65536.0));
-    input.own = {x_mm, y_mm, fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(heading_q16))};
+    const LibOwnState own = OwnStateOf(uav_m, heading_rad);
+    input.own = own.pose;
+    const int32_t x_mm = own.pose.x_mm;
+    const int32_t y_mm = own.pose.y_mm;
+    const int32_t heading_q16 = own.heading_q16;
     input.wind = &wind;
     const tracker::Command c = lib->Update(input);
     std::optional<Vec2> obs_m;
@@ -233,11 +248,11 @@ TEST(TrackerTwin, ChaseMatchesTheLibTrackerOpenLoop) {
       tracker::UpdateInput input;
       input.time_us = static_cast<uint64_t>(k) * 1000000U;
       input.observation = &obs;
-      const auto x_mm = static_cast<int32_t>(std::lround(uav_m.x * 1000.0));
-      const auto y_mm = static_cast<int32_t>(std::lround(uav_m.y * 1000.0));
-      const auto heading_q16 =
-          static_cast<int32_t>(std::lround(std::remainder(heading_rad, 2 * M_PI) * 65536.0));
-      input.own = {x_mm, y_mm, fixed::Angle::FromRadQ16(fixed::Q16::FromRaw(heading_q16))};
+      const LibOwnState own = OwnStateOf(uav_m, heading_rad);
+      input.own = own.pose;
+      const int32_t x_mm = own.pose.x_mm;
+      const int32_t y_mm = own.pose.y_mm;
+      const int32_t heading_q16 = own.heading_q16;
       input.wind = &wind;
       const tracker::Command c = lib->Update(input);
       const auto r = twin.Update(t_s, Vec2{obs.x_mm / 1000.0, obs.y_mm / 1000.0},

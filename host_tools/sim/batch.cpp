@@ -204,11 +204,19 @@ std::string FormatHeldoutSummary(const BatchResult& r, const std::vector<std::st
       mdp.push_back(c.controller);
     }
   }
+  // A mean is printed only over every scenario asked: a mean over fewer would not be the
+  // held-out figure, so its key is absent (and `_scenarios` says how many had the ratio).
+  const auto print_mean = [&os, &scenarios](const std::string& key, double sum, size_t n) {
+    os << key << "_scenarios: " << n << "\n";
+    if (n == scenarios.size() && n > 0) {
+      os << key << ": " << Fixed(sum / static_cast<double>(n), 4) << "\n";
+    }
+  };
   for (const auto& name : mdp) {
     double over_oracle_sum = 0.0;
     double over_baseline_sum = 0.0;
-    int32_t over_oracle_n = 0;
-    int32_t over_baseline_n = 0;
+    size_t over_oracle_n = 0;
+    size_t over_baseline_n = 0;
     for (const auto& s : scenarios) {
       const CellResult* c = r.Find(s, name);
       if (c == nullptr) continue;
@@ -226,14 +234,8 @@ std::string FormatHeldoutSummary(const BatchResult& r, const std::vector<std::st
         ++over_baseline_n;
       }
     }
-    if (over_oracle_n > 0) {
-      os << "heldout_" << name << "_over_oracle: " << Fixed(over_oracle_sum / over_oracle_n, 4)
-         << "\n";
-    }
-    if (over_baseline_n > 0) {
-      os << "heldout_" << name
-         << "_over_best_baseline: " << Fixed(over_baseline_sum / over_baseline_n, 4) << "\n";
-    }
+    print_mean("heldout_" + name + "_over_oracle", over_oracle_sum, over_oracle_n);
+    print_mean("heldout_" + name + "_over_best_baseline", over_baseline_sum, over_baseline_n);
   }
   return os.str();
 }

@@ -67,8 +67,10 @@ struct BatchResult {
 /// The held-out summary of the given scenarios: per scenario `<controller>_over_oracle_<s>`
 /// and `<controller>_over_best_baseline_<s>` for every MDP controller, then their means over
 /// the scenarios, `heldout_<controller>_over_oracle` and `heldout_<controller>_over_best_baseline`
-/// (ratios of RMSE; the best baseline is the lowest of BaselineNames() on that scenario). A
-/// scenario without the oracle or a baseline is left out of that ratio's mean.
+/// (ratios of RMSE; the best baseline is the lowest of BaselineNames() on that scenario), each
+/// after `<mean key>_scenarios: N`, the number of scenarios that have the ratio. A mean is
+/// printed only when all of them do: with a scenario lacking the controller, the oracle or
+/// every baseline, its key is absent rather than a mean over fewer.
 [[nodiscard]] std::string FormatHeldoutSummary(const BatchResult& result,
                                                const std::vector<std::string>& scenarios);
 

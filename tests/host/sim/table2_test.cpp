@@ -103,3 +103,38 @@ TEST(TableII, UnknownNamesAreErrors) {
   b.controllers = {"autopilot"};
   CHECK(RunBatch(b).error.find("unknown controller") != std::string::npos);
 }
+
+// The held-out summary on hand-made cells: per-scenario ratios, and a mean only over every
+// scenario asked (a scenario without the oracle or a baseline leaves the mean out, never
+// averages over fewer).
+TEST(TableII, HeldoutMeansCoverEveryScenarioOrAreAbsent) {
+  const auto cell = [](const std::string& s, const std::string& c, ControllerRole role,
+                       double rmse_m) {
+    CellResult r;
+    r.scenario = s;
+    r.controller = c;
+    r.role = role;
+    r.rmse_m.mean = rmse_m;
+    return r;
+  };
+  const std::string baseline = BaselineNames().front();
+  BatchResult r;
+  r.cells = {cell("a", "online", ControllerRole::kMdp, 60.0),
+             cell("a", "oracle", ControllerRole::kOracle, 50.0),
+             cell("a", baseline, ControllerRole::kBaseline, 80.0),
+             cell("b", "online", ControllerRole::kMdp, 90.0),
+             cell("b", "oracle", ControllerRole::kOracle, 60.0)};
+  const std::string both = FormatHeldoutSummary(r, {"a", "b"});
+  CHECK(both.find("online_over_oracle_a: 1.2000\n") != std::string::npos);
+  CHECK(both.find("online_over_oracle_b: 1.5000\n") != std::string::npos);
+  CHECK(both.find("heldout_online_over_oracle_scenarios: 2\n") != std::string::npos);
+  CHECK(both.find("heldout_online_over_oracle: 1.3500\n") != std::string::npos);
+  CHECK(both.find("online_over_best_baseline_a: 0.7500\n") != std::string::npos);
+  // b has no baseline: one of two scenarios, so no mean.
+  CHECK(both.find("heldout_online_over_best_baseline_scenarios: 1\n") != std::string::npos);
+  CHECK(both.find("heldout_online_over_best_baseline:") == std::string::npos);
+  // A scenario asked for that did not run at all leaves every mean out.
+  const std::string missing = FormatHeldoutSummary(r, {"a", "b", "c"});
+  CHECK(missing.find("heldout_online_over_oracle_scenarios: 2\n") != std::string::npos);
+  CHECK(missing.find("heldout_online_over_oracle:") == std::string::npos);
+}

@@ -1,8 +1,10 @@
 # bench_coverage: zero the counters, run the host unit tests (the host.* CTest tests), then
 # print lib/'s coverage as bench keys: lib/'s lines as run from lib/'s objects and from the
 # tests' own (inline functions of lib/'s headers). Branch outcomes are gcov's, without the ones gcov marks
-# unreachable (gcovr --exclude-unreachable-branches); lib/ is compiled with -fno-exceptions and
-# throws nothing, so no exception branches exist to exclude.
+# unreachable (gcovr --exclude-unreachable-branches) and without exception edges
+# (--exclude-throw-branches): lib/ ships built with -fno-exceptions and has no such edge; they
+# appear only where a test, compiled with exceptions, inlines a lib/ header function that calls
+# a function not declared noexcept (the edge is the test's unwinding, not a lib/ outcome).
 # Reports in ${BUILD_DIR}/coverage/: lib.txt (per file: lines, and the lines never run),
 # lib_branches.txt (per file: branch outcomes, and the lines with an outcome never taken),
 # lib.json (every line and branch), and the summary the keys come from.
@@ -17,7 +19,7 @@ if(NOT tests_rc EQUAL 0)
 endif()
 file(MAKE_DIRECTORY ${BUILD_DIR}/coverage)
 set(gcovr_common --root ${SOURCE_DIR} --object-directory ${BUILD_DIR} ${BUILD_DIR}/lib ${BUILD_DIR}/tests
-  --filter ${SOURCE_DIR}/lib/ --exclude-unreachable-branches)
+  --filter ${SOURCE_DIR}/lib/ --exclude-unreachable-branches --exclude-throw-branches)
 execute_process(
   COMMAND ${GCOVR} ${gcovr_common}
     --txt ${BUILD_DIR}/coverage/lib.txt

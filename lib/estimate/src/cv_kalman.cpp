@@ -112,16 +112,15 @@ void CvKalmanFilter::TwoPointInitialise(const Observation& obs, int64_t dt_us) {
 void CvKalmanFilter::PredictFor(int64_t dt_us) {
   const int64_t step_us = StepUs();
   int64_t left_us = dt_us;
-  // Callers predict at most up to the stale time: kMaxStaleAfterMissed whole steps and a rest.
-  for (int32_t i = 0; i <= kMaxStaleAfterMissed && left_us > 0; ++i) {
+  // Callers predict at most up to the stale time, stale_after_missed steps: that many whole
+  // steps at most (each a check), then the rest.
+  for (int32_t i = 0; i < config_.stale_after_missed; ++i) {
     if (left_us >= step_us) {
       PredictState(step_);
       left_us -= step_us;
-    } else {
-      PredictState(TransitionFor(left_us));
-      left_us = 0;
     }
   }
+  if (left_us > 0) PredictState(TransitionFor(left_us));
 }
 
 void CvKalmanFilter::PredictState(const Transition& t) {
@@ -188,24 +187,20 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs, int64_t dt_us) {
     if (noise_chain_fixes_ < 2) ++noise_chain_fixes_;
     r_m2_ = noise_.r_m2();
   }
-  switch (estimate_.quality) {
-    case EstimateQuality::kNone:
-      Initialise(obs);
-      return EstimateStatus::kInitialised;
-    case EstimateQuality::kStale:
-      Initialise(obs);
-      return EstimateStatus::kReinitialised;
-    case EstimateQuality::kPositionOnly:
-      if (LaterThanStale(dt_us)) break;
-      TwoPointInitialise(obs, dt_us);
-      return EstimateStatus::kUpdated;
-    case EstimateQuality::kTracking:
-      break;
+  if (estimate_.quality == EstimateQuality::kNone) {
+    Initialise(obs);
+    return EstimateStatus::kInitialised;
   }
-  if (LaterThanStale(dt_us)) {
+  // A stale estimate, or one (position only or tracking) that this fix comes too late for.
+  if (estimate_.quality == EstimateQuality::kStale || LaterThanStale(dt_us)) {
     Initialise(obs);
     return EstimateStatus::kReinitialised;
   }
+  if (estimate_.quality == EstimateQuality::kPositionOnly) {
+    TwoPointInitialise(obs, dt_us);
+    return EstimateStatus::kUpdated;
+  }
+  // Tracking.
   PredictFor(dt_us);
   Q16 zx, zy;
   const bool fits = Offset(obs.x_mm, origin_x_mm_, zx) && Offset(obs.y_mm, origin_y_mm_, zy);
@@ -241,17 +236,10 @@ EstimateStatus CvKalmanFilter::Step(const Observation& obs, int64_t dt_us) {
 EstimateStatus CvKalmanFilter::Predict(int64_t dt_us) {
   if (dt_us < 0) dt_us = 0;
   BreakNoiseChain();
-  switch (estimate_.quality) {
-    case EstimateQuality::kNone:
-      return EstimateStatus::kNotInitialised;
-    case EstimateQuality::kStale:
-      return EstimateStatus::kStale;
-    case EstimateQuality::kPositionOnly:
-      break;
-    case EstimateQuality::kTracking:
-      PredictFor(PredictableUs(dt_us));
-      break;
-  }
+  if (estimate_.quality == EstimateQuality::kNone) return EstimateStatus::kNotInitialised;
+  if (estimate_.quality == EstimateQuality::kStale) return EstimateStatus::kStale;
+  // A position-only estimate has no velocity to predict with; its time counts all the same.
+  if (estimate_.quality == EstimateQuality::kTracking) PredictFor(PredictableUs(dt_us));
   return CountPrediction(dt_us);
 }
 

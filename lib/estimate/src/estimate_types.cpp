@@ -77,6 +77,11 @@ void CountMissedTime(const EstimatorConfig& config, int64_t dt_us, TargetEstimat
   if (estimate->since_fix_us >= stale_us) estimate->quality = EstimateQuality::kStale;
 }
 
+void CountRejection(TargetEstimate* estimate) {
+  if (estimate->rejected_total < UINT32_MAX) ++estimate->rejected_total;
+  ++estimate->consecutive_rejections;
+}
+
 fixed::Angle CourseHold::Update(fixed::Q16 vx_m_s, fixed::Q16 vy_m_s, fixed::Q16 speed_m_s,
                                 const EstimatorConfig& config) {
   const int64_t speed_mm_s = speed_m_s.ToMilli();

@@ -71,11 +71,9 @@ int64_t MotionEstimator::Advance(uint64_t time_us) {
 EstimateStatus MotionEstimator::StepEstimator(const Observation* observation, int64_t dt_us) {
   if (observation == nullptr) return live_->Predict(dt_us);
   const EstimateStatus status = live_->Step(*observation, dt_us);
-  // A refused observation leaves the estimate and the clock alone; the step still passes.
-  if (status != EstimateStatus::kRejectedNotFinite &&
-      status != EstimateStatus::kRejectedOutOfRange) {
-    return status;
-  }
+  // A refused observation leaves the estimate and the clock alone; the step still passes. An
+  // integer observation is refused only out of range (NaN/inf is the metres conversion's).
+  if (status != EstimateStatus::kRejectedOutOfRange) return status;
   const EstimateStatus predicted = live_->Predict(dt_us);
   (void)predicted;  // The refusal is what the caller must see; the estimate says the rest.
   return status;

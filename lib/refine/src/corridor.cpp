@@ -382,11 +382,14 @@ CorridorResult CorridorRefiner::Decide(const CorridorInput& input, const CoarseL
   int64_t px = x0_q30;
   int64_t py = y0_q30;
   int32_t k = k0;
-  for (int32_t t = 0; t <= horizon; ++t) {
+  // Vertex t of the corridor's centre line: the expected position and heading at step t.
+  const auto centre = [&](int32_t t) {
     arena_.center_x[Idx(t)] = static_cast<int32_t>(RoundShiftRightBelow62(px, kQ30Shift));
     arena_.center_y[Idx(t)] = static_cast<int32_t>(RoundShiftRightBelow62(py, kQ30Shift));
     arena_.heading[Idx(t)] = k;
-    if (t == horizon) break;
+  };
+  for (int32_t t = 0; t < horizon; ++t) {
+    centre(t);
     const int32_t a = lookup_action(px, py, k);
     arena_.action[Idx(t)] = a;
     const HeadingStencil& st = Stencil(k + a);
@@ -394,6 +397,7 @@ CorridorResult CorridorRefiner::Decide(const CorridorInput& input, const CoarseL
     py += st.dy_q30;
     k = WrapHeadingIndex(k + a, m);
   }
+  centre(horizon);
   arena_.action[Idx(horizon)] = 0;
   const int32_t a0 = arena_.action[0];
   result.lookup_action = a0;

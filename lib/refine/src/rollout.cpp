@@ -16,8 +16,9 @@ using fixed::RoundShiftRight;
 
 // Nearest coarse index of a position (um) on an axis whose centre vertex is `center` and last
 // vertex `last`, clamped into the grid; ties away from zero, the rule of lib/frame's grid state.
+// cell_um >= 1: Init accepts only cells of 0.1 m and more (model::Validate).
 constexpr int32_t NearestIndex(int32_t pos_um, int32_t cell_um, int32_t center, int32_t last) {
-  const int32_t index = fixed::RoundDivInt32(pos_um, cell_um) + center;
+  const int32_t index = fixed::RoundDivPositiveInt32(pos_um, cell_um) + center;
   if (static_cast<uint32_t>(index) <= static_cast<uint32_t>(last)) return index;  // Inside.
   return index < 0 ? 0 : last;
 }
@@ -32,21 +33,45 @@ static_assert(DivideBy8(-9) == -1 && DivideBy8(-8) == -1 && DivideBy8(-7) == 0 &
               DivideBy8(15) == 1 && DivideBy8(fixed::kInt32Min) == fixed::kInt32Min / 8);
 
 // pos_um + step_um clamped to +-kMaxRolloutPositionUm, the same as the int64 sum clamped: a sum
-// beyond int32 is beyond the clamp on the side of the step's sign.
+// beyond int32 is beyond the clamp, and the exact sum is negative when the wrapped one is and
+// did not overflow, or is not and did (after an add, Arm's LT condition: N != V).
 constexpr int32_t ClampedSumUm(int32_t pos_um, int32_t step_um) {
   int32_t sum = 0;
-  if (__builtin_add_overflow(pos_um, step_um, &sum)) {
-    return step_um < 0 ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
-  }
+  const bool wrapped = __builtin_add_overflow(pos_um, step_um, &sum);
   // Inside the clamp (the usual case) in one unsigned comparison.
   constexpr auto kSpanUm = static_cast<uint32_t>(kMaxRolloutPositionUm) * 2U;
-  if (static_cast<uint32_t>(sum) + static_cast<uint32_t>(kMaxRolloutPositionUm) <= kSpanUm) {
+  if (!wrapped &&
+      static_cast<uint32_t>(sum) + static_cast<uint32_t>(kMaxRolloutPositionUm) <= kSpanUm) {
     return sum;
   }
-  return sum < 0 ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
+  return (sum < 0) != wrapped ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
 }
+static_assert(ClampedSumUm(kMaxRolloutPositionUm, fixed::kInt32Max) == kMaxRolloutPositionUm &&
+              ClampedSumUm(-kMaxRolloutPositionUm, fixed::kInt32Min) == -kMaxRolloutPositionUm &&
+              ClampedSumUm(kMaxRolloutPositionUm, 1) == kMaxRolloutPositionUm &&
+              ClampedSumUm(-kMaxRolloutPositionUm, -1) == -kMaxRolloutPositionUm &&
+              ClampedSumUm(kMaxRolloutPositionUm, fixed::kInt32Min) ==
+                  kMaxRolloutPositionUm + fixed::kInt32Min &&
+              ClampedSumUm(-5, 3) == -2);
 
 constexpr uint32_t NextRandom(uint32_t state) { return state * 1664525U + 1013904223U; }
+
+// The centre of the sum of four 16-bit uniforms, and so its largest distance from it.
+constexpr int64_t kStartNormalCentre = 131070;
+// The largest UAV step Init accepts, um (100 m), and the speed clamp's largest value (100 m/s).
+constexpr int64_t kMaxUavStepUm = 100'000'000;
+constexpr int32_t kMaxRolloutSpeedQ16 = 100 << 16;
+// The largest |step| of each term of a sample's x sum, um (the y sum has no travel): the UAV's,
+// the target's travel at the speed clamp over the longest step, and the velocity error of the
+// largest draws (|z| <= 3.47, both factors at their clamp) over that step, each rounding up.
+// Their sum fits int32, so that every step of every sample sums in 32 bits.
+constexpr int64_t kMaxTravelUm = (int64_t{kMaxRolloutSpeedQ16} * kMaxRolloutStepMs * 1000) >> 16;
+constexpr int64_t kMaxDriftQ24 = ((2 * (int64_t{kMaxStartVelocitySigmaQ16} << 8) *
+                                   (kStartNormalCentre * kStartNormalScaleQ16)) >>
+                                  32) +
+                                 1;
+constexpr int64_t kMaxDriftUm = ((kMaxDriftQ24 * kMaxRolloutStepMs * 1000) >> 24) + 1;
+static_assert(kMaxUavStepUm + kMaxTravelUm + kMaxDriftUm <= fixed::kInt32Max);
 
 // One bounded normal draw of the start-state stream, raw: the sum of four 16-bit uniforms,
 // centred (variance 4 (2^32 - 1) / 12 in 2^-32 units), so z = raw * kStartNormalScaleQ16 /
@@ -57,7 +82,7 @@ int64_t StartNormalRaw(uint32_t* state) {
     *state = NextRandom(*state);
     sum += *state >> 16;
   }
-  return sum - 131070;
+  return sum - kStartNormalCentre;
 }
 
 // The table speed nearest speed_q16: lib/frame's one rule.
@@ -165,7 +190,7 @@ RolloutConfig DefaultRolloutConfig(const model::ModelParams& params) {
   c.steps = 40;
   c.seed = 12345U;
   c.max_speed_q16 = static_cast<int32_t>(Clamp<int64_t>(
-      fixed::RoundDiv(int64_t{params.uav_speed_mm_s} << 17, 1000), 0, int64_t{100} << 16));
+      fixed::RoundDiv(int64_t{params.uav_speed_mm_s} << 17, 1000), 0, kMaxRolloutSpeedQ16));
   c.accel_horizon_steps = 20;
   c.posterior_scale_q16 = 1 << 15;
   c.posterior_min_sigma_q16 = 2 << 16;
@@ -181,7 +206,7 @@ RolloutStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutCon
   static_assert(kMaxActionsRefine == model::kMaxActions);
   const int64_t u_step_um = int64_t{p.uav_speed_mm_s} * p.step_ms;
   const int64_t cell_um = int64_t{p.cell_mm} * 1000;
-  if (u_step_um > 100'000'000 || cell_um > 100'000'000) {
+  if (u_step_um > kMaxUavStepUm || cell_um > 100'000'000) {
     return RolloutStatus::kBadModel;  // > 100 m per step or per cell: outside the um ranges.
   }
   // A sensor range above 10 km could overflow reward * gamma^t (int64, 8 um * Q30); the
@@ -189,7 +214,7 @@ RolloutStatus RolloutRefiner::Init(const model::ModelParams& p, const RolloutCon
   if (p.c_max_mm > 10'000'000) return RolloutStatus::kBadModel;
   if (config.samples < 1 || config.samples > kMaxRolloutSamples || config.steps < 1 ||
       config.steps > kMaxRolloutSteps || config.max_speed_q16 < 0 ||
-      config.max_speed_q16 > (100 << 16) || config.accel_horizon_steps < 0 ||
+      config.max_speed_q16 > kMaxRolloutSpeedQ16 || config.accel_horizon_steps < 0 ||
       config.accel_horizon_steps > kMaxRolloutSteps || config.posterior_scale_q16 < 0 ||
       config.posterior_scale_q16 > (1 << 16) || config.posterior_min_sigma_q16 < 0 ||
       config.posterior_min_sigma_q16 > kMaxStartPositionSigmaQ16) {
@@ -302,8 +327,6 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   // Init accepts only heading counts dividing 256, powers of two: k mod m is k & (m - 1).
   const int32_t heading_mask = m - 1;
   const int32_t cell_um = cell_um_;
-  // Init accepts only cells of 0.1 mm and more: RoundDivInt32's zero-divisor case never arises.
-  if (cell_um <= 0) __builtin_unreachable();
   const int32_t center_x = (p.grid_vertices_x - 1) / 2;
   const int32_t center_y = (p.grid_vertices_y - 1) / 2;
   const int32_t last_x = p.grid_vertices_x - 1;
@@ -311,18 +334,6 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
   const auto c_max_8um = static_cast<int32_t>(c_max_8um_);  // <= 1.25e9 (Init: C_max <= 10 km)
   const uint32_t keep_threshold = keep_threshold_;
   const uint32_t plus_threshold = plus_threshold_;
-  // The largest UAV step and target travel: a sample whose drift fits beside their sum in int32
-  // steps in 32 bits. With |u| <= 100 m and |v dt| <= 1000 m per step (Init, the speed clamp)
-  // and a drift of at most 2 * 3.46 * 10 m/s for at most 10 s, every sample does for every m
-  // but 256, which steps with the wrapped index and the int64 sums.
-  uint64_t max_u_um = 0;
-  uint64_t max_travel_um = 0;
-  for (int32_t j = 0; j < m; ++j) {
-    max_u_um = std::max(max_u_um, fixed::Magnitude(dy_um[j]));
-  }
-  for (int32_t t = 0; t < steps; ++t) {
-    max_travel_um = std::max(max_travel_um, fixed::Magnitude(travel_um[static_cast<size_t>(t)]));
-  }
   for (int32_t a = -amax; a <= amax; ++a) {
     int64_t total = 0;
     uint32_t rng = config_.seed;  // Common random numbers: every action sees the same draws.
@@ -334,12 +345,6 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
       int32_t x = ClampPositionUm(int64_t{x0} - off.x_um);
       int32_t y = ClampPositionUm(int64_t{y0} - off.y_um);
       int32_t k = WrapHeadingIndex(k0 + a, m);
-      // Every step's x and y displacement, drift included, within int32: the sums in 32 bits,
-      // no partial sum overflowing (each is bounded by the whole's bound).
-      const bool narrow = cos_follows_sin &&
-                          max_u_um + max_travel_um + fixed::Magnitude(off.vx_um_step) <=
-                              uint64_t{fixed::kInt32Max} &&
-                          max_u_um + fixed::Magnitude(off.vy_um_step) <= uint64_t{fixed::kInt32Max};
       // The rest of step t once the UAV has moved: the reward, the heading noise and the lookup.
       const auto reward_noise_lookup = [&](int32_t t) __attribute__((always_inline)) {
         const int32_t x8 = DivideBy8(x);
@@ -361,7 +366,9 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
                              &r.flags)) &
             heading_mask;
       };
-      if (narrow) {
+      if (cos_follows_sin) {
+        // Every step's x and y displacement, drift included, is within int32 (kMaxDriftUm): the
+        // sums in 32 bits, no partial sum overflowing (each is bounded by the whole's bound).
         const auto vx_um = static_cast<int32_t>(off.vx_um_step);
         const auto vy_um = static_cast<int32_t>(off.vy_um_step);
         for (int32_t t = 0; t < steps; ++t) {
@@ -372,8 +379,7 @@ RolloutResult RolloutRefiner::Decide(const RolloutInput& in, const CoarseLookup&
         }
       } else {
         for (int32_t t = 0; t < steps; ++t) {
-          // The sums in int64 (a drift up to 2 * 3.46 * 10 m/s per step of up to 10 s need not
-          // fit beside the step), the same clamp.
+          // m = 256: the x step at the wrapped index, the sums in int64, the same clamp.
           x = ClampPositionUm(int64_t{x} + dy_um[(k + quarter_turn) & heading_mask] -
                               travel_um[static_cast<size_t>(t)] - off.vx_um_step);
           y = ClampPositionUm(int64_t{y} + dy_um[k] - off.vy_um_step);

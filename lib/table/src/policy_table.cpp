@@ -77,7 +77,7 @@ constexpr bool SectionInRange(const SectionExtent& s, uint32_t total_bytes) {
 }
 
 TableStatus CheckHeader(std::span<const uint8_t> blob, TableHeader* h) {
-  if (blob.size() < kHeaderBytes || !ParseHeader(blob, h)) return TableStatus::kTooSmall;
+  if (!ParseHeader(blob, h)) return TableStatus::kTooSmall;  // shorter than a header
   if (h->magic != kMagic) return TableStatus::kBadMagic;
   if (h->version != kFormatVersion) return TableStatus::kBadVersion;
   if (h->header_bytes != kHeaderBytes) return TableStatus::kBadHeaderSize;

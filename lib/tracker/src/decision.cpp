@@ -71,29 +71,23 @@ void ActionDecider::Decide(const frame::TargetFrameState& state, const frame::Gr
       table::Action(table_, grid.speed_index, grid.ix, grid.iy, grid.heading);
   const refine::CoarseLookup lookup{&table::ActionOf, &table_};
   decision->Begin(engine_, lookup_action);
-  switch (engine_) {
-    case DecisionEngine::kRollout: {
-      refine::RolloutInput input;
-      input.x_q16 = state.x_m.raw();
-      input.y_q16 = state.y_m.raw();
-      input.theta = state.theta;
-      input.speed_q16 = state.speed_m_s.raw();
-      input.accel_q16 = accel_q16;
-      input.pos_var_q16 = covariance.p00_m2.raw();
-      input.pos_vel_cov_q16 = covariance.p01_m2_s.raw();
-      input.vel_var_q16 = covariance.p11_m2_s2.raw();
-      input.grid = grid;  // The frame stage's grid state, not quantised again.
-      decision->rollout_ = rollout_.Decide(input, lookup);
-      decision->Settle(decision->rollout_.status == refine::RolloutStatus::kOk,
-                       decision->rollout_.action);
-      return;
-    }
-    case DecisionEngine::kCorridor:
-      DecideCorridor(state, grid, lookup, decision);
-      return;
-    case DecisionEngine::kLookup:
-    case DecisionEngine::kNone:
-      return;
+  // kLookup and kNone: the lookup action (Begin) is the decision.
+  if (engine_ == DecisionEngine::kRollout) {
+    refine::RolloutInput input;
+    input.x_q16 = state.x_m.raw();
+    input.y_q16 = state.y_m.raw();
+    input.theta = state.theta;
+    input.speed_q16 = state.speed_m_s.raw();
+    input.accel_q16 = accel_q16;
+    input.pos_var_q16 = covariance.p00_m2.raw();
+    input.pos_vel_cov_q16 = covariance.p01_m2_s.raw();
+    input.vel_var_q16 = covariance.p11_m2_s2.raw();
+    input.grid = grid;  // The frame stage's grid state, not quantised again.
+    decision->rollout_ = rollout_.Decide(input, lookup);
+    decision->Settle(decision->rollout_.status == refine::RolloutStatus::kOk,
+                     decision->rollout_.action);
+  } else if (engine_ == DecisionEngine::kCorridor) {
+    DecideCorridor(state, grid, lookup, decision);
   }
 }
 

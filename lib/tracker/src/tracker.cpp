@@ -234,7 +234,6 @@ Command Tracker::Decide(const UpdateInput& input, const frame::Wind& wind, uint3
   const OwnState& own = input.own;
   const estimate::Observation* const observation = input.observation;
   const uint64_t t_us = input.time_us;
-  const bool was_lost = lost_;
   const bool reacquired = Reacquire(observation);
   // Every field is rewritten (field by field: StepInfo{} would be a temporary on the stack).
   const estimate::MotionStep step = motion_.Step(observation, t_us);
@@ -259,7 +258,7 @@ Command Tracker::Decide(const UpdateInput& input, const frame::Wind& wind, uint3
     lost_ = true;
     loiter_x_nm_ = int64_t{motion.x_mm} * kNmPerMm;
     loiter_y_nm_ = int64_t{motion.y_mm} * kNmPerMm;
-  } else if (lost_ && was_lost) {
+  } else if (lost_) {  // Still lost since an earlier call (only the branch above sets lost_).
     // mm/s * us = nm, exact; the interval is below 2^42 us (an hour between decisions at most
     // matters: the centre saturates far outside any mission long before that).
     const auto dt_us =

@@ -171,6 +171,36 @@ TEST(EstimatorEdges, EachAxisBoundIsChecked) {
   CHECK(estimate::Check({0, -max - 1, 0}) == estimate::ObservationStatus::kOutOfRange);
 }
 
+// rejected_total saturates at UINT32_MAX; consecutive_rejections still counts.
+TEST(EstimatorEdges, RejectedTotalSaturates) {
+  estimate::TargetEstimate e{};
+  e.rejected_total = UINT32_MAX - 1U;
+  estimate::CountRejection(&e);
+  CHECK(e.rejected_total == UINT32_MAX);
+  LONGS_EQUAL(1, e.consecutive_rejections);
+  estimate::CountRejection(&e);
+  CHECK(e.rejected_total == UINT32_MAX);
+  LONGS_EQUAL(2, e.consecutive_rejections);
+}
+
+// Fixes with the largest sigma (100 m: R = 10^4 m^2) saturate the predicted P00 (5 R beyond
+// Q16's 32768 m^2), so the update's P11 - P01^2 / S rounds below zero on the third fix: P11 is
+// held at 0 there (never indefinite), and the filter goes on updating.
+TEST(EstimatorEdges, SaturatedCovarianceKeepsP11NonNegative) {
+  estimate::CvKalmanFilter kf(config);
+  const int32_t sigma_mm = estimate::kMaxObservationSigmaMm;
+  for (int32_t i = 0; i < 6; ++i) {
+    const estimate::Observation fix{i * 1000, 0, sigma_mm};
+    const EstimateStatus status = kf.Step(fix);
+    CHECK(status == (i == 0 ? EstimateStatus::kInitialised : EstimateStatus::kUpdated));
+    const estimate::MotionCovariance p = kf.covariance();
+    CHECK(p.p11_m2_s2.raw() >= 0);
+    CHECK(p.p00_m2.raw() > 0);
+    if (i == 1) CHECK(p.p11_m2_s2.raw() > 0);       // 2 R / T^2 after the two-point start
+    if (i == 2) LONGS_EQUAL(0, p.p11_m2_s2.raw());  // the update's P11 rounded below 0
+  }
+}
+
 // The learned noise's sigma is clamped to [100, 100000] mm before squaring.
 TEST(EstimatorEdges, VarianceSigmaIsClamped) {
   LONGS_EQUAL(estimate::VarianceFromSigmaMm(100).raw(), estimate::VarianceFromSigmaMm(1).raw());

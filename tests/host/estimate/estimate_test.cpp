@@ -355,8 +355,11 @@ TEST(Kalman, BadInputLeavesTheEstimateUnchanged) {
   CHECK(fd.StepFromMetres(-3.0e38F, 0.0F) == estimate::EstimateStatus::kRejectedOutOfRange);
   CHECK(fd.Step({-1000000001, 0}) == estimate::EstimateStatus::kRejectedOutOfRange);
   CHECK(SameEstimate(fd_before, fd.estimate()));
-  // A valid float observation goes through.
+  // A valid float observation goes through, to either estimator.
   CHECK(kf.StepFromMetres(15.0F, 5.0F) == estimate::EstimateStatus::kUpdated);
+  CHECK(fd.StepFromMetres(15.0F, 5.0F) == estimate::EstimateStatus::kUpdated);
+  LONGS_EQUAL(15000, fd.estimate().x_mm);
+  LONGS_EQUAL(5000, fd.estimate().y_mm);
 }
 
 TEST(Kalman, ExtremeButValidObservationsStayDefined) {

@@ -92,6 +92,20 @@ TEST(FixedQ, MultiplyRoundsToNearestTiesAwayAndSaturates) {
   CHECK(Q16::Min() * Q16::Min() == Q16::Max());
 }
 
+// Equality and order are those of the raw values: equal, unequal and each order both ways.
+TEST(FixedQ, ComparisonsAreThoseOfTheRawValues) {
+  std::mt19937_64 rng(3);
+  for (int i = 0; i < 1000; ++i) {
+    const int32_t a = RandomRaw(rng);
+    const int32_t b = (i % 4 == 0) ? a : RandomRaw(rng);
+    CHECK_EQUAL(a == b, Q16::FromRaw(a) == Q16::FromRaw(b));
+    CHECK_EQUAL(a != b, Q16::FromRaw(a) != Q16::FromRaw(b));
+    CHECK_EQUAL(a < b, Q16::FromRaw(a) < Q16::FromRaw(b));
+    CHECK_EQUAL(a <= b, Q16::FromRaw(a) <= Q16::FromRaw(b));
+    CHECK_EQUAL(a > b, Q16::FromRaw(a) > Q16::FromRaw(b));
+  }
+}
+
 TEST(FixedQ, DivideRoundsAndDivisionByZeroSaturates) {
   std::mt19937_64 rng(2);
   for (int i = 0; i < 200000; ++i) {
@@ -190,6 +204,15 @@ TEST(FixedAngle, HeadingIndexRoundTripsForEveryValidHeadingCount) {
       const int32_t k_mod = ((k % m) + m) % m;
       LONGS_EQUAL(k_mod, Angle::FromHeadingIndex(k, m).NearestHeadingIndex(m));
     }
+  }
+}
+
+// Angles are equal when they are the same modulo 2 pi (heading k and k + m), unequal otherwise.
+TEST(FixedAngle, EqualityIsModuloAFullTurn) {
+  for (int32_t k = -64; k < 128; ++k) {
+    CHECK(Angle::FromHeadingIndex(k, 64) == Angle::FromHeadingIndex(k + 64, 64));
+    CHECK_FALSE(Angle::FromHeadingIndex(k, 64) == Angle::FromHeadingIndex(k + 1, 64));
+    CHECK(Angle::FromHeadingIndex(k, 64) != Angle::FromHeadingIndex(k + 32, 64));
   }
 }
 
@@ -345,8 +368,14 @@ TEST(FixedSqrt, FloorAndFastRootsAreExact) {
     CHECK(r * r <= n);
     CHECK(n - r * r <= 2 * r);
   }
-  // IsqrtRoundedQ17 is round(sqrt(n) * 2^17) = IsqrtRounded(n * 2^34) (checked exhaustively
-  // once; here every 61st n, plus the ends, to stay fast under the sanitizers).
+  // IsqrtRoundedQ17 is round(sqrt(n) * 2^17): for every n of its range r^2 - r < n 2^34 <=
+  // r^2 + r (its single correction step relies on it), and IsqrtRounded(n * 2^34) at every 61st
+  // n, plus the ends (the reference is slow under the sanitizers).
+  for (uint32_t n = 1; n < (1U << 24); ++n) {
+    const uint64_t r = mdptrack::fixed::IsqrtRoundedQ17(n);
+    const uint64_t big_n = uint64_t{n} << 34;
+    if (big_n <= r * r - r || big_n > r * r + r) FAIL("IsqrtRoundedQ17 is not the rounded root");
+  }
   for (uint32_t n = 0; n < (1U << 24); n += 61U) {
     if (mdptrack::fixed::IsqrtRoundedQ17(n) != mdptrack::fixed::IsqrtRounded(uint64_t{n} << 34)) {
       FAIL("IsqrtRoundedQ17 differs");
@@ -364,6 +393,20 @@ TEST(FixedSqrt, FloorAndFastRootsAreExact) {
     // The unchecked form is the same in its range (n > 0).
     if (n > 0)
       CHECK(mdptrack::fixed::IsqrtFloor(n) == mdptrack::fixed::IsqrtFloorPositiveBelow62(n));
+  }
+  // Its one correction step assumes the scaled estimate is the floor or one above; the tightest
+  // cases are the squares and their neighbours, at every normalising shift (roots from 1 to
+  // 2^31 - 1, each power of two and its ends).
+  for (int bits = 1; bits <= 31; ++bits) {
+    const uint64_t lo = uint64_t{1} << (bits - 1);
+    const uint64_t hi = (uint64_t{1} << bits) - 1U;
+    for (const uint64_t root : {lo, lo + 1U, (lo + hi) / 2U, hi - 1U, hi}) {
+      for (const uint64_t n : {root * root - 1U, root * root, root * root + 1U,
+                               root * root + 2U * root, (root + 1U) * (root + 1U) - 1U}) {
+        if (n == 0 || n >= (uint64_t{1} << 62)) continue;
+        CHECK(mdptrack::fixed::IsqrtFloor(n) == mdptrack::fixed::IsqrtFloorPositiveBelow62(n));
+      }
+    }
   }
 }
 

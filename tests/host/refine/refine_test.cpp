@@ -685,4 +685,6 @@ TEST(LookupMemo, EveryAnswerIsTheLookupsOwn) {
       LONGS_EQUAL(spread > mm.amax ? kFlagLookupClamped : 0, flags);
     }
   }
+  // A negative amax is no model's: the memo keeps nothing (its entries could not hold it).
+  CHECK_FALSE(LookupMemo(59, 59, 64, 13, -1).enabled());
 }

@@ -96,3 +96,13 @@ TEST(RolloutBounds, BlendOffSpreadsEvenASmallCovariance) {
   CHECK(SameReturns(blended_point, unblended_point));  // No covariance: nothing to blend.
   CHECK_FALSE(SameReturns(unblended_point, unblended_spread));
 }
+
+// The rollouts' 32-bit steps are sized for model steps up to kMaxRolloutStepMs (rollout.cpp's
+// static_assert on the largest step): no longer step makes a valid model.
+TEST(RolloutBounds, NoValidModelStepsLongerThanTheRolloutsBound) {
+  ModelParams longest = params;
+  longest.step_ms = kMaxRolloutStepMs;
+  CHECK(mdptrack::model::Validate(longest) == mdptrack::model::ModelStatus::kOk);
+  longest.step_ms = kMaxRolloutStepMs + 1;
+  CHECK(mdptrack::model::Validate(longest) == mdptrack::model::ModelStatus::kBadStep);
+}

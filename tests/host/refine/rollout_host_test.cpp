@@ -373,3 +373,37 @@ TEST(RolloutHost, TwoHundredFiftySixHeadingsMatchTheTwin) {
   // Most states are away from every rounding boundary (as in the random-state test above).
   CHECK(checked * 10 >= 7 * kStates);
 }
+
+// From the target's position, along its course at its speed (12 m/s: exact in Q16, so the
+// UAV's step is exactly the target's travel), the first step of every sample of action 0 ends
+// on the target: a distance of exactly 0 (the square root's zero case), on both stepping paths
+// (64 headings: the shared sin array; 256: the wrapped index). The fixed rollouts stay within
+// the derived bound of the double twin.
+TEST(RolloutHost, AStepOntoTheTargetMatchesTheTwin) {
+  const CoarseLookup lookup{&PatternLookup, nullptr};
+  const ref::LookupCallback twin_lookup = [](int32_t s, int32_t ix, int32_t iy, int32_t k) {
+    return PatternLookup(nullptr, s, ix, iy, k);
+  };
+  for (const int32_t headings : {64, 256}) {
+    ModelParams p = coarse.params;
+    p.heading_count = headings;
+    p.uav_speed_mm_s = 12000;
+    CHECK(mdptrack::model::Validate(p) == mdptrack::model::ModelStatus::kOk);
+    const RolloutConfig c = DefaultRolloutConfig(p);
+    static RolloutRefiner onto;  // ~ 2 KB of tables: off the stack.
+    CHECK(onto.Init(p, c) == RolloutStatus::kOk);
+    CHECK(DerivedReturnBoundM(p, c) <= kReturnErrorBoundM);
+    const RolloutInput in =
+        RolloutInputFromTargetFrame(0, 0, mdptrack::fixed::Angle(), 12 << 16, 0, p);
+    const RolloutResult fx = onto.Decide(in, lookup);
+    const ref::RolloutReferenceResult db =
+        ref::RolloutReference(p, c, ref::FromFixed(in), twin_lookup);
+    CHECK(fx.status == RolloutStatus::kOk);
+    CHECK(db.status == RolloutStatus::kOk);
+    LONGS_EQUAL(0, fx.start_heading);
+    const int32_t amax = mdptrack::model::MaxActionSteps(p);
+    for (int32_t a = -amax; a <= amax; ++a) {
+      DOUBLES_EQUAL(0.0, ReturnErrorM(fx, db, static_cast<size_t>(a + amax)), kReturnErrorBoundM);
+    }
+  }
+}

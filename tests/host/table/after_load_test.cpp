@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <cstring>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "mdptrack/table/policy_table.hpp"
@@ -155,6 +156,57 @@ TEST(TableScrub, AnyChangedByteIsFoundWithinOnePass) {
     CHECK(RunPass(&scrub, 1000, &status) > 0);
     ENUMS_EQUAL_INT(static_cast<int>(ScrubStatus::kPassOk), static_cast<int>(status));
   }
+}
+
+// A stored payload CRC changed together with four other header bytes chosen so that the
+// header's CRC still matches (CRC-32 is linear: the four bytes' 32 bits span every CRC change)
+// is found by the check of the stored field against the CRC taken at load.
+TEST(TableScrub, AChangedPayloadCrcThatKeepsTheHeaderCrcIsFound) {
+  std::vector<uint8_t> copy = Table1Copy();
+  TableView view;
+  ENUMS_EQUAL_INT(0, static_cast<int>(Load(copy, &view)));
+  const uint32_t header_crc = HeaderCrc(copy);
+  // The header CRC's change for each bit of the 4 bytes at kModelHash, as GF(2) columns.
+  uint32_t columns[32];
+  for (uint32_t bit = 0; bit < 32; ++bit) {
+    copy[offsets::kModelHash + bit / 8] ^= static_cast<uint8_t>(1U << (bit % 8));
+    columns[bit] = HeaderCrc(copy) ^ header_crc;
+    copy[offsets::kModelHash + bit / 8] ^= static_cast<uint8_t>(1U << (bit % 8));
+  }
+  copy[offsets::kPayloadCrc] ^= 0x01;
+  // Gauss-Jordan elimination: the bits whose columns sum to the change to undo.
+  uint32_t target = HeaderCrc(copy) ^ header_crc;
+  uint32_t chosen[32];  // chosen[b]: the set of bits whose columns sum to columns[b]
+  for (uint32_t b = 0; b < 32; ++b) chosen[b] = 1U << b;
+  uint32_t flip = 0;
+  for (uint32_t row = 0; row < 32; ++row) {
+    const uint32_t mask = 1U << row;
+    uint32_t pivot = row;
+    while (pivot < 32 && (columns[pivot] & mask) == 0) ++pivot;
+    CHECK(pivot < 32);  // the 32 columns are independent
+    std::swap(columns[row], columns[pivot]);
+    std::swap(chosen[row], chosen[pivot]);
+    for (uint32_t other = 0; other < 32; ++other) {
+      if (other != row && (columns[other] & mask) != 0) {
+        columns[other] ^= columns[row];
+        chosen[other] ^= chosen[row];
+      }
+    }
+  }
+  for (uint32_t row = 0; row < 32; ++row) {
+    if ((target >> row) & 1U) flip ^= chosen[row];
+  }
+  for (uint32_t bit = 0; bit < 32; ++bit) {
+    if ((flip >> bit) & 1U)
+      copy[offsets::kModelHash + bit / 8] ^= static_cast<uint8_t>(1U << (bit % 8));
+  }
+  target = HeaderCrc(copy) ^ header_crc;
+  LONGS_EQUAL(0, target);  // the header CRC is the loaded one again
+  TableScrub scrub;
+  scrub.Bind(view);
+  ScrubStatus status{};
+  CHECK(RunPass(&scrub, 1000, &status) > 0);
+  ENUMS_EQUAL_INT(static_cast<int>(ScrubStatus::kCorrupt), static_cast<int>(status));
 }
 
 TEST(TableScrub, AnUnboundScrubSaysSo) {

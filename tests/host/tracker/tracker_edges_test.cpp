@@ -185,6 +185,34 @@ TEST(TrackerEdges, NoDecisionHasNoReport) {
   CHECK(lookup.corridor() == nullptr);
 }
 
+// Decide() outside the grid is outside its contract (the Tracker turns toward the target
+// first); the rollouts then refuse, and the decision is the lookup action, reported as a
+// fallback. In the grid the rollouts decide: refined, no fallback.
+TEST(TrackerEdges, RolloutsRefusingOutsideTheGridFallBack) {
+  static tracker::ActionDecider decider;  // the rollouts' tables: off the stack
+  const mdptrack::refine::RolloutConfig rollout_config =
+      mdptrack::refine::DefaultRolloutConfig(Shared().view.params);
+  CHECK(decider.Init(Shared().view, tracker::DecisionEngine::kRollout,
+                     mdptrack::refine::CorridorConfig{}, rollout_config,
+                     nullptr) == tracker::DecisionStatus::kOk);
+  const mdptrack::frame::TargetFrameState state{};
+  mdptrack::frame::GridState grid{};
+  grid.in_grid = false;
+  tracker::Decision decision;
+  decider.Decide(state, grid, 0, mdptrack::estimate::MotionCovariance{}, &decision);
+  CHECK(decision.engine() == tracker::DecisionEngine::kRollout);
+  CHECK_FALSE(decision.refined());
+  CHECK(decision.fell_back());
+  CHECK(decision.rollout() != nullptr);
+  CHECK(decision.rollout()->status == mdptrack::refine::RolloutStatus::kOutsideGrid);
+  LONGS_EQUAL(decision.lookup_action(), decision.action());
+  grid.in_grid = true;
+  decider.Decide(state, grid, 0, mdptrack::estimate::MotionCovariance{}, &decision);
+  CHECK(decision.refined());
+  CHECK_FALSE(decision.fell_back());
+  CHECK(decision.rollout()->status == mdptrack::refine::RolloutStatus::kOk);
+}
+
 // A model without a positive step gets the commands of a 1 s step (ActionKinematics and the
 // loiter's lead), so the commands are defined for any params.
 TEST(TrackerEdges, NonPositiveStepCommandsAreThoseOfOneSecond) {

@@ -150,6 +150,10 @@ struct MotionCovariance {
 /// estimate turns stale when since_fix_us reaches the stale time.
 void CountMissedTime(const EstimatorConfig& config, int64_t dt_us, TargetEstimate* estimate);
 
+/// One gate rejection, shared by both estimators: rejected_total + 1 (saturating at
+/// UINT32_MAX) and consecutive_rejections + 1.
+void CountRejection(TargetEstimate* estimate);
+
 /// The heading-hold state machine shared by both estimators.
 class CourseHold {
  public:

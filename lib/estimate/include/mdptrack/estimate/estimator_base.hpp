@@ -66,8 +66,7 @@ class EstimatorBase {
   /// reinit_after_rejections in a row the estimator restarts from it (kReinitialised),
   /// otherwise the call counts as missed over dt_us (kRejectedOutlier).
   [[nodiscard]] EstimateStatus RejectOutlier(const Observation& obs, int64_t dt_us) {
-    if (estimate_.rejected_total < UINT32_MAX) ++estimate_.rejected_total;
-    ++estimate_.consecutive_rejections;
+    CountRejection(&estimate_);
     if (estimate_.consecutive_rejections >= config_.reinit_after_rejections) {
       Self().Initialise(obs);
       return EstimateStatus::kReinitialised;

@@ -77,16 +77,21 @@ inline constexpr int64_t kInt64Min = std::numeric_limits<int64_t>::min();
 }
 
 /// numerator / denominator rounded to nearest, ties away from zero (RoundDiv's rule) in int32
-/// arithmetic, for a hot loop on a 32-bit MCU (one hardware division, no 64-bit helper).
-/// Exact for every int32 numerator; a denominator <= 0 is invalid and gives 0.
-[[nodiscard]] constexpr int32_t RoundDivInt32(int32_t numerator, int32_t denominator) {
-  if (denominator <= 0) return 0;
+/// arithmetic, for a hot loop on a 32-bit MCU (one hardware division, no 64-bit helper), for a
+/// denominator >= 1 (undefined otherwise: no test, for loops whose divisor is checked once;
+/// RoundDivInt32 is the checked form). Exact for every int32 numerator.
+[[nodiscard]] constexpr int32_t RoundDivPositiveInt32(int32_t numerator, int32_t denominator) {
   // The magnitude rounded half up, in uint32: |numerator| <= 2^31 and denominator / 2 < 2^30.
   const auto d = static_cast<uint32_t>(denominator);
   const uint32_t mag =
       numerator < 0 ? 0U - static_cast<uint32_t>(numerator) : static_cast<uint32_t>(numerator);
   const uint32_t q = (mag + d / 2U) / d;
   return numerator < 0 ? static_cast<int32_t>(0U - q) : static_cast<int32_t>(q);
+}
+
+/// RoundDivPositiveInt32 for any denominator: a denominator <= 0 is invalid and gives 0.
+[[nodiscard]] constexpr int32_t RoundDivInt32(int32_t numerator, int32_t denominator) {
+  return denominator <= 0 ? 0 : RoundDivPositiveInt32(numerator, denominator);
 }
 
 /// value clamped into [lo, hi] (lo <= hi), for any integer type (the type of value; the bounds

@@ -72,18 +72,20 @@ inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
 /// IsqrtRounded(n << 34) in about 60 instead of about 430 Cortex-M4 instructions.
 /// Scaling and overflow: n is an integer, the result is sqrt(n) in Q17 (< 2^29), error <= 0.5
 /// LSB. n >= 2^24 is clamped to 2^24 - 1. n is normalised by an even shift to [2^30, 2^32),
-/// its Q30 root (detail::SqrtNormalisedQ30) is scaled back with rounding, and the result is
-/// corrected exactly (r^2 - r < n 2^34 <= r^2 + r, at most 4 steps each way, products < 2^60).
+/// its Q30 root (detail::SqrtNormalisedQ30) is scaled back with rounding to r, and r is
+/// corrected exactly to r^2 - r < n 2^34 <= r^2 + r (products < 2^60): for every n of the range
+/// the scaled root is the result or one from it (fixed_test checks every n), so one step up or
+/// one step down, never both.
 [[nodiscard]] constexpr uint32_t IsqrtRoundedQ17(uint32_t n_in) {
   const uint32_t n = n_in < (1U << 24) ? n_in : (1U << 24) - 1U;
   if (n == 0) return 0;
   const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 8
   const uint64_t sqrt_x_q30 = detail::SqrtNormalisedQ30(n << even_shift);
   const uint32_t shift = even_shift / 2U - 3U;  // >= 1
-  auto r = static_cast<uint32_t>((sqrt_x_q30 + (uint64_t{1} << (shift - 1))) >> shift);
+  const auto r = static_cast<uint32_t>((sqrt_x_q30 + (uint64_t{1} << (shift - 1))) >> shift);
   const uint64_t big_n = uint64_t{n} << 34;
-  for (int32_t i = 0; i < 4 && big_n > uint64_t{r} * r + r; ++i) ++r;
-  for (int32_t i = 0; i < 4 && r > 0 && big_n <= uint64_t{r} * r - r; ++i) --r;
+  if (big_n > uint64_t{r} * r + r) return r + 1U;
+  if (big_n <= uint64_t{r} * r - r) return r - 1U;  // then r^2 - r >= 2^34: r > 1
   return r;
 }
 
@@ -105,14 +107,18 @@ namespace detail {
 
 /// floor(sqrt(n)) for 0 < n < 2^62 (undefined outside it: no clamp, no zero test), for inner
 /// loops whose squares are bounded (the rollouts': below 2^57); IsqrtFloorBelow62 is the
-/// checked form. About 50 Cortex-M4 instructions.
+/// checked form. About 45 Cortex-M4 instructions.
 /// Scaling and overflow: integer in, integer out (< 2^31). n is normalised by an even shift 2 h
 /// to m = a 2^32 + b in [2^62, 2^64); with s = floor(sqrt(a)) (detail::IsqrtFloorNormalised32)
-/// and rem = a - s^2 <= 2 s, one step of the Karatsuba square root, s 2^16 + q with q = (rem
-/// 2^15 + b / 2^17) / s (a 32-bit division: the dividend is below 2^32), overestimates sqrt(m) by
-/// at most 1 and underestimates it by less than 2. Scaled back in 32 bits as (s 2^15 + q / 2) /
-/// 2^(h - 1) (below 2^31 + 2^15; h >= 1), within 4 of floor(sqrt(n)), and corrected exactly (at
-/// most 8 steps each way; products of 32-bit factors, (r + 1)^2 < 2^64).
+/// and rem = a - s^2 <= 2 s, one step of the Karatsuba square root, K = s 2^16 + q with q = (rem
+/// 2^15 + b / 2^17) / s (a 32-bit division: the dividend is below 2^32), is within
+/// (sqrt(m) - 1, sqrt(m) + 2): the tangent s 2^16 + (m - s^2 2^32) / (s 2^17) is at least
+/// sqrt(m) and exceeds it by at most (2^16 + 2)^2 / 2^32 < 2 (rem <= 2 s, s >= 2^15), and the
+/// two truncations (of b / 2^17, then of the quotient) take less than 1 off it together.
+/// Scaled back in 32 bits, r = (s 2^15 + q / 2) / 2^(h - 1) = floor(K / 2^h) (below 2^31 +
+/// 2^15; h >= 1) is floor(sqrt(n)) or one above: K is an integer above sqrt(m) - 1, so at least
+/// floor(sqrt(n)) 2^h, and below sqrt(m) + 2 <= (floor(sqrt(n)) + 2) 2^h. One exact test (a
+/// product of 32-bit factors) corrects it.
 [[nodiscard]] constexpr uint32_t IsqrtFloorPositiveBelow62(uint64_t n) {
   const auto even_shift = static_cast<uint32_t>(std::countl_zero(n)) & ~1U;  // >= 2
   const uint64_t m = n << even_shift;
@@ -120,10 +126,8 @@ namespace detail {
   const uint32_t s = detail::IsqrtFloorNormalised32(a);
   const uint32_t rem = a - s * s;  // <= 2 s < 2^17
   const uint32_t q = ((rem << 15) + (static_cast<uint32_t>(m) >> 17)) / s;
-  uint32_t r = ((s << 15) + (q >> 1)) >> (even_shift / 2U - 1U);
-  for (int32_t i = 0; i < 8 && uint64_t{r + 1U} * (r + 1U) <= n; ++i) ++r;
-  for (int32_t i = 0; i < 8 && uint64_t{r} * r > n; ++i) --r;
-  return r;
+  const uint32_t r = ((s << 15) + (q >> 1)) >> (even_shift / 2U - 1U);
+  return uint64_t{r} * r > n ? r - 1U : r;
 }
 
 /// floor(sqrt(n)) for n < 2^62: the same result as IsqrtFloor there in about 55 instead of

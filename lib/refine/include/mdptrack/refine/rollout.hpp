@@ -44,6 +44,9 @@ inline constexpr int32_t kMaxRolloutAccelQ16 = 10 << 16;
 /// 174 m and a rollout's velocity offset at most 35 m/s.
 inline constexpr int32_t kMaxStartPositionSigmaQ16 = 50 << 16;
 inline constexpr int32_t kMaxStartVelocitySigmaQ16 = 10 << 16;
+/// The longest model step the rollouts' 32-bit steps are sized for, ms: model::Validate's
+/// longest (10 s).
+inline constexpr int32_t kMaxRolloutStepMs = 10'000;
 
 /// Why the rollouts did not run. On anything but kOk the result's action is the lookup action
 /// (the defined fallback), or 0 if even the lookup was impossible.

@@ -114,13 +114,10 @@ struct TableHeader {
 
 /// Bit width of v (0 for 0): the number of bits that hold any value in [0, v].
 [[nodiscard]] constexpr uint32_t BitWidth(uint32_t v) {
-  uint32_t w = 0;
-  while (v != 0U && w < 32U) {  // bound: 32 iterations
-    v >>= 1;
-    ++w;
-  }
-  return w;
+  return static_cast<uint32_t>(std::bit_width(v));
 }
+static_assert(BitWidth(0) == 0 && BitWidth(1) == 1 && BitWidth(254) == 8 && BitWidth(256) == 9 &&
+              BitWidth(0xFFFFFFFFU) == 32);
 
 /// Bits of a run's action step: bit width of action_count - 2 (0 when action_count < 3).
 [[nodiscard]] constexpr uint32_t StepBits(uint32_t action_count) {

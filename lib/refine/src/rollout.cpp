@@ -33,18 +33,18 @@ static_assert(DivideBy8(-9) == -1 && DivideBy8(-8) == -1 && DivideBy8(-7) == 0 &
               DivideBy8(15) == 1 && DivideBy8(fixed::kInt32Min) == fixed::kInt32Min / 8);
 
 // pos_um + step_um clamped to +-kMaxRolloutPositionUm, the same as the int64 sum clamped: a sum
-// beyond int32 is beyond the clamp, and the exact sum is negative when the wrapped one is and
-// did not overflow, or is not and did (after an add, Arm's LT condition: N != V).
+// beyond int32 is beyond the clamp on the side of the step's sign, so it saturates there
+// (INT32_MIN for a negative step, INT32_MAX otherwise: the sign without a branch) and is
+// clamped with the rest.
 constexpr int32_t ClampedSumUm(int32_t pos_um, int32_t step_um) {
   int32_t sum = 0;
-  const bool wrapped = __builtin_add_overflow(pos_um, step_um, &sum);
+  if (__builtin_add_overflow(pos_um, step_um, &sum)) sum = (step_um >> 31) ^ fixed::kInt32Max;
   // Inside the clamp (the usual case) in one unsigned comparison.
   constexpr auto kSpanUm = static_cast<uint32_t>(kMaxRolloutPositionUm) * 2U;
-  if (!wrapped &&
-      static_cast<uint32_t>(sum) + static_cast<uint32_t>(kMaxRolloutPositionUm) <= kSpanUm) {
+  if (static_cast<uint32_t>(sum) + static_cast<uint32_t>(kMaxRolloutPositionUm) <= kSpanUm) {
     return sum;
   }
-  return (sum < 0) != wrapped ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
+  return sum < 0 ? -kMaxRolloutPositionUm : kMaxRolloutPositionUm;
 }
 static_assert(ClampedSumUm(kMaxRolloutPositionUm, fixed::kInt32Max) == kMaxRolloutPositionUm &&
               ClampedSumUm(-kMaxRolloutPositionUm, fixed::kInt32Min) == -kMaxRolloutPositionUm &&

@@ -12,6 +12,16 @@
 
 TEST_GROUP(FixedSqrtHost){};
 
+// IsqrtRoundedQ17 is round(sqrt(n) * 2^17), r^2 - r < n 2^34 <= r^2 + r, for every n of its
+// range: its single correction step (one up or one down) relies on it.
+TEST(FixedSqrtHost, IsqrtRoundedQ17IsTheRoundedRootForEveryN) {
+  for (uint32_t n = 1; n < (1U << 24); ++n) {
+    const uint64_t r = mdptrack::fixed::IsqrtRoundedQ17(n);
+    const uint64_t big_n = uint64_t{n} << 34;
+    if (big_n <= r * r - r || big_n > r * r + r) FAIL("IsqrtRoundedQ17 is not the rounded root");
+  }
+}
+
 TEST(FixedSqrtHost, IsqrtFloorAndRoundedAreExact) {
   std::mt19937_64 rng(10);
   auto check = [](uint64_t n) {

@@ -368,14 +368,8 @@ TEST(FixedSqrt, FloorAndFastRootsAreExact) {
     CHECK(r * r <= n);
     CHECK(n - r * r <= 2 * r);
   }
-  // IsqrtRoundedQ17 is round(sqrt(n) * 2^17): for every n of its range r^2 - r < n 2^34 <=
-  // r^2 + r (its single correction step relies on it), and IsqrtRounded(n * 2^34) at every 61st
-  // n, plus the ends (the reference is slow under the sanitizers).
-  for (uint32_t n = 1; n < (1U << 24); ++n) {
-    const uint64_t r = mdptrack::fixed::IsqrtRoundedQ17(n);
-    const uint64_t big_n = uint64_t{n} << 34;
-    if (big_n <= r * r - r || big_n > r * r + r) FAIL("IsqrtRoundedQ17 is not the rounded root");
-  }
+  // IsqrtRoundedQ17 is round(sqrt(n) * 2^17) = IsqrtRounded(n * 2^34) (every n on the host:
+  // fixed_host_test; here every 61st n, plus the ends, to stay fast under QEMU).
   for (uint32_t n = 0; n < (1U << 24); n += 61U) {
     if (mdptrack::fixed::IsqrtRoundedQ17(n) != mdptrack::fixed::IsqrtRounded(uint64_t{n} << 34)) {
       FAIL("IsqrtRoundedQ17 differs");

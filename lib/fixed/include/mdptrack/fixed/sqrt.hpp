@@ -74,7 +74,7 @@ inline constexpr std::array<uint32_t, 48> kInvSqrtQ30 = {
 /// LSB. n >= 2^24 is clamped to 2^24 - 1. n is normalised by an even shift to [2^30, 2^32),
 /// its Q30 root (detail::SqrtNormalisedQ30) is scaled back with rounding to r, and r is
 /// corrected exactly to r^2 - r < n 2^34 <= r^2 + r (products < 2^60): for every n of the range
-/// the scaled root is the result or one from it (fixed_test checks every n), so one step up or
+/// the scaled root is the result or one from it (fixed_host_test checks every n), so one step up or
 /// one step down, never both.
 [[nodiscard]] constexpr uint32_t IsqrtRoundedQ17(uint32_t n_in) {
   const uint32_t n = n_in < (1U << 24) ? n_in : (1U << 24) - 1U;

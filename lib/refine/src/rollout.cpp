@@ -34,11 +34,14 @@ static_assert(DivideBy8(-9) == -1 && DivideBy8(-8) == -1 && DivideBy8(-7) == 0 &
 
 // pos_um + step_um clamped to +-kMaxRolloutPositionUm, the same as the int64 sum clamped: a sum
 // beyond int32 is beyond the clamp on the side of the step's sign, so it saturates there
-// (INT32_MIN for a negative step, INT32_MAX otherwise: the sign without a branch) and is
-// clamped with the rest.
+// (INT32_MAX + 1 wraps to INT32_MIN for a negative step, INT32_MAX otherwise: the sign without
+// a branch) and is clamped with the rest.
 constexpr int32_t ClampedSumUm(int32_t pos_um, int32_t step_um) {
   int32_t sum = 0;
-  if (__builtin_add_overflow(pos_um, step_um, &sum)) sum = (step_um >> 31) ^ fixed::kInt32Max;
+  if (__builtin_add_overflow(pos_um, step_um, &sum)) {
+    sum = static_cast<int32_t>(static_cast<uint32_t>(fixed::kInt32Max) +
+                               (static_cast<uint32_t>(step_um) >> 31));
+  }
   // Inside the clamp (the usual case) in one unsigned comparison.
   constexpr auto kSpanUm = static_cast<uint32_t>(kMaxRolloutPositionUm) * 2U;
   if (static_cast<uint32_t>(sum) + static_cast<uint32_t>(kMaxRolloutPositionUm) <= kSpanUm) {

@@ -32,9 +32,10 @@ function(mdptrack_add_unit_firmware unit)
   mdptrack_add_qemu_test(NAME fw.unit.${unit} ELF fw_unit_${unit} TIMEOUT ${ARG_TIMEOUT})
 endfunction()
 
-# fixed: ~10 s in QEMU on f405 (1.6 M checks on 200k-sample loops, soft-float double refs).
+# fixed: ~10 s in QEMU on f405 alone (1.6 M checks on 200k-sample loops, soft-float double
+# refs), but 51-54 s measured with the whole CI running beside it on two cores: 180 s.
 mdptrack_add_unit_firmware(fixed SOURCES ${MDPTRACK_HOST_TESTS_DIR}/fixed/fixed_test.cpp
-  TIMEOUT 60)
+  TIMEOUT 180)
 mdptrack_add_unit_firmware(model SOURCES ${MDPTRACK_HOST_TESTS_DIR}/model/model_params_test.cpp)
 mdptrack_add_unit_firmware(frame SOURCES ${MDPTRACK_HOST_TESTS_DIR}/frame/frame_test.cpp)
 mdptrack_add_unit_firmware(estimate SOURCES ${MDPTRACK_HOST_TESTS_DIR}/estimate/estimate_test.cpp

@@ -1,6 +1,7 @@
 #include "mdptrack/tracker/command.hpp"
 
 #include <algorithm>
+#include <bit>
 
 #include "mdptrack/fixed/rounding.hpp"
 #include "mdptrack/fixed/sqrt.hpp"
@@ -12,17 +13,15 @@ namespace {
 /// Standard gravity, m/s^2 Q16 (9.80665 * 2^16 rounded).
 constexpr fixed::Q16 kGravityM_s2 = fixed::Q16::FromRaw(642689);
 
-// The bearing of the offset (dx, dy) mm, any int64 pair within eight times the int32 range:
-// Atan2 takes int32, so both are halved until they fit (the angle is unchanged). At most 3
-// passes (the chase's aim: an offset below 2^32 plus a lead below 2^32).
+// The bearing of the offset (dx, dy) mm, any int64 pair: Atan2 takes int32, so both are divided
+// by the power of two that brings the larger magnitude to at most 2^30 - 1 (truncating, the same
+// as halving both step by step; the angle is unchanged up to that truncation). The chase's aim,
+// an offset below 2^32 plus a lead below 2^32, needs a shift of at most 3.
 fixed::Angle BearingOf(int64_t dx_mm, int64_t dy_mm) {
-  for (int i = 0;
-       i < 4 && (fixed::Magnitude(dx_mm) > 0x3fffffffU || fixed::Magnitude(dy_mm) > 0x3fffffffU);
-       ++i) {
-    dx_mm /= 2;
-    dy_mm /= 2;
-  }
-  return fixed::Atan2(static_cast<int32_t>(dy_mm), static_cast<int32_t>(dx_mm));
+  const uint64_t larger = std::max(fixed::Magnitude(dx_mm), fixed::Magnitude(dy_mm));
+  const int32_t shift = std::max<int32_t>(0, static_cast<int32_t>(std::bit_width(larger)) - 30);
+  const int64_t divisor = int64_t{1} << shift;  // shift <= 34: magnitudes are at most 2^63
+  return fixed::Atan2(static_cast<int32_t>(dy_mm / divisor), static_cast<int32_t>(dx_mm / divisor));
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // Policy file: round trip, and refusal (never a crash) of corrupted, truncated, foreign
 // and inconsistent files.
+#include <cstdint>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -150,6 +152,40 @@ TEST(PolicyFile, RefusesCorruptedTruncatedAndForeignFiles) {
   CHECK_FALSE(ReadPolicyFile("/nonexistent/dir/x.policy", &error).has_value());
   CHECK(error.find("cannot") != std::string::npos);
   CHECK_FALSE(ReadPolicyFile("/nonexistent/dir/x.policy", nullptr).has_value());
+}
+
+// A header that claims the largest valid model, 1023 x 1023 vertices x 256 headings x 32
+// speeds (about 77 GB of states), with a consistent hash and state count, on a file of a few
+// KB: refused from the header alone as truncated, before any state is allocated (under ASan a
+// whole-file allocation of that size would abort the test).
+TEST(PolicyFile, AHeaderClaimingAHugeGridIsRefusedFromTheFileSize) {
+  std::string error;
+  CHECK(WritePolicyFile(path, SyntheticSet(), &error));
+  std::vector<char> bytes = ReadBytes(path);
+  mdptrack::model::ModelParams huge = mdptrack::solve::testing::SmallParams();
+  huge.grid_vertices_x = mdptrack::model::kMaxGridVertices;
+  huge.grid_vertices_y = mdptrack::model::kMaxGridVertices;
+  huge.heading_count = mdptrack::model::kMaxHeadings;
+  huge.target_speed_count = mdptrack::model::kMaxTargetSpeeds;
+  for (int32_t i = 0; i < huge.target_speed_count; ++i) huge.target_speed_mm_s[i] = 500 * i;
+  CHECK(mdptrack::model::Validate(huge) == mdptrack::model::ModelStatus::kOk);
+  // The header: magic, version, header size, the model's fields, hash, speed count, states.
+  const int32_t* fields[mdptrack::model::kParamFieldCount];
+  mdptrack::model::ParamFields(huge, fields);
+  size_t at = 16;
+  for (const int32_t* f : fields) {
+    std::memcpy(bytes.data() + at, f, 4);
+    at += 4;
+  }
+  const uint64_t hash = mdptrack::model::ModelHash(huge);
+  const auto speeds = static_cast<uint32_t>(huge.target_speed_count);
+  const uint64_t states = mdptrack::model::StatesPerSpeed(huge);
+  std::memcpy(bytes.data() + at, &hash, 8);
+  std::memcpy(bytes.data() + at + 8, &speeds, 4);
+  std::memcpy(bytes.data() + at + 12, &states, 8);
+  LONGS_EQUAL(208, at + 12);  // the layout the other refusal tests patch
+  ExpectRefused(bytes, "(truncated)");
+  ExpectRefused(bytes, "expected");
 }
 
 TEST(PolicyFile, RefusesToWriteInconsistentSets) {

@@ -83,6 +83,16 @@ LibOwnState OwnStateOf(const Vec2& uav_m, double heading_rad) {
           heading_q16};
 }
 
+// A fix of `truth` (m) with the noise drawn for x, then y, rounded to mm.
+mdptrack::estimate::Observation NoisyFix(const Vec2& truth,
+                                         std::normal_distribution<double>* noise_m,
+                                         std::mt19937_64* rng) {
+  const double x_m = truth.x + (*noise_m)(*rng);
+  const double y_m = truth.y + (*noise_m)(*rng);
+  return {static_cast<int32_t>(std::lround(x_m * 1000.0)),
+          static_cast<int32_t>(std::lround(y_m * 1000.0))};
+}
+
 // The committed table set of `ctx`, read and loaded (its bytes outlive the view).
 struct LoadedTable {
   explicit LoadedTable(const ControllerContext& ctx) {
@@ -160,9 +170,7 @@ TEST(TrackerTwin, TimingMatchesTheLibTrackerOpenLoop) {
     const double t_s = static_cast<double>(t_us) * 1e-6;
     const bool fix = !(t_s > 60.5 && t_s < 76.0);
     const Vec2 truth{7.0 * t_s, 30.0 * std::sin(t_s / 20.0)};
-    const mdptrack::estimate::Observation obs{
-        static_cast<int32_t>(std::lround((truth.x + noise_m(rng)) * 1000.0)),
-        static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
+    const mdptrack::estimate::Observation obs = NoisyFix(truth, &noise_m, &rng);
     tracker::UpdateInput input;
     input.time_us = static_cast<uint64_t>(t_us);
     input.observation = fix ? &obs : nullptr;
@@ -242,9 +250,7 @@ TEST(TrackerTwin, ChaseMatchesTheLibTrackerOpenLoop) {
     for (int32_t k = 0; k < 90; ++k) {
       const double t_s = k;
       const Vec2 truth{19.0 * t_s, 20.0 * std::sin(t_s / 8.0)};
-      const mdptrack::estimate::Observation obs{
-          static_cast<int32_t>(std::lround((truth.x + noise_m(rng)) * 1000.0)),
-          static_cast<int32_t>(std::lround((truth.y + noise_m(rng)) * 1000.0))};
+      const mdptrack::estimate::Observation obs = NoisyFix(truth, &noise_m, &rng);
       tracker::UpdateInput input;
       input.time_us = static_cast<uint64_t>(k) * 1000000U;
       input.observation = &obs;
